@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.22)
+project(teleomap VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TELEOMAP_BUILD_TESTS "Build the unit tests" ON)
+option(TELEOMAP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TELEOMAP_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+include(cmake/TeleomapDependencies.cmake)
+include(cmake/TeleomapTargets.cmake)
+
+# Where the built-in models, tables, motions and scenarios live (data/); overridable at run time
+# with the TELEOMAP_DATA_DIR environment variable.
+set(TELEOMAP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The read-only shared folder beside the checkout (real recordings); optional.
+get_filename_component(TELEOMAP_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(TELEOMAP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TELEOMAP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

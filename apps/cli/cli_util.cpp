@@ -1,0 +1,78 @@
+#include "cli_util.hpp"
+
+#include <fmt/core.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+
+namespace teleomap::cli {
+
+Eigen::VectorXd parseNumberList(const std::string& text, const std::string& what) {
+  std::vector<double> values;
+  std::stringstream ss(text);
+  std::string item;
+  int index = 0;
+  while (std::getline(ss, item, ',')) {
+    ++index;
+    size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+    if (used == 0 || used != item.size() || !std::isfinite(v)) {
+      throw InputError(fmt::format("{}: item {} ('{}') is not a finite number", what, index, item));
+    }
+    values.push_back(v);
+  }
+  Eigen::VectorXd out(static_cast<Eigen::Index>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i) out[static_cast<Eigen::Index>(i)] = values[i];
+  return out;
+}
+
+void printChainFrames(const kinematics::Model& model, const std::string& source,
+                      const Eigen::VectorXd& q, bool json) {
+  kinematics::Data data(model);
+  kinematics::forwardKinematics(model, data, q);
+  if (json) {
+    nlohmann::json j;
+    j["robot"] = model.name();
+    j["file"] = source;
+    j["q"] = std::vector<double>(q.data(), q.data() + q.size());
+    for (int l = 0; l < model.numLinks(); ++l) {
+      const auto& pose = data.link_pose[static_cast<size_t>(l)];
+      const Eigen::Quaterniond quat(pose.R);
+      j["links"].push_back({{"name", model.link(l).name},
+                            {"position", {pose.p.x(), pose.p.y(), pose.p.z()}},
+                            {"quaternion_xyzw", {quat.x(), quat.y(), quat.z(), quat.w()}}});
+    }
+    fmt::print("{}\n", j.dump(2));
+    return;
+  }
+  fmt::print("robot {} ({}): {} -> {}, {} joints\n", model.name(), source, model.link(0).name,
+             model.link(model.numLinks() - 1).name, model.nq());
+  for (int k = 0; k < model.nq(); ++k) {
+    fmt::print("  q{} {:<16} = {:+.4f} rad ({:+.1f} deg)\n", k + 1, model.coordinateName(k), q[k],
+               q[k] * 180.0 / M_PI);
+  }
+  fmt::print("  {:<20} {:>9} {:>9} {:>9}   {:>9} {:>9} {:>9}\n", "link", "x [m]", "y [m]",
+             "z [m]", "roll[rad]", "pitch", "yaw");
+  for (int l = 0; l < model.numLinks(); ++l) {
+    const auto& pose = data.link_pose[static_cast<size_t>(l)];
+    // Roll-pitch-yaw as in URDF: R = Rz(yaw) Ry(pitch) Rx(roll).
+    const double pitch = std::asin(std::clamp(-pose.R(2, 0), -1.0, 1.0));
+    const double roll = std::atan2(pose.R(2, 1), pose.R(2, 2));
+    const double yaw = std::atan2(pose.R(1, 0), pose.R(0, 0));
+    fmt::print("  {:<20} {:>9.4f} {:>9.4f} {:>9.4f}   {:>9.4f} {:>9.4f} {:>9.4f}\n",
+               model.link(l).name, pose.p.x(), pose.p.y(), pose.p.z(), roll, pitch, yaw);
+  }
+}
+
+}  // namespace teleomap::cli

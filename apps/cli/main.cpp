@@ -1,0 +1,44 @@
+// teleomap: drive a robot arm of a different build with your own arm.
+// Usage: teleomap VERB INPUT [--out PATH] [options]; `teleomap VERB --help` for each verb.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+
+#include "commands.hpp"
+#include "teleomap/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "teleomap: joint-space motion mapping from a human arm to a heterogeneous robot arm, with "
+      "proximity-based obstacle avoidance.\nBuilt-in names (robots, motions, scenarios) are "
+      "accepted wherever a file is."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "teleomap 0.1.0");
+
+  teleomap::cli::Runner runner;
+  teleomap::cli::registerDemoCommand(app, runner);
+  teleomap::cli::registerFkCommand(app, runner);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    return runner ? runner() : 2;
+  } catch (const teleomap::InputError& e) {
+    fmt::print(stderr, "teleomap: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "teleomap: internal error: {}\n", e.what());
+    return 1;
+  }
+}

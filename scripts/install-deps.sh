@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The single source of teleomap's dependencies: every Debian package the build, the tests,
+# the benchmarks and the report need. Idempotent; run as root on Debian 12.
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+SUDO=""
+if [ "$(id -u)" != 0 ]; then SUDO="sudo"; fi
+
+PACKAGES=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config ccache clang libclang-rt-14-dev
+  # the field's libraries
+  libeigen3-dev liburdfdom-dev liburdfdom-headers-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml-dev libtinyxml2-dev
+  libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
+  libnlopt-cxx-dev libsodium-dev libcpp-httplib-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+$SUDO apt-get update
+$SUDO apt-get install -y --no-install-recommends "${PACKAGES[@]}"

@@ -1,0 +1,14 @@
+# The library: one folder per pipeline stage under src/teleomap/, headers under include/teleomap/.
+# Sources are globbed so that adding a file to a stage needs no CMake edit.
+file(GLOB_RECURSE TELEOMAP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/teleomap/*.cpp")
+add_library(teleomap ${TELEOMAP_SOURCES})
+add_library(teleomap::teleomap ALIAS teleomap)
+teleomap_target_defaults(teleomap)
+target_include_directories(teleomap PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_compile_definitions(teleomap PRIVATE TELEOMAP_DEFAULT_DATA_DIR="${TELEOMAP_DATA_DIR}")
+target_link_libraries(teleomap
+  PUBLIC Eigen3::Eigen
+  PRIVATE urdfdom::urdfdom_model fmt::fmt yaml-cpp nlohmann_json::nlohmann_json assimp::assimp
+          teleomap_deps::kdl Threads::Threads)
+set_target_properties(teleomap PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,31 @@
+#include "teleomap/human/human_arm.hpp"
+
+#include <cmath>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+
+namespace teleomap::human {
+
+kinematics::Model loadHumanArm(double stature, const std::string& urdf) {
+  if (!std::isfinite(stature) || stature < 1.0 || stature > 2.5) {
+    throw InputError("stature " + std::to_string(stature) +
+                     " m is outside [1.0, 2.5] m (the anthropometric ratios are for adults)");
+  }
+  kinematics::ChainSelection sel;
+  sel.length_scale = stature / kModelFileStature;
+  kinematics::Model model = kinematics::loadUrdfModel(kinematics::resolveRobot(urdf), sel);
+  if (model.nq() != kArmJoints) {
+    throw InputError(urdf + ": a human arm model needs " + std::to_string(kArmJoints) +
+                     " joints, this one has " + std::to_string(model.nq()));
+  }
+  for (int k = 0; k < kArmJoints; ++k) {
+    if (model.coordinateName(k) != kJointNames[k]) {
+      throw InputError(urdf + ": joint " + std::to_string(k + 1) + " is '" + model.coordinateName(k) +
+                       "', expected '" + kJointNames[k] + "' (the paper's joint order)");
+    }
+  }
+  return model;
+}
+
+}  // namespace teleomap::human

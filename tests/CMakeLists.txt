@@ -1,0 +1,19 @@
+include(GoogleTest)
+find_package(GTest REQUIRED)
+
+# Test helpers shared by all test programs (KDL oracle, allocation counter, random configurations).
+add_library(teleomap_test_support STATIC support/kdl_oracle.cpp support/alloc_counter.cpp support/test_main.cpp)
+teleomap_target_defaults(teleomap_test_support)
+target_include_directories(teleomap_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(teleomap_test_support PUBLIC teleomap::teleomap teleomap_deps::kdl_parser GTest::gtest)
+target_compile_definitions(teleomap_test_support PRIVATE TELEOMAP_TEST_DATA_DIR="${TELEOMAP_DATA_DIR}")
+
+# One test program per pipeline stage folder: tests/<stage>/*.cpp.
+foreach(stage core kinematics human mapping safety sim io runtime cli)
+  file(GLOB stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp")
+  if(stage_sources)
+    teleomap_add_test(test_${stage} SOURCES ${stage_sources} LIBS teleomap_test_support)
+    target_compile_definitions(test_${stage} PRIVATE TELEOMAP_CLI_PATH="$<TARGET_FILE:teleomap_cli>")
+    add_dependencies(test_${stage} teleomap_cli)
+  endif()
+endforeach()

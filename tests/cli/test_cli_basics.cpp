@@ -1,0 +1,80 @@
+// The command line as a user meets it: exit codes, help, errors naming the file.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(TELEOMAP_CLI_PATH) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  Result r{-1, ""};
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(Cli, HelpExitsZeroAndListsVerbs) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("fk"), std::string::npos);
+  EXPECT_NE(r.output.find("demo"), std::string::npos);
+}
+
+TEST(Cli, NoVerbOrUnknownVerbIsAUsageError) {
+  EXPECT_EQ(run("").code, 2);
+  EXPECT_EQ(run("frobnicate").code, 2);
+  EXPECT_EQ(run("fk --no-such-option").code, 2);
+}
+
+TEST(Cli, FkOfBuiltinRobotPrintsEveryLink) {
+  const Result r = run("fk lingxi5 --q 0,0.5,0.5,0,0");
+  EXPECT_EQ(r.code, 0) << r.output;
+  for (const char* link : {"base_link", "turret_link", "upper_arm_link", "forearm_link",
+                           "wrist_link", "gripper_link", "tool_link"}) {
+    EXPECT_NE(r.output.find(link), std::string::npos) << link;
+  }
+  EXPECT_EQ(run("fk --robot ur5 --q 0,-90,0,0,0,0 --deg --json").code, 0);
+}
+
+TEST(Cli, FkBadInputExitsTwoAndNamesTheProblem) {
+  Result r = run("fk /nonexistent/robot.urdf");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/robot.urdf"), std::string::npos) << r.output;
+  r = run("fk lingxi5 --q 1,2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("5 moving joints"), std::string::npos) << r.output;
+  r = run("fk lingxi5 --q 1,x,0,0,0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("item 2"), std::string::npos) << r.output;
+  r = run("fk lingxi5 --q nan,0,0,0,0");
+  EXPECT_EQ(r.code, 2);
+  r = run("fk lingxi5 --tip no_such_link");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("no_such_link"), std::string::npos) << r.output;
+  const auto bad = std::filesystem::temp_directory_path() / "teleomap_cli_bad.urdf";
+  std::ofstream(bad) << "<robot><link";
+  r = run("fk " + bad.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find(bad.string()), std::string::npos) << r.output;
+}
+
+TEST(Cli, DemoRunsOnBuiltinDefaults) {
+  const Result r = run("demo");
+  EXPECT_EQ(r.code, 0) << r.output;
+}
+
+}  // namespace

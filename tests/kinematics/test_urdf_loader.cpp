@@ -1,0 +1,141 @@
+// Reading chains from URDF: built-in models, chain selection, and every kind of bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support/kdl_oracle.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+
+namespace tk = teleomap::kinematics;
+using teleomap::InputError;
+
+namespace {
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::filesystem::path writeTemp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("teleomap_test_" + name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kBranching = R"(<robot name="tree">
+  <link name="root"/><link name="a"/><link name="b"/><link name="c"/>
+  <joint name="ja" type="revolute"><parent link="root"/><child link="a"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+  <joint name="jb" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+  <joint name="jc" type="prismatic"><parent link="a"/><child link="c"/><axis xyz="1 0 0"/>
+    <limit lower="0" upper="0.5" velocity="1" effort="1"/></joint>
+</robot>)";
+
+TEST(UrdfLoader, BuiltinSlaveHasFiveJointsWithLimitsAndRadius) {
+  const tk::Model m = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
+  EXPECT_EQ(m.nq(), 5);
+  EXPECT_EQ(m.link(0).name, "base_link");
+  EXPECT_EQ(m.link(m.numLinks() - 1).name, "tool_link");
+  EXPECT_EQ(m.coordinateName(0), "base_yaw");
+  EXPECT_EQ(m.coordinateName(4), "wrist_roll");
+  EXPECT_NEAR(m.upperLimits()[1], 2.618, 1e-12);
+  EXPECT_NEAR(m.velocityLimits()[0], 1.0, 1e-12);
+  EXPECT_NEAR(m.link(m.linkIndex("upper_arm_link")).geometry.radius, 0.05, 1e-12);
+  EXPECT_NEAR(m.link(m.linkIndex("upper_arm_link")).geometry.length, 0.60, 1e-12);
+}
+
+TEST(UrdfLoader, ChainBetweenChosenLinksOfABranchingTree) {
+  const auto path = writeTemp("branching.urdf", kBranching);
+  const tk::Model m = tk::loadUrdfModel(path, {"root", "c", 1.0});
+  EXPECT_EQ(m.nq(), 2);
+  EXPECT_EQ(m.coordinateName(1), "jc");
+  EXPECT_EQ(m.joint(1).type, tk::JointType::Prismatic);
+  const tk::Model sub = tk::loadUrdfModel(path, {"a", "b", 1.0});
+  EXPECT_EQ(sub.nq(), 1);
+  EXPECT_EQ(sub.link(0).name, "a");
+}
+
+TEST(UrdfLoader, ContinuousJointHasNoPositionLimits) {
+  const auto path = writeTemp("continuous.urdf", R"(<robot name="r"><link name="a"/><link name="b"/>
+    <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>)");
+  const tk::Model m = tk::loadUrdfModel(path);
+  EXPECT_EQ(m.nq(), 1);
+  EXPECT_TRUE(std::isinf(m.upperLimits()[0]));
+}
+
+TEST(UrdfLoader, MissingFileNamesTheFile) {
+  const std::string msg = errorOf([] { tk::loadUrdfModel("/nonexistent/arm.urdf"); });
+  EXPECT_NE(msg.find("/nonexistent/arm.urdf"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("cannot open"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, UnknownBuiltinNameListsTheBuiltins) {
+  const std::string msg = errorOf([] { tk::resolveRobot("no_such_robot"); });
+  EXPECT_NE(msg.find("no_such_robot"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("lingxi5"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, MalformedXmlNamesTheFileAndTheParserMessage) {
+  const auto path = writeTemp("malformed.urdf", "<robot name=\"x\"><link name=\"a\"></robot");
+  const std::string msg = errorOf([&] { tk::loadUrdfModel(path); });
+  EXPECT_NE(msg.find(path.string()), std::string::npos) << msg;
+  EXPECT_NE(msg.find("not a valid URDF"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, EmptyAndTruncatedFiles) {
+  const auto empty = writeTemp("empty.urdf", "");
+  EXPECT_NE(errorOf([&] { tk::loadUrdfModel(empty); }).find("empty"), std::string::npos);
+  const std::string full = teleomap::test::readFile(teleomap::test::dataPath("robots/lingxi5.urdf"));
+  const auto truncated = writeTemp("truncated.urdf", full.substr(0, full.size() / 2));
+  EXPECT_NE(errorOf([&] { tk::loadUrdfModel(truncated); }).find(truncated.string()), std::string::npos);
+}
+
+TEST(UrdfLoader, TipNotBelowBase) {
+  const auto path = writeTemp("branching2.urdf", kBranching);
+  const std::string msg = errorOf([&] { tk::loadUrdfModel(path, {"b", "c", 1.0}); });
+  EXPECT_NE(msg.find("not below base link 'b'"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, UnknownLinks) {
+  const auto path = writeTemp("branching3.urdf", kBranching);
+  EXPECT_NE(errorOf([&] { tk::loadUrdfModel(path, {"nope", "", 1.0}); }).find("no link named 'nope'"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { tk::loadUrdfModel(path, {"", "nope", 1.0}); }).find("no link named 'nope'"),
+            std::string::npos);
+}
+
+TEST(UrdfLoader, BranchingTreeWithoutTipIsAnError) {
+  const auto path = writeTemp("branching4.urdf", kBranching);
+  const std::string msg = errorOf([&] { tk::loadUrdfModel(path); });
+  EXPECT_NE(msg.find("branches"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("b, c"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, UnsupportedJointTypes) {
+  for (const char* type : {"floating", "planar"}) {
+    const auto path = writeTemp(std::string("unsupported_") + type + ".urdf",
+                                std::string(R"(<robot name="r"><link name="a"/><link name="b"/>
+      <joint name="free" type=")") + type + R"("><parent link="a"/><child link="b"/></joint></robot>)");
+    const std::string msg = errorOf([&] { tk::loadUrdfModel(path); });
+    EXPECT_NE(msg.find("joint 'free' has type '" + std::string(type) + "'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(path.string()), std::string::npos) << msg;
+  }
+}
+
+TEST(UrdfLoader, LengthScaleScalesTranslationsOnly) {
+  const tk::Model m1 = tk::loadUrdfModel(tk::resolveRobot("human_right_arm"));
+  const tk::Model m2 = tk::loadUrdfModel(tk::resolveRobot("human_right_arm"), {"", "", 2.0});
+  EXPECT_NEAR(m2.joint(m2.jointIndex("elbow_pitch")).origin.p.x(),
+              2.0 * m1.joint(m1.jointIndex("elbow_pitch")).origin.p.x(), 1e-15);
+  EXPECT_NEAR(m2.upperLimits()[3], m1.upperLimits()[3], 0.0);
+  EXPECT_FALSE(errorOf([] { tk::loadUrdfModel(tk::resolveRobot("ur5"), {"", "", -1.0}); }).empty());
+}
+
+}  // namespace
