@@ -1,0 +1,27 @@
+#pragma once
+// A recorded or generated motion of the operator's right arm: timestamps and the seven paper
+// angles q1..q7 (human_arm.hpp) per frame. Every motion source (BVH/FBX, CSV, UDP, synthetic)
+// produces this; mapping, safety, sim and the runtime consume it.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace teleomap::human {
+
+using ArmAngles = Eigen::Matrix<double, 7, 1>;  // [rad] q1..q7 in the paper's order
+
+struct MotionClip {
+  std::string name;             // e.g. "wrist_wrestling" or the file stem
+  std::string source;           // file path or "builtin:<name>"
+  double rate = 0.0;            // [Hz] nominal frame rate
+  std::vector<double> time;     // [s] one per frame, strictly increasing, time[0] = 0
+  std::vector<ArmAngles> q;     // [rad] one per frame
+  /// Hand point (palm centre) per frame in the shoulder frame [m], when the source knows it
+  /// (e.g. the joint positions of a mocap skeleton, scaled to the model); may be empty.
+  std::vector<Eigen::Vector3d> reference_hand;
+
+  std::size_t size() const { return q.size(); }
+  double duration() const { return time.empty() ? 0.0 : time.back(); }
+};
+
+}  // namespace teleomap::human
