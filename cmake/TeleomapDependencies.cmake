@@ -36,3 +36,7 @@ if(NOT TARGET CLI11::CLI11)
   add_library(CLI11::CLI11 INTERFACE IMPORTED)
   target_include_directories(CLI11::CLI11 INTERFACE ${TELEOMAP_CLI11_INCLUDE})
 endif()
+
+# libsodium (datagram authentication in the runtime) has pkg-config only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)

@@ -10,5 +10,5 @@ target_compile_definitions(teleomap PRIVATE TELEOMAP_DEFAULT_DATA_DIR="${TELEOMA
 target_link_libraries(teleomap
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model fmt::fmt yaml-cpp nlohmann_json::nlohmann_json assimp::assimp
-          teleomap_deps::kdl Threads::Threads)
+          teleomap_deps::kdl Threads::Threads PkgConfig::SODIUM)
 set_target_properties(teleomap PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,31 @@
+#pragma once
+// Cycle time and wake-up jitter of the control loop: fixed-size histograms (1 us bins to 20 ms),
+// so recording a cycle costs O(1) and no memory; percentiles read from the histogram.
+#include <array>
+#include <cstdint>
+
+namespace teleomap::runtime {
+
+class LatencyHistogram {
+ public:
+  static constexpr std::size_t kBins = 20000;  // 1 us each; the last bin holds everything above
+  void record(double seconds);
+  std::uint64_t count() const { return count_; }
+  double max() const { return max_; }                 // [s] exact
+  double percentile(double p) const;                  // [s] bin upper edge; 0 when empty
+  void reset();
+
+ private:
+  std::array<std::uint32_t, kBins> bins_{};
+  std::uint64_t count_ = 0;
+  double max_ = 0.0;
+};
+
+struct CycleStats {
+  LatencyHistogram compute;   // time from wake-up to the command sent
+  LatencyHistogram jitter;    // |actual wake-up - scheduled wake-up|
+  std::uint64_t cycles = 0;
+  std::uint64_t overruns = 0; // cycles whose work ended after the next period started
+};
+
+}  // namespace teleomap::runtime

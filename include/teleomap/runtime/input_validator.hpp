@@ -1,0 +1,63 @@
+#pragma once
+// Which input datagrams the control loop may use. A rejected datagram is counted by reason and
+// otherwise ignored: the loop keeps the last safe command.
+#include <array>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "teleomap/runtime/protocol.hpp"
+
+namespace teleomap::runtime {
+
+enum class Verdict : std::uint8_t {
+  Accepted,
+  Malformed,    // did not decode (see DecodeError)
+  BadAuth,      // missing or wrong authentication tag
+  WrongCount,   // not the master's number of angles
+  NotFinite,    // NaN or infinity
+  OutOfRange,   // an angle beyond the master's joint limits plus the margin
+  Duplicate,    // sequence number already accepted
+  OutOfOrder,   // sequence number older than the newest accepted
+  Stale,        // arrived later than max_age after it was sent (see docs/runtime.md)
+  Count_
+};
+inline constexpr std::size_t kVerdictCount = static_cast<std::size_t>(Verdict::Count_);
+
+std::string_view toString(Verdict v);
+
+struct InputLimits {
+  std::vector<double> lower;   // [rad] per master joint
+  std::vector<double> upper;   // [rad] per master joint
+  double margin = 0.35;        // [rad] tolerance beyond the limits for tracking noise (20 deg)
+  double max_age = 0.05;       // [s] latency beyond the fastest datagram seen that makes it stale
+};
+
+struct InputCounters {
+  std::array<std::uint64_t, kVerdictCount> by_verdict{};
+  std::uint64_t accepted() const { return by_verdict[0]; }
+  std::uint64_t rejected() const;
+};
+
+class InputValidator {
+ public:
+  explicit InputValidator(InputLimits limits);
+  /// Judge a decoded angles message received at `receive_time` [s, monotonic]. Updates the
+  /// sequence and clock-offset state only when accepted. No allocation.
+  Verdict check(const InputMessage& message, double receive_time);
+  /// Count a verdict reached elsewhere (decode or authentication failure).
+  void count(Verdict v) { ++counters_.by_verdict[static_cast<std::size_t>(v)]; }
+  const InputCounters& counters() const { return counters_; }
+  /// Forget the sequence state (a new sender session, e.g. after a watchdog stop).
+  void resetSequence() { have_seq_ = false; }
+
+ private:
+  InputLimits limits_;
+  InputCounters counters_;
+  bool have_seq_ = false;
+  std::uint64_t last_seq_ = 0;
+  bool have_offset_ = false;
+  double min_offset_ = 0.0;  // min over accepted datagrams of (receive_time - sender t)
+};
+
+}  // namespace teleomap::runtime

@@ -1,0 +1,245 @@
+#include "teleomap/runtime/protocol.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+namespace teleomap::runtime {
+
+std::string_view toString(DecodeError e) {
+  switch (e) {
+    case DecodeError::None: return "none";
+    case DecodeError::Empty: return "empty";
+    case DecodeError::Oversized: return "oversized";
+    case DecodeError::Truncated: return "truncated";
+    case DecodeError::BadMagic: return "bad_magic";
+    case DecodeError::BadVersion: return "bad_version";
+    case DecodeError::Malformed: return "malformed";
+    case DecodeError::TooManyAngles: return "too_many_angles";
+    case DecodeError::NotFinite: return "not_finite";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// A strict parser for the one flat JSON object of the input protocol. It never allocates: the
+// general-purpose JSON libraries do, and this runs in the control cycle.
+class JsonCursor {
+ public:
+  JsonCursor(const char* begin, const char* end) : p_(begin), end_(end) {}
+
+  void skipSpace() {
+    while (p_ < end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\n' || *p_ == '\r')) ++p_;
+  }
+  bool consume(char c) {
+    skipSpace();
+    if (p_ < end_ && *p_ == c) {
+      ++p_;
+      return true;
+    }
+    return false;
+  }
+  bool peek(char c) {
+    skipSpace();
+    return p_ < end_ && *p_ == c;
+  }
+  // A string without escapes (our keys and values have none); returns its view.
+  bool string(std::string_view& out) {
+    if (!consume('"')) return false;
+    const char* start = p_;
+    while (p_ < end_ && *p_ != '"') {
+      if (*p_ == '\\' || static_cast<unsigned char>(*p_) < 0x20) return false;
+      ++p_;
+    }
+    if (p_ >= end_) return false;
+    out = std::string_view(start, static_cast<std::size_t>(p_ - start));
+    ++p_;
+    return true;
+  }
+  bool number(double& out) {
+    skipSpace();
+    const char* start = p_;
+    while (p_ < end_ && (std::strchr("+-.0123456789eE", *p_) != nullptr) && *p_ != '\0') ++p_;
+    if (p_ == start) return false;
+    const auto res = std::from_chars(start, p_, out);
+    return res.ec == std::errc() && res.ptr == p_;
+  }
+  bool unsignedInteger(std::uint64_t& out) {
+    skipSpace();
+    const char* start = p_;
+    while (p_ < end_ && *p_ >= '0' && *p_ <= '9') ++p_;
+    if (p_ == start) return false;
+    const auto res = std::from_chars(start, p_, out);
+    return res.ec == std::errc() && res.ptr == p_;
+  }
+  bool atEnd() {
+    skipSpace();
+    return p_ == end_;
+  }
+
+ private:
+  const char* p_;
+  const char* end_;
+};
+
+DecodeError decodeJson(std::span<const std::uint8_t> bytes, InputMessage& out) {
+  const char* begin = reinterpret_cast<const char*>(bytes.data());
+  JsonCursor c(begin, begin + bytes.size());
+  out = InputMessage{};
+  bool have_seq = false, have_t = false, have_q = false, have_units = false, have_type = false;
+  bool degrees = false;
+  bool not_finite = false;
+  if (!c.consume('{')) return DecodeError::Malformed;
+  if (!c.consume('}')) {
+    do {
+      std::string_view key;
+      if (!c.string(key) || !c.consume(':')) return DecodeError::Malformed;
+      if (key == "seq") {
+        if (have_seq || !c.unsignedInteger(out.seq)) return DecodeError::Malformed;
+        have_seq = true;
+      } else if (key == "t") {
+        if (have_t || !c.number(out.t)) return DecodeError::Malformed;
+        not_finite = not_finite || !std::isfinite(out.t);
+        have_t = true;
+      } else if (key == "q") {
+        if (have_q || !c.consume('[')) return DecodeError::Malformed;
+        have_q = true;
+        if (!c.consume(']')) {
+          do {
+            if (out.count >= kMaxAngles) return DecodeError::TooManyAngles;
+            double v = 0.0;
+            if (!c.number(v)) return DecodeError::Malformed;
+            not_finite = not_finite || !std::isfinite(v);
+            out.q[out.count++] = v;
+          } while (c.consume(','));
+          if (!c.consume(']')) return DecodeError::Malformed;
+        }
+      } else if (key == "units") {
+        std::string_view units;
+        if (have_units || !c.string(units)) return DecodeError::Malformed;
+        if (units == "deg") {
+          degrees = true;
+        } else if (units != "rad") {
+          return DecodeError::Malformed;
+        }
+        have_units = true;
+      } else if (key == "type") {
+        std::string_view type;
+        if (have_type || !c.string(type)) return DecodeError::Malformed;
+        if (type == "angles") {
+          out.kind = MessageKind::Angles;
+        } else if (type == "status") {
+          out.kind = MessageKind::StatusRequest;
+        } else if (type == "clutch") {
+          out.kind = MessageKind::Clutch;
+        } else if (type == "unclutch") {
+          out.kind = MessageKind::Unclutch;
+        } else {
+          return DecodeError::Malformed;
+        }
+        have_type = true;
+      } else {
+        return DecodeError::Malformed;
+      }
+    } while (c.consume(','));
+    if (!c.consume('}')) return DecodeError::Malformed;
+  }
+  if (!c.atEnd()) return DecodeError::Malformed;
+  if (out.kind == MessageKind::Angles && (!have_seq || !have_t || !have_q || out.count == 0)) {
+    return DecodeError::Malformed;
+  }
+  if (not_finite) return DecodeError::NotFinite;
+  if (degrees) {
+    for (std::size_t i = 0; i < out.count; ++i) out.q[i] *= M_PI / 180.0;
+  }
+  return DecodeError::None;
+}
+
+template <typename T>
+T readLittle(const std::uint8_t* p) {
+  T v;
+  std::memcpy(&v, p, sizeof(T));  // x86-64 and aarch64 are little-endian; documented as such
+  return v;
+}
+
+template <typename T>
+void writeLittle(std::uint8_t* p, T v) {
+  std::memcpy(p, &v, sizeof(T));
+}
+
+DecodeError decodeBinary(std::span<const std::uint8_t> bytes, InputMessage& out) {
+  out = InputMessage{};
+  if (bytes.size() < kBinaryHeaderBytes) return DecodeError::Truncated;
+  if (bytes[4] != 1) return DecodeError::BadVersion;
+  const std::uint8_t count = bytes[5];
+  const auto flags = readLittle<std::uint16_t>(bytes.data() + 6);
+  if (count > kMaxAngles) return DecodeError::TooManyAngles;
+  if (count == 0 || (flags & ~std::uint16_t{1}) != 0) return DecodeError::Malformed;
+  if (bytes.size() < kBinaryHeaderBytes + 8u * count) return DecodeError::Truncated;
+  if (bytes.size() > kBinaryHeaderBytes + 8u * count) return DecodeError::Malformed;
+  out.kind = MessageKind::Angles;
+  out.seq = readLittle<std::uint64_t>(bytes.data() + 8);
+  out.t = readLittle<double>(bytes.data() + 16);
+  out.count = count;
+  bool finite = std::isfinite(out.t);
+  const double unit = (flags & 1u) != 0 ? M_PI / 180.0 : 1.0;
+  for (std::size_t i = 0; i < count; ++i) {
+    out.q[i] = readLittle<double>(bytes.data() + kBinaryHeaderBytes + 8 * i);
+    finite = finite && std::isfinite(out.q[i]);
+    out.q[i] *= unit;
+  }
+  return finite ? DecodeError::None : DecodeError::NotFinite;
+}
+
+}  // namespace
+
+DecodeError decodeInput(std::span<const std::uint8_t> bytes, InputMessage& out) {
+  if (bytes.empty()) return DecodeError::Empty;
+  if (bytes.size() > kMaxDatagram) return DecodeError::Oversized;
+  if (bytes.size() >= 4 && std::memcmp(bytes.data(), kBinaryMagic.data(), 4) == 0) {
+    return decodeBinary(bytes, out);
+  }
+  std::size_t i = 0;
+  while (i < bytes.size() && (bytes[i] == ' ' || bytes[i] == '\n' || bytes[i] == '\r' || bytes[i] == '\t')) ++i;
+  if (i < bytes.size() && bytes[i] == '{') return decodeJson(bytes, out);
+  return DecodeError::BadMagic;
+}
+
+std::size_t encodeBinaryAngles(std::uint64_t seq, double t, std::span<const double> q,
+                               std::span<std::uint8_t> out) {
+  const std::size_t n = q.size();
+  if (n == 0 || n > kMaxAngles || out.size() < kBinaryHeaderBytes + 8 * n) return 0;
+  std::memcpy(out.data(), kBinaryMagic.data(), 4);
+  out[4] = 1;
+  out[5] = static_cast<std::uint8_t>(n);
+  writeLittle<std::uint16_t>(out.data() + 6, 0);
+  writeLittle<std::uint64_t>(out.data() + 8, seq);
+  writeLittle<double>(out.data() + 16, t);
+  for (std::size_t i = 0; i < n; ++i) writeLittle<double>(out.data() + kBinaryHeaderBytes + 8 * i, q[i]);
+  return kBinaryHeaderBytes + 8 * n;
+}
+
+std::size_t encodeJsonAngles(std::uint64_t seq, double t, std::span<const double> q,
+                             std::span<char> out) {
+  char* p = out.data();
+  char* end = out.data() + out.size();
+  auto put = [&](std::string_view s) {
+    if (static_cast<std::size_t>(end - p) < s.size()) return false;
+    std::memcpy(p, s.data(), s.size());
+    p += s.size();
+    return true;
+  };
+  auto putNumber = [&](auto v) {
+    const auto res = std::to_chars(p, end, v);
+    if (res.ec != std::errc()) return false;
+    p = res.ptr;
+    return true;
+  };
+  bool ok = put("{\"seq\":") && putNumber(seq) && put(",\"t\":") && putNumber(t) && put(",\"q\":[");
+  for (std::size_t i = 0; ok && i < q.size(); ++i) ok = (i == 0 || put(",")) && putNumber(q[i]);
+  ok = ok && put("]}");
+  return ok ? static_cast<std::size_t>(p - out.data()) : 0;
+}
+
+}  // namespace teleomap::runtime
