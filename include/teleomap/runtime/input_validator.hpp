@@ -48,8 +48,9 @@ class InputValidator {
   /// Count a verdict reached elsewhere (decode or authentication failure).
   void count(Verdict v) { ++counters_.by_verdict[static_cast<std::size_t>(v)]; }
   const InputCounters& counters() const { return counters_; }
-  /// Forget the sequence state (a new sender session, e.g. after a watchdog stop).
-  void resetSequence() { have_seq_ = false; }
+  /// Forget the estimate of the sender's clock (after a watchdog stop: a sender that paused or
+  /// restarted may have moved its clock). The sequence state is kept: replays stay rejected.
+  void resetClock() { have_offset_ = false; }
 
  private:
   InputLimits limits_;

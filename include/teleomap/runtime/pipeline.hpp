@@ -1,0 +1,54 @@
+#pragma once
+// What the control loop runs once per cycle: mapping and safety (TeleopPipeline), or anything
+// else with the same contract. step() is the real-time path: no allocation, no exception.
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "teleomap/human/motion_clip.hpp"
+
+namespace teleomap::runtime {
+
+enum class SafetyLevel : std::uint8_t { Free, Caution, Stop };
+std::string_view toString(SafetyLevel level);
+
+/// A compact alarm as the loop forwards it (the safety layer has the full event).
+struct AlarmNotice {
+  double t = 0.0;              // [s]
+  SafetyLevel level = SafetyLevel::Free;
+  bool raised = true;          // false: cleared
+  int sensor = -1;
+  double distance = 0.0;       // [m]
+  const char* link = "";       // static strings owned by the pipeline's model
+  const char* human_place = "";
+};
+
+struct PipelineStatus {
+  bool engaging = false;        // still ramping from the slave's pose to the mapped pose
+  bool clamped = false;         // master outside its habitual workspace, mapping clamped
+  bool limited = false;         // a slave position or velocity limit was active
+  SafetyLevel safety = SafetyLevel::Free;
+  double min_distance = -1.0;   // [m] nearest sensed obstacle, < 0 when nothing is sensed
+  std::span<const AlarmNotice> alarms;  // raised or cleared this cycle; valid until next step()
+};
+
+class CyclePipeline {
+ public:
+  virtual ~CyclePipeline() = default;
+  virtual int slaveDof() const = 0;
+  /// Joint limits of the slave, for the loop's own stop ramp.
+  virtual const Eigen::VectorXd& slaveLower() const = 0;
+  virtual const Eigen::VectorXd& slaveUpper() const = 0;
+  /// Start a fresh engage ramp from the slave's current command (teleoperation starts or
+  /// restarts after a watchdog stop).
+  virtual void engage(const Eigen::VectorXd& q_slave) = 0;
+  /// Clutch: while on, the slave holds; on release the mapping re-anchors q^H_0 so there is no
+  /// jump.
+  virtual void setClutch(bool on) = 0;
+  /// One cycle: newest valid master angles in, slave command out.
+  virtual PipelineStatus step(const human::ArmAngles& q_human, double t, double dt,
+                              Eigen::Ref<Eigen::VectorXd> q_command) noexcept = 0;
+};
+
+}  // namespace teleomap::runtime

@@ -1,0 +1,46 @@
+#pragma once
+// A non-blocking UDP socket: set up (may throw InputError), then receive and send without
+// allocating or blocking, as the control cycle needs.
+#include <netinet/in.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+
+namespace teleomap::runtime {
+
+struct Endpoint {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 0;
+};
+
+/// "HOST:PORT" or "PORT" (host 127.0.0.1). Throws InputError naming `what`.
+Endpoint parseEndpoint(const std::string& text, const std::string& what);
+
+class UdpSocket {
+ public:
+  UdpSocket();  // unbound, for sending
+  ~UdpSocket();
+  UdpSocket(const UdpSocket&) = delete;
+  UdpSocket& operator=(const UdpSocket&) = delete;
+
+  /// Bind to host:port (port 0 = any free port). Throws InputError if it cannot.
+  void bind(const Endpoint& at);
+  std::uint16_t boundPort() const;
+  /// Receive one datagram if one is waiting: its size (may exceed buf.size(): then truncated and
+  /// `truncated` set), or -1 when none is waiting. Never blocks.
+  long receive(std::span<std::uint8_t> buf, sockaddr_in& from, bool& truncated);
+  /// Send one datagram; false if the kernel refused it (counted by the caller, never fatal).
+  bool send(std::span<const std::uint8_t> data, const sockaddr_in& to);
+  /// Wait up to `timeout_s` for a datagram to arrive (for tests and clients, not the loop).
+  bool waitReadable(double timeout_s);
+
+ private:
+  int fd_ = -1;
+};
+
+/// Resolve a numeric IPv4 endpoint into a socket address. Throws InputError.
+sockaddr_in toSockaddr(const Endpoint& e);
+
+}  // namespace teleomap::runtime

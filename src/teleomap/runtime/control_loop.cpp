@@ -1,0 +1,387 @@
+#include "teleomap/runtime/control_loop.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "teleomap/core/error.hpp"
+
+namespace teleomap::runtime {
+
+std::string_view toString(SafetyLevel level) {
+  switch (level) {
+    case SafetyLevel::Free: return "free";
+    case SafetyLevel::Caution: return "caution";
+    case SafetyLevel::Stop: return "stop";
+  }
+  return "unknown";
+}
+
+std::string_view toString(LoopState s) {
+  switch (s) {
+    case LoopState::Waiting: return "waiting";
+    case LoopState::Active: return "active";
+    case LoopState::Stopping: return "watchdog_stopping";
+    case LoopState::Holding: return "watchdog_holding";
+  }
+  return "unknown";
+}
+
+double monotonicSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+namespace {
+
+void sleepUntil(double t) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(std::floor(t));
+  ts.tv_nsec = static_cast<long>((t - std::floor(t)) * 1e9);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+// Appends text and numbers into a fixed buffer; no allocation (the command goes out every cycle).
+class FixedWriter {
+ public:
+  explicit FixedWriter(std::span<char> buf) : p_(buf.data()), end_(buf.data() + buf.size()), begin_(buf.data()) {}
+  FixedWriter& put(std::string_view s) {
+    if (ok_ && static_cast<std::size_t>(end_ - p_) >= s.size()) {
+      std::memcpy(p_, s.data(), s.size());
+      p_ += s.size();
+    } else {
+      ok_ = false;
+    }
+    return *this;
+  }
+  template <typename T>
+  FixedWriter& num(T v) {
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(v)) return put("null");
+    }
+    if (!ok_) return *this;
+    const auto r = std::to_chars(p_, end_, v);
+    if (r.ec != std::errc()) {
+      ok_ = false;
+    } else {
+      p_ = r.ptr;
+    }
+    return *this;
+  }
+  std::size_t size() const { return ok_ ? static_cast<std::size_t>(p_ - begin_) : 0; }
+
+ private:
+  char* p_;
+  char* end_;
+  char* begin_;
+  bool ok_ = true;
+};
+
+}  // namespace
+
+void StateSnapshot::publish(const CycleRecord& r) {
+  version_.fetch_add(1, std::memory_order_acq_rel);  // odd: writing
+  record_ = r;
+  version_.fetch_add(1, std::memory_order_acq_rel);  // even: stable
+}
+
+bool StateSnapshot::read(CycleRecord& r) const {
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const std::uint64_t v1 = version_.load(std::memory_order_acquire);
+    if (v1 == 0) return false;
+    if (v1 & 1u) continue;
+    r = record_;
+    std::atomic_thread_fence(std::memory_order_acquire);
+    if (version_.load(std::memory_order_acquire) == v1) return true;
+  }
+  return false;
+}
+
+ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
+    : config_(std::move(config)), pipeline_(pipeline), validator_(config_.input_limits) {
+  if (!(config_.rate >= 1.0 && config_.rate <= 1000.0)) {
+    throw InputError("--rate: " + std::to_string(config_.rate) + " Hz is outside [1, 1000] Hz");
+  }
+  if (!(config_.watchdog_timeout > 0.0 && config_.watchdog_timeout <= 10.0)) {
+    throw InputError("--watchdog: the timeout must be in (0, 10] s");
+  }
+  if (!(config_.stop_deceleration > 0.0)) throw InputError("stop deceleration must be positive");
+  if (!(config_.replay_speed > 0.0 && config_.replay_speed <= 100.0)) {
+    throw InputError("--speed: the replay speed must be in (0, 100]");
+  }
+  const int n = pipeline_.slaveDof();
+  lower_ = pipeline_.slaveLower();
+  upper_ = pipeline_.slaveUpper();
+  if (config_.initial_slave.size() == 0) config_.initial_slave = Eigen::VectorXd::Zero(n);
+  if (config_.initial_slave.size() != n) throw InputError("initial slave pose has the wrong size");
+  command_ = config_.initial_slave.cwiseMax(lower_).cwiseMin(upper_);
+  previous_command_ = command_;
+  stop_velocity_ = Eigen::VectorXd::Zero(n);
+  if (config_.key) auth_.emplace(*config_.key);
+  if (config_.send_to) send_addr_ = toSockaddr(*config_.send_to);
+  if (config_.replay == nullptr) socket_.bind(config_.listen);
+  log_ring_ = std::make_unique<SpscRing<CycleRecord, 1 << 14>>();
+  if (!config_.log_path.empty()) {
+    std::ofstream probe(config_.log_path);
+    if (!probe) throw InputError(config_.log_path + ": cannot write the cycle log");
+  }
+}
+
+ControlLoop::~ControlLoop() {
+  logger_stop_ = true;
+  if (logger_.joinable()) logger_.join();
+}
+
+std::uint16_t ControlLoop::listenPort() const { return socket_.boundPort(); }
+
+void ControlLoop::drainInput(double now) {
+  if (config_.replay != nullptr) {
+    const human::MotionClip& clip = *config_.replay;
+    const double tc = (now - start_) * config_.replay_speed;
+    bool advanced = false;
+    while (replay_index_ < clip.size() && clip.time[replay_index_] <= tc) {
+      ++replay_index_;
+      advanced = true;
+    }
+    if (advanced) {
+      latest_ = clip.q[replay_index_ - 1];
+      fresh_ = true;
+      last_valid_time_ = now;
+      validator_.count(Verdict::Accepted);
+    }
+    return;
+  }
+  for (int i = 0; i < config_.max_datagrams_per_cycle; ++i) {
+    sockaddr_in from{};
+    bool truncated = false;
+    const long n = socket_.receive(rx_, from, truncated);
+    if (n < 0) break;
+    if (truncated || static_cast<std::size_t>(n) > kMaxDatagram + (auth_ ? kAuthTagBytes : 0)) {
+      validator_.count(Verdict::Malformed);
+      continue;
+    }
+    std::span<const std::uint8_t> payload(rx_.data(), static_cast<std::size_t>(n));
+    if (auth_ && !auth_->verify(payload, payload)) {
+      validator_.count(Verdict::BadAuth);
+      continue;
+    }
+    InputMessage msg;
+    const DecodeError err = decodeInput(payload, msg);
+    if (err != DecodeError::None) {
+      validator_.count(err == DecodeError::NotFinite ? Verdict::NotFinite : Verdict::Malformed);
+      continue;
+    }
+    switch (msg.kind) {
+      case MessageKind::StatusRequest: {
+        ++summary_.status_requests;
+        const std::size_t len = formatStatus(tx_);
+        if (len > 0) socket_.send({reinterpret_cast<const std::uint8_t*>(tx_.data()), len}, from);
+        break;
+      }
+      case MessageKind::Clutch: pipeline_.setClutch(true); break;
+      case MessageKind::Unclutch: pipeline_.setClutch(false); break;
+      case MessageKind::Angles:
+        if (validator_.check(msg, now) == Verdict::Accepted) {
+          for (int k = 0; k < 7 && k < msg.count; ++k) latest_[k] = msg.q[static_cast<std::size_t>(k)];
+          fresh_ = true;
+          last_valid_time_ = now;
+        }
+        break;
+    }
+  }
+}
+
+void ControlLoop::cycle(double now, double dt) {
+  previous_command_ = command_;
+  status_ = PipelineStatus{};
+  const bool quiet = now - last_valid_time_ > config_.watchdog_timeout;
+  switch (state_) {
+    case LoopState::Waiting:
+    case LoopState::Holding:
+      if (fresh_ && !quiet) {
+        pipeline_.engage(command_);  // recovery always starts with a fresh engage ramp
+        state_ = LoopState::Active;
+      }
+      break;
+    case LoopState::Active:
+    case LoopState::Stopping:
+      break;
+  }
+  if (state_ == LoopState::Active && quiet) {
+    state_ = LoopState::Stopping;
+    ++summary_.watchdog_stops;
+    validator_.resetClock();
+  } else if (state_ == LoopState::Stopping && fresh_ && !quiet) {
+    pipeline_.engage(command_);
+    state_ = LoopState::Active;
+  }
+  if (state_ == LoopState::Active) {
+    status_ = pipeline_.step(latest_, now - start_, dt, command_);
+    stop_velocity_ = (command_ - previous_command_) / dt;
+  } else if (state_ == LoopState::Stopping) {
+    bool moving = false;
+    const double dv = config_.stop_deceleration * dt;
+    for (Eigen::Index j = 0; j < command_.size(); ++j) {
+      const double v = stop_velocity_[j];
+      const double slower = std::abs(v) <= dv ? 0.0 : v - std::copysign(dv, v);
+      stop_velocity_[j] = slower;
+      moving = moving || slower != 0.0;
+      command_[j] = std::clamp(command_[j] + slower * dt, lower_[j], upper_[j]);
+    }
+    if (!moving) state_ = LoopState::Holding;
+  }
+  for (Eigen::Index j = 0; j < command_.size(); ++j) {
+    if (!(command_[j] >= lower_[j] && command_[j] <= upper_[j])) ++summary_.limit_violations;
+  }
+  fresh_ = false;
+}
+
+void ControlLoop::sendCommand(double now) {
+  if (!send_addr_) return;
+  FixedWriter w(tx_);
+  w.put("{\"seq\":").num(out_seq_++).put(",\"t\":").num(now - start_).put(",\"state\":\"")
+      .put(toString(state_)).put("\",\"q\":[");
+  for (Eigen::Index j = 0; j < command_.size(); ++j) {
+    if (j > 0) w.put(",");
+    w.num(command_[j]);
+  }
+  w.put("],\"safety\":\"").put(toString(status_.safety)).put("\",\"min_distance\":");
+  if (status_.min_distance >= 0.0) {
+    w.num(status_.min_distance);
+  } else {
+    w.put("null");
+  }
+  w.put(",\"engaging\":").put(status_.engaging ? "true" : "false");
+  w.put(",\"clamped\":").put(status_.clamped ? "true" : "false");
+  w.put(",\"limited\":").put(status_.limited ? "true" : "false");
+  w.put(",\"alarms\":[");
+  bool first = true;
+  for (const AlarmNotice& a : status_.alarms) {
+    if (!first) w.put(",");
+    first = false;
+    w.put("{\"t\":").num(a.t).put(",\"level\":\"").put(toString(a.level)).put("\",\"event\":\"")
+        .put(a.raised ? "raise" : "clear").put("\",\"sensor\":").num(a.sensor).put(",\"link\":\"")
+        .put(a.link).put("\",\"distance\":").num(a.distance).put(",\"human_place\":\"")
+        .put(a.human_place).put("\"}");
+  }
+  w.put("]}");
+  const std::size_t len = w.size();
+  if (len == 0) {
+    ++summary_.send_failures;
+    return;
+  }
+  std::span<const std::uint8_t> out(reinterpret_cast<const std::uint8_t*>(tx_.data()), len);
+  std::array<std::uint8_t, 4096 + kAuthTagBytes> signed_buf{};
+  if (auth_) {
+    const std::size_t n = auth_->sign(out, signed_buf);
+    out = std::span<const std::uint8_t>(signed_buf.data(), n);
+  }
+  if (socket_.send(out, *send_addr_)) {
+    ++summary_.commands_sent;
+  } else {
+    ++summary_.send_failures;
+  }
+}
+
+void ControlLoop::logCycle(double now) {
+  CycleRecord r;
+  r.t = now - start_;
+  r.state = state_;
+  r.nh = 7;
+  r.ns = static_cast<std::uint8_t>(command_.size());
+  for (int k = 0; k < 7; ++k) r.human[static_cast<std::size_t>(k)] = latest_[k];
+  for (Eigen::Index j = 0; j < command_.size(); ++j) r.command[static_cast<std::size_t>(j)] = command_[j];
+  r.status = status_;
+  r.status.alarms = {};
+  snapshot_.publish(r);
+  if (!config_.log_path.empty() && !log_ring_->push(r)) ++summary_.log_dropped;
+}
+
+void ControlLoop::loggerMain() {
+  std::ofstream out(config_.log_path);
+  out << "# teleomap serve cycle log; angles [rad], distances [m], time [s]\n";
+  out << "t,state";
+  for (int k = 1; k <= 7; ++k) out << ",qh" << k;
+  for (int j = 1; j <= pipeline_.slaveDof(); ++j) out << ",cmd" << j;
+  out << ",safety,min_distance,engaging,clamped,limited\n";
+  out.precision(9);
+  CycleRecord r;
+  auto drain = [&] {
+    while (log_ring_->pop(r)) {
+      out << r.t << ',' << toString(r.state);
+      for (int k = 0; k < r.nh; ++k) out << ',' << r.human[static_cast<std::size_t>(k)];
+      for (int j = 0; j < r.ns; ++j) out << ',' << r.command[static_cast<std::size_t>(j)];
+      out << ',' << toString(r.status.safety) << ',';
+      if (r.status.min_distance >= 0) out << r.status.min_distance;
+      out << ',' << r.status.engaging << ',' << r.status.clamped << ',' << r.status.limited << '\n';
+    }
+  };
+  while (!logger_stop_.load()) {
+    drain();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  drain();
+}
+
+std::size_t ControlLoop::formatStatus(std::span<char> out) const {
+  FixedWriter w(out);
+  const CycleStats& s = summary_.stats;
+  w.put("{\"type\":\"status\",\"state\":\"").put(toString(state_)).put("\",\"rate_hz\":").num(config_.rate)
+      .put(",\"cycles\":").num(s.cycles).put(",\"overruns\":").num(s.overruns)
+      .put(",\"compute_us\":{\"p50\":").num(s.compute.percentile(0.5) * 1e6)
+      .put(",\"p99\":").num(s.compute.percentile(0.99) * 1e6).put(",\"max\":").num(s.compute.max() * 1e6)
+      .put("},\"jitter_us\":{\"p50\":").num(s.jitter.percentile(0.5) * 1e6)
+      .put(",\"p99\":").num(s.jitter.percentile(0.99) * 1e6).put(",\"max\":").num(s.jitter.max() * 1e6)
+      .put("},\"input\":{");
+  for (std::size_t v = 0; v < kVerdictCount; ++v) {
+    if (v > 0) w.put(",");
+    w.put("\"").put(toString(static_cast<Verdict>(v))).put("\":").num(summary_.input.by_verdict[v]);
+  }
+  w.put("},\"commands_sent\":").num(summary_.commands_sent)
+      .put(",\"send_failures\":").num(summary_.send_failures)
+      .put(",\"watchdog_stops\":").num(summary_.watchdog_stops)
+      .put(",\"log_dropped\":").num(summary_.log_dropped)
+      .put(",\"limit_violations\":").num(summary_.limit_violations).put("}");
+  return w.size();
+}
+
+void ControlLoop::run(const std::atomic<bool>& stop) {
+  if (!config_.log_path.empty()) logger_ = std::thread([this] { loggerMain(); });
+  const double period = 1.0 / config_.rate;
+  start_ = monotonicSeconds();
+  double scheduled = start_;
+  while (!stop.load(std::memory_order_relaxed)) {
+    const double wake = monotonicSeconds();
+    summary_.stats.jitter.record(std::abs(wake - scheduled));
+    drainInput(wake);
+    cycle(wake, period);
+    sendCommand(wake);
+    logCycle(wake);
+    summary_.input = validator_.counters();
+    ++summary_.stats.cycles;
+    const double done = monotonicSeconds();
+    summary_.stats.compute.record(done - wake);
+    if (config_.duration > 0.0 && done - start_ >= config_.duration) break;
+    if (config_.replay != nullptr && replay_index_ >= config_.replay->size() &&
+        state_ == LoopState::Holding) {
+      break;  // the recording is over and the slave has come to rest
+    }
+    scheduled += period;
+    if (done > scheduled) {
+      ++summary_.stats.overruns;
+      while (scheduled < done) scheduled += period;  // skip missed periods, stay on the grid
+    }
+    sleepUntil(scheduled);
+  }
+  logger_stop_ = true;
+  if (logger_.joinable()) logger_.join();
+  summary_.input = validator_.counters();
+}
+
+}  // namespace teleomap::runtime

@@ -1,0 +1,232 @@
+// The control loop over real loopback UDP: tracking, watchdog stop and recovery, rejection of bad
+// datagrams, authentication, a flood, a stream of garbage. Bounded in time, 127.0.0.1 only.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <thread>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/runtime/auth.hpp"
+#include "teleomap/runtime/control_loop.hpp"
+#include "teleomap/runtime/protocol.hpp"
+
+namespace tr = teleomap::runtime;
+using namespace std::chrono_literals;
+
+namespace {
+
+// A stand-in for mapping + safety: the slave follows the first joints of the master at a bounded
+// speed. The loop's own behaviour (watchdog, counting, limits) is what these tests check.
+class FollowPipeline : public tr::CyclePipeline {
+ public:
+  FollowPipeline() : lower_(Eigen::VectorXd::Constant(3, -1.0)), upper_(Eigen::VectorXd::Constant(3, 1.0)) {}
+  int slaveDof() const override { return 3; }
+  const Eigen::VectorXd& slaveLower() const override { return lower_; }
+  const Eigen::VectorXd& slaveUpper() const override { return upper_; }
+  void engage(const Eigen::VectorXd&) override { ++engagements; }
+  void setClutch(bool on) override { clutched = on; }
+  tr::PipelineStatus step(const teleomap::human::ArmAngles& q, double, double dt,
+                          Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
+    for (int j = 0; j < 3; ++j) {
+      const double target = std::clamp(q[j], -1.0, 1.0);
+      cmd[j] += std::clamp(target - cmd[j], -2.0 * dt, 2.0 * dt);
+    }
+    ++steps;
+    return {};
+  }
+  std::atomic<int> engagements{0};
+  std::atomic<int> steps{0};
+  std::atomic<bool> clutched{false};
+
+ private:
+  Eigen::VectorXd lower_, upper_;
+};
+
+tr::ServeConfig baseConfig(std::uint16_t send_port) {
+  tr::ServeConfig c;
+  c.rate = 500;
+  c.listen = {"127.0.0.1", 0};
+  c.send_to = tr::Endpoint{"127.0.0.1", send_port};
+  c.input_limits.lower.assign(7, -2.0);
+  c.input_limits.upper.assign(7, 2.0);
+  return c;
+}
+
+struct Harness {
+  FollowPipeline pipeline;
+  tr::UdpSocket receiver;  // plays the robot
+  tr::UdpSocket sender;    // plays the suit
+  std::unique_ptr<tr::ControlLoop> loop;
+  std::atomic<bool> stop{false};
+  std::thread thread;
+  sockaddr_in server{};
+
+  explicit Harness(std::optional<tr::AuthKey> key = std::nullopt) {
+    receiver.bind({"127.0.0.1", 0});
+    tr::ServeConfig c = baseConfig(receiver.boundPort());
+    c.key = key;
+    loop = std::make_unique<tr::ControlLoop>(c, pipeline);
+    server = tr::toSockaddr({"127.0.0.1", loop->listenPort()});
+    thread = std::thread([this] { loop->run(stop); });
+  }
+  ~Harness() { finish(); }
+  void finish() {
+    stop = true;
+    if (thread.joinable()) thread.join();
+  }
+  void send(const std::string& s) {
+    sender.send({reinterpret_cast<const std::uint8_t*>(s.data()), s.size()}, server);
+  }
+  void sendAngles(std::uint64_t seq, double t, double a) {
+    char buf[512];
+    const double q[7] = {a, -a, 0.5 * a, 0, 0, 0, 0};
+    const std::size_t n = tr::encodeJsonAngles(seq, t, q, buf);
+    send(std::string(buf, n));
+  }
+  // Stream valid angles at `hz` for `seconds`, starting at seq/t.
+  void stream(std::uint64_t& seq, double& t, double seconds, double hz = 100, double a = 0.5) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < until) {
+      t = tr::monotonicSeconds() + 1000.0;  // the suit's own clock: same rate, other origin
+      sendAngles(++seq, t, a);
+      std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / hz));
+    }
+  }
+  // Newest command the robot side has received (drains the socket).
+  std::string lastCommand() {
+    std::string last;
+    std::uint8_t buf[8192];
+    sockaddr_in from{};
+    bool trunc = false;
+    long n;
+    while ((n = receiver.receive(buf, from, trunc)) >= 0) last.assign(reinterpret_cast<char*>(buf), static_cast<size_t>(n));
+    return last;
+  }
+};
+
+TEST(ControlLoop, TracksInputAndStopsOnWatchdogThenReEngages) {
+  Harness h;
+  std::uint64_t seq = 0;
+  double t = 100.0;
+  h.stream(seq, t, 0.4);
+  std::string cmd = h.lastCommand();
+  EXPECT_NE(cmd.find("\"state\":\"active\""), std::string::npos) << cmd;
+  EXPECT_EQ(h.pipeline.engagements.load(), 1);
+  // The suit goes quiet: after the 100 ms watchdog the slave decelerates and holds.
+  std::this_thread::sleep_for(400ms);
+  cmd = h.lastCommand();
+  EXPECT_NE(cmd.find("watchdog_holding"), std::string::npos) << cmd;
+  EXPECT_EQ(h.loop->summary().watchdog_stops, 1u);
+  // Fresh input: a new engage ramp, then tracking again.
+  h.stream(seq, t, 0.2);
+  EXPECT_EQ(h.pipeline.engagements.load(), 2);
+  EXPECT_NE(h.lastCommand().find("\"state\":\"active\""), std::string::npos);
+  h.finish();
+  EXPECT_EQ(h.loop->summary().limit_violations, 0u);
+  EXPECT_GT(h.loop->summary().commands_sent, 400u);
+}
+
+TEST(ControlLoop, RejectsAndCountsBadDatagramsAndAnswersStatus) {
+  Harness h;
+  std::uint64_t seq = 0;
+  double t = 0.0;
+  h.stream(seq, t, 0.1);
+  h.send(R"({"seq":1,"t":0,"q":[0,0,0,0,0,0,0]})");                 // replayed sequence number
+  h.send(R"({"seq":100000,"t":0.2,"q":[0,0,0,NaN]})");              // not JSON
+  h.send(R"({"seq":100001,"t":0.2,"q":[9,0,0,0,0,0,0]})");          // out of range
+  h.send(R"({"seq":100002,"t":0.2,"q":[0,0,0]})");                  // wrong count
+  h.send(std::string(3000, 'x'));                                   // oversized
+  h.send("TMA1");                                                   // truncated binary
+  std::this_thread::sleep_for(50ms);
+  tr::UdpSocket asker;
+  const std::string req = R"({"type":"status"})";
+  asker.send({reinterpret_cast<const std::uint8_t*>(req.data()), req.size()}, h.server);
+  ASSERT_TRUE(asker.waitReadable(1.0));
+  std::uint8_t buf[4096];
+  sockaddr_in from{};
+  bool trunc = false;
+  const long n = asker.receive(buf, from, trunc);
+  ASSERT_GT(n, 0);
+  const std::string status(reinterpret_cast<char*>(buf), static_cast<size_t>(n));
+  EXPECT_NE(status.find("\"compute_us\""), std::string::npos) << status;
+  EXPECT_NE(status.find("\"p99\""), std::string::npos) << status;
+  h.finish();
+  const auto& in = h.loop->summary().input;
+  EXPECT_GE(in.by_verdict[static_cast<size_t>(tr::Verdict::OutOfOrder)] +
+                in.by_verdict[static_cast<size_t>(tr::Verdict::Duplicate)], 1u);
+  EXPECT_EQ(in.by_verdict[static_cast<size_t>(tr::Verdict::OutOfRange)], 1u);
+  EXPECT_EQ(in.by_verdict[static_cast<size_t>(tr::Verdict::WrongCount)], 1u);
+  EXPECT_EQ(in.by_verdict[static_cast<size_t>(tr::Verdict::Malformed)], 3u);
+  EXPECT_EQ(h.loop->summary().limit_violations, 0u);
+}
+
+TEST(ControlLoop, WithKeyOnlyAuthenticatedFreshDatagramsCount) {
+  tr::AuthKey key{};
+  key.fill(0x5a);
+  Harness h(key);
+  const tr::Authenticator auth(key);
+  auto sendSigned = [&](std::uint64_t seq, double t) {
+    char json[512];
+    const double q[7] = {0.2, 0, 0, 0, 0, 0, 0};
+    const std::size_t n = tr::encodeJsonAngles(seq, t, q, json);
+    std::uint8_t buf[600];
+    const std::size_t m = auth.sign({reinterpret_cast<const std::uint8_t*>(json), n}, buf);
+    h.sender.send({buf, m}, h.server);
+  };
+  for (int i = 1; i <= 20; ++i) {
+    sendSigned(static_cast<std::uint64_t>(i), tr::monotonicSeconds());
+    std::this_thread::sleep_for(5ms);
+  }
+  sendSigned(5, tr::monotonicSeconds());        // replayed: valid tag, old sequence number
+  h.sendAngles(21, tr::monotonicSeconds(), 0.2);  // no tag
+  std::this_thread::sleep_for(50ms);
+  h.finish();
+  const auto& in = h.loop->summary().input;
+  EXPECT_EQ(in.accepted(), 20u);
+  EXPECT_EQ(in.by_verdict[static_cast<size_t>(tr::Verdict::BadAuth)], 1u);
+  EXPECT_EQ(in.by_verdict[static_cast<size_t>(tr::Verdict::OutOfOrder)], 1u);
+}
+
+TEST(ControlLoop, FloodAndGarbageDoNotStopTheLoop) {
+  Harness h;
+  std::mt19937_64 rng(1);
+  const auto start = std::chrono::steady_clock::now();
+  std::uint64_t seq = 0;
+  double t = 0.0;
+  int sent = 0;
+  // 20,000 valid datagrams per second for one second, with random bytes mixed in.
+  while (std::chrono::steady_clock::now() - start < 1s) {
+    for (int i = 0; i < 20; ++i) {
+      t = tr::monotonicSeconds();
+      h.sendAngles(++seq, t, 0.3);
+      ++sent;
+    }
+    std::uint8_t junk[200];
+    const std::size_t len = rng() % sizeof junk;
+    for (std::size_t k = 0; k < len; ++k) junk[k] = static_cast<std::uint8_t>(rng());
+    h.sender.send({junk, len}, h.server);
+    std::this_thread::sleep_for(1ms);
+  }
+  h.finish();
+  const auto& s = h.loop->summary();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The loop kept cycling (generous bound: the test machine is shared) and never left the limits.
+  EXPECT_GT(static_cast<double>(s.stats.cycles), 0.5 * 500 * elapsed);
+  EXPECT_GT(s.input.accepted(), static_cast<std::uint64_t>(sent / 2));
+  EXPECT_EQ(s.limit_violations, 0u);
+}
+
+TEST(ControlLoop, BadSettingsFailUpFront) {
+  FollowPipeline p;
+  tr::ServeConfig c = baseConfig(1);
+  c.rate = 5000;
+  EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError);
+  c = baseConfig(1);
+  c.watchdog_timeout = 0;
+  EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError);
+}
+
+}  // namespace
