@@ -1,0 +1,85 @@
+#pragma once
+// A joint-group mapping table (paper section 3, Eq. 1, Table 1): rows of
+//   q^R_slave += k * (q^H_master - q0) + d      [rad]
+// with an optional condition (elbow above/below the shoulder) and an optional range of the
+// master joint that selects a piecewise segment. Loaded from YAML and validated as a whole; any
+// number of master and slave joints (nothing assumes 7 or 5).
+#include <string>
+#include <vector>
+
+#include "teleomap/kinematics/model.hpp"
+
+namespace teleomap::mapping {
+
+enum class Condition { None, ElbowAboveShoulder, ElbowBelowShoulder };
+
+const char* toString(Condition c);
+
+struct MappingRow {
+  int master = 0;        // index into q^H (0-based)
+  int slave = 0;         // index into q^R (0-based)
+  double k = 1.0;        // [-] gain
+  double d = 0.0;        // [rad] offset on the slave side
+  double q0 = 0.0;       // [rad] master anchor q^H_0
+  Condition condition = Condition::None;
+  bool has_range = false;
+  double range_lower = 0.0;  // [rad] segment of the master joint (when has_range)
+  double range_upper = 0.0;  // [rad]
+  std::string motion;        // the operator motion's name, for messages
+  int source_row = 0;        // 1-based row number in the file
+  int source_line = 0;       // 1-based line in the file
+};
+
+struct ConditionSettings {
+  std::string elbow_link = "elbow_link";    // link of the master model whose height is judged
+  std::string shoulder_link = "shoulder";   // reference link
+  double hysteresis = 0.02;                 // [m] total band around equal height
+};
+
+/// A discontinuity where two segments of one master joint meet (a warning, not an error).
+struct SegmentDiscontinuity {
+  int master = 0;       // 0-based
+  int slave = 0;        // 0-based
+  double at = 0.0;      // [rad] master angle of the boundary
+  double size = 0.0;    // [rad] jump of the slave contribution across the boundary
+  Condition condition = Condition::None;  // condition state in which it occurs
+};
+
+struct MappingTable {
+  std::string name;
+  std::string source;                      // file it was read from
+  std::string master_model = "human_right_arm";  // URDF (or built-in name) of the master
+  std::vector<std::string> master_joints;  // names in q^H order
+  std::vector<std::string> slave_joints;   // names in q^R order
+  std::vector<MappingRow> rows;
+  ConditionSettings condition;
+  std::vector<SegmentDiscontinuity> discontinuities;
+  std::vector<std::string> warnings;       // human-readable, naming file and rows
+
+  int masterNq() const { return static_cast<int>(master_joints.size()); }
+  int slaveNq() const { return static_cast<int>(slave_joints.size()); }
+  bool usesElbowCondition() const;
+  double maxDiscontinuity() const;  // [rad] 0 when continuous
+  /// Lower/upper end of the master range the rows of joint j cover ([-inf, inf] without ranges).
+  double coverageLower(int master) const;
+  double coverageUpper(int master) const;
+};
+
+/// Load a table from a YAML file or a built-in name (data/tables/<name>.yaml) for `slave`.
+/// The master model is the table's `master_model` (default human_right_arm). Throws InputError
+/// naming the file and row for: unknown joints (by name or 1-based number), non-finite numbers,
+/// missing keys, unknown conditions, empty or reversed ranges, gaps or overlaps between the
+/// segments of one master joint, rows with and without a range on one master joint. A
+/// discontinuity at a segment boundary is a warning with its size (table.warnings).
+MappingTable loadMappingTable(const std::string& name_or_path, const kinematics::Model& slave);
+
+/// The same from YAML text; `source_name` names it in messages. The master joint names are
+/// those of the table's master_model unless `master` is given.
+MappingTable loadMappingTableFromString(const std::string& yaml, const std::string& source_name,
+                                        const kinematics::Model& slave,
+                                        const kinematics::Model* master = nullptr);
+
+/// "0.785", "-pi/4", "3*pi/4", "pi": a YAML scalar to radians; false when not a number.
+bool parseAngle(const std::string& text, double& value);
+
+}  // namespace teleomap::mapping

@@ -1,0 +1,95 @@
+#include "teleomap/mapping/habitual_workspace.hpp"
+
+#include <fmt/core.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "teleomap/core/data_paths.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/mapping/mapping_table.hpp"
+
+namespace teleomap::mapping {
+
+namespace {
+const JointRange* find(const std::vector<JointRange>& v, const std::string& joint) {
+  for (const auto& r : v) {
+    if (r.joint == joint) return &r;
+  }
+  return nullptr;
+}
+
+std::vector<JointRange> readSide(const YAML::Node& side, const std::string& file, const char* which,
+                                 const kinematics::Model* model) {
+  std::vector<JointRange> out;
+  if (!side) return out;
+  if (!side.IsMap()) throw InputError(fmt::format("{}: '{}' must map joint names to ranges", file, which));
+  for (const auto& kv : side) {
+    const std::string joint = kv.first.Scalar();
+    const std::string where = fmt::format("{}:{}: {}.{}", file, kv.first.Mark().line + 1, which, joint);
+    if (model != nullptr && model->jointIndex(joint) < 0) {
+      throw InputError(fmt::format("{}: unknown joint of {}", where, model->name()));
+    }
+    const YAML::Node range = kv.second.IsMap() ? kv.second["range"] : kv.second;
+    if (!range || !range.IsSequence() || range.size() != 2) {
+      throw InputError(where + ": needs range: [lower, upper] in rad");
+    }
+    JointRange r;
+    r.joint = joint;
+    if (!parseAngle(range[0].Scalar(), r.lower) || !parseAngle(range[1].Scalar(), r.upper) ||
+        !std::isfinite(r.lower) || !std::isfinite(r.upper)) {
+      throw InputError(where + ": range values must be finite numbers (or N*pi/M)");
+    }
+    if (!(r.lower < r.upper)) throw InputError(fmt::format("{}: empty or reversed range [{}, {}]", where, r.lower, r.upper));
+    if (kv.second.IsMap() && kv.second["source"]) r.source = kv.second["source"].as<std::string>();
+    out.push_back(r);
+  }
+  return out;
+}
+}  // namespace
+
+const JointRange* HabitualWorkspace::masterRange(const std::string& joint) const { return find(master, joint); }
+const JointRange* HabitualWorkspace::slaveRange(const std::string& joint) const { return find(slave, joint); }
+
+HabitualWorkspace loadHabitualWorkspace(const std::string& name_or_path, const kinematics::Model* master,
+                                        const kinematics::Model* slave) {
+  const auto path = resolveDataFile(name_or_path, "tables", {".yaml", ".yml"});
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}: malformed YAML: {}", path.string(), e.mark.line + 1, e.msg));
+  }
+  HabitualWorkspace h;
+  h.source = path.string();
+  try {
+    h.name = root["name"] ? root["name"].as<std::string>() : path.stem().string();
+    h.master = readSide(root["master"], h.source, "master", master);
+    h.slave = readSide(root["slave"], h.source, "slave", slave);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}: {}", h.source, e.mark.line + 1, e.msg));
+  }
+  if (h.master.empty() && h.slave.empty()) {
+    throw InputError(h.source + ": a habitual workspace needs 'master' and/or 'slave' joint ranges");
+  }
+  return h;
+}
+
+Calibration calibrateRow(double a, double b, double c, double e, bool reversed) {
+  if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c) || !std::isfinite(e)) {
+    throw InputError("calibrate: ranges must be finite");
+  }
+  if (!(a < b)) throw InputError(fmt::format("calibrate: empty master range [{}, {}]", a, b));
+  if (!(c < e)) throw InputError(fmt::format("calibrate: empty slave range [{}, {}]", c, e));
+  Calibration cal;
+  cal.q0 = a;
+  cal.k = (reversed ? (c - e) : (e - c)) / (b - a);
+  cal.d = reversed ? e : c;
+  return cal;
+}
+
+}  // namespace teleomap::mapping

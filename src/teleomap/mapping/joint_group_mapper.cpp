@@ -1,0 +1,187 @@
+#include "teleomap/mapping/joint_group_mapper.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+
+namespace teleomap::mapping {
+
+JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
+                                   const kinematics::Model& slave, const HabitualWorkspace* habitual,
+                                   MapperOptions options)
+    : table_(std::move(table)), master_(std::move(master)), master_data_(master_), options_(options) {
+  if (table_.masterNq() != master_.nq()) {
+    throw InputError(fmt::format("{}: the table has {} master joints, the master model {} has {}",
+                                 table_.source, table_.masterNq(), master_.name(), master_.nq()));
+  }
+  if (table_.slaveNq() != slave.nq()) {
+    throw InputError(fmt::format("{}: the table has {} slave joints, the slave model {} has {}",
+                                 table_.source, table_.slaveNq(), slave.name(), slave.nq()));
+  }
+  if (!(options_.velocity_fraction > 0) || !(options_.engage_fraction > 0) || !(options_.max_dt > 0) ||
+      !(options_.position_margin >= 0)) {
+    throw InputError("mapper options: velocity_fraction, engage_fraction and max_dt must be > 0, "
+                     "position_margin >= 0");
+  }
+  const int nm = master_.nq();
+  const int ns = slave.nq();
+  limits_.lower = slave.lowerLimits().array() + options_.position_margin;
+  limits_.upper = slave.upperLimits().array() - options_.position_margin;
+  limits_.velocity = slave.velocityLimits();
+  for (int i = 0; i < ns; ++i) {
+    if (!(limits_.lower[i] <= limits_.upper[i])) {
+      throw InputError(fmt::format("{}: position margin {} rad leaves no range for joint {}", slave.name(),
+                                   options_.position_margin, slave.coordinateName(i)));
+    }
+  }
+  // Master clamp: the ranges the table covers, intersected with the habitual workspace.
+  master_lower_.resize(nm);
+  master_upper_.resize(nm);
+  for (int j = 0; j < nm; ++j) {
+    master_lower_[j] = table_.coverageLower(j);
+    master_upper_[j] = table_.coverageUpper(j);
+    if (habitual != nullptr && options_.clamp_to_habitual) {
+      if (const JointRange* r = habitual->masterRange(table_.master_joints[static_cast<size_t>(j)])) {
+        master_lower_[j] = std::max(master_lower_[j], r->lower);
+        master_upper_[j] = std::min(master_upper_[j], r->upper);
+      }
+    }
+    if (!(master_lower_[j] <= master_upper_[j])) {
+      throw InputError(fmt::format("{}: the habitual range of master joint {} does not meet the range "
+                                   "the table's segments cover", table_.source,
+                                   table_.master_joints[static_cast<size_t>(j)]));
+    }
+  }
+  for (const MappingRow& r : table_.rows) {
+    Row row{r.master, r.slave, r.k, r.d, r.q0, r.range_lower, r.range_upper, r.has_range, false, r.condition};
+    row.top_inclusive = r.has_range && r.range_upper >= table_.coverageUpper(r.master);
+    rows_.push_back(row);
+  }
+  uses_condition_ = table_.usesElbowCondition();
+  elbow_link_ = master_.linkIndex(table_.condition.elbow_link);
+  shoulder_link_ = master_.linkIndex(table_.condition.shoulder_link);
+  if (uses_condition_ && (elbow_link_ < 0 || shoulder_link_ < 0)) {
+    throw InputError(fmt::format("{}: condition links '{}' / '{}' are not both links of the master model {}",
+                                 table_.source, table_.condition.elbow_link,
+                                 table_.condition.shoulder_link, master_.name()));
+  }
+  q_eff_ = Eigen::VectorXd::Zero(nm);
+  offset_ = Eigen::VectorXd::Zero(nm);
+  q_at_clutch_ = Eigen::VectorXd::Zero(nm);
+  last_input_ = Eigen::VectorXd::Zero(nm);
+  mapped_ = Eigen::VectorXd::Zero(ns);
+  scratch_ = Eigen::VectorXd::Zero(ns);
+  target_ = Eigen::VectorXd::Zero(ns);
+  clampToPositionLimits(target_, limits_);
+  mapped_ = target_;
+}
+
+void JointGroupMapper::engage(const Eigen::Ref<const Eigen::VectorXd>& q_slave_current) noexcept {
+  if (q_slave_current.size() == target_.size() && q_slave_current.allFinite()) {
+    target_ = q_slave_current;
+  }
+  // A pose outside the limits is pulled in: the only case where the first command is not the
+  // current pose, and a reason for the caller to look at the slave.
+  clampToPositionLimits(target_, limits_);
+  state_ = State::Engaging;
+  release_pending_ = false;
+}
+
+void JointGroupMapper::clutch() noexcept {
+  if (state_ == State::NotEngaged) return;
+  state_ = State::Clutched;
+  q_at_clutch_ = last_input_;
+  release_pending_ = false;
+}
+
+void JointGroupMapper::release() noexcept {
+  if (state_ != State::Clutched) return;
+  release_pending_ = true;
+}
+
+void JointGroupMapper::resetAnchor() noexcept { offset_.setZero(); }
+
+double JointGroupMapper::elbowHeight(const Eigen::Ref<const Eigen::VectorXd>& q) noexcept {
+  if (elbow_link_ < 0 || shoulder_link_ < 0) return 0.0;
+  kinematics::forwardKinematics(master_, master_data_, q);
+  return master_data_.link_pose[static_cast<size_t>(elbow_link_)].p.z() -
+         master_data_.link_pose[static_cast<size_t>(shoulder_link_)].p.z();
+}
+
+void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool elbow_above,
+                                Eigen::Ref<Eigen::VectorXd> out) const noexcept {
+  out.setZero();
+  const Condition state = elbow_above ? Condition::ElbowAboveShoulder : Condition::ElbowBelowShoulder;
+  for (const Row& r : rows_) {
+    if (r.condition != Condition::None && r.condition != state) continue;
+    const double x = q[r.master];
+    if (r.has_range && !(x >= r.lo && (x < r.hi || (r.top_inclusive && x <= r.hi)))) continue;
+    out[r.slave] += r.k * (x - r.q0) + r.d;
+  }
+}
+
+MapResult JointGroupMapper::update(const Eigen::Ref<const Eigen::VectorXd>& q_human, double dt) noexcept {
+  MapStatus st;
+  const bool valid = q_human.size() == q_eff_.size() && q_human.allFinite() && std::isfinite(dt) && dt > 0.0;
+  if (!valid) {
+    st.flags |= kInputRejected;
+  } else {
+    if (state_ == State::Clutched && release_pending_) {
+      // Re-anchor q^H_0: the master's displacement during the clutch no longer counts.
+      offset_ += q_human - q_at_clutch_;
+      state_ = State::Engaging;
+      release_pending_ = false;
+    }
+    last_input_ = q_human;
+    have_input_ = true;
+  }
+  if (valid && state_ != State::Clutched) {
+    q_eff_ = q_human - offset_;
+    for (Eigen::Index j = 0; j < q_eff_.size(); ++j) {
+      const double v = std::clamp(q_eff_[j], master_lower_[j], master_upper_[j]);
+      if (v != q_eff_[j]) st.master_clamped |= jointBit(static_cast<int>(j));
+      q_eff_[j] = v;
+    }
+    if (st.master_clamped != 0) st.flags |= kOutsideHabitual;
+    if (uses_condition_) {
+      const double h = elbowHeight(q_eff_);
+      st.elbow_height = h;
+      const double band = 0.5 * table_.condition.hysteresis;
+      if (!elbow_known_) {
+        elbow_above_ = h >= 0.0;
+        elbow_known_ = true;
+      } else if (elbow_above_ && h < -band) {
+        elbow_above_ = false;
+      } else if (!elbow_above_ && h > band) {
+        elbow_above_ = true;
+      }
+    }
+    evaluate(q_eff_, elbow_above_, mapped_);
+    st.position_limited = clampToPositionLimits(mapped_, limits_);
+    if (st.position_limited != 0) st.flags |= kAtPositionLimit;
+    if (state_ == State::Engaging || state_ == State::Tracking) {
+      const double h = std::min(dt, options_.max_dt);
+      const double fraction = state_ == State::Engaging ? options_.engage_fraction : options_.velocity_fraction;
+      st.velocity_limited = rateLimit(target_, mapped_, limits_, fraction, h, target_);
+      if (state_ == State::Engaging) {
+        if (((mapped_ - target_).cwiseAbs().array() <= options_.engaged_tolerance).all()) {
+          state_ = State::Tracking;
+          st.velocity_limited = 0;
+        }
+      }
+      if (st.velocity_limited != 0) st.flags |= kVelocityLimited;
+    }
+  }
+  if (state_ == State::Engaging) st.flags |= kEngaging;
+  if (state_ == State::Clutched) st.flags |= kClutched;
+  if (state_ == State::NotEngaged) st.flags |= kNotEngaged;
+  if (elbow_above_) st.flags |= kElbowAbove;
+  return MapResult{target_, mapped_, st};
+}
+
+}  // namespace teleomap::mapping

@@ -1,0 +1,349 @@
+#include "teleomap/mapping/mapping_table.hpp"
+
+#include <fmt/core.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "teleomap/core/data_paths.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+
+namespace teleomap::mapping {
+
+const char* toString(Condition c) {
+  switch (c) {
+    case Condition::ElbowAboveShoulder: return "elbow_above_shoulder";
+    case Condition::ElbowBelowShoulder: return "elbow_below_shoulder";
+    default: return "none";
+  }
+}
+
+bool MappingTable::usesElbowCondition() const {
+  return std::any_of(rows.begin(), rows.end(),
+                     [](const MappingRow& r) { return r.condition != Condition::None; });
+}
+
+double MappingTable::maxDiscontinuity() const {
+  double m = 0.0;
+  for (const auto& d : discontinuities) m = std::max(m, d.size);
+  return m;
+}
+
+double MappingTable::coverageLower(int master) const {
+  double lo = std::numeric_limits<double>::infinity();
+  for (const auto& r : rows) {
+    if (r.master != master) continue;
+    if (!r.has_range) return -std::numeric_limits<double>::infinity();
+    lo = std::min(lo, r.range_lower);
+  }
+  return std::isfinite(lo) ? lo : -std::numeric_limits<double>::infinity();
+}
+
+double MappingTable::coverageUpper(int master) const {
+  double hi = -std::numeric_limits<double>::infinity();
+  for (const auto& r : rows) {
+    if (r.master != master) continue;
+    if (!r.has_range) return std::numeric_limits<double>::infinity();
+    hi = std::max(hi, r.range_upper);
+  }
+  return std::isfinite(hi) ? hi : std::numeric_limits<double>::infinity();
+}
+
+bool parseAngle(const std::string& raw, double& value) {
+  std::string t;
+  for (char ch : raw) {
+    if (ch != ' ' && ch != '\t') t.push_back(ch);
+  }
+  if (t.empty()) return false;
+  double sign = 1.0;
+  if (t[0] == '-' || t[0] == '+') {
+    if (t[0] == '-') sign = -1.0;
+    t.erase(0, 1);
+  }
+  const auto number = [](const std::string& s, double& out) {
+    if (s.empty()) return false;
+    char* end = nullptr;
+    out = std::strtod(s.c_str(), &end);
+    return end == s.c_str() + s.size();
+  };
+  const auto pi_pos = t.find("pi");
+  if (pi_pos == std::string::npos) {
+    double v = 0.0;
+    if (!number(t, v)) return false;
+    value = sign * v;
+    return true;
+  }
+  // [N*]pi[/M]
+  double factor = 1.0;
+  if (pi_pos > 0) {
+    if (t[pi_pos - 1] != '*' || !number(t.substr(0, pi_pos - 1), factor)) return false;
+  }
+  double divisor = 1.0;
+  const std::string rest = t.substr(pi_pos + 2);
+  if (!rest.empty()) {
+    if (rest[0] != '/' || !number(rest.substr(1), divisor) || divisor == 0.0) return false;
+  }
+  value = sign * factor * M_PI / divisor;
+  return true;
+}
+
+namespace {
+
+struct Ctx {
+  std::string source;
+  std::string where(const YAML::Node& n) const {
+    return n.Mark().line >= 0 ? fmt::format("{}:{}", source, n.Mark().line + 1) : source;
+  }
+};
+
+double angleOf(const Ctx& ctx, const YAML::Node& n, const std::string& what) {
+  double v = 0.0;
+  if (!n.IsScalar() || !parseAngle(n.Scalar(), v)) {
+    throw InputError(fmt::format("{}: {} must be a number (or N*pi/M), got '{}'", ctx.where(n), what,
+                                 n.IsScalar() ? n.Scalar() : std::string("a non-scalar")));
+  }
+  if (!std::isfinite(v)) {
+    throw InputError(fmt::format("{}: {} is not finite ({})", ctx.where(n), what, n.Scalar()));
+  }
+  return v;
+}
+
+int jointOf(const Ctx& ctx, const YAML::Node& n, const std::vector<std::string>& names,
+            const std::string& what) {
+  if (!n || !n.IsScalar()) {
+    throw InputError(fmt::format("{}: {} joint missing (a 1-based number or a joint name)",
+                                 ctx.where(n), what));
+  }
+  const std::string s = n.Scalar();
+  std::string known;
+  for (size_t i = 0; i < names.size(); ++i) known += fmt::format("{}{}={}", i ? ", " : "", i + 1, names[i]);
+  char* end = nullptr;
+  const long idx = std::strtol(s.c_str(), &end, 10);
+  if (!s.empty() && end == s.c_str() + s.size()) {
+    if (idx < 1 || idx > static_cast<long>(names.size())) {
+      throw InputError(fmt::format("{}: {} joint {} does not exist (the {} model has {}: {})",
+                                   ctx.where(n), what, s, what, names.size(), known));
+    }
+    return static_cast<int>(idx - 1);
+  }
+  const auto it = std::find(names.begin(), names.end(), s);
+  if (it == names.end()) {
+    throw InputError(fmt::format("{}: unknown {} joint '{}' (known: {})", ctx.where(n), what, s, known));
+  }
+  return static_cast<int>(it - names.begin());
+}
+
+std::vector<std::string> coordinateNames(const kinematics::Model& m) {
+  std::vector<std::string> names;
+  for (int k = 0; k < m.nq(); ++k) names.push_back(m.coordinateName(k));
+  return names;
+}
+
+Condition parseCondition(const Ctx& ctx, const YAML::Node& n) {
+  std::string s = n.Scalar();
+  std::replace(s.begin(), s.end(), ' ', '_');
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (s == "elbow_above_shoulder") return Condition::ElbowAboveShoulder;
+  if (s == "elbow_below_shoulder") return Condition::ElbowBelowShoulder;
+  if (s.empty() || s == "none") return Condition::None;
+  throw InputError(fmt::format("{}: unknown condition '{}' (known: elbow_above_shoulder, "
+                               "elbow_below_shoulder; a master range goes in 'range: [lo, hi]')",
+                               ctx.where(n), n.Scalar()));
+}
+
+bool compatible(Condition row, Condition state) {
+  return row == Condition::None || state == Condition::None || row == state;
+}
+
+// Segments of one master joint must tile its covered range: no overlaps, no gaps.
+void validateSegments(MappingTable& t) {
+  constexpr double kTol = 1e-12;
+  for (int j = 0; j < t.masterNq(); ++j) {
+    std::vector<const MappingRow*> ranged;
+    const MappingRow* unranged = nullptr;
+    for (const auto& r : t.rows) {
+      if (r.master != j) continue;
+      (r.has_range ? ranged.push_back(&r) : void(unranged = &r));
+    }
+    if (ranged.empty()) continue;
+    if (unranged != nullptr) {
+      throw InputError(fmt::format(
+          "{}: master joint {} ({}) mixes rows with a range (row {}) and without (row {}); give every "
+          "row of a piecewise joint its segment",
+          t.source, j + 1, t.master_joints[static_cast<size_t>(j)], ranged.front()->source_row,
+          unranged->source_row));
+    }
+    // Distinct segments, sorted.
+    struct Seg { double lo, hi; int row; };
+    std::vector<Seg> segs;
+    for (const auto* r : ranged) {
+      const bool same = std::any_of(segs.begin(), segs.end(), [&](const Seg& s) {
+        return std::abs(s.lo - r->range_lower) < kTol && std::abs(s.hi - r->range_upper) < kTol;
+      });
+      if (!same) segs.push_back({r->range_lower, r->range_upper, r->source_row});
+    }
+    std::sort(segs.begin(), segs.end(), [](const Seg& a, const Seg& b) { return a.lo < b.lo; });
+    for (size_t s = 1; s < segs.size(); ++s) {
+      const Seg& a = segs[s - 1];
+      const Seg& b = segs[s];
+      if (b.lo < a.hi - kTol) {
+        throw InputError(fmt::format(
+            "{}: master joint {} ({}): segment [{:.6g}, {:.6g}] (row {}) overlaps [{:.6g}, {:.6g}] "
+            "(row {})", t.source, j + 1, t.master_joints[static_cast<size_t>(j)], b.lo, b.hi, b.row,
+            a.lo, a.hi, a.row));
+      }
+      if (b.lo > a.hi + kTol) {
+        throw InputError(fmt::format(
+            "{}: master joint {} ({}): gap between segment [{:.6g}, {:.6g}] (row {}) and "
+            "[{:.6g}, {:.6g}] (row {})", t.source, j + 1, t.master_joints[static_cast<size_t>(j)],
+            a.lo, a.hi, a.row, b.lo, b.hi, b.row));
+      }
+      // Continuity at the boundary, per slave joint and condition state.
+      const double at = a.hi;
+      const bool cond = std::any_of(ranged.begin(), ranged.end(),
+                                    [](const MappingRow* r) { return r->condition != Condition::None; });
+      const std::vector<Condition> states =
+          cond ? std::vector<Condition>{Condition::ElbowAboveShoulder, Condition::ElbowBelowShoulder}
+               : std::vector<Condition>{Condition::None};
+      for (Condition state : states) {
+        for (int i = 0; i < t.slaveNq(); ++i) {
+          double left = 0.0, right = 0.0;
+          std::vector<int> rows_involved;
+          for (const auto* r : ranged) {
+            if (r->slave != i || !compatible(r->condition, state)) continue;
+            const double v = r->k * (at - r->q0) + r->d;
+            if (std::abs(r->range_upper - a.hi) < kTol && std::abs(r->range_lower - a.lo) < kTol) {
+              left += v;
+              rows_involved.push_back(r->source_row);
+            } else if (std::abs(r->range_lower - b.lo) < kTol && std::abs(r->range_upper - b.hi) < kTol) {
+              right += v;
+              rows_involved.push_back(r->source_row);
+            }
+          }
+          const double jump = std::abs(right - left);
+          if (jump > 1e-9) {
+            t.discontinuities.push_back({j, i, at, jump, state});
+            std::string rows_text;
+            for (int rr : rows_involved) rows_text += fmt::format("{}{}", rows_text.empty() ? "" : ", ", rr);
+            t.warnings.push_back(fmt::format(
+                "{}: discontinuity of {:.3g} rad on slave joint {} ({}) where segments of master joint "
+                "{} ({}) meet at {:.6g} rad (rows {}){}",
+                t.source, jump, i + 1, t.slave_joints[static_cast<size_t>(i)], j + 1,
+                t.master_joints[static_cast<size_t>(j)], at, rows_text,
+                state == Condition::None ? "" : fmt::format(", with {}", toString(state))));
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+MappingTable loadMappingTableFromString(const std::string& yaml, const std::string& source_name,
+                                        const kinematics::Model& slave,
+                                        const kinematics::Model* master) {
+  Ctx ctx{source_name};
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}: malformed YAML: {}", source_name, e.mark.line + 1, e.msg));
+  }
+  if (!root.IsMap()) throw InputError(source_name + ": a mapping table must be a YAML map with 'rows'");
+  MappingTable t;
+  t.source = source_name;
+  try {
+    t.name = root["name"] ? root["name"].as<std::string>() : std::string();
+    if (root["master_model"]) t.master_model = root["master_model"].as<std::string>();
+    if (root["slave_model"] && root["slave_model"].as<std::string>() != slave.name()) {
+      t.warnings.push_back(fmt::format("{}: table written for slave '{}', used with '{}'", source_name,
+                                       root["slave_model"].as<std::string>(), slave.name()));
+    }
+    if (const YAML::Node c = root["condition"]) {
+      if (c["elbow_link"]) t.condition.elbow_link = c["elbow_link"].as<std::string>();
+      if (c["shoulder_link"]) t.condition.shoulder_link = c["shoulder_link"].as<std::string>();
+      if (c["hysteresis"]) {
+        t.condition.hysteresis = angleOf(ctx, c["hysteresis"], "condition.hysteresis");
+        if (t.condition.hysteresis < 0) {
+          throw InputError(fmt::format("{}: condition.hysteresis must be >= 0 [m]", ctx.where(c["hysteresis"])));
+        }
+      }
+    }
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}: {}", source_name, e.mark.line + 1, e.msg));
+  }
+  if (master != nullptr) {
+    t.master_joints = coordinateNames(*master);
+  } else {
+    t.master_joints = coordinateNames(kinematics::loadUrdfModel(kinematics::resolveRobot(t.master_model)));
+  }
+  t.slave_joints = coordinateNames(slave);
+
+  const YAML::Node rows = root["rows"];
+  if (!rows || !rows.IsSequence() || rows.size() == 0) {
+    throw InputError(source_name + ": 'rows' must be a non-empty list of table rows");
+  }
+  int n = 0;
+  for (const YAML::Node& row : rows) {
+    ++n;
+    const std::string at = fmt::format("{} row {}", ctx.where(row), n);
+    if (!row.IsMap()) throw InputError(at + ": a row must be a map {master, slave, k, d, q0, ...}");
+    for (const auto& kv : row) {
+      const std::string key = kv.first.Scalar();
+      static const char* known[] = {"motion", "master", "slave", "k", "d", "q0", "condition", "range"};
+      if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; })) {
+        throw InputError(fmt::format("{}: unknown key '{}' (known: motion, master, slave, k, d, q0, "
+                                     "condition, range)", at, key));
+      }
+    }
+    MappingRow r;
+    r.source_row = n;
+    r.source_line = row.Mark().line + 1;
+    try {
+      r.motion = row["motion"] ? row["motion"].as<std::string>() : std::string();
+      const auto need = [&](const char* key) {
+        if (!row[key]) throw InputError(fmt::format("{}: missing '{}'", at, key));
+        return row[key];
+      };
+      r.master = jointOf(ctx, need("master"), t.master_joints, "master");
+      r.slave = jointOf(ctx, need("slave"), t.slave_joints, "slave");
+      r.k = angleOf(ctx, need("k"), fmt::format("row {} k", n));
+      r.d = row["d"] ? angleOf(ctx, row["d"], fmt::format("row {} d", n)) : 0.0;
+      r.q0 = row["q0"] ? angleOf(ctx, row["q0"], fmt::format("row {} q0", n)) : 0.0;
+      if (row["condition"]) r.condition = parseCondition(ctx, row["condition"]);
+      if (const YAML::Node range = row["range"]) {
+        if (!range.IsSequence() || range.size() != 2) {
+          throw InputError(fmt::format("{}: range must be [lower, upper] in rad", at));
+        }
+        r.has_range = true;
+        r.range_lower = angleOf(ctx, range[0], fmt::format("row {} range lower", n));
+        r.range_upper = angleOf(ctx, range[1], fmt::format("row {} range upper", n));
+        if (!(r.range_lower < r.range_upper)) {
+          throw InputError(fmt::format("{}: empty or reversed range [{}, {}]", at, r.range_lower, r.range_upper));
+        }
+      }
+    } catch (const YAML::Exception& e) {
+      throw InputError(fmt::format("{}: {}", at, e.msg));
+    }
+    t.rows.push_back(r);
+  }
+  validateSegments(t);
+  return t;
+}
+
+MappingTable loadMappingTable(const std::string& name_or_path, const kinematics::Model& slave) {
+  const auto path = resolveDataFile(name_or_path, "tables", {".yaml", ".yml"});
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return loadMappingTableFromString(ss.str(), path.string(), slave);
+}
+
+}  // namespace teleomap::mapping
