@@ -1,0 +1,94 @@
+#include "teleomap/human/motion_source.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "teleomap/core/data_paths.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/synthetic_motion.hpp"
+#include "teleomap/io/mocap_import.hpp"
+#include "teleomap/io/motion_csv.hpp"
+
+namespace teleomap::human {
+
+namespace {
+const std::vector<std::string> kFileExtensions{".bvh", ".csv", ".fbx"};
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+}  // namespace
+
+std::vector<std::string> builtinMotionNames() {
+  std::vector<std::string> names = syntheticMotionNames();
+  for (const auto& n : builtinNames("motions", kFileExtensions)) names.push_back(n);
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+void validateMotionClip(const MotionClip& clip, const std::string& where) {
+  if (clip.q.empty()) throw InputError(where + ": the motion has no frames");
+  if (clip.time.size() != clip.q.size()) {
+    throw InputError(fmt::format("{}: {} timestamps for {} frames", where, clip.time.size(), clip.q.size()));
+  }
+  if (!clip.reference_hand.empty() && clip.reference_hand.size() != clip.q.size()) {
+    throw InputError(fmt::format("{}: {} reference hand points for {} frames", where,
+                                 clip.reference_hand.size(), clip.q.size()));
+  }
+  if (!std::isfinite(clip.rate) || clip.rate < 0) throw InputError(where + ": the frame rate is not a finite positive number");
+  if (clip.time.front() != 0.0) throw InputError(where + ": frame 0: time must be 0");
+  for (size_t i = 0; i < clip.q.size(); ++i) {
+    if (!clip.q[i].allFinite()) throw InputError(fmt::format("{}: frame {}: an angle is not finite", where, i));
+    if (!std::isfinite(clip.time[i])) throw InputError(fmt::format("{}: frame {}: time is not finite", where, i));
+    if (i > 0 && !(clip.time[i] > clip.time[i - 1])) {
+      throw InputError(fmt::format("{}: frame {}: time does not increase", where, i));
+    }
+    if (!clip.reference_hand.empty() && !clip.reference_hand[i].allFinite()) {
+      throw InputError(fmt::format("{}: frame {}: the reference hand point is not finite", where, i));
+    }
+  }
+}
+
+MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& options) {
+  if (!std::isfinite(options.frame_rate_override) || options.frame_rate_override < 0) {
+    throw InputError(fmt::format("frame-rate override must be a positive number of Hz (0 = from the file), got {}",
+                                 options.frame_rate_override));
+  }
+  const auto synth = syntheticMotionNames();
+  if (std::find(synth.begin(), synth.end(), name_or_path) != synth.end() &&
+      !std::filesystem::exists(name_or_path)) {
+    SyntheticOptions so;
+    so.stature = options.stature;
+    if (options.frame_rate_override > 0) so.rate = options.frame_rate_override;
+    MotionClip clip = makeSyntheticMotion(name_or_path, so);
+    if (options.left_arm) {
+      throw InputError(name_or_path + ": --left-arm applies to recordings, not to built-in motions");
+    }
+    return clip;
+  }
+  const std::filesystem::path path = resolveDataFile(name_or_path, "motions", kFileExtensions);
+  const std::string ext = lower(path.extension().string());
+  MotionClip clip;
+  if (ext == ".csv") {
+    if (options.left_arm) throw InputError(path.string() + ": --left-arm applies to recordings, not to angle tables");
+    io::CsvReadOptions co;
+    co.degrees = options.degrees;
+    clip = io::readMotionCsv(path.string(), co);
+    if (options.frame_rate_override > 0) {
+      // The file's frames are taken as evenly spaced at the given rate.
+      clip.rate = options.frame_rate_override;
+      for (size_t i = 0; i < clip.time.size(); ++i) clip.time[i] = static_cast<double>(i) / clip.rate;
+    }
+  } else {
+    clip = io::loadMocapMotion(path.string(), options);
+  }
+  validateMotionClip(clip, path.string());
+  return clip;
+}
+
+}  // namespace teleomap::human
