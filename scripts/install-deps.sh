@@ -15,7 +15,17 @@ PACKAGES=(
   libnlopt-cxx-dev libsodium-dev libcpp-httplib-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the report's browser test (tests/browser): Debian's browser, driven by playwright-core
+  chromium
 )
+# node and npm build the report page (report/) and run its browser test; Debian's only if missing.
+if ! command -v node >/dev/null 2>&1; then PACKAGES+=(nodejs); fi
+if ! command -v npm >/dev/null 2>&1; then PACKAGES+=(npm); fi
 
 $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends "${PACKAGES[@]}"
+
+# The report's npm packages (three, esbuild, playwright-core) from the committed lockfile.
+# playwright-core downloads no browser; the test uses /usr/bin/chromium.
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+(cd "$ROOT/report" && npm ci --no-audit --no-fund)

@@ -1,0 +1,461 @@
+// The teleomap report page: reads window.TELEOMAP_REPORT (from data.js, see
+// docs/report-format.md) and draws the summary, the 3D animation, the path projections and the
+// time plots of the selected scenario. Everything optional in the format may be missing.
+import './report.css';
+import { createArmView, COLORS } from './armview.js';
+import { createPlot } from './plot.js';
+
+const DEG = 180 / Math.PI;
+// Colour-blind-friendly palette (Okabe-Ito, plus two) for per-joint series.
+const PALETTE = ['#0072B2', '#D55E00', '#009E73', '#CC79A7', '#E69F00', '#56B4E9', '#7f3fbf', '#8c564b'];
+const hex = (c) => `#${c.toString(16).padStart(6, '0')}`;
+const STATUS_LEVEL = { free: 0, caution: 1, stop: 2 };
+const STATUS_COLOR = { caution: 'rgba(240, 180, 0, 0.22)', stop: 'rgba(220, 40, 40, 0.22)' };
+
+function el(tag, attrs = {}, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === 'class') e.className = v;
+    else if (k === 'text') e.textContent = v;
+    else e.setAttribute(k, v);
+  }
+  for (const c of children) if (c !== null && c !== undefined) e.append(c);
+  return e;
+}
+
+function fmt(v) {
+  if (v === null || v === undefined) return '—';
+  if (typeof v !== 'number') return String(v);
+  if (!Number.isFinite(v)) return String(v);
+  if (Number.isInteger(v)) return String(v);
+  const a = Math.abs(v);
+  if (a >= 100) return v.toFixed(0);
+  if (a >= 10) return v.toFixed(1);
+  if (a >= 0.01) return v.toPrecision(3);
+  if (a === 0) return '0';
+  return v.toExponential(2);
+}
+
+const isArr = Array.isArray;
+
+/** Checks the parts of one scenario the page relies on; returns human-readable problems. */
+function checkScenario(s) {
+  const problems = [];
+  const n = isArr(s.time) ? s.time.length : 0;
+  if (!n) problems.push('no "time" entries');
+  const perFrame = [
+    ['human.frames', s.human?.frames], ['slave.frames', s.slave?.frames], ['hand_path', s.hand_path],
+    ['ee_path', s.ee_path], ['joints.human', s.joints?.human], ['joints.slave_target', s.joints?.slave_target],
+    ['joints.slave_command', s.joints?.slave_command], ['safety.min_distance', s.safety?.min_distance],
+    ['safety.scale', s.safety?.scale], ['safety.status', s.safety?.status], ['safety.fired', s.safety?.fired],
+  ];
+  for (const [name, arr] of perFrame) {
+    if (arr !== undefined && arr !== null && (!isArr(arr) || arr.length !== n)) {
+      problems.push(`"${name}" has ${isArr(arr) ? arr.length : 'no'} entries, "time" has ${n}`);
+    }
+  }
+  return problems;
+}
+
+function column(rows, j, scale = 1) {
+  return rows.map((r) => (isArr(r) && Number.isFinite(r[j]) ? r[j] * scale : null));
+}
+
+function intervals(time, status) {
+  // Contiguous runs of caution/stop for shading the time plots.
+  const out = [];
+  let cur = null;
+  for (let i = 0; i < status.length; i++) {
+    const st = status[i];
+    if (cur && cur.level !== st) { cur.x1 = time[i]; out.push(cur); cur = null; }
+    if (!cur && STATUS_COLOR[st]) cur = { level: st, x0: time[i], x1: time[i], color: STATUS_COLOR[st] };
+  }
+  if (cur) { cur.x1 = time[time.length - 1]; out.push(cur); }
+  return out;
+}
+
+/** Line segments where the scene's planes cut a projection plane (walls seen edge-on). */
+function planeTraces(scene, ax, ay) {
+  const out = [];
+  for (const o of scene || []) {
+    if (o.type !== 'plane' || !isArr(o.normal) || !isArr(o.point)) continue;
+    const n = o.normal;
+    const len = Math.hypot(n[0], n[1], n[2]) || 1;
+    const other = [0, 1, 2].find((k) => k !== ax && k !== ay);
+    if (Math.abs(n[other]) / len > 0.05) continue; // not edge-on in this view
+    const half = (o.size || 3) / 2;
+    // Direction in the projection plane perpendicular to the projected normal.
+    const d = [-n[ay], n[ax]];
+    const dl = Math.hypot(d[0], d[1]) || 1;
+    const c = [o.point[ax], o.point[ay]];
+    out.push({ a: [c[0] - (d[0] / dl) * half, c[1] - (d[1] / dl) * half], b: [c[0] + (d[0] / dl) * half, c[1] + (d[1] / dl) * half] });
+  }
+  return out;
+}
+
+function renderSummary(root, data, onPick) {
+  const sec = el('section', { class: 'card', id: 'summary' }, el('h2', { text: 'Summary' }));
+  const sm = data.summary;
+  if (!sm || !isArr(sm.columns) || !isArr(sm.rows) || !sm.rows.length) {
+    sec.append(el('p', { class: 'muted', text: 'No summary table in this report.' }));
+    root.append(sec);
+    return () => {};
+  }
+  const table = el('table', { class: 'summary-table' });
+  table.append(el('thead', {}, el('tr', {}, ...sm.columns.map((c) => el('th', { text: c })))));
+  const body = el('tbody');
+  const rowEls = [];
+  for (const r of sm.rows) {
+    const tr = el('tr', {}, ...r.map((v, j) => el('td', { class: typeof v === 'number' || v === null ? 'num' : '', text: j === 0 ? String(v) : fmt(v) })));
+    const target = findScenarioForRow(data.scenarios || [], r);
+    if (target >= 0) { tr.classList.add('clickable'); tr.title = 'Show this scenario'; tr.addEventListener('click', () => onPick(target)); }
+    rowEls.push([tr, target]);
+    body.append(tr);
+  }
+  table.append(body);
+  sec.append(el('div', { class: 'table-wrap' }, table));
+  sec.append(el('p', { class: 'muted small', text: 'Shape distance: after the best rotation, scale and translation (Procrustes) between the hand path and the end-effector path; intuitive distance: scale and translation only, so that left must stay left. Lower is more similar. Click a row to show that scenario.' }));
+  root.append(sec);
+  return (index) => { for (const [tr, t] of rowEls) tr.classList.toggle('current', t === index); };
+}
+
+function findScenarioForRow(scenarios, row) {
+  const [name, mapping] = row;
+  let i = scenarios.findIndex((s) => s.name === name && (mapping === undefined || s.mapping === undefined || s.mapping === mapping));
+  if (i < 0) i = scenarios.findIndex((s) => s.name === `${name}_${mapping}`);
+  if (i < 0) i = scenarios.findIndex((s) => s.name === name);
+  return i;
+}
+
+function metricsList(m) {
+  if (!m) return null;
+  const names = {
+    shape_distance: ['shape distance', ''], intuitive_distance: ['intuitive distance', ''],
+    peak_joint_speed: ['peak joint speed', 'rad/s'], ik_failures: ['IK failures', ''],
+    time_per_frame_us: ['time per frame', 'µs'], min_obstacle_distance: ['min obstacle distance', 'm'],
+  };
+  const dl = el('dl', { class: 'metrics' });
+  for (const [k, v] of Object.entries(m)) {
+    const [label, unit] = names[k] || [k.replaceAll('_', ' '), ''];
+    dl.append(el('div', {}, el('dt', { text: label }), el('dd', { text: `${fmt(v)}${unit && v !== null ? ` ${unit}` : ''}` })));
+  }
+  return dl;
+}
+
+function legend3d() {
+  const item = (color, text, kind = 'line') => el('span', { class: 'legend-item' },
+    el('span', { class: kind === 'dot' ? 'legend-dot' : 'legend-swatch', style: kind === 'dot' ? `background:${color}` : `border-top:4px solid ${color}` }), text);
+  return el('div', { class: 'plot-legend legend-3d' },
+    item(hex(COLORS.human), 'operator arm'), item(hex(COLORS.handPath), 'hand (palm) path'),
+    item(hex(COLORS.slave), 'slave arm'), item(hex(COLORS.eePath), 'end-effector path'),
+    item(hex(COLORS.scene), 'obstacles'), item(hex(COLORS.fired), 'sensor seeing an obstacle', 'dot'),
+    el('span', { class: 'legend-item muted', text: 'axes: red x forward, green y left, blue z up; grid 0.1 m; drag to rotate, wheel to zoom' }));
+}
+
+class ScenarioView {
+  constructor(root, s) {
+    this.s = s;
+    this.n = s.time.length;
+    this.index = 0;
+    this.playing = false;
+    this.speed = 1;
+    this.plots = [];
+    this.root = root;
+    const t = s.time;
+    const duration = t[this.n - 1] - t[0];
+
+    // --- header
+    const head = el('section', { class: 'card' });
+    head.append(el('h2', { text: s.name || 'scenario' }));
+    if (s.description) head.append(el('p', { text: s.description }));
+    const facts = [`mapping: ${s.mapping || '—'}`, `${this.n} frames`, `${fmt(duration)} s`];
+    if (Number.isFinite(s.rate)) facts.push(`control rate ${fmt(s.rate)} Hz`);
+    facts.push(s.scene?.length ? `${s.scene.length} obstacle(s)` : 'no scene');
+    head.append(el('p', { class: 'muted', text: facts.join(' · ') }));
+    const ml = metricsList(s.metrics);
+    if (ml) head.append(ml);
+    root.append(head);
+
+    // --- 3D view and controls
+    const vsec = el('section', { class: 'card', id: 'view3d' }, el('h2', { text: 'Both arms, animated' }));
+    const holder = el('div', { class: 'arm-view' });
+    vsec.append(holder, legend3d());
+    const play = el('button', { type: 'button', class: 'play', id: 'play', text: '▶ Play' });
+    const slider = el('input', { type: 'range', min: '0', max: String(this.n - 1), value: '0', step: '1', id: 'scrub', 'aria-label': 'frame' });
+    const clock = el('span', { class: 'clock', id: 'clock' });
+    const status = el('span', { class: 'status-chip', id: 'status-chip' });
+    const speed = el('select', { id: 'speed', 'aria-label': 'playback speed' },
+      ...[0.25, 0.5, 1, 2].map((v) => { const o = el('option', { value: String(v), text: `${v}×` }); if (v === 1) o.selected = true; return o; }));
+    vsec.append(el('div', { class: 'controls' }, play, slider, clock, el('label', {}, 'speed ', speed), status));
+    root.append(vsec);
+    this.play = play; this.slider = slider; this.clock = clock; this.statusChip = status;
+    play.addEventListener('click', () => this.toggle());
+    slider.addEventListener('input', () => { this.pause(); this.show(Number(slider.value)); });
+    speed.addEventListener('change', () => { this.speed = Number(speed.value); });
+
+    const safety = s.safety || null;
+    const extentSlave = [];
+    for (const f of s.slave?.frames || []) for (const p of f || []) extentSlave.push(p);
+    for (const o of s.scene || []) for (const k of ['center', 'a', 'b']) if (isArr(o[k])) extentSlave.push(o[k]);
+    const extentHuman = [];
+    for (const f of s.human?.frames || []) for (const p of f || []) extentHuman.push(p);
+    this.view = createArmView(holder, {
+      scene: s.scene || [],
+      slaveRadius: s.slave?.radius || 0.05,
+      sensors: safety?.sensors || [],
+      humanPointCount: s.human?.points?.length || s.human?.frames?.[0]?.length || 4,
+      slavePointCount: s.slave?.points?.length || s.slave?.frames?.[0]?.length || 7,
+      extent: { human: extentHuman, slave: extentSlave },
+      pathCapacity: this.n,
+    });
+    this.view.setPaths(s.hand_path || [], s.ee_path || []);
+
+    // --- paths
+    const psec = el('section', { class: 'card', id: 'paths' }, el('h2', { text: 'Hand path and end-effector path' }),
+      el('p', { class: 'muted small', text: 'Projections of the palm centre (operator, shoulder frame) and of the slave\'s end effector (base frame) onto the three coordinate planes, equal scale on both axes, as in the paper\'s Figs. 6–8. Both frames point the same way (x forward, y left, z up). Dots: current frame.' }));
+    const pgrid = el('div', { class: 'grid3' });
+    psec.append(pgrid);
+    root.append(psec);
+    const hand = s.hand_path || [];
+    const ee = s.ee_path || [];
+    const projections = [[0, 1, 'top view, x–y'], [0, 2, 'side view, x–z'], [1, 2, 'front view, y–z']];
+    const axisName = ['x', 'y', 'z'];
+    for (const [ax, ay, name] of projections) {
+      const traces = planeTraces(s.scene, ax, ay).map((g, i) => ({ ...g, color: '#8f9aa6', label: i === 0 ? 'wall / plane (edge-on)' : undefined }));
+      // Keep the walls in view: include the point of each wall trace nearest to the paths' centre.
+      const cx = column(ee, ax).concat(column(hand, ax)).filter(Number.isFinite);
+      const cy = column(ee, ay).concat(column(hand, ay)).filter(Number.isFinite);
+      const mid = [cx.reduce((a, b) => a + b, 0) / (cx.length || 1), cy.reduce((a, b) => a + b, 0) / (cy.length || 1)];
+      const near = traces.map((g) => {
+        const d = [g.b[0] - g.a[0], g.b[1] - g.a[1]];
+        const l2 = d[0] * d[0] + d[1] * d[1] || 1;
+        const u = Math.max(0, Math.min(1, ((mid[0] - g.a[0]) * d[0] + (mid[1] - g.a[1]) * d[1]) / l2));
+        return [g.a[0] + u * d[0], g.a[1] + u * d[1]];
+      });
+      this.plots.push(createPlot(pgrid, {
+        title: `Paths, ${name}`, xLabel: `${axisName[ax]} [m]`, yLabel: `${axisName[ay]} [m]`, equalAspect: true, cursor: 'points',
+        height: 300,
+        series: [
+          { label: 'hand (operator)', color: hex(COLORS.handPath), x: column(hand, ax), y: column(hand, ay), marker: true, width: 2.2 },
+          { label: 'end effector (slave)', color: hex(COLORS.eePath), x: column(ee, ax), y: column(ee, ay), marker: true, width: 2.2 },
+        ],
+        segments: traces,
+        rangePoints: { x: near.map((p) => p[0]), y: near.map((p) => p[1]) },
+      }));
+    }
+
+    // --- time plots
+    const tsec = el('section', { class: 'card', id: 'timeplots' }, el('h2', { text: 'Over time' }));
+    const tgrid = el('div', { class: 'grid2' });
+    tsec.append(tgrid);
+    root.append(tsec);
+    const bands = safety && isArr(safety.status) ? intervals(t, safety.status) : [];
+    const bandLegend = bands.length ? [{ label: 'caution', color: STATUS_COLOR.caution }, { label: 'stop', color: STATUS_COLOR.stop }] : [];
+    const j = s.joints || {};
+    if (isArr(j.human)) {
+      const names = j.human_names || j.human[0].map((_, k) => `q${k + 1}`);
+      this.plots.push(createPlot(tgrid, {
+        title: 'Operator joint angles', xLabel: 'time [s]', yLabel: 'angle [deg]', cursor: 'vline',
+        series: names.map((nm, k) => ({ label: nm, color: PALETTE[k % PALETTE.length], x: t, y: column(j.human, k, DEG) })),
+      }));
+    }
+    if (isArr(j.slave_command) || isArr(j.slave_target)) {
+      const first = (j.slave_command || j.slave_target)[0] || [];
+      const names = j.slave_names || first.map((_, k) => `joint ${k + 1}`);
+      const series = [];
+      names.forEach((nm, k) => {
+        const color = PALETTE[k % PALETTE.length];
+        if (isArr(j.slave_command)) series.push({ label: `${nm}`, color, x: t, y: column(j.slave_command, k, DEG) });
+        if (isArr(j.slave_target)) series.push({ label: isArr(j.slave_command) ? null : nm, color, dash: [5, 4], width: 1.4, x: t, y: column(j.slave_target, k, DEG) });
+      });
+      const p = createPlot(tgrid, {
+        title: isArr(j.slave_command) && isArr(j.slave_target) ? 'Slave joint angles: command (solid) vs mapped target (dashed)' : 'Slave joint angles',
+        xLabel: 'time [s]', yLabel: 'angle [deg]', cursor: 'vline', series, bands, bandLegend,
+      });
+      this.plots.push(p);
+    }
+    if (safety) {
+      if (isArr(safety.min_distance)) {
+        const z = safety.zones || {};
+        const hlines = [];
+        if (Number.isFinite(z.caution)) hlines.push({ y: z.caution, label: `caution zone starts (${fmt(z.caution)} m)`, color: '#c99400' });
+        if (Number.isFinite(z.stop)) hlines.push({ y: z.stop, label: `stop margin (${fmt(z.stop)} m)`, color: '#cc2222' });
+        this.plots.push(createPlot(tgrid, {
+          title: 'Smallest sensed obstacle distance', xLabel: 'time [s]', yLabel: 'distance [m]', cursor: 'vline',
+          series: [{ label: 'min over all sensors (gap = nothing in range)', color: '#7a2ea0', x: t, y: safety.min_distance, width: 2 }],
+          hlines, bands, bandLegend,
+        }));
+      }
+      if (isArr(safety.scale)) {
+        const names = j.slave_names || (safety.scale[0] || []).map((_, k) => `joint ${k + 1}`);
+        this.plots.push(createPlot(tgrid, {
+          title: 'Increment scale factor per slave joint (1 = free, 0 = stopped)', xLabel: 'time [s]', yLabel: 'scale [–]', cursor: 'vline',
+          yRange: [-0.05, 1.1], bands, bandLegend,
+          series: names.map((nm, k) => ({ label: nm, color: PALETTE[k % PALETTE.length], x: t, y: column(safety.scale, k), step: true, width: 2 - k * 0.15 })),
+        }));
+      }
+      if (isArr(safety.status) || isArr(s.alarms)) {
+        const level = isArr(safety.status) ? safety.status.map((v) => STATUS_LEVEL[v] ?? null) : [];
+        const events = (s.alarms || []).filter((a) => Number.isFinite(a.t)).map((a) => ({
+          x: a.t, y: a.event === 'clear' ? 0 : STATUS_LEVEL[a.level] ?? 1, color: a.event === 'clear' ? '#2a9d3a' : a.level === 'stop' ? '#cc2222' : '#c99400',
+        }));
+        const series = level.length ? [{ label: 'safety status', color: '#1f4e9a', x: t, y: level, step: true, width: 2 }] : [];
+        this.plots.push(createPlot(tgrid, {
+          title: 'Safety status and alarm events (▲ raise or clear)', xLabel: 'time [s]', yLabel: 'status', cursor: 'vline',
+          xRange: [t[0], t[this.n - 1]], yRange: [-0.3, 2.4],
+          yTicks: [{ v: 0, label: 'free' }, { v: 1, label: 'caution' }, { v: 2, label: 'stop' }],
+          series, events, bands, bandLegend,
+        }));
+      }
+    } else {
+      tgrid.append(el('p', { class: 'muted note', text: 'No scene in this scenario: no obstacle distance, scale factors or alarms to show.' }));
+    }
+
+    // --- alarms table
+    if (isArr(s.alarms)) {
+      const asec = el('section', { class: 'card', id: 'alarms' }, el('h2', { text: `Alarms (${s.alarms.length})` }));
+      if (!s.alarms.length) asec.append(el('p', { class: 'muted', text: 'No alarm was raised.' }));
+      else {
+        const cols = ['t [s]', 'level', 'event', 'sensor', 'link', 'distance [m]', 'place on the operator\'s arm'];
+        const keys = ['t', 'level', 'event', 'sensor', 'link', 'distance', 'human_place'];
+        const table = el('table', { class: 'alarm-table' }, el('thead', {}, el('tr', {}, ...cols.map((c) => el('th', { text: c })))));
+        const body = el('tbody');
+        for (const a of s.alarms) {
+          const tr = el('tr', { class: `level-${a.level}` }, ...keys.map((k) => el('td', { text: fmt(a[k]) })));
+          tr.addEventListener('click', () => { this.pause(); this.show(this.frameAt(a.t)); });
+          body.append(tr);
+        }
+        table.append(body);
+        asec.append(el('div', { class: 'table-wrap scroll' }, table));
+      }
+      root.append(asec);
+    }
+
+    this.show(0);
+  }
+
+  frameAt(time) {
+    const t = this.s.time;
+    let lo = 0;
+    let hi = this.n - 1;
+    while (lo < hi) { const mid = (lo + hi + 1) >> 1; if (t[mid] <= time) lo = mid; else hi = mid - 1; }
+    return lo;
+  }
+
+  show(i) {
+    const s = this.s;
+    this.index = Math.max(0, Math.min(this.n - 1, i));
+    const k = this.index;
+    const fired = s.safety?.fired?.[k] || [];
+    const firedPos = s.safety?.fired_positions?.[k] || (isArr(s.sensor_positions) ? fired.map((f) => s.sensor_positions[k]?.[f]) : null);
+    this.view.setFrame(s.human?.frames?.[k], s.slave?.frames?.[k], fired, firedPos);
+    this.view.setProgress(k);
+    this.view.setTime(s.time[k]);
+    this.slider.value = String(k);
+    const t = s.time[k];
+    this.clock.textContent = `t = ${t.toFixed(2)} s / ${s.time[this.n - 1].toFixed(2)} s`;
+    const st = s.safety?.status?.[k];
+    this.statusChip.textContent = st ? `${st}${fired.length ? ` · ${fired.length} sensor(s) firing` : ''}` : '';
+    this.statusChip.className = `status-chip ${st ? `status-${st}` : 'hidden'}`;
+    for (const p of this.plots) p.setCursor(t, k);
+  }
+
+  toggle() { if (this.playing) this.pause(); else this.start(); }
+
+  start() {
+    if (this.index >= this.n - 1) this.show(0);
+    this.playing = true;
+    this.play.textContent = '❚❚ Pause';
+    const t0 = this.s.time[this.index];
+    let wall0 = null;
+    const step = (now) => {
+      if (!this.playing) return;
+      if (wall0 === null) wall0 = now;
+      const target = t0 + ((now - wall0) / 1000) * this.speed;
+      const i = this.frameAt(target);
+      if (i !== this.index) this.show(i);
+      if (i >= this.n - 1) { this.pause(); return; }
+      this.raf = requestAnimationFrame(step);
+    };
+    this.raf = requestAnimationFrame(step);
+  }
+
+  pause() {
+    this.playing = false;
+    if (this.raf) cancelAnimationFrame(this.raf);
+    this.raf = 0;
+    this.play.textContent = '▶ Play';
+  }
+
+  dispose() { this.pause(); this.view.dispose(); }
+}
+
+function main() {
+  const app = document.getElementById('app');
+  const data = window.TELEOMAP_REPORT;
+  if (!data || typeof data !== 'object') {
+    app.append(el('div', { class: 'banner error', text: 'No report data: data.js is missing next to index.html, or it does not set window.TELEOMAP_REPORT. Run `teleomap demo --out DIR` or `teleomap sim SCENARIO --out DIR` to write a report folder.' }));
+    window.TELEOMAP_READY = true;
+    return;
+  }
+  document.title = data.title || 'teleomap report';
+  const header = el('header', { class: 'page-header' }, el('h1', { text: data.title || 'teleomap report' }));
+  if (data.generated) header.append(el('span', { class: 'muted', text: `generated ${data.generated}` }));
+  app.append(header);
+  if (data.complete === false) {
+    app.append(el('div', { class: 'banner warn', id: 'incomplete-banner', text: 'This report is INCOMPLETE: the run that writes it had not finished (or failed) when this page was written. Numbers and plots may be missing or partial.' }));
+  }
+  const scenarios = (isArr(data.scenarios) ? data.scenarios : []);
+  let current = null;
+  const picker = el('select', { id: 'scenario-select', 'aria-label': 'scenario' });
+  const markRow = renderSummary(app, data, (i) => pick(i, true));
+  const bar = el('nav', { class: 'card scenario-bar' }, el('label', { for: 'scenario-select', text: 'Scenario ' }), picker);
+  app.append(bar);
+  const holder = el('div', { id: 'scenario' });
+  app.append(holder);
+  const valid = [];
+  scenarios.forEach((s, i) => {
+    const problems = checkScenario(s || {});
+    if (problems.length) {
+      app.insertBefore(el('div', { class: 'banner warn', text: `Scenario "${s?.name ?? i}" cannot be shown: ${problems.join('; ')}.` }), bar);
+      return;
+    }
+    valid.push(i);
+    picker.append(el('option', { value: String(i), text: `${s.name || `scenario ${i + 1}`}${s.mapping ? ` (${s.mapping})` : ''}` }));
+  });
+  if (!valid.length) {
+    holder.append(el('p', { class: 'muted', text: 'This report has no scenario to show.' }));
+    window.TELEOMAP_READY = true;
+    return;
+  }
+  function pick(i, scroll) {
+    if (!valid.includes(i)) return;
+    if (current) current.dispose();
+    holder.replaceChildren();
+    picker.value = String(i);
+    markRow(i);
+    current = new ScenarioView(holder, scenarios[i]);
+    window.TELEOMAP_VIEW = current;
+    if (scroll) bar.scrollIntoView({ behavior: 'instant', block: 'start' });
+  }
+  picker.addEventListener('change', () => pick(Number(picker.value), false));
+  document.addEventListener('keydown', (e) => {
+    if (!current || e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement) return;
+    if (e.key === ' ') { e.preventDefault(); current.toggle(); }
+    if (e.key === 'ArrowRight') { current.pause(); current.show(current.index + 1); }
+    if (e.key === 'ArrowLeft') { current.pause(); current.show(current.index - 1); }
+  });
+  let resizeTimer = 0;
+  window.addEventListener('resize', () => {
+    clearTimeout(resizeTimer);
+    resizeTimer = setTimeout(() => { if (current) { for (const p of current.plots) p.redraw(); current.show(current.index); } }, 150);
+  });
+  const fromHash = Number(new URLSearchParams(location.hash.slice(1)).get('scenario'));
+  pick(Number.isInteger(fromHash) && valid.includes(fromHash) ? fromHash : valid[0], false);
+  // For tests and scripts: select a scenario by index.
+  window.TELEOMAP_PICK = (i) => pick(i, false);
+  window.TELEOMAP_READY = true;
+}
+
+if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', main);
+else main();

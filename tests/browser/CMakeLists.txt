@@ -1,0 +1,14 @@
+# The report page in a real browser (Debian's chromium driven by playwright-core from
+# report/node_modules, both installed by scripts/install-deps.sh). Screenshots land in
+# ${CMAKE_CURRENT_BINARY_DIR}/screenshots.
+find_program(TELEOMAP_NODE node)
+if(TELEOMAP_NODE)
+  add_test(NAME report_browser
+    COMMAND ${TELEOMAP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.mjs --out ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(report_browser PROPERTIES TIMEOUT 150 LABELS browser)
+else()
+  message(STATUS "node not found: test report_browser will be skipped (scripts/install-deps.sh installs nodejs)")
+  add_test(NAME report_browser
+    COMMAND sh -c "echo 'SKIPPED report_browser: node is not installed (scripts/install-deps.sh installs it)'; exit 77")
+  set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 LABELS browser)
+endif()

@@ -1,0 +1,204 @@
+// Real-browser test of the report page (data/report/), driven with playwright-core and Debian's
+// /usr/bin/chromium (no browser download). Checks, in this order:
+//  1. data/report/ is exactly what report/ builds (the committed bundle is not stale);
+//  2. the page with a realistic fixture (report/tools/make-fixture.mjs) opens from file:// with no
+//     console error and no page error, for every scenario: the 3D view drew both arms, every plot
+//     drew its data, fired sensors show up in the kite-against-a-wall scenario, play and scrub work;
+//  3. an interrupted run (complete: false) shows the banner; a folder without data.js says so.
+// Screenshots go to --out DIR (the build dir). Exit 0 when all checks pass.
+//
+// usage: node report_test.mjs --out DIR [--chromium /usr/bin/chromium]
+import { spawnSync } from 'node:child_process';
+import { copyFileSync, existsSync, mkdirSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const started = Date.now();
+const here = dirname(fileURLToPath(import.meta.url));
+const root = resolve(here, '..', '..');
+const args = process.argv.slice(2);
+const opt = (name, dflt) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : dflt; };
+const out = resolve(opt('--out', join(root, 'build', 'tests', 'browser')));
+const chromiumPath = opt('--chromium', process.env.TELEOMAP_CHROMIUM || '/usr/bin/chromium');
+const shots = join(out, 'screenshots');
+mkdirSync(shots, { recursive: true });
+
+let passed = 0;
+let failed = 0;
+function check(ok, what) {
+  const t = `[${((Date.now() - started) / 1000).toFixed(1)} s]`;
+  if (ok) { passed++; console.log(`ok   ${what} ${t}`); } else { failed++; console.log(`FAIL ${what} ${t}`); }
+  return ok;
+}
+function finish() {
+  console.log(`report browser test: ${((Date.now() - started) / 1000).toFixed(1)} s, screenshots in ${shots}`);
+  console.log(`${passed} passed, ${failed} failed`);
+  process.exit(failed ? 1 : 0);
+}
+function fatal(msg) { console.log(`FAIL ${msg}`); failed++; finish(); }
+
+// ---- dependencies: installed by scripts/install-deps.sh (npm ci in report/, Debian chromium)
+const require = createRequire(join(root, 'report', 'package.json'));
+let chromium;
+try { ({ chromium } = require('playwright-core')); } catch {
+  fatal('playwright-core is not installed in report/node_modules: run scripts/install-deps.sh (it runs npm ci in report/)');
+}
+if (!existsSync(chromiumPath)) fatal(`no browser at ${chromiumPath}: run scripts/install-deps.sh (Debian package chromium)`);
+
+// ---- 1. the committed bundle is what the sources build
+const fresh = join(out, 'report_fresh_build');
+rmSync(fresh, { recursive: true, force: true });
+const build = spawnSync(process.execPath, [join(root, 'report', 'build.mjs'), '--outdir', fresh], { encoding: 'utf8' });
+if (!check(build.status === 0, 'report/ builds with esbuild')) { console.log(build.stdout, build.stderr); finish(); }
+const committed = join(root, 'data', 'report');
+for (const f of readdirSync(fresh)) {
+  const same = existsSync(join(committed, f)) && readFileSync(join(committed, f)).equals(readFileSync(join(fresh, f)));
+  check(same, `data/report/${f} is up to date with report/src (else: cd report && npm run build, and commit)`);
+}
+
+// ---- report folders: built page + fixture data
+function folder(name, fixtureArgs) {
+  const dir = join(out, name);
+  rmSync(dir, { recursive: true, force: true });
+  mkdirSync(dir, { recursive: true });
+  for (const f of readdirSync(committed)) copyFileSync(join(committed, f), join(dir, f));
+  if (fixtureArgs) {
+    const r = spawnSync(process.execPath, [join(root, 'report', 'tools', 'make-fixture.mjs'), '--out', join(dir, 'data.js'), ...fixtureArgs], { encoding: 'utf8' });
+    if (r.status !== 0) fatal(`fixture generator failed: ${r.stderr}`);
+  }
+  return pathToFileURL(join(dir, 'index.html')).href;
+}
+const fullUrl = folder('report_fixture', []);
+const incompleteUrl = folder('report_incomplete', ['--incomplete']);
+const emptyUrl = folder('report_no_data', null);
+
+// ---- browser
+const userData = join(out, 'chromium-profile');
+rmSync(userData, { recursive: true, force: true });
+const browser = await chromium.launchPersistentContext(userData, {
+  executablePath: chromiumPath,
+  headless: true,
+  viewport: { width: 1400, height: 900 },
+  deviceScaleFactor: 1,
+  args: [
+    '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
+    '--disable-default-apps', '--disable-extensions',
+  ],
+});
+
+async function openPage(url, allowed = []) {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error' && !allowed.some((a) => m.text().includes(a))) errors.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => { if (!allowed.some((a) => r.url().endsWith(a))) errors.push(`request failed: ${r.url()}`); });
+  await page.goto(url);
+  await page.waitForFunction(() => window.TELEOMAP_READY === true, null, { timeout: 20000 });
+  return { page, errors };
+}
+
+// Pixel counting in the page: copy a canvas (the WebGL one keeps its buffer) into a 2D canvas.
+const PIXELS = `(() => {
+  window.__px = (canvas, x0, x1, pred) => {
+    const c = document.createElement('canvas');
+    c.width = canvas.width; c.height = canvas.height;
+    const g = c.getContext('2d');
+    g.drawImage(canvas, 0, 0);
+    const w = Math.max(1, Math.floor((x1 - x0) * canvas.width));
+    const d = g.getImageData(Math.floor(x0 * canvas.width), 0, w, canvas.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (pred(d[i], d[i + 1], d[i + 2])) n++;
+    return n;
+  };
+  window.__human = (r, g, b) => r > g && g > b && r - b > 60;          // orange arm / hand path
+  window.__slave = (r, g, b) => b > r + 40 && b > g;                      // blue arm / ee path
+  window.__red = (r, g, b) => r > 170 && g < 90 && b < 90;                // fired sensors
+  window.__ink = (r, g, b) => Math.max(r, g, b) - Math.min(r, g, b) > 80; // coloured data series
+})()`;
+
+async function nextFrames(page) {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+async function viewPixels(page) {
+  await nextFrames(page);
+  return page.evaluate(() => {
+    const c = document.querySelector('.arm-canvas');
+    return { human: window.__px(c, 0, 0.5, window.__human), slave: window.__px(c, 0.5, 1, window.__slave), red: window.__px(c, 0.5, 1, window.__red) };
+  });
+}
+
+// ---- 2. the full fixture
+{
+  const { page, errors } = await openPage(fullUrl);
+  await page.evaluate(PIXELS);
+  const scenarios = await page.evaluate(() => window.TELEOMAP_REPORT.scenarios.map((s) => ({
+    name: s.name, n: s.time.length, safety: !!s.safety,
+    firedFrame: s.safety ? s.safety.fired.reduce((best, f, k, all) => (f.length > (all[best]?.length || 0) ? k : best), -1) : -1,
+  })));
+  check(scenarios.length >= 5, `fixture has several scenarios (${scenarios.length})`);
+  const rows = await page.locator('#summary tbody tr').count();
+  check(rows > 0, `summary table has rows (${rows})`);
+  check(await page.locator('#incomplete-banner').count() === 0, 'no incomplete banner on a complete report');
+  for (let i = 0; i < scenarios.length; i++) {
+    const s = scenarios[i];
+    await page.evaluate((k) => window.TELEOMAP_PICK(k), i);
+    await page.evaluate((k) => window.TELEOMAP_VIEW.show(k), Math.floor(s.n / 2));
+    const px = await viewPixels(page);
+    check(px.human > 200 && px.slave > 200, `${s.name}: 3D view drew the operator's arm (${px.human} px) and the slave arm (${px.slave} px)`);
+    const plots = await page.evaluate(() => [...document.querySelectorAll('canvas.plot-canvas')].map((c) => ({ name: c.dataset.plot, ink: window.__px(c, 0, 1, window.__ink) })));
+    const expected = 3 + 2 + (s.safety ? 3 : 0);
+    check(plots.length >= expected, `${s.name}: ${plots.length} plots (expected at least ${expected})`);
+    const blank = plots.filter((p) => p.ink < 40);
+    check(blank.length === 0, `${s.name}: every plot drew its data${blank.length ? `; blank: ${blank.map((p) => p.name).join(', ')}` : ''}`);
+    if (s.firedFrame >= 0) {
+      await page.evaluate((k) => window.TELEOMAP_VIEW.show(k), s.firedFrame);
+      const f = await viewPixels(page);
+      check(f.red > 50, `${s.name}: fired sensors drawn in the 3D view (${f.red} red px at frame ${s.firedFrame})`);
+      if (s.name.startsWith('kite_wall_table')) {
+        await page.screenshot({ path: join(shots, `view3d_${s.name}.png`), clip: await page.locator('#view3d').boundingBox() });
+      }
+    }
+    if (['wrist_wrestling_table', 'lucky_cat_table', 'kite_free_table', 'kite_wall_table', 'bare_minimum'].includes(s.name)) {
+      await page.screenshot({ path: join(shots, `report_${s.name}.png`), fullPage: true });
+    }
+  }
+  // Scrub and play on the first scenario.
+  await page.evaluate(() => window.TELEOMAP_PICK(0));
+  await page.locator('#scrub').fill('60');
+  const clock = await page.locator('#clock').textContent();
+  check(/t = 1\.20 s/.test(clock), `scrubbing to frame 60 moves the clock (${clock})`);
+  await page.locator('#play').click();
+  await page.waitForTimeout(700);
+  const after = Number(await page.locator('#scrub').inputValue());
+  check(after > 60, `play advances the animation (frame 60 -> ${after})`);
+  await page.locator('#play').click();
+  // Selecting by the drop-down works too.
+  const last = scenarios.length - 1;
+  await page.selectOption('#scenario-select', String(last));
+  const title = await page.locator('#scenario h2').first().textContent();
+  check(title === scenarios[last].name, `scenario selector shows ${scenarios[last].name} (${title})`);
+  check(errors.length === 0, `no console or page errors on the full report${errors.length ? `:\n  ${errors.join('\n  ')}` : ''}`);
+  await page.close();
+}
+
+// ---- 3. an interrupted run, and a folder without data.js
+{
+  const { page, errors } = await openPage(incompleteUrl);
+  const banner = await page.locator('#incomplete-banner').count();
+  check(banner === 1 && await page.locator('#incomplete-banner').isVisible(), 'complete: false shows the INCOMPLETE banner');
+  await page.screenshot({ path: join(shots, 'report_incomplete.png') });
+  check(errors.length === 0, `no console or page errors on the incomplete report${errors.length ? `:\n  ${errors.join('\n  ')}` : ''}`);
+  await page.close();
+}
+{
+  const { page, errors } = await openPage(emptyUrl, ['data.js', 'ERR_FILE_NOT_FOUND']);
+  const text = await page.locator('.banner.error').textContent();
+  check(/data\.js is missing/.test(text || ''), 'a folder without data.js says so');
+  check(errors.length === 0, `no other errors without data.js${errors.length ? `:\n  ${errors.join('\n  ')}` : ''}`);
+  await page.close();
+}
+await browser.close();
+finish();
