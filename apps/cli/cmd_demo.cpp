@@ -1,32 +1,43 @@
-// teleomap demo: the README's main job on built-in defaults.
+// teleomap demo: the README's main job on built-in defaults: every shipped scenario, a summary
+// table, one report folder.
 #include <fmt/core.h>
 
-#include "cli_util.hpp"
+#include <chrono>
+#include <memory>
+
 #include "commands.hpp"
-#include "teleomap/human/human_arm.hpp"
-#include "teleomap/kinematics/urdf_loader.hpp"
+#include "sim_summary.hpp"
+#include "teleomap/sim/report_writer.hpp"
+#include "teleomap/sim/scenario.hpp"
 
 namespace teleomap::cli {
 
-void registerDemoCommand(CLI::App& app, Runner& runner) {
-  CLI::App* sub = app.add_subcommand(
-      "demo", "Run the built-in demonstration (for now: the forward kinematics of both built-in "
-              "arms at the start pose of the paper's wrist-wrestling motion).");
-  sub->callback([&runner] {
-    runner = [] {
-      const kinematics::Model human = human::loadHumanArm();
-      Eigen::VectorXd qh = Eigen::VectorXd::Zero(human.nq());
-      qh[3] = M_PI / 2;  // elbow bent 90 deg, forearm up: the start of the wrist-wrestling motion
-      fmt::print("Human right arm (stature {:.2f} m), wrist-wrestling start pose:\n",
-                 human::kDefaultStature);
-      printChainFrames(human, kinematics::resolveRobot("human_right_arm").string(), qh, false);
+namespace {
+struct DemoOptions {
+  std::string out = "teleomap-report";
+};
+}  // namespace
 
-      const auto slave_path = kinematics::resolveRobot("lingxi5");
-      const kinematics::Model slave = kinematics::loadUrdfModel(slave_path);
-      Eigen::VectorXd qs = Eigen::VectorXd::Zero(slave.nq());
-      qs[2] = M_PI / 2;  // elbow bent 90 deg
-      fmt::print("\nSlave arm, elbow bent 90 deg:\n");
-      printChainFrames(slave, slave_path.string(), qs, false);
+void registerDemoCommand(CLI::App& app, Runner& runner) {
+  auto opt = std::make_shared<DemoOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "demo", "Run every shipped scenario (the paper's Figs. 6-8 with the table and the baseline, "
+              "and the CMU recordings), print a summary table and write one report folder.");
+  sub->add_option("--out", opt->out, "Report folder")->capture_default_str();
+  sub->callback([opt, &runner] {
+    runner = [opt] {
+      const auto start = std::chrono::steady_clock::now();
+      std::vector<sim::SimResult> results;
+      for (const auto& name : sim::builtinScenarioNames()) {
+        results.push_back(sim::runScenario(sim::loadScenario(name)));
+      }
+      sim::ReportOptions ro;
+      ro.title = "teleomap demo: the paper's demonstrations, table vs baseline";
+      sim::writeReport(results, opt->out, ro);
+      printSimSummary(results);
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      fmt::print("{} scenarios in {:.1f} s; report: {}/index.html (opens offline)\n", results.size(),
+                 secs, opt->out);
       return 0;
     };
   });

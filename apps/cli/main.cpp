@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   teleomap::cli::Runner runner;
   teleomap::cli::registerDemoCommand(app, runner);
   teleomap::cli::registerFkCommand(app, runner);
+  teleomap::cli::registerSimCommand(app, runner);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,44 @@
+// teleomap sim SCENARIO [--out DIR]
+#include <fmt/core.h>
+
+#include <memory>
+
+#include "commands.hpp"
+#include "sim_summary.hpp"
+#include "teleomap/sim/report_writer.hpp"
+#include "teleomap/sim/scenario.hpp"
+
+namespace teleomap::cli {
+
+namespace {
+struct SimOptions {
+  std::string scenario;
+  std::string out;
+};
+}  // namespace
+
+void registerSimCommand(CLI::App& app, Runner& runner) {
+  auto opt = std::make_shared<SimOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "sim", "Run a scenario (motion -> mapping -> safety) and write per-cycle CSV, alarms (JSON "
+             "lines), metrics (JSON) and an offline HTML report.");
+  sub->add_option("SCENARIO", opt->scenario, "Scenario YAML file or built-in scenario name")->required();
+  sub->add_option("--out", opt->out, "Output folder (default: sim-<scenario name>)");
+  sub->callback([opt, &runner] {
+    runner = [opt] {
+      const sim::Scenario scenario = sim::loadScenario(opt->scenario);
+      const std::string out = opt->out.empty() ? "sim-" + scenario.name : opt->out;
+      std::vector<sim::SimResult> results;
+      results.push_back(sim::runScenario(scenario));
+      sim::ReportOptions ro;
+      ro.title = "teleomap sim: " + scenario.name;
+      sim::writeReport(results, out, ro);
+      printSimSummary(results);
+      fmt::print("wrote {0}/index.html and {0}/runs/{1}/ (cycles.csv, alarms.jsonl, metrics.json)\n",
+                 out, scenario.name);
+      return 0;
+    };
+  });
+}
+
+}  // namespace teleomap::cli

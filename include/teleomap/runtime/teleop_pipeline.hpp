@@ -1,0 +1,74 @@
+#pragma once
+// The teleoperation pipeline of one control cycle, shared by `teleomap sim` and `teleomap serve`
+// so that both produce the same commands from the same master angles: mapping (the joint-group
+// table, or the Cartesian forward-inverse baseline for comparison), then the safety layer.
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "teleomap/kinematics/data.hpp"
+#include "teleomap/kinematics/model.hpp"
+#include "teleomap/mapping/cartesian_baseline.hpp"
+#include "teleomap/mapping/joint_group_mapper.hpp"
+#include "teleomap/runtime/pipeline.hpp"
+
+namespace teleomap::runtime {
+
+enum class MappingKind { Table, Baseline };
+
+struct TeleopConfig {
+  std::string robot = "lingxi5";      // slave URDF or built-in name
+  MappingKind mapping = MappingKind::Table;
+  std::string table;                  // table file or name; empty = <robot>_table1
+  std::string habitual;               // habitual workspace; empty = <robot>_habitual if present
+  double stature = 1.70;              // [m] operator
+  mapping::MapperOptions mapper;
+  mapping::BaselineOptions baseline;
+};
+
+class TeleopPipeline : public CyclePipeline {
+ public:
+  /// Loads and validates everything (throws InputError naming the file/key).
+  explicit TeleopPipeline(const TeleopConfig& config);
+  ~TeleopPipeline() override;
+
+  int slaveDof() const override { return slave_.nq(); }
+  const Eigen::VectorXd& slaveLower() const override { return lower_; }
+  const Eigen::VectorXd& slaveUpper() const override { return upper_; }
+  void engage(const Eigen::VectorXd& q_slave) override;
+  void setClutch(bool on) override;
+  PipelineStatus step(const human::ArmAngles& q_human, double t, double dt,
+                      Eigen::Ref<Eigen::VectorXd> q_command) noexcept override;
+
+  // What the last step() saw and did, for logs and reports.
+  const kinematics::Model& master() const { return master_; }
+  const kinematics::Model& slave() const { return slave_; }
+  const Eigen::VectorXd& target() const { return target_; }   // [rad] mapped target (before safety)
+  const kinematics::Data& masterData() const { return master_data_; }  // FK at the last input
+  const kinematics::Data& slaveData() const { return slave_data_; }    // FK at the last command
+  const Eigen::Vector3d& handPoint() const;   // [m] palm centre, shoulder frame
+  const Eigen::Vector3d& endEffector() const; // [m] slave tool point, base frame
+  /// Chain points drawn in reports: indices into the master/slave link lists.
+  const std::vector<int>& masterDrawLinks() const { return master_draw_; }
+  MappingKind mappingKind() const { return kind_; }
+  long ikFailures() const;
+  const std::string& tableSource() const { return table_source_; }
+
+ private:
+  MappingKind kind_;
+  kinematics::Model master_;
+  kinematics::Model slave_;
+  kinematics::Data master_data_;
+  kinematics::Data slave_data_;
+  std::optional<mapping::JointGroupMapper> mapper_;
+  std::optional<mapping::CartesianBaseline> baseline_;
+  Eigen::VectorXd lower_, upper_, target_, human_vec_;
+  std::vector<int> master_draw_;
+  int palm_link_ = -1, tool_link_ = -1;
+  bool clutched_ = false;
+  std::string table_source_;
+};
+
+}  // namespace teleomap::runtime

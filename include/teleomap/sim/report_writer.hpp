@@ -1,0 +1,22 @@
+#pragma once
+// The offline HTML report: the page built from report/ (data/report/*) plus data.js with every
+// scenario's run (docs/report-format.md). Written into a temporary folder and renamed into place,
+// so a run never leaves a half-written report presented as complete.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "teleomap/sim/sim_runner.hpp"
+
+namespace teleomap::sim {
+
+struct ReportOptions {
+  std::string title = "teleomap report";
+  int max_frames = 1500;  // per scenario; longer runs are subsampled evenly for the page
+};
+
+/// Write the report folder `dir` (replacing an existing one). Throws InputError if it cannot.
+void writeReport(const std::vector<SimResult>& results, const std::filesystem::path& dir,
+                 const ReportOptions& options = {});
+
+}  // namespace teleomap::sim

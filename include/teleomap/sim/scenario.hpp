@@ -1,0 +1,41 @@
+#pragma once
+// A scenario file (YAML) makes the whole pipeline runnable from one file: motion source, slave,
+// mapping, scene, safety settings, control rate, duration. docs/scenarios.md lists every key.
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "teleomap/human/motion_source.hpp"
+#include "teleomap/runtime/teleop_pipeline.hpp"
+
+namespace teleomap::sim {
+
+struct Scenario {
+  std::string name;                 // default: the file stem
+  std::string description;
+  std::string source;               // the scenario file
+  std::string motion;               // built-in motion name or file (resolved)
+  human::MotionLoadOptions motion_options;
+  runtime::TeleopConfig teleop;     // robot, mapping, table, habitual, stature
+  std::string scene;                // scene file or built-in name; empty = free space
+  std::string safety_yaml;          // the `safety:` block as YAML text (validated by the safety layer)
+  double rate = 100.0;              // [Hz] control rate
+  double duration = 0.0;            // [s] 0 = the motion's length plus `settle`
+  double settle = 0.5;              // [s] simulated after the motion ends
+  bool start_engaged = true;        // true: the slave starts at the mapped pose of the first frame
+  Eigen::VectorXd initial_slave;    // [rad] slave pose before the engage ramp (when not engaged)
+};
+
+/// Read and validate a scenario (a file or a built-in name, data/scenarios/<name>.yaml). Relative
+/// paths inside are relative to the scenario's folder. Throws InputError naming the file and the
+/// key: unknown keys, wrong types, missing files, impossible settings (rate outside [1, 1000] Hz,
+/// negative duration, a mapping that is neither table nor baseline ...).
+Scenario loadScenario(const std::string& name_or_path);
+Scenario loadScenarioFromString(const std::string& yaml, const std::string& source,
+                                const std::filesystem::path& base_dir);
+
+/// The built-in scenario names, sorted.
+std::vector<std::string> builtinScenarioNames();
+
+}  // namespace teleomap::sim

@@ -1,0 +1,61 @@
+#pragma once
+// Runs a scenario through the same per-cycle pipeline as `teleomap serve` (TeleopPipeline),
+// at the scenario's control rate, sampling the motion like the runtime's replay does (the newest
+// frame not later than the cycle time), and records everything a report needs.
+#include <Eigen/Core>
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "teleomap/human/motion_clip.hpp"
+#include "teleomap/runtime/pipeline.hpp"
+#include "teleomap/sim/metrics.hpp"
+#include "teleomap/sim/scenario.hpp"
+
+namespace teleomap::sim {
+
+struct AlarmRecord {
+  double t = 0.0;            // [s]
+  std::string level;         // caution | stop
+  std::string event;         // raise | clear
+  int sensor = -1;
+  std::string link;
+  double distance = 0.0;     // [m]
+  std::string human_place;   // where the operator's wearable buzzes
+};
+
+struct SimMetrics {
+  PathSimilarity similarity;        // hand path vs end-effector path
+  JointSmoothness smoothness;       // of the slave command
+  long ik_failures = 0;             // baseline only
+  TimingStats cycle_time;           // [s] wall time of one pipeline cycle
+  double min_obstacle_distance = -1;  // [m] smallest link-surface-to-obstacle distance; < 0: no scene
+  int alarms = 0;                   // raise events
+  int frames = 0;
+  int clamped_frames = 0;           // master outside its habitual workspace
+};
+
+struct SimResult {
+  Scenario scenario;
+  std::string motion_source;
+  std::vector<double> time;                          // [s]
+  std::vector<human::ArmAngles> human;               // [rad]
+  std::vector<std::array<Eigen::Vector3d, 4>> human_points;  // shoulder, elbow, wrist, palm [m]
+  std::vector<std::vector<Eigen::Vector3d>> slave_points;    // every slave link origin [m]
+  std::vector<Eigen::Vector3d> hand, ee;             // [m]
+  std::vector<Eigen::VectorXd> target, command;      // [rad]
+  std::vector<runtime::PipelineStatus> status;       // alarms span cleared
+  std::vector<std::string> slave_link_names, slave_joint_names;
+  double slave_radius = 0.05;                        // [m] for drawing
+  std::vector<AlarmRecord> alarms;
+  SimMetrics metrics;
+};
+
+/// Run a scenario. Throws InputError for anything its files contain that is unusable.
+SimResult runScenario(const Scenario& scenario);
+
+/// Write `dir`/cycles.csv, alarms.jsonl, metrics.json. Throws InputError if `dir` is unwritable.
+void writeSimOutputs(const SimResult& result, const std::filesystem::path& dir);
+
+}  // namespace teleomap::sim

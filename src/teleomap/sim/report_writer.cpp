@@ -1,0 +1,135 @@
+#include "teleomap/sim/report_writer.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "teleomap/core/data_paths.hpp"
+#include "teleomap/core/error.hpp"
+
+namespace teleomap::sim {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json vecX(const Eigen::VectorXd& v) { return json(std::vector<double>(v.data(), v.data() + v.size())); }
+json nullable(double v) { return v >= 0 ? json(v) : json(); }
+
+json scenarioJson(const SimResult& r, int max_frames) {
+  const std::size_t n = r.time.size();
+  const std::size_t stride = n > static_cast<std::size_t>(max_frames) ? (n + max_frames - 1) / max_frames : 1;
+  json time = json::array(), hf = json::array(), sf = json::array(), hand = json::array(),
+       ee = json::array(), jh = json::array(), jt = json::array(), jc = json::array(),
+       dist = json::array(), status = json::array(), scale = json::array();
+  bool has_safety = !r.scenario.scene.empty();
+  for (std::size_t f = 0; f < n; f += stride) {
+    time.push_back(r.time[f]);
+    json h = json::array();
+    for (const auto& p : r.human_points[f]) h.push_back(vec3(p));
+    hf.push_back(h);
+    json s = json::array();
+    for (const auto& p : r.slave_points[f]) s.push_back(vec3(p));
+    sf.push_back(s);
+    hand.push_back(vec3(r.hand[f]));
+    ee.push_back(vec3(r.ee[f]));
+    jh.push_back(std::vector<double>(r.human[f].data(), r.human[f].data() + 7));
+    jt.push_back(vecX(r.target[f]));
+    jc.push_back(vecX(r.command[f]));
+    dist.push_back(nullable(r.status[f].min_distance));
+    status.push_back(std::string(runtime::toString(r.status[f].safety)));
+  }
+  const SimMetrics& m = r.metrics;
+  json j = {
+      {"name", r.scenario.name},
+      {"description", r.scenario.description},
+      {"mapping", r.scenario.teleop.mapping == runtime::MappingKind::Table ? "table" : "baseline"},
+      {"rate", r.scenario.rate},
+      {"time", time},
+      {"human", {{"points", {"shoulder", "elbow", "wrist", "palm"}}, {"frames", hf}}},
+      {"slave", {{"points", r.slave_link_names}, {"radius", r.slave_radius}, {"frames", sf}}},
+      {"hand_path", hand},
+      {"ee_path", ee},
+      {"joints", {{"human_names", {"q1", "q2", "q3", "q4", "q5", "q6", "q7"}}, {"human", jh},
+                  {"slave_names", r.slave_joint_names}, {"slave_target", jt}, {"slave_command", jc}}},
+      {"scene", json::array()},
+      {"alarms", json::array()},
+      {"metrics", {{"shape_distance", m.similarity.shape_distance},
+                   {"intuitive_distance", m.similarity.intuitive_distance},
+                   {"peak_joint_speed", m.smoothness.peak_speed},
+                   {"ik_failures", m.ik_failures},
+                   {"time_per_frame_us", m.cycle_time.mean * 1e6},
+                   {"min_obstacle_distance", nullable(m.min_obstacle_distance)},
+                   {"alarms", m.alarms}}}};
+  if (has_safety) {
+    j["safety"] = {{"min_distance", dist}, {"status", status}, {"scale", scale}};
+  }
+  for (const auto& a : r.alarms) {
+    j["alarms"].push_back({{"t", a.t}, {"level", a.level}, {"event", a.event}, {"sensor", a.sensor},
+                           {"link", a.link}, {"distance", a.distance}, {"human_place", a.human_place}});
+  }
+  return j;
+}
+
+std::string isoNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+}  // namespace
+
+json summaryJson(const std::vector<SimResult>& results);
+
+json summaryJson(const std::vector<SimResult>& results) {
+  json rows = json::array();
+  for (const auto& r : results) {
+    const SimMetrics& m = r.metrics;
+    rows.push_back({r.scenario.name,
+                    r.scenario.teleop.mapping == runtime::MappingKind::Table ? "table" : "baseline",
+                    m.similarity.shape_distance, m.similarity.intuitive_distance,
+                    nullable(m.min_obstacle_distance), m.alarms, m.ik_failures, m.cycle_time.mean * 1e6});
+  }
+  return {{"columns", {"scenario", "mapping", "shape distance", "intuitive distance",
+                       "min obstacle distance [m]", "alarms", "IK failures", "time per frame [us]"}},
+          {"rows", rows}};
+}
+
+void writeReport(const std::vector<SimResult>& results, const fs::path& dir, const ReportOptions& options) {
+  const fs::path assets = dataDir() / "report";
+  std::error_code ec;
+  if (!fs::is_regular_file(assets / "index.html", ec)) {
+    throw InputError((assets / "index.html").string() + ": the report page is missing from the data folder");
+  }
+  const fs::path target = fs::absolute(dir);
+  const fs::path tmp = target.parent_path() / (target.filename().string() + ".partial");
+  fs::remove_all(tmp, ec);
+  if (!fs::create_directories(tmp, ec) && ec) {
+    throw InputError(tmp.string() + ": cannot create the report folder: " + ec.message());
+  }
+  for (const auto& entry : fs::directory_iterator(assets)) {
+    if (entry.is_regular_file()) fs::copy_file(entry.path(), tmp / entry.path().filename(), fs::copy_options::overwrite_existing);
+  }
+  json doc = {{"title", options.title}, {"generated", isoNow()}, {"complete", true},
+              {"summary", summaryJson(results)}, {"scenarios", json::array()}};
+  for (const auto& r : results) doc["scenarios"].push_back(scenarioJson(r, options.max_frames));
+  {
+    std::ofstream out(tmp / "data.js");
+    if (!out) throw InputError((tmp / "data.js").string() + ": cannot write");
+    out << "window.TELEOMAP_REPORT = " << doc.dump() << ";\n";
+    if (!out.flush()) throw InputError((tmp / "data.js").string() + ": write failed");
+  }
+  for (const auto& r : results) writeSimOutputs(r, tmp / "runs" / r.scenario.name);
+  // Swap into place only now that everything is written.
+  const fs::path old = target.parent_path() / (target.filename().string() + ".old");
+  fs::remove_all(old, ec);
+  if (fs::exists(target, ec)) fs::rename(target, old);
+  fs::rename(tmp, target);
+  fs::remove_all(old, ec);
+}
+
+}  // namespace teleomap::sim

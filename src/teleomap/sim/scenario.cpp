@@ -1,0 +1,192 @@
+#include "teleomap/sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "teleomap/core/data_paths.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+
+namespace teleomap::sim {
+
+namespace {
+
+struct Ctx {
+  std::string source;
+  std::filesystem::path base;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(source + ": " + key + ": " + what);
+  }
+};
+
+void checkKeys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& where,
+               const Ctx& ctx) {
+  if (!node.IsMap()) ctx.fail(where.empty() ? "(top level)" : where, "expected a mapping of keys");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (allowed.count(key) == 0) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      ctx.fail((where.empty() ? "" : where + ".") + key, "unknown key (known: " + list + ")");
+    }
+  }
+}
+
+template <typename T>
+T get(const YAML::Node& node, const std::string& key, const T& fallback, const Ctx& ctx) {
+  const YAML::Node v = node[key];
+  if (!v) return fallback;
+  try {
+    return v.as<T>();
+  } catch (const YAML::Exception&) {
+    ctx.fail(key, "has the wrong type");
+  }
+}
+
+double getNumber(const YAML::Node& node, const std::string& key, double fallback, const Ctx& ctx) {
+  const double v = get<double>(node, key, fallback, ctx);
+  if (!std::isfinite(v)) ctx.fail(key, "must be a finite number");
+  return v;
+}
+
+// A file named in the scenario: relative to the scenario's folder; otherwise a built-in name.
+std::string resolveRelative(const std::string& value, const Ctx& ctx) {
+  const std::filesystem::path p(value);
+  if (p.is_relative() && (p.has_parent_path() || p.has_extension())) {
+    const auto candidate = ctx.base / p;
+    std::error_code ec;
+    if (std::filesystem::exists(candidate, ec)) return candidate.string();
+  }
+  return value;
+}
+
+}  // namespace
+
+Scenario loadScenarioFromString(const std::string& yaml, const std::string& source,
+                                const std::filesystem::path& base_dir) {
+  const Ctx ctx{source, base_dir};
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError(source + ": empty scenario");
+  checkKeys(root,
+            {"name", "description", "motion", "motion_options", "robot", "mapping", "table",
+             "habitual", "stature", "scene", "safety", "rate", "duration", "settle", "start",
+             "initial_slave"},
+            "", ctx);
+  Scenario s;
+  s.source = source;
+  s.name = get<std::string>(root, "name", std::filesystem::path(source).stem().string(), ctx);
+  s.description = get<std::string>(root, "description", "", ctx);
+  if (!root["motion"]) ctx.fail("motion", "missing (a built-in motion name or a BVH/FBX/CSV file)");
+  s.motion = resolveRelative(get<std::string>(root, "motion", "", ctx), ctx);
+  {
+    std::error_code ec;
+    const auto names = human::builtinMotionNames();
+    if (!std::filesystem::is_regular_file(s.motion, ec) &&
+        std::find(names.begin(), names.end(), s.motion) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      ctx.fail("motion", "'" + s.motion + "' is neither a file nor a built-in motion (" + list + ")");
+    }
+  }
+
+  if (const YAML::Node mo = root["motion_options"]) {
+    checkKeys(mo, {"frame_rate", "left_arm", "joint_names", "degrees"}, "motion_options", ctx);
+    s.motion_options.frame_rate_override = getNumber(mo, "frame_rate", 0.0, ctx);
+    if (s.motion_options.frame_rate_override < 0) ctx.fail("motion_options.frame_rate", "must be positive");
+    s.motion_options.left_arm = get<bool>(mo, "left_arm", false, ctx);
+    s.motion_options.degrees = get<bool>(mo, "degrees", false, ctx);
+    if (const YAML::Node jn = mo["joint_names"]) {
+      if (!jn.IsSequence() || jn.size() != 4) {
+        ctx.fail("motion_options.joint_names", "four names: shoulder, upper arm, forearm, hand");
+      }
+      for (std::size_t i = 0; i < 4; ++i) s.motion_options.joint_names[i] = jn[i].as<std::string>();
+    }
+  }
+
+  s.teleop.robot = resolveRelative(get<std::string>(root, "robot", "lingxi5", ctx), ctx);
+  try {
+    kinematics::resolveRobot(s.teleop.robot);
+  } catch (const InputError& e) {
+    ctx.fail("robot", e.what());
+  }
+  const std::string mapping = get<std::string>(root, "mapping", "table", ctx);
+  if (mapping == "table") {
+    s.teleop.mapping = runtime::MappingKind::Table;
+  } else if (mapping == "baseline") {
+    s.teleop.mapping = runtime::MappingKind::Baseline;
+  } else {
+    ctx.fail("mapping", "'" + mapping + "' is neither 'table' nor 'baseline' (name a table with `table:`)");
+  }
+  s.teleop.table = resolveRelative(get<std::string>(root, "table", "", ctx), ctx);
+  s.teleop.habitual = resolveRelative(get<std::string>(root, "habitual", "", ctx), ctx);
+  s.teleop.stature = getNumber(root, "stature", 1.70, ctx);
+  if (s.teleop.stature < 1.0 || s.teleop.stature > 2.5) ctx.fail("stature", "must be in [1.0, 2.5] m");
+  s.motion_options.stature = s.teleop.stature;
+
+  s.scene = resolveRelative(get<std::string>(root, "scene", "", ctx), ctx);
+  auto mustResolve = [&](const std::string& value, const char* key, const char* category) {
+    if (value.empty()) return;
+    try {
+      resolveDataFile(value, category, {".yaml", ".yml"});
+    } catch (const InputError& e) {
+      ctx.fail(key, e.what());
+    }
+  };
+  mustResolve(s.teleop.table, "table", "tables");
+  mustResolve(s.teleop.habitual, "habitual", "tables");
+  mustResolve(s.scene, "scene", "scenes");
+  if (const YAML::Node safety = root["safety"]) {
+    YAML::Emitter out;
+    out << safety;
+    s.safety_yaml = out.c_str();
+  }
+  s.rate = getNumber(root, "rate", 100.0, ctx);
+  if (s.rate < 1.0 || s.rate > 1000.0) ctx.fail("rate", "must be in [1, 1000] Hz");
+  s.duration = getNumber(root, "duration", 0.0, ctx);
+  if (s.duration < 0.0 || s.duration > 3600.0) ctx.fail("duration", "must be in [0, 3600] s (0 = the motion's length)");
+  s.settle = getNumber(root, "settle", 0.5, ctx);
+  if (s.settle < 0.0 || s.settle > 60.0) ctx.fail("settle", "must be in [0, 60] s");
+  const std::string start = get<std::string>(root, "start", "engaged", ctx);
+  if (start == "engaged") {
+    s.start_engaged = true;
+  } else if (start == "ramp") {
+    s.start_engaged = false;
+  } else {
+    ctx.fail("start", "'engaged' (slave starts at the mapped pose) or 'ramp' (engage ramp from initial_slave)");
+  }
+  if (const YAML::Node init = root["initial_slave"]) {
+    if (!init.IsSequence()) ctx.fail("initial_slave", "a list of joint angles [rad]");
+    s.initial_slave.resize(static_cast<Eigen::Index>(init.size()));
+    for (std::size_t i = 0; i < init.size(); ++i) {
+      try {
+        s.initial_slave[static_cast<Eigen::Index>(i)] = init[i].as<double>();
+      } catch (const YAML::Exception&) {
+        ctx.fail("initial_slave[" + std::to_string(i) + "]", "not a number");
+      }
+    }
+  }
+  return s;
+}
+
+Scenario loadScenario(const std::string& name_or_path) {
+  const auto path = resolveDataFile(name_or_path, "scenarios", {".yaml", ".yml"});
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open scenario");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return loadScenarioFromString(ss.str(), path.string(), path.parent_path());
+}
+
+std::vector<std::string> builtinScenarioNames() { return builtinNames("scenarios", {".yaml"}); }
+
+}  // namespace teleomap::sim

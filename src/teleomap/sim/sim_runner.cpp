@@ -1,0 +1,154 @@
+#include "teleomap/sim/sim_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/motion_source.hpp"
+#include "teleomap/runtime/teleop_pipeline.hpp"
+
+namespace teleomap::sim {
+
+namespace {
+
+std::vector<double> toVector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+}  // namespace
+
+SimResult runScenario(const Scenario& scenario) {
+  SimResult r;
+  r.scenario = scenario;
+  const human::MotionClip clip = human::loadMotion(scenario.motion, scenario.motion_options);
+  r.motion_source = clip.source;
+  runtime::TeleopPipeline pipeline(scenario.teleop);
+  const kinematics::Model& slave = pipeline.slave();
+  for (const auto& l : slave.links()) r.slave_link_names.push_back(l.name);
+  for (int k = 0; k < slave.nq(); ++k) r.slave_joint_names.push_back(slave.coordinateName(k));
+  for (const auto& l : slave.links()) {
+    if (l.geometry.present) {
+      r.slave_radius = l.geometry.radius;
+      break;
+    }
+  }
+
+  const double dt = 1.0 / scenario.rate;
+  Eigen::VectorXd command = Eigen::VectorXd::Zero(slave.nq());
+  if (scenario.initial_slave.size() > 0) {
+    if (scenario.initial_slave.size() != slave.nq()) {
+      throw InputError(scenario.source + ": initial_slave: " + std::to_string(scenario.initial_slave.size()) +
+                       " values, the robot has " + std::to_string(slave.nq()) + " joints");
+    }
+    command = scenario.initial_slave;
+  }
+  command = command.cwiseMax(pipeline.slaveLower()).cwiseMin(pipeline.slaveUpper());
+  pipeline.engage(command);
+  if (scenario.start_engaged) {
+    // Pre-roll on the first frame until the engage ramp is done: the recording starts with the
+    // slave already at the mapped pose, as after pressing "engage" before the motion.
+    for (int i = 0; i < static_cast<int>(120.0 / dt); ++i) {
+      const runtime::PipelineStatus st = pipeline.step(clip.q.front(), 0.0, dt, command);
+      if (!st.engaging && i > 0) break;
+    }
+  }
+
+  const double end = scenario.duration > 0 ? scenario.duration : clip.duration() + scenario.settle;
+  const auto frames = static_cast<std::size_t>(std::floor(end / dt + 1e-9)) + 1;
+  std::vector<double> cycle_seconds;
+  cycle_seconds.reserve(frames);
+  std::size_t index = 0;
+  for (std::size_t f = 0; f < frames; ++f) {
+    const double t = static_cast<double>(f) * dt;
+    while (index + 1 < clip.size() && clip.time[index + 1] <= t + 1e-12) ++index;
+    const auto t0 = std::chrono::steady_clock::now();
+    runtime::PipelineStatus st = pipeline.step(clip.q[index], t, dt, command);
+    cycle_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    for (const runtime::AlarmNotice& a : st.alarms) {
+      r.alarms.push_back({a.t, std::string(runtime::toString(a.level)), a.raised ? "raise" : "clear",
+                          a.sensor, a.link, a.distance, a.human_place});
+      if (a.raised) ++r.metrics.alarms;
+    }
+    st.alarms = {};
+    r.time.push_back(t);
+    r.human.push_back(clip.q[index]);
+    const auto& md = pipeline.masterData();
+    std::array<Eigen::Vector3d, 4> hp;
+    for (int k = 0; k < 4; ++k) hp[static_cast<size_t>(k)] = md.link_pose[static_cast<size_t>(pipeline.masterDrawLinks()[static_cast<size_t>(k)])].p;
+    r.human_points.push_back(hp);
+    std::vector<Eigen::Vector3d> sp;
+    for (const auto& pose : pipeline.slaveData().link_pose) sp.push_back(pose.p);
+    r.slave_points.push_back(std::move(sp));
+    r.hand.push_back(pipeline.handPoint());
+    r.ee.push_back(pipeline.endEffector());
+    r.target.push_back(pipeline.target());
+    r.command.push_back(command);
+    r.status.push_back(st);
+    if (st.clamped) ++r.metrics.clamped_frames;
+  }
+  r.metrics.frames = static_cast<int>(frames);
+  r.metrics.similarity = pathSimilarity(r.hand, r.ee);
+  r.metrics.smoothness = jointSmoothness(r.command, r.time);
+  r.metrics.ik_failures = pipeline.ikFailures();
+  r.metrics.cycle_time = timingStats(cycle_seconds);
+  return r;
+}
+
+void writeSimOutputs(const SimResult& r, const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  std::ofstream csv(dir / "cycles.csv");
+  if (!csv) throw InputError((dir / "cycles.csv").string() + ": cannot write");
+  csv << "# teleomap sim " << r.scenario.name << "; angles [rad], positions [m], time [s]\n";
+  csv << "t";
+  for (int k = 1; k <= 7; ++k) csv << ",qh" << k;
+  csv << ",hand_x,hand_y,hand_z";
+  for (const auto& n : r.slave_joint_names) csv << ",target_" << n;
+  for (const auto& n : r.slave_joint_names) csv << ",cmd_" << n;
+  csv << ",ee_x,ee_y,ee_z,safety,min_distance,engaging,clamped,limited\n";
+  csv.precision(10);
+  for (std::size_t f = 0; f < r.time.size(); ++f) {
+    csv << r.time[f];
+    for (int k = 0; k < 7; ++k) csv << ',' << r.human[f][k];
+    for (int k = 0; k < 3; ++k) csv << ',' << r.hand[f][k];
+    for (Eigen::Index k = 0; k < r.target[f].size(); ++k) csv << ',' << r.target[f][k];
+    for (Eigen::Index k = 0; k < r.command[f].size(); ++k) csv << ',' << r.command[f][k];
+    for (int k = 0; k < 3; ++k) csv << ',' << r.ee[f][k];
+    const auto& st = r.status[f];
+    csv << ',' << runtime::toString(st.safety) << ',';
+    if (st.min_distance >= 0) csv << st.min_distance;
+    csv << ',' << st.engaging << ',' << st.clamped << ',' << st.limited << '\n';
+  }
+  std::ofstream alarms(dir / "alarms.jsonl");
+  for (const auto& a : r.alarms) {
+    alarms << nlohmann::json{{"t", a.t}, {"level", a.level}, {"event", a.event}, {"sensor", a.sensor},
+                             {"link", a.link}, {"distance", a.distance}, {"human_place", a.human_place}}
+                  .dump()
+           << '\n';
+  }
+  const SimMetrics& m = r.metrics;
+  nlohmann::json j = {
+      {"scenario", r.scenario.name},
+      {"motion", r.motion_source},
+      {"mapping", r.scenario.teleop.mapping == runtime::MappingKind::Table ? "table" : "baseline"},
+      {"rate_hz", r.scenario.rate},
+      {"frames", m.frames},
+      {"shape_distance", m.similarity.shape_distance},
+      {"intuitive_distance", m.similarity.intuitive_distance},
+      {"similarity_valid", m.similarity.valid},
+      {"hand_rms_size_m", m.similarity.hand_rms_size},
+      {"robot_rms_size_m", m.similarity.robot_rms_size},
+      {"peak_joint_speed_rad_s", m.smoothness.peak_speed},
+      {"peak_joint_jerk_rad_s3", m.smoothness.peak_jerk},
+      {"rms_joint_jerk_rad_s3", m.smoothness.rms_jerk},
+      {"ik_failures", m.ik_failures},
+      {"time_per_frame_us", {{"mean", m.cycle_time.mean * 1e6}, {"p50", m.cycle_time.p50 * 1e6},
+                             {"p99", m.cycle_time.p99 * 1e6}, {"max", m.cycle_time.max * 1e6}}},
+      {"min_obstacle_distance_m", m.min_obstacle_distance >= 0 ? nlohmann::json(m.min_obstacle_distance) : nlohmann::json()},
+      {"alarms", m.alarms},
+      {"clamped_frames", m.clamped_frames}};
+  std::ofstream(dir / "metrics.json") << j.dump(2) << '\n';
+  (void)toVector;
+}
+
+}  // namespace teleomap::sim
