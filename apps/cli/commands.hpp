@@ -12,5 +12,6 @@ using Runner = std::function<int()>;
 void registerFkCommand(CLI::App& app, Runner& runner);
 void registerDemoCommand(CLI::App& app, Runner& runner);
 void registerSimCommand(CLI::App& app, Runner& runner);
+void registerServeCommand(CLI::App& app, Runner& runner);
 
 }  // namespace teleomap::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   teleomap::cli::registerDemoCommand(app, runner);
   teleomap::cli::registerFkCommand(app, runner);
   teleomap::cli::registerSimCommand(app, runner);
+  teleomap::cli::registerServeCommand(app, runner);
 
   try {
     app.parse(argc, argv);

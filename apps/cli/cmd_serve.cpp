@@ -1,0 +1,143 @@
+// teleomap serve [INPUT] --listen --send --rate --watchdog --key --log --duration --speed ...
+#include <fmt/core.h>
+
+#include <atomic>
+#include <csignal>
+#include <memory>
+
+#include "commands.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/motion_source.hpp"
+#include "teleomap/runtime/control_loop.hpp"
+#include "teleomap/runtime/teleop_pipeline.hpp"
+
+namespace teleomap::cli {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void onSignal(int) { g_stop = true; }
+
+struct ServeOptions {
+  std::string input = "udp";
+  std::string listen = "127.0.0.1:47001";
+  std::string send = "127.0.0.1:47002";
+  bool no_send = false;
+  double rate = 500.0;
+  double watchdog = 0.1;
+  std::string key;
+  std::string log;
+  double duration = 0.0;
+  double speed = 1.0;
+  double frame_rate = 0.0;
+  std::string robot = "lingxi5";
+  std::string mapping = "table";
+  std::string table;
+  double stature = 1.70;
+  double margin = 0.35;
+  double max_age = 0.05;
+};
+
+void printSummary(const runtime::ControlLoop& loop, double rate) {
+  const runtime::ServeSummary& s = loop.summary();
+  fmt::print("cycles {} at {:.0f} Hz, overruns {}\n", s.stats.cycles, rate, s.stats.overruns);
+  fmt::print("cycle time [us]  p50 {:.1f}  p99 {:.1f}  max {:.1f}\n", s.stats.compute.percentile(0.5) * 1e6,
+             s.stats.compute.percentile(0.99) * 1e6, s.stats.compute.max() * 1e6);
+  fmt::print("wake jitter [us] p50 {:.1f}  p99 {:.1f}  max {:.1f}\n", s.stats.jitter.percentile(0.5) * 1e6,
+             s.stats.jitter.percentile(0.99) * 1e6, s.stats.jitter.max() * 1e6);
+  fmt::print("input: {} accepted", s.input.accepted());
+  for (std::size_t v = 1; v < runtime::kVerdictCount; ++v) {
+    if (s.input.by_verdict[v] > 0) {
+      fmt::print(", {} {}", s.input.by_verdict[v], runtime::toString(static_cast<runtime::Verdict>(v)));
+    }
+  }
+  fmt::print("\ncommands sent {}, send failures {}, watchdog stops {}, log records dropped {}, "
+             "limit violations {}\n",
+             s.commands_sent, s.send_failures, s.watchdog_stops, s.log_dropped, s.limit_violations);
+}
+
+}  // namespace
+
+void registerServeCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<ServeOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "serve", "Real-time teleoperation: master angles in (UDP, or a replayed recording), mapping and "
+               "safety at a fixed rate, slave commands out (UDP). Protocol: docs/runtime.md.");
+  sub->add_option("INPUT", o->input, "'udp' to listen for datagrams, or a recording / built-in motion to replay")
+      ->capture_default_str();
+  sub->add_option("--listen", o->listen, "Where master datagrams arrive, HOST:PORT")->capture_default_str();
+  sub->add_option("--send", o->send, "Where slave commands go, HOST:PORT")->capture_default_str();
+  sub->add_flag("--no-send", o->no_send, "Send no commands (log only)");
+  sub->add_option("--rate", o->rate, "Control rate [Hz], 1..1000")->capture_default_str();
+  sub->add_option("--watchdog", o->watchdog, "Stop and hold when no valid input for this long [s]")->capture_default_str();
+  sub->add_option("--key", o->key, "Pre-shared key file (64 hex characters): datagrams must be authenticated");
+  sub->add_option("--log", o->log, "CSV log of every cycle");
+  sub->add_option("--duration", o->duration, "Stop after this long [s]; 0 = until Ctrl-C (or the replay ends)")->capture_default_str();
+  sub->add_option("--speed", o->speed, "Replay speed factor")->capture_default_str();
+  sub->add_option("--frame-rate", o->frame_rate, "Override the recording's frame rate [Hz] (replay)");
+  sub->add_option("--robot", o->robot, "Slave URDF or built-in name")->capture_default_str();
+  sub->add_option("--mapping", o->mapping, "table or baseline")->capture_default_str();
+  sub->add_option("--table", o->table, "Mapping table file or name (default: <robot>_table1)");
+  sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str();
+  sub->add_option("--range-margin", o->margin, "Accepted excess over the master joint limits [rad]")->capture_default_str();
+  sub->add_option("--max-age", o->max_age, "Datagrams later than this beyond the fastest are stale [s]")->capture_default_str();
+  sub->callback([o, &runner] {
+    runner = [o] {
+      runtime::TeleopConfig tc;
+      tc.robot = o->robot;
+      if (o->mapping == "table") {
+        tc.mapping = runtime::MappingKind::Table;
+      } else if (o->mapping == "baseline") {
+        tc.mapping = runtime::MappingKind::Baseline;
+      } else {
+        throw InputError("--mapping: '" + o->mapping + "' is neither table nor baseline");
+      }
+      tc.table = o->table;
+      tc.stature = o->stature;
+      runtime::TeleopPipeline pipeline(tc);
+
+      runtime::ServeConfig c;
+      c.rate = o->rate;
+      c.watchdog_timeout = o->watchdog;
+      c.duration = o->duration;
+      c.replay_speed = o->speed;
+      c.log_path = o->log;
+      c.listen = runtime::parseEndpoint(o->listen, "--listen");
+      if (o->no_send) {
+        c.send_to.reset();
+      } else {
+        c.send_to = runtime::parseEndpoint(o->send, "--send");
+      }
+      if (!o->key.empty()) c.key = runtime::loadAuthKey(o->key);
+      const Eigen::VectorXd lo = pipeline.master().lowerLimits(), hi = pipeline.master().upperLimits();
+      c.input_limits.lower.assign(lo.data(), lo.data() + lo.size());
+      c.input_limits.upper.assign(hi.data(), hi.data() + hi.size());
+      c.input_limits.margin = o->margin;
+      c.input_limits.max_age = o->max_age;
+      human::MotionClip clip;
+      if (o->input != "udp") {
+        human::MotionLoadOptions mo;
+        mo.frame_rate_override = o->frame_rate;
+        mo.stature = o->stature;
+        clip = human::loadMotion(o->input, mo);
+        c.replay = &clip;
+      }
+      runtime::ControlLoop loop(c, pipeline);
+      g_stop = false;
+      std::signal(SIGINT, onSignal);
+      std::signal(SIGTERM, onSignal);
+      if (c.replay) {
+        fmt::print("replaying {} ({} frames) at {}x, {} Hz\n", clip.source, clip.size(), o->speed, o->rate);
+      } else {
+        fmt::print("listening on {}:{} at {} Hz{}\n", c.listen.host, loop.listenPort(), o->rate,
+                   c.key ? ", authenticated" : "");
+      }
+      std::fflush(stdout);
+      loop.run(g_stop);
+      printSummary(loop, o->rate);
+      return 0;
+    };
+  });
+}
+
+}  // namespace teleomap::cli
