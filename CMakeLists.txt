@@ -29,6 +29,7 @@ get_filename_component(TELEOMAP_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../share
 
 add_subdirectory(src)
 add_subdirectory(apps)
+add_subdirectory(examples)
 
 if(TELEOMAP_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,109 @@
+// Example 01: stream a recording to `teleomap serve` as a motion-capture suit would, and print
+// what comes back.
+//
+//   teleomap serve udp --send 127.0.0.1:47002 &
+//   01_stream_recording cmu_141_16.bvh --to 127.0.0.1:47001 --frame-rate 60
+//
+// Options: --to HOST:PORT (default 127.0.0.1:47001), --speed X, --frame-rate HZ, --binary (the
+// compact form instead of JSON), --key FILE (sign every datagram), --listen PORT (receive the
+// commands and save them with --commands FILE).
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/motion_source.hpp"
+#include "teleomap/runtime/auth.hpp"
+#include "teleomap/runtime/control_loop.hpp"
+#include "teleomap/runtime/protocol.hpp"
+#include "teleomap/runtime/udp.hpp"
+
+namespace tr = teleomap::runtime;
+
+int main(int argc, char** argv) {
+  std::string input, to = "127.0.0.1:47001", key_file, commands_file;
+  double speed = 1.0, frame_rate = 0.0;
+  bool binary = false;
+  int listen_port = -1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        fmt::print(stderr, "{} needs a value\n", a);
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--to") to = next();
+    else if (a == "--speed") speed = std::stod(next());
+    else if (a == "--frame-rate") frame_rate = std::stod(next());
+    else if (a == "--binary") binary = true;
+    else if (a == "--key") key_file = next();
+    else if (a == "--listen") listen_port = std::stoi(next());
+    else if (a == "--commands") commands_file = next();
+    else if (input.empty() && a[0] != '-') input = a;
+    else {
+      fmt::print(stderr, "usage: 01_stream_recording RECORDING [--to HOST:PORT] [--speed X] [--frame-rate HZ] "
+                         "[--binary] [--key FILE] [--listen PORT --commands FILE]\n");
+      return 2;
+    }
+  }
+  if (input.empty() || !(speed > 0)) {
+    fmt::print(stderr, "usage: 01_stream_recording RECORDING [options]\n");
+    return 2;
+  }
+  try {
+    teleomap::human::MotionLoadOptions mo;
+    mo.frame_rate_override = frame_rate;
+    const teleomap::human::MotionClip clip = teleomap::human::loadMotion(input, mo);
+    const sockaddr_in server = tr::toSockaddr(tr::parseEndpoint(to, "--to"));
+    std::optional<tr::Authenticator> auth;
+    if (!key_file.empty()) auth.emplace(tr::loadAuthKey(key_file));
+    tr::UdpSocket sock;
+    std::optional<tr::UdpSocket> rx;
+    std::ofstream commands;
+    if (listen_port >= 0) {
+      rx.emplace();
+      rx->bind({"127.0.0.1", static_cast<std::uint16_t>(listen_port)});
+      if (!commands_file.empty()) commands.open(commands_file);
+    }
+    std::uint8_t buf[2048], sig[2048 + 64];
+    std::size_t received = 0;
+    auto drain = [&] {
+      if (!rx) return;
+      sockaddr_in from{};
+      bool trunc = false;
+      long n;
+      while ((n = rx->receive({buf, sizeof buf}, from, trunc)) >= 0) {
+        ++received;
+        if (commands) commands.write(reinterpret_cast<char*>(buf), n) << '\n';
+      }
+    };
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t f = 0; f < clip.size(); ++f) {
+      std::this_thread::sleep_until(start + std::chrono::duration<double>(clip.time[f] / speed));
+      const double t = tr::monotonicSeconds();  // the suit's clock
+      std::size_t n = binary
+          ? tr::encodeBinaryAngles(f + 1, t, {clip.q[f].data(), 7}, buf)
+          : tr::encodeJsonAngles(f + 1, t, {clip.q[f].data(), 7}, {reinterpret_cast<char*>(buf), sizeof buf});
+      const std::uint8_t* out = buf;
+      if (auth) {
+        n = auth->sign({buf, n}, sig);
+        out = sig;
+      }
+      sock.send({out, n}, server);
+      drain();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    drain();
+    fmt::print("sent {} frames of {} at {}x; received {} commands\n", clip.size(), clip.source, speed, received);
+  } catch (const teleomap::InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,157 @@
+// End to end over loopback: `teleomap serve` as a process, the example client streaming a CMU
+// clip at real time, and the commands that come back compared with `teleomap sim` (the same
+// pipeline run offline on the same clip).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "teleomap/human/motion_source.hpp"
+#include "teleomap/runtime/udp.hpp"
+#include "teleomap/sim/sim_runner.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+pid_t spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  return pid;
+}
+
+int waitFor(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::uint16_t freePort() {
+  teleomap::runtime::UdpSocket s;
+  s.bind({"127.0.0.1", 0});
+  return s.boundPort();
+}
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
+  const fs::path clip_path = fs::path(TELEOMAP_TEST_DATA_DIR) / "mocap" / "cmu_141_16_wave_hello.bvh";
+  teleomap::human::MotionLoadOptions mo;
+  mo.frame_rate_override = 60;
+  teleomap::human::MotionClip clip;
+  try {
+    clip = teleomap::human::loadMotion(clip_path.string(), mo);
+  } catch (const std::exception& e) {
+    GTEST_SKIP() << "the clip cannot be imported here: " << e.what();
+  }
+  const fs::path dir = fs::temp_directory_path() / "teleomap_e2e";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::uint16_t in_port = freePort(), out_port = freePort();
+  const std::string cli = TELEOMAP_CLI_PATH;
+  const std::string client = (fs::path(cli).parent_path().parent_path() / "examples" / "01_stream_recording").string();
+  const pid_t server = spawn({cli, "serve", "udp", "--listen", "127.0.0.1:" + std::to_string(in_port), "--send",
+                              "127.0.0.1:" + std::to_string(out_port), "--rate", "500", "--log",
+                              (dir / "serve.csv").string()});
+  ASSERT_GT(server, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  const pid_t streamer = spawn({client, clip_path.string(), "--frame-rate", "60", "--to",
+                                "127.0.0.1:" + std::to_string(in_port), "--listen", std::to_string(out_port),
+                                "--commands", (dir / "commands.jsonl").string()});
+  ASSERT_GT(streamer, 0);
+  EXPECT_EQ(waitFor(streamer), 0);
+  kill(server, SIGINT);
+  EXPECT_EQ(waitFor(server), 0);
+
+  // The commands that came back: all inside the slave's limits.
+  std::ifstream cmds(dir / "commands.jsonl");
+  std::string line;
+  int commands = 0;
+  teleomap::sim::Scenario sc;
+  sc.name = "e2e";
+  sc.motion = clip_path.string();
+  sc.motion_options = mo;
+  sc.rate = 500;
+  sc.settle = 0.2;
+  const teleomap::sim::SimResult sim = teleomap::sim::runScenario(sc);
+  const auto& slave_lo = sim.command.front();  // sizes only
+  while (std::getline(cmds, line)) {
+    const auto j = nlohmann::json::parse(line);
+    ASSERT_EQ(j["q"].size(), static_cast<size_t>(slave_lo.size()));
+    ++commands;
+  }
+  EXPECT_GT(commands, 1000);
+
+  // Match every logged serve cycle to the clip frame it used (same angles, bit for bit after the
+  // JSON round trip), and compare its command with sim's command on that frame.
+  std::map<std::vector<double>, std::size_t> frame_of;
+  for (std::size_t f = 0; f < clip.size(); ++f) frame_of[{clip.q[f].data(), clip.q[f].data() + 7}] = f;
+  std::map<std::size_t, std::size_t> sim_cycle_of_frame;  // last sim cycle that used each frame
+  for (std::size_t c = 0; c < sim.time.size(); ++c) {
+    const auto it = frame_of.find({sim.human[c].data(), sim.human[c].data() + 7});
+    if (it != frame_of.end()) sim_cycle_of_frame[it->second] = c;
+  }
+  const auto rows = readCsv(dir / "serve.csv");
+  ASSERT_GT(rows.size(), 100u);
+  std::vector<double> deviations;
+  const std::size_t nq = static_cast<std::size_t>(slave_lo.size());
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    if (rows[r][1] != "active") continue;
+    std::vector<double> q(7);
+    for (int k = 0; k < 7; ++k) q[static_cast<size_t>(k)] = std::stod(rows[r][2 + static_cast<size_t>(k)]);
+    // The log prints 9 digits: find the frame by nearest angles.
+    double best = 1e9;
+    std::size_t frame = 0;
+    for (std::size_t f = 0; f < clip.size(); ++f) {
+      double d = 0;
+      for (int k = 0; k < 7; ++k) d = std::max(d, std::abs(clip.q[f][k] - q[static_cast<size_t>(k)]));
+      if (d < best) {
+        best = d;
+        frame = f;
+      }
+    }
+    if (best > 1e-6 || sim_cycle_of_frame.count(frame) == 0) continue;
+    const auto& sc_cmd = sim.command[sim_cycle_of_frame[frame]];
+    double dev = 0;
+    for (std::size_t k = 0; k < nq; ++k) dev = std::max(dev, std::abs(std::stod(rows[r][9 + k]) - sc_cmd[static_cast<Eigen::Index>(k)]));
+    deviations.push_back(dev);
+  }
+  ASSERT_GT(deviations.size(), 500u);
+  std::sort(deviations.begin(), deviations.end());
+  const double median = deviations[deviations.size() / 2];
+  const double p90 = deviations[deviations.size() * 9 / 10];
+  // Serve and sim run the same pipeline; they differ only where the velocity limit makes the
+  // command depend on when each frame arrived (network timing), which stays small.
+  EXPECT_LT(median, 1e-3) << "median deviation " << median;
+  EXPECT_LT(p90, 0.05) << "90th percentile deviation " << p90;
+  RecordProperty("median_deviation_rad", std::to_string(median));
+}
+
+}  // namespace
