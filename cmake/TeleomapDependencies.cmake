@@ -40,3 +40,5 @@ endif()
 # libsodium (datagram authentication in the runtime) has pkg-config only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+# cpp-httplib (the live viewer) ships a compiled library with pkg-config.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)

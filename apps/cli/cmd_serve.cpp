@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "live_viewer.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/motion_source.hpp"
 #include "teleomap/runtime/control_loop.hpp"
@@ -36,6 +37,7 @@ struct ServeOptions {
   double stature = 1.70;
   double margin = 0.35;
   double max_age = 0.05;
+  int viewer = -1;
 };
 
 void printSummary(const runtime::ControlLoop& loop, double rate) {
@@ -81,6 +83,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str();
   sub->add_option("--range-margin", o->margin, "Accepted excess over the master joint limits [rad]")->capture_default_str();
   sub->add_option("--max-age", o->max_age, "Datagrams later than this beyond the fastest are stale [s]")->capture_default_str();
+  sub->add_option("--viewer", o->viewer, "Serve the live 3D view on http://127.0.0.1:PORT/live.html (0 = any free port)");
   sub->callback([o, &runner] {
     runner = [o] {
       runtime::TeleopConfig tc;
@@ -123,6 +126,11 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
         c.replay = &clip;
       }
       runtime::ControlLoop loop(c, pipeline);
+      std::unique_ptr<viewer::LiveViewer> live;
+      if (o->viewer >= 0) {
+        live = std::make_unique<viewer::LiveViewer>(loop.snapshot(), pipeline.master(), pipeline.slave(), o->viewer);
+        fmt::print("live viewer: http://127.0.0.1:{}/live.html\n", live->port());
+      }
       g_stop = false;
       std::signal(SIGINT, onSignal);
       std::signal(SIGTERM, onSignal);

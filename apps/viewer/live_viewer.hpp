@@ -1,0 +1,31 @@
+#pragma once
+// The live viewer of `teleomap serve --viewer PORT`: a small HTTP server on 127.0.0.1 that serves
+// the report's 3D view (data/report/live.html) and streams the loop's newest state as server-sent
+// events. It reads the loop's seqlock snapshot from its own threads and computes the arm poses
+// there, so the control loop does no extra work for it.
+#include <atomic>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "teleomap/kinematics/model.hpp"
+#include "teleomap/runtime/control_loop.hpp"
+
+namespace teleomap::viewer {
+
+class LiveViewer {
+ public:
+  /// Binds 127.0.0.1:port (0 = any free port) or throws InputError.
+  LiveViewer(const runtime::StateSnapshot& snapshot, kinematics::Model master, kinematics::Model slave,
+             int port, double stream_rate = 25.0);
+  ~LiveViewer();
+  int port() const;
+  /// The state as the page receives it (one JSON object).
+  std::string stateJson();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace teleomap::viewer
