@@ -60,6 +60,20 @@ bool parseAngle(const std::string& raw, double& value) {
     if (ch != ' ' && ch != '\t') t.push_back(ch);
   }
   if (t.empty()) return false;
+  std::string lower = t;
+  for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (lower == ".nan" || lower == "nan") {
+    value = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  if (lower == ".inf" || lower == "+.inf" || lower == "inf") {
+    value = std::numeric_limits<double>::infinity();
+    return true;
+  }
+  if (lower == "-.inf" || lower == "-inf") {
+    value = -std::numeric_limits<double>::infinity();
+    return true;
+  }
   double sign = 1.0;
   if (t[0] == '-' || t[0] == '+') {
     if (t[0] == '-') sign = -1.0;
@@ -114,10 +128,10 @@ double angleOf(const Ctx& ctx, const YAML::Node& n, const std::string& what) {
 }
 
 int jointOf(const Ctx& ctx, const YAML::Node& n, const std::vector<std::string>& names,
-            const std::string& what) {
+            const std::string& what, int row) {
   if (!n || !n.IsScalar()) {
-    throw InputError(fmt::format("{}: {} joint missing (a 1-based number or a joint name)",
-                                 ctx.where(n), what));
+    throw InputError(fmt::format("{}: row {}: {} joint missing (a 1-based number or a joint name)",
+                                 ctx.where(n), row, what));
   }
   const std::string s = n.Scalar();
   std::string known;
@@ -126,14 +140,14 @@ int jointOf(const Ctx& ctx, const YAML::Node& n, const std::vector<std::string>&
   const long idx = std::strtol(s.c_str(), &end, 10);
   if (!s.empty() && end == s.c_str() + s.size()) {
     if (idx < 1 || idx > static_cast<long>(names.size())) {
-      throw InputError(fmt::format("{}: {} joint {} does not exist (the {} model has {}: {})",
-                                   ctx.where(n), what, s, what, names.size(), known));
+      throw InputError(fmt::format("{}: row {}: {} joint {} does not exist (the {} model has {}: {})",
+                                   ctx.where(n), row, what, s, what, names.size(), known));
     }
     return static_cast<int>(idx - 1);
   }
   const auto it = std::find(names.begin(), names.end(), s);
   if (it == names.end()) {
-    throw InputError(fmt::format("{}: unknown {} joint '{}' (known: {})", ctx.where(n), what, s, known));
+    throw InputError(fmt::format("{}: row {}: unknown {} joint '{}' (known: {})", ctx.where(n), row, what, s, known));
   }
   return static_cast<int>(it - names.begin());
 }
@@ -311,8 +325,8 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
         if (!row[key]) throw InputError(fmt::format("{}: missing '{}'", at, key));
         return row[key];
       };
-      r.master = jointOf(ctx, need("master"), t.master_joints, "master");
-      r.slave = jointOf(ctx, need("slave"), t.slave_joints, "slave");
+      r.master = jointOf(ctx, need("master"), t.master_joints, "master", n);
+      r.slave = jointOf(ctx, need("slave"), t.slave_joints, "slave", n);
       r.k = angleOf(ctx, need("k"), fmt::format("row {} k", n));
       r.d = row["d"] ? angleOf(ctx, row["d"], fmt::format("row {} d", n)) : 0.0;
       r.q0 = row["q0"] ? angleOf(ctx, row["q0"], fmt::format("row {} q0", n)) : 0.0;
