@@ -12,6 +12,16 @@
 name: lingxi5_table1
 master_model: human_right_arm
 slave_model: lingxi5
+# The rows are written in the Lingxi's joint zeros, not in lingxi5.urdf's: q^R(urdf) = rows + offset.
+# Table 1's shoulder-roll rows turn the slave's UPPER ARM to where the operator's forearm points
+# (up at q3 = 0: shoulder pitch d = 1 rad; left at q3 = pi/2: base yaw -1 rad), while the
+# operator's elbow is bent 90 deg and mapped with k = 1. That only reproduces the hand path if
+# the Lingxi's elbow angle is pi/2 when its forearm continues the upper arm, i.e. its elbow zero
+# is the forearm at right angles (folded down). Our URDF's elbow zero is the straight arm, hence
+# -pi/2. Measured (docs/mapping.md): wrist wrestling / lucky cat intuitive distance 0.87 -> 0.11,
+# shape distance 0.19 -> 0.08. lingxi5_table1_no_offset.yaml is the same table without it.
+slave_offset:
+  elbow_pitch: -pi/2
 condition:
   elbow_link: elbow_link
   shoulder_link: shoulder

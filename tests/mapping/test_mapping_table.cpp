@@ -50,6 +50,8 @@ Eigen::VectorXd hq(double q1, double q2, double q3, double q4, double q5, double
 TEST(MappingTable, DefaultTableIsThePapersTable1Exactly) {
   const tmap::MappingTable t = tmap::loadMappingTable("lingxi5_table1", slave());
   ASSERT_EQ(t.rows.size(), 11u);
+  EXPECT_EQ(t.slave_offset, (std::vector<double>{0, 0, -M_PI / 2, 0, 0}));
+  EXPECT_EQ(tmap::loadMappingTable("lingxi5_table1_no_offset", slave()).rows.size(), 11u);
   struct R { int j, i; double k, d, q0; tmap::Condition c; double lo, hi; };
   const double p4 = M_PI / 4, p2 = M_PI / 2;
   const tmap::Condition N = tmap::Condition::None, A = tmap::Condition::ElbowAboveShoulder,
@@ -90,28 +92,33 @@ TEST(MappingTable, DefaultTableIsThePapersTable1Exactly) {
 TEST(MappingTable, EquationOneAtChosenPoses) {
   const tmap::JointGroupMapper m(tmap::loadMappingTable("lingxi5_table1", slave()), human(), slave());
   Eigen::VectorXd out(5);
+  const double off = -M_PI / 2;  // the table's slave_offset on the elbow (Lingxi elbow zero)
   // First shoulder-roll segment, elbow above the shoulder.
   Eigen::VectorXd q = hq(0.3, 0.2, 0.5, 1.0, 0.4, 0.1, 0.2);
   m.evaluate(q, true, out);
   EXPECT_DOUBLE_EQ(out[0], 0.2 * 1 + (-0.9) * 0.5 + 0.127 * 0.2);
   EXPECT_DOUBLE_EQ(out[1], 0.3 + (-0.374 * 0.5 + 1));
-  EXPECT_DOUBLE_EQ(out[2], 1.0);
+  EXPECT_DOUBLE_EQ(out[2], 1.0 + off);
   EXPECT_DOUBLE_EQ(out[3], 2 * 0.1);
   EXPECT_DOUBLE_EQ(out[4], 0.4);
   // Elbow below: q1 drives the slave elbow with k = -2 instead of the shoulder.
   m.evaluate(q, false, out);
   EXPECT_DOUBLE_EQ(out[1], -0.374 * 0.5 + 1);
-  EXPECT_DOUBLE_EQ(out[2], 1.0 - 2 * 0.3);
+  EXPECT_DOUBLE_EQ(out[2], 1.0 - 2 * 0.3 + off);
   // Second segment.
   q = hq(-0.4, -0.1, 1.2, 0.5, -0.3, -0.2, -0.1);
   m.evaluate(q, false, out);
   EXPECT_DOUBLE_EQ(out[0], -0.1 + (-0.374 * (1.2 - 0.785) - 0.707) + 0.127 * -0.1);
   EXPECT_DOUBLE_EQ(out[1], -0.9 * (1.2 - 0.785) + 0.707);
-  EXPECT_DOUBLE_EQ(out[2], 0.5 - 2 * -0.4);
+  EXPECT_DOUBLE_EQ(out[2], 0.5 - 2 * -0.4 + off);
   EXPECT_DOUBLE_EQ(out[3], -0.4);
   EXPECT_DOUBLE_EQ(out[4], -0.3);
   // Zero pose: d = 1 on the slave shoulder.
   m.evaluate(Eigen::VectorXd::Zero(7), true, out);
+  EXPECT_EQ(out, (Eigen::VectorXd(5) << 0, 1, off, 0, 0).finished());
+  // The same rows without the offset: Table 1 applied literally.
+  const tmap::JointGroupMapper lit(tmap::loadMappingTable("lingxi5_table1_no_offset", slave()), human(), slave());
+  lit.evaluate(Eigen::VectorXd::Zero(7), true, out);
   EXPECT_EQ(out, (Eigen::VectorXd(5) << 0, 1, 0, 0, 0).finished());
 }
 
@@ -149,6 +156,8 @@ TEST(MappingTable, ValidationNamesFileAndRow) {
   EXPECT_NE(msg.find("missing 'k'"), std::string::npos) << msg;
   msg = expectInputError("  - {master: 1, slave: 1, k: 1, condition: elbow_sideways}\n");
   EXPECT_NE(msg.find("unknown condition"), std::string::npos) << msg;
+  EXPECT_THROW(fromText("  - {master: 1, slave: 1, k: 1}\n", "slave_offset: {elbow: 1}\n"), teleomap::InputError);
+  EXPECT_EQ(fromText("  - {master: 1, slave: 1, k: 1}\n", "slave_offset: {4: pi/2}\n").slave_offset[3], M_PI / 2);
   msg = expectInputError("  - {master: 1, slave: 1, k: 1, gain: 2}\n");
   EXPECT_NE(msg.find("unknown key 'gain'"), std::string::npos) << msg;
   // Gap and overlap between segments of one master joint.

@@ -61,6 +61,10 @@ class CartesianBaseline {
   /// Warm start and first command: the slave's current pose.
   void reset(const Eigen::Ref<const Eigen::VectorXd>& q_slave);
   BaselineResult update(const Eigen::Ref<const Eigen::VectorXd>& q_human, double dt);
+  /// Solve the first frame from several starting guesses (the current warm start, the neutral
+  /// and the zero configuration) and start there: the baseline's equivalent of engaging at the
+  /// mapped pose. Returns false (nothing changed) when none converges.
+  bool initialize(const Eigen::Ref<const Eigen::VectorXd>& q_human);
 
   const Eigen::Vector3d& desiredPosition() const;   // [m] scaled hand point, slave base frame
   double scale() const;                             // [-] the scale in use

@@ -80,7 +80,7 @@ class JointGroupMapper {
 
   MapResult update(const Eigen::Ref<const Eigen::VectorXd>& q_human, double dt) noexcept;
 
-  /// Eq. 1 alone at a given condition state, no clamping of the master, no slave limits (for
+  /// Eq. 1 alone (plus the table's slave_offset) at a given condition state, no clamping of the master, no slave limits (for
   /// tests and tools). `out` must have slave nq entries.
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& q_human, bool elbow_above,
                 Eigen::Ref<Eigen::VectorXd> out) const noexcept;
@@ -112,6 +112,7 @@ class JointGroupMapper {
   MapperOptions options_;
   std::vector<Row> rows_;
   Eigen::VectorXd master_lower_, master_upper_;
+  Eigen::VectorXd slave_offset_;
   int elbow_link_ = -1, shoulder_link_ = -1;
   bool uses_condition_ = false;
 

@@ -52,6 +52,10 @@ struct MappingTable {
   std::vector<std::string> master_joints;  // names in q^H order
   std::vector<std::string> slave_joints;   // names in q^R order
   std::vector<MappingRow> rows;
+  /// [rad] per slave joint, added to the sum of the rows: q^R(model) = sum of Eq. 1 + offset.
+  /// The zero of the slave joints the table is written for, in the slave model's coordinates
+  /// (YAML `slave_offset: {joint: value}`); also the rest value of a joint no row drives.
+  std::vector<double> slave_offset;
   ConditionSettings condition;
   std::vector<SegmentDiscontinuity> discontinuities;
   std::vector<std::string> warnings;       // human-readable, naming file and rows

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
@@ -193,6 +195,36 @@ BaselineResult CartesianBaseline::update(const Eigen::Ref<const Eigen::VectorXd>
     flags |= kBaselineVelocityLimited;
   }
   return BaselineResult{m.target, flags, err, perr};
+}
+
+bool CartesianBaseline::initialize(const Eigen::Ref<const Eigen::VectorXd>& qh) {
+  Impl& m = *impl_;
+  const Eigen::VectorXd saved_good = m.last_good, saved_target = m.target;
+  const long saved_failures = m.failures, saved_frames = m.frames;
+  const double saved_fraction = m.opt.velocity_fraction;
+  m.opt.velocity_fraction = std::numeric_limits<double>::infinity();
+  std::vector<Eigen::VectorXd> guesses{saved_good, m.slave.neutralConfiguration(),
+                                       Eigen::VectorXd::Zero(m.slave_nq)};
+  bool ok = false;
+  for (const auto& g : guesses) {
+    m.last_good = g;
+    clampToPositionLimits(m.last_good, m.limits);
+    m.target = m.last_good;
+    if (!(update(qh, m.opt.max_dt).flags & kIkFailed)) {
+      ok = true;
+      break;
+    }
+  }
+  m.opt.velocity_fraction = saved_fraction;
+  m.failures = saved_failures;
+  m.frames = saved_frames;
+  if (!ok) {
+    m.last_good = saved_good;
+    m.target = saved_target;
+  } else {
+    m.target = m.last_good;
+  }
+  return ok;
 }
 
 const Eigen::Vector3d& CartesianBaseline::desiredPosition() const { return impl_->desired; }

@@ -70,6 +70,10 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
                                  table_.source, table_.condition.elbow_link,
                                  table_.condition.shoulder_link, master_.name()));
   }
+  slave_offset_ = Eigen::VectorXd::Zero(ns);
+  for (int i = 0; i < ns && i < static_cast<int>(table_.slave_offset.size()); ++i) {
+    slave_offset_[i] = table_.slave_offset[static_cast<size_t>(i)];
+  }
   q_eff_ = Eigen::VectorXd::Zero(nm);
   offset_ = Eigen::VectorXd::Zero(nm);
   q_at_clutch_ = Eigen::VectorXd::Zero(nm);
@@ -115,7 +119,7 @@ double JointGroupMapper::elbowHeight(const Eigen::Ref<const Eigen::VectorXd>& q)
 
 void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool elbow_above,
                                 Eigen::Ref<Eigen::VectorXd> out) const noexcept {
-  out.setZero();
+  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = slave_offset_[i];
   const Condition state = elbow_above ? Condition::ElbowAboveShoulder : Condition::ElbowBelowShoulder;
   for (const Row& r : rows_) {
     if (r.condition != Condition::None && r.condition != state) continue;

@@ -128,10 +128,11 @@ double angleOf(const Ctx& ctx, const YAML::Node& n, const std::string& what) {
 }
 
 int jointOf(const Ctx& ctx, const YAML::Node& n, const std::vector<std::string>& names,
-            const std::string& what, int row) {
+            const std::string& what, const std::string& row) {
   if (!n || !n.IsScalar()) {
-    throw InputError(fmt::format("{}: row {}: {} joint missing (a 1-based number or a joint name)",
+    throw InputError(fmt::format("{}: {}: {} joint missing (a 1-based number or a joint name)",
                                  ctx.where(n), row, what));
+
   }
   const std::string s = n.Scalar();
   std::string known;
@@ -140,14 +141,14 @@ int jointOf(const Ctx& ctx, const YAML::Node& n, const std::vector<std::string>&
   const long idx = std::strtol(s.c_str(), &end, 10);
   if (!s.empty() && end == s.c_str() + s.size()) {
     if (idx < 1 || idx > static_cast<long>(names.size())) {
-      throw InputError(fmt::format("{}: row {}: {} joint {} does not exist (the {} model has {}: {})",
+      throw InputError(fmt::format("{}: {}: {} joint {} does not exist (the {} model has {}: {})",
                                    ctx.where(n), row, what, s, what, names.size(), known));
     }
     return static_cast<int>(idx - 1);
   }
   const auto it = std::find(names.begin(), names.end(), s);
   if (it == names.end()) {
-    throw InputError(fmt::format("{}: row {}: unknown {} joint '{}' (known: {})", ctx.where(n), row, what, s, known));
+    throw InputError(fmt::format("{}: {}: unknown {} joint '{}' (known: {})", ctx.where(n), row, what, s, known));
   }
   return static_cast<int>(it - names.begin());
 }
@@ -298,6 +299,14 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
     t.master_joints = coordinateNames(kinematics::loadUrdfModel(kinematics::resolveRobot(t.master_model)));
   }
   t.slave_joints = coordinateNames(slave);
+  t.slave_offset.assign(t.slave_joints.size(), 0.0);
+  if (const YAML::Node off = root["slave_offset"]) {
+    if (!off.IsMap()) throw InputError(fmt::format("{}: slave_offset must map slave joints to angles [rad]", ctx.where(off)));
+    for (const auto& kv : off) {
+      const int i = jointOf(ctx, kv.first, t.slave_joints, "slave", "slave_offset");
+      t.slave_offset[static_cast<size_t>(i)] = angleOf(ctx, kv.second, "slave_offset." + kv.first.Scalar());
+    }
+  }
 
   const YAML::Node rows = root["rows"];
   if (!rows || !rows.IsSequence() || rows.size() == 0) {
@@ -325,8 +334,8 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
         if (!row[key]) throw InputError(fmt::format("{}: missing '{}'", at, key));
         return row[key];
       };
-      r.master = jointOf(ctx, need("master"), t.master_joints, "master", n);
-      r.slave = jointOf(ctx, need("slave"), t.slave_joints, "slave", n);
+      r.master = jointOf(ctx, need("master"), t.master_joints, "master", fmt::format("row {}", n));
+      r.slave = jointOf(ctx, need("slave"), t.slave_joints, "slave", fmt::format("row {}", n));
       r.k = angleOf(ctx, need("k"), fmt::format("row {} k", n));
       r.d = row["d"] ? angleOf(ctx, row["d"], fmt::format("row {} d", n)) : 0.0;
       r.q0 = row["q0"] ? angleOf(ctx, row["q0"], fmt::format("row {} q0", n)) : 0.0;

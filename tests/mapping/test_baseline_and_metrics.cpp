@@ -1,0 +1,168 @@
+// The Cartesian forward-inverse baseline (against our FK and KDL's own solvers) and the path
+// similarity metrics (against brute force over rotations).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "support/kdl_oracle.hpp"
+#include "teleomap/human/human_arm.hpp"
+#include "teleomap/kinematics/data.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/mapping/cartesian_baseline.hpp"
+#include "teleomap/sim/metrics.hpp"
+
+namespace tmap = teleomap::mapping;
+namespace tk = teleomap::kinematics;
+namespace ts = teleomap::sim;
+
+namespace {
+const tk::Model& slave() {
+  static const tk::Model m = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
+  return m;
+}
+const tk::Model& human() {
+  static const tk::Model m = teleomap::human::loadHumanArm();
+  return m;
+}
+Eigen::Vector3d tool(const Eigen::VectorXd& q) {
+  tk::Data d(slave());
+  tk::forwardKinematics(slave(), d, q);
+  return d.link_pose[static_cast<size_t>(slave().linkIndex("tool_link"))].p;
+}
+}  // namespace
+
+class BaselineSolvers : public ::testing::TestWithParam<tmap::IkSolver> {};
+
+TEST_P(BaselineSolvers, ReachesTheScaledHandOnASmoothMotion) {
+  tmap::BaselineOptions opt;
+  opt.solver = GetParam();
+  opt.velocity_fraction = 1e6;  // judge the IK, not the limiter
+  tmap::CartesianBaseline b(human(), slave(), opt);
+  EXPECT_NEAR(b.scale(), 0.9 * 1.38 / (0.186 + 0.146 + 0.054) / 1.70, 1e-3);
+  // Start from the IK of the first frame's neighbourhood: the slave's elbow-up pose.
+  Eigen::VectorXd q0(5);
+  q0 << 0, 0.5, 1.0, -0.5, 0;
+  b.reset(q0);
+  int ok = 0;
+  for (int i = 0; i < 200; ++i) {
+    Eigen::VectorXd qh = Eigen::VectorXd::Zero(7);
+    qh[0] = 0.2 + 0.2 * std::sin(0.03 * i);
+    qh[1] = 0.3 * std::sin(0.02 * i);
+    qh[3] = 1.0 + 0.3 * std::cos(0.025 * i);
+    const tmap::BaselineResult r = b.update(qh, 0.01);
+    if (!(r.flags & tmap::kIkFailed)) {
+      ++ok;
+      EXPECT_LT((tool(r.target) - b.desiredPosition()).norm(), opt.position_tolerance + 1e-9);
+    }
+  }
+  EXPECT_GT(ok, 190);
+  EXPECT_EQ(b.failures(), 200 - ok);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kdl, BaselineSolvers, ::testing::Values(tmap::IkSolver::NrJl, tmap::IkSolver::Lma));
+
+TEST(Baseline, UnreachableTargetsAreCountedAndTheLastGoodHeld) {
+  tmap::BaselineOptions opt;
+  opt.scale = 5.0;  // the scaled hand lands far outside the slave's reach
+  opt.velocity_fraction = 1e6;
+  tmap::CartesianBaseline b(human(), slave(), opt);
+  const Eigen::VectorXd start = Eigen::VectorXd::Zero(5);
+  b.reset(start);
+  const tmap::BaselineResult r = b.update(Eigen::VectorXd::Zero(7), 0.01);
+  EXPECT_TRUE(r.flags & tmap::kIkFailed);
+  EXPECT_EQ(b.failures(), 1);
+  EXPECT_EQ(r.target, start);
+  Eigen::VectorXd nan = Eigen::VectorXd::Zero(7);
+  nan[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(b.update(nan, 0.01).flags & tmap::kBaselineInputRejected);
+}
+
+TEST(Metrics, SimilarityIsInvariantToTheAllowedTransforms) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0, 1);
+  std::vector<Eigen::Vector3d> a, b, c, mirrored;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d p(std::sin(0.1 * i), std::cos(0.13 * i), 0.3 * std::sin(0.05 * i));
+    a.push_back(p);
+    b.push_back(2.5 * R * p + Eigen::Vector3d(1, -2, 3));
+    c.push_back(0.4 * p + Eigen::Vector3d(0.1, 0.2, 0.3));
+    mirrored.push_back(Eigen::Vector3d(p.x(), -p.y(), p.z()));
+  }
+  const ts::PathSimilarity sb = ts::pathSimilarity(a, b);
+  ASSERT_TRUE(sb.valid);
+  EXPECT_LT(sb.shape_distance, 1e-7);
+  EXPECT_NEAR(sb.rotation_angle, 0.7, 1e-6);
+  EXPECT_NEAR(sb.shape_scale, 1 / 2.5, 1e-9);
+  EXPECT_GT(sb.intuitive_distance, 0.1);  // a rotated copy is not intuitive
+  const ts::PathSimilarity sc = ts::pathSimilarity(a, c);
+  EXPECT_LT(sc.shape_distance, 1e-7);
+  EXPECT_LT(sc.intuitive_distance, 1e-7);
+  EXPECT_NEAR(sc.intuitive_scale, 1 / 0.4, 1e-9);
+  // A mirror image is not a rotation: the shape distance sees it.
+  EXPECT_GT(ts::pathSimilarity(a, mirrored).shape_distance, 0.1);
+  EXPECT_FALSE(ts::pathSimilarity(a, std::vector<Eigen::Vector3d>(100, Eigen::Vector3d::Zero())).valid);
+}
+
+TEST(Metrics, ProcrustesIsTheBestOverRotationsAndScales) {
+  // Brute force oracle: no random rotation (with its best scale) fits better than the
+  // closed form, and the best of many is close to it.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0, 1);
+  std::vector<Eigen::Vector3d> a, b;
+  for (int i = 0; i < 60; ++i) {
+    a.emplace_back(g(rng), g(rng), 0.5 * g(rng));
+    b.push_back(Eigen::Vector3d(a.back().y(), -a.back().x(), a.back().z()) + 0.3 * Eigen::Vector3d(g(rng), g(rng), g(rng)));
+  }
+  const ts::PathSimilarity s = ts::pathSimilarity(a, b);
+  const auto normalised = [](std::vector<Eigen::Vector3d> p) {
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (auto& x : p) m += x;
+    m /= static_cast<double>(p.size());
+    double n2 = 0;
+    for (auto& x : p) { x -= m; n2 += x.squaredNorm(); }
+    for (auto& x : p) x /= std::sqrt(n2);
+    return p;
+  };
+  const auto X = normalised(a), Y = normalised(b);
+  double best = 1e9;
+  for (int k = 0; k < 20000; ++k) {
+    const Eigen::Quaterniond q(g(rng), g(rng), g(rng), g(rng));
+    const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+    double dot = 0;
+    for (size_t i = 0; i < X.size(); ++i) dot += X[i].dot(R * Y[i]);
+    const double sc = std::max(0.0, dot);
+    double r2 = 0;
+    for (size_t i = 0; i < X.size(); ++i) r2 += (X[i] - sc * R * Y[i]).squaredNorm();
+    ASSERT_GE(std::sqrt(r2), s.shape_distance - 1e-12);
+    best = std::min(best, std::sqrt(r2));
+  }
+  EXPECT_NEAR(best, s.shape_distance, 0.02);
+  // Intuitive distance = the identity rotation's residual.
+  double dot = 0;
+  for (size_t i = 0; i < X.size(); ++i) dot += X[i].dot(Y[i]);
+  double r2 = 0;
+  for (size_t i = 0; i < X.size(); ++i) r2 += (X[i] - std::max(0.0, dot) * Y[i]).squaredNorm();
+  EXPECT_NEAR(s.intuitive_distance, std::sqrt(r2), 1e-12);
+}
+
+TEST(Metrics, JointSmoothnessOfAKnownPolynomial) {
+  // q = t^3: speed 3t^2, jerk 6 everywhere.
+  std::vector<Eigen::VectorXd> q;
+  std::vector<double> t;
+  for (int i = 0; i <= 100; ++i) {
+    t.push_back(0.01 * i);
+    q.push_back(Eigen::VectorXd::Constant(2, std::pow(0.01 * i, 3)));
+    q.back()[1] = 0;
+  }
+  const ts::JointSmoothness s = ts::jointSmoothness(q, t);
+  EXPECT_NEAR(s.peak_speed, 3.0, 0.05);
+  EXPECT_NEAR(s.peak_jerk, 6.0, 1e-6);
+  EXPECT_EQ(s.peak_speed_joint, 0);
+  const ts::TimingStats ts1 = ts::timingStats({3, 1, 2});
+  EXPECT_DOUBLE_EQ(ts1.mean, 2);
+  EXPECT_DOUBLE_EQ(ts1.max, 3);
+}
