@@ -86,15 +86,27 @@ ArmAngles decomposeArm(const ArmSegments& seg, const ArmAngles* previous, const 
     b[0] = wrapPi(a[0] + M_PI);
     roll(a[0], a[1], a[2], q4, sa);
     roll(b[0], b[1], b[2], q4, sb);
-    auto cost = [&](const double* c) {
+    // The branch inside the limits wins; if both or neither are, the one nearest the previous
+    // frame, else the one with the smaller limit violation.
+    auto violation = [&](const double* c) {
       double v = 0.0;
-      for (int k = 0; k < 3; ++k) {
-        v += 10.0 * limitViolation(c[k], lower[k], upper[k]);
-        if (previous) v += std::abs(wrapPi(c[k] - (*previous)[k]));
-      }
+      for (int k = 0; k < 3; ++k) v += limitViolation(c[k], lower[k], upper[k]);
       return v;
     };
-    const bool use_b = cost(b) < cost(a);
+    auto distance = [&](const double* c) {
+      double v = 0.0;
+      for (int k = 0; k < 3; ++k) v += std::abs(wrapPi(c[k] - (*previous)[k]));
+      return v;
+    };
+    const double va = violation(a), vb = violation(b);
+    bool use_b;
+    if ((va == 0.0) != (vb == 0.0)) {
+      use_b = vb == 0.0;
+    } else if (previous) {
+      use_b = distance(b) < distance(a);
+    } else {
+      use_b = vb < va;
+    }
     const double* c = use_b ? b : a;
     q[0] = c[0];
     q[1] = c[1];

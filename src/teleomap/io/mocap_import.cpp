@@ -1,11 +1,18 @@
 #include "teleomap/io/mocap_import.hpp"
 
+#include <algorithm>
+#include <filesystem>
+
 #include "teleomap/core/error.hpp"
+#include "teleomap/io/skeleton_animation.hpp"
 
 namespace teleomap::io {
 
-human::MotionClip loadMocapMotion(const std::string& path, const human::MotionLoadOptions&) {
-  throw InputError(path + ": recordings are not supported yet");
+human::MotionClip loadMocapMotion(const std::string& path, const human::MotionLoadOptions& options) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const SkeletonAnimation anim = ext == ".bvh" ? readBvhFile(path) : readWithAssimp(path);
+  return extractArmMotion(anim, options);
 }
 
 }  // namespace teleomap::io

@@ -1,0 +1,79 @@
+#pragma once
+// A skeleton animation as files store it (BVH, FBX): a joint tree with a rest pose and per-frame
+// local transforms, in the file's own units and axes. extractArmMotion() turns it into angles.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "teleomap/human/motion_clip.hpp"
+#include "teleomap/human/motion_source.hpp"
+
+namespace teleomap::io {
+
+struct SkeletonJoint {
+  std::string name;
+  int parent = -1;  // index of the parent joint, -1 for the root; parents come before children
+  Eigen::Quaterniond rest_rotation = Eigen::Quaterniond::Identity();  // local, in the parent frame
+  Eigen::Vector3d rest_translation = Eigen::Vector3d::Zero();         // local [file units]
+  bool end_site = false;  // a BVH "End Site" (no channels)
+};
+
+struct SkeletonAnimation {
+  std::string source;
+  std::vector<SkeletonJoint> joints;
+  std::vector<double> time;  // [s] per frame, from 0
+  double rate = 0.0;         // [Hz] nominal
+  /// Local transform of joint j in frame i at [i * joints.size() + j].
+  std::vector<Eigen::Quaterniond> rotation;
+  std::vector<Eigen::Vector3d> translation;
+
+  int frames() const { return static_cast<int>(time.size()); }
+  int jointIndex(const std::string& name) const;
+};
+
+/// Global (file world frame) rotation and position of every joint for one frame, or for the
+/// rest pose with frame = -1.
+void globalPose(const SkeletonAnimation& anim, int frame, std::vector<Eigen::Quaterniond>& rotation,
+                std::vector<Eigen::Vector3d>& position);
+
+/// The four arm joints (shoulder = clavicle, upper arm, forearm, hand) found by name:
+/// `names` when given, else the first complete set of common conventions (docs/motion-sources.md).
+/// Throws InputError listing what is missing.
+std::array<int, 4> findArmJoints(const SkeletonAnimation& anim, bool left_arm,
+                                 const std::array<std::string, 4>& names = {});
+
+/// How the extraction went, for summaries and tests.
+struct ExtractionReport {
+  std::array<int, 4> joints{};  // indices of shoulder, upper arm, forearm, hand
+  int hand_end = -1;            // child of the hand giving its direction (-1: none)
+  int body = -1;                // torso joint whose frame is the shoulder frame
+  int gimbal_frames = 0;        // frames with q1 held (upper arm within 1 deg of sideways)
+  int straight_elbow_frames = 0;  // frames with q3 (partly) from the upper-arm bone's roll
+};
+
+/// The arm angles of every frame, and reference_hand = the palm the model (at options.stature)
+/// would have if its segments pointed where the clip's do. Assumes a rest pose with the palms
+/// down and Y up (BVH, Assimp). Throws InputError for missing joints, degenerate bones.
+human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const human::MotionLoadOptions& options,
+                                   ExtractionReport* report = nullptr);
+
+/// Parse BVH text (our own parser: line numbers in errors, CRLF, any rotation channel order).
+SkeletonAnimation parseBvh(const std::string& text, const std::string& source_name);
+SkeletonAnimation readBvhFile(const std::string& path);
+
+/// Any format Assimp reads (FBX, Collada, glTF, and BVH too), first animation.
+SkeletonAnimation readWithAssimp(const std::string& path);
+
+struct BvhWriteOptions {
+  double stature = 1.70;  // [m] segment lengths of the written skeleton
+  double unit = 100.0;    // file units per metre (100: centimetres, what most viewers expect)
+};
+
+/// Write a clip as a BVH skeleton (hips, chest, head, both arms; the left arm stays in the rest
+/// T-pose) that our importer reads back to the same angles. Y up, the figure faces +Z.
+void writeMotionBvh(const human::MotionClip& clip, const std::string& path, const BvhWriteOptions& options = {});
+std::string motionBvhToString(const human::MotionClip& clip, const BvhWriteOptions& options = {});
+
+}  // namespace teleomap::io

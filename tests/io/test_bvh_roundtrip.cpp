@@ -1,0 +1,211 @@
+// (1) angles -> BVH written by us -> our importer -> the same angles; (2) on the real CMU clips,
+// the human model's FK of the extracted angles points where the clip's own skeleton points.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "support/kdl_oracle.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/arm_decomposition.hpp"
+#include "teleomap/human/human_arm.hpp"
+#include "teleomap/human/motion_source.hpp"
+#include "teleomap/human/synthetic_motion.hpp"
+#include "teleomap/io/skeleton_animation.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+
+namespace th = teleomap::human;
+namespace ti = teleomap::io;
+namespace tk = teleomap::kinematics;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("teleomap_test_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+std::string mocapDir() { return std::string(TELEOMAP_SHARED_DIR) + "/mocap"; }
+}  // namespace
+
+TEST(BvhRoundTrip, RandomPosesInsideLimitsComeBackWithin1e6Rad) {
+  const tk::Model model = th::loadHumanArm();
+  std::mt19937_64 rng(teleomap::test::testSeed(21));
+  th::MotionClip clip;
+  clip.name = "random";
+  clip.source = "test";
+  clip.rate = 100;
+  const int n = teleomap::test::testCount(2000);
+  while (static_cast<int>(clip.size()) < n) {
+    const th::ArmAngles q = teleomap::test::randomConfiguration(model, rng);
+    // At the gimbal (upper arm within 1.5 deg of straight sideways) only q1 - q3 is defined.
+    if (std::abs(q[1] - M_PI / 2) < 1.5 * kDeg) continue;
+    // Near a straight elbow, q3 comes from the bone roll, which is exact too; keep them.
+    clip.time.push_back(static_cast<double>(clip.size()) / clip.rate);
+    clip.q.push_back(q);
+  }
+  const std::string path = tempPath("roundtrip.bvh");
+  ti::writeMotionBvh(clip, path);
+  // Each frame separately (no continuity help): feed frames one at a time via the skeleton.
+  const ti::SkeletonAnimation anim = ti::readBvhFile(path);
+  ASSERT_EQ(anim.frames(), n);
+  th::MotionLoadOptions o;
+  const th::MotionClip back = ti::extractArmMotion(anim, o);
+  ASSERT_EQ(back.size(), clip.size());
+  double worst = 0;
+  for (size_t i = 0; i < clip.size(); ++i) {
+    for (int k = 0; k < 7; ++k) {
+      worst = std::max(worst, std::abs(back.q[i][k] - clip.q[i][k]));
+      EXPECT_NEAR(back.q[i][k], clip.q[i][k], 1e-6) << "frame " << i << " q" << k + 1;
+    }
+  }
+  EXPECT_NEAR(back.rate, 100.0, 1e-6);
+  std::cout << "worst round-trip error " << worst << " rad over " << n << " poses\n";
+  // Through loadMotion as well.
+  const th::MotionClip via = th::loadMotion(path);
+  EXPECT_NEAR((via.q[5] - clip.q[5]).cwiseAbs().maxCoeff(), 0.0, 1e-6);
+  std::filesystem::remove(path);
+}
+
+TEST(BvhRoundTrip, SyntheticMotionsIncludingTheLuckyCatGimbal) {
+  for (const char* name : {"wrist_wrestling", "lucky_cat", "kite"}) {
+    const th::MotionClip clip = th::makeSyntheticMotion(name);
+    const std::string path = tempPath(std::string(name) + ".bvh");
+    ti::writeMotionBvh(clip, path);
+    const th::MotionClip back = th::loadMotion(path);
+    ASSERT_EQ(back.size(), clip.size());
+    for (size_t i = 0; i < clip.size(); ++i) {
+      // The same arm: hand frames and palm points agree even where the angles are not unique.
+      EXPECT_LT((th::handFrame(back.q[i]) - th::handFrame(clip.q[i])).norm(), 1e-6) << name << " frame " << i;
+      EXPECT_LT((back.reference_hand[i] - clip.reference_hand[i]).norm(), 1e-6) << name << " frame " << i;
+    }
+    if (std::string(name) != "lucky_cat") {
+      for (size_t i = 0; i < clip.size(); ++i) EXPECT_LT((back.q[i] - clip.q[i]).cwiseAbs().maxCoeff(), 1e-6);
+    }
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(BvhRoundTrip, LeftArmIsMirrored) {
+  // Mirror a written right-arm clip through the sagittal plane (BVH x -> -x: offsets' x negated,
+  // rotations S R S with S = diag(-1, 1, 1), i.e. quaternion (w, x, -y, -z)) and swap the side
+  // names: its left arm, mirrored back by the importer, must give the original angles.
+  const th::MotionClip clip = th::makeSyntheticMotion("kite");
+  ti::SkeletonAnimation anim = ti::parseBvh(ti::motionBvhToString(clip), "mirrored.bvh");
+  auto swap = [](std::string& n) {
+    if (n.rfind("Left", 0) == 0) n = "Right" + n.substr(4);
+    else if (n.rfind("Right", 0) == 0) n = "Left" + n.substr(5);
+  };
+  auto mirrorQ = [](Eigen::Quaterniond& q) { q = Eigen::Quaterniond(q.w(), q.x(), -q.y(), -q.z()); };
+  for (auto& j : anim.joints) {
+    swap(j.name);
+    j.rest_translation.x() = -j.rest_translation.x();
+    mirrorQ(j.rest_rotation);
+  }
+  for (auto& q : anim.rotation) mirrorQ(q);
+  for (auto& t : anim.translation) t.x() = -t.x();
+  th::MotionLoadOptions o;
+  o.left_arm = true;
+  const th::MotionClip back = ti::extractArmMotion(anim, o);
+  ASSERT_EQ(back.size(), clip.size());
+  for (size_t i = 0; i < clip.size(); ++i) EXPECT_LT((back.q[i] - clip.q[i]).cwiseAbs().maxCoeff(), 1e-6) << i;
+  // Without the option the (static) right arm is read: the rest T-pose, upper arm sideways.
+  const th::MotionClip right = ti::extractArmMotion(anim, {});
+  EXPECT_NEAR(right.q[0][1], M_PI / 2, 1e-6);
+}
+
+TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryRepresentableFrame) {
+  if (!std::filesystem::exists(mocapDir())) GTEST_SKIP() << "no " << mocapDir();
+  const tk::Model model = th::loadHumanArm();
+  tk::Data data(model);
+  const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
+  const int il[4] = {0, model.linkIndex("elbow_link"), model.linkIndex("wrist_link"), model.linkIndex("palm")};
+  for (const char* file : {"cmu_13_26_direct_traffic_wave.bvh", "cmu_141_16_wave_hello.bvh", "cmu_16_11_walk_veer_left.bvh"}) {
+    const ti::SkeletonAnimation anim = ti::readBvhFile(mocapDir() + "/" + file);
+    ti::ExtractionReport rep;
+    const th::MotionClip clip = ti::extractArmMotion(anim, {}, &rep);
+    ASSERT_EQ(static_cast<int>(clip.size()), anim.frames());
+    // The clip's directions, in the world frame of the file; the model's, rotated into it by the
+    // torso frame computed here independently of the importer.
+    std::vector<Eigen::Quaterniond> rr, gr;
+    std::vector<Eigen::Vector3d> rp, gp;
+    ti::globalPose(anim, -1, rr, rp);
+    const size_t ua = static_cast<size_t>(rep.joints[1]);
+    const size_t other = static_cast<size_t>(anim.jointIndex("LeftArm"));
+    const size_t body = static_cast<size_t>(rep.body);
+    const Eigen::Vector3d up(0, 1, 0);
+    Eigen::Vector3d left = rp[other] - rp[ua];
+    left = (left - left.dot(up) * up).normalized();
+    Eigen::Matrix3d b_rest;
+    b_rest << left.cross(up), left, up;
+    const size_t pts[4] = {ua, static_cast<size_t>(rep.joints[2]), static_cast<size_t>(rep.joints[3]),
+                           static_cast<size_t>(rep.hand_end)};
+    double worst[3] = {0, 0, 0};
+    int worst_frame[3] = {-1, -1, -1};
+    int representable = 0, outside = 0;
+    for (int i = 0; i < anim.frames(); ++i) {
+      const th::ArmAngles& q = clip.q[static_cast<size_t>(i)];
+      bool inside = true;
+      for (int k = 0; k < 7; ++k) inside = inside && q[k] >= lo[k] && q[k] <= hi[k];
+      if (!inside) {
+        ++outside;
+        continue;
+      }
+      ++representable;
+      ti::globalPose(anim, i, gr, gp);
+      const Eigen::Matrix3d b = (gr[body] * rr[body].conjugate()).toRotationMatrix() * b_rest;
+      tk::forwardKinematics(model, data, q);
+      for (int s = 0; s < 3; ++s) {
+        const Eigen::Vector3d clip_dir = (gp[pts[s + 1]] - gp[pts[s]]).normalized();
+        const Eigen::Vector3d model_dir =
+            b * (data.link_pose[static_cast<size_t>(il[s + 1])].p - data.link_pose[static_cast<size_t>(il[s])].p).normalized();
+        const double err = std::acos(std::clamp(clip_dir.dot(model_dir), -1.0, 1.0));
+        if (err > worst[s]) {
+          worst[s] = err;
+          worst_frame[s] = i;
+        }
+        EXPECT_LT(err, 3.0 * kDeg) << file << " frame " << i << " segment " << s;
+      }
+    }
+    std::cout << file << ": " << anim.frames() << " frames, " << representable << " inside the limits, " << outside
+              << " outside; gimbal frames " << rep.gimbal_frames << ", straight-elbow frames " << rep.straight_elbow_frames
+              << "; worst upper-arm " << worst[0] / kDeg << " deg (frame " << worst_frame[0] << "), forearm "
+              << worst[1] / kDeg << " deg (frame " << worst_frame[1] << "), hand " << worst[2] / kDeg << " deg (frame "
+              << worst_frame[2] << ")\n";
+    EXPECT_GT(representable, 0);
+  }
+}
+
+TEST(RealClips, OurBvhParserAgreesWithAssimp) {
+  if (!std::filesystem::exists(mocapDir())) GTEST_SKIP() << "no " << mocapDir();
+  const std::string path = mocapDir() + "/cmu_141_16_wave_hello.bvh";
+  const ti::SkeletonAnimation ours = ti::readBvhFile(path);
+  const ti::SkeletonAnimation theirs = ti::readWithAssimp(path);
+  ASSERT_EQ(ours.frames(), theirs.frames());
+  std::vector<Eigen::Quaterniond> r1, r2;
+  std::vector<Eigen::Vector3d> p1, p2;
+  for (const char* joint : {"RightArm", "RightForeArm", "RightHand", "RightFingerBase"}) {
+    const int a = ours.jointIndex(joint), b = theirs.jointIndex(joint);
+    ASSERT_GE(a, 0) << joint;
+    ASSERT_GE(b, 0) << joint;
+    for (int i = 0; i < ours.frames(); i += 7) {
+      ti::globalPose(ours, i, r1, p1);
+      ti::globalPose(theirs, i, r2, p2);
+      EXPECT_LT((p1[static_cast<size_t>(a)] - p2[static_cast<size_t>(b)]).norm(), 1e-3) << joint << " frame " << i;
+      EXPECT_LT(r1[static_cast<size_t>(a)].angularDistance(r2[static_cast<size_t>(b)]), 1e-4) << joint << " frame " << i;
+    }
+  }
+}
+
+TEST(RealClips, FrameRateOverride) {
+  if (!std::filesystem::exists(mocapDir())) GTEST_SKIP() << "no " << mocapDir();
+  th::MotionLoadOptions o;
+  o.frame_rate_override = 60;
+  const th::MotionClip c = th::loadMotion(mocapDir() + "/cmu_141_16_wave_hello.bvh", o);
+  EXPECT_EQ(c.size(), 299u);
+  EXPECT_EQ(c.rate, 60.0);
+  EXPECT_NEAR(c.duration(), 298.0 / 60.0, 1e-9);
+  const th::MotionClip d = th::loadMotion(mocapDir() + "/cmu_141_16_wave_hello.bvh");
+  EXPECT_NEAR(d.rate, 120.0, 0.01);
+}
