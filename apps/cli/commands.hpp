@@ -11,5 +11,7 @@ using Runner = std::function<int()>;
 
 void registerFkCommand(CLI::App& app, Runner& runner);
 void registerDemoCommand(CLI::App& app, Runner& runner);
+void registerMotionCommand(CLI::App& app, Runner& runner);
+void registerConvertCommand(CLI::App& app, Runner& runner);
 
 }  // namespace teleomap::cli

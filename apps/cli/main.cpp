@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   teleomap::cli::Runner runner;
   teleomap::cli::registerDemoCommand(app, runner);
   teleomap::cli::registerFkCommand(app, runner);
+  teleomap::cli::registerMotionCommand(app, runner);
+  teleomap::cli::registerConvertCommand(app, runner);
 
   try {
     app.parse(argc, argv);

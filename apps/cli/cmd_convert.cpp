@@ -1,0 +1,69 @@
+// teleomap convert INPUT --out PATH(.csv|.bvh) [--rate HZ] [--left-arm] [--joints A,B,C,D] [--deg]
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+
+#include "commands.hpp"
+#include "motion_summary.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_csv.hpp"
+#include "teleomap/io/skeleton_animation.hpp"
+
+namespace teleomap::cli {
+
+human::MotionLoadOptions motionLoadOptions(double rate, bool left, const std::string& joints, double stature,
+                                           bool degrees);
+
+namespace {
+struct ConvertOptions {
+  std::string input;
+  std::string out;
+  double rate = 0;
+  bool left = false;
+  std::string joints;
+  double stature = 1.70;
+  bool degrees = false;
+};
+}  // namespace
+
+void registerConvertCommand(CLI::App& app, Runner& runner) {
+  auto opt = std::make_shared<ConvertOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "convert", "Turn a motion (BVH/FBX recording, CSV, or built-in name) into the 7 arm angles as CSV, or into "
+                 "a BVH any viewer plays.");
+  sub->add_option("INPUT", opt->input, "Built-in motion name or .bvh/.fbx/.csv file")->required();
+  sub->add_option("--out", opt->out, "Output file; .csv (angles) or .bvh (skeleton) by extension")->required();
+  sub->add_option("--rate", opt->rate, "Frame-rate override of the input [Hz] (default 0: from the file)");
+  sub->add_flag("--left-arm", opt->left, "Read the left arm, mirrored onto the right-arm model");
+  sub->add_option("--joints", opt->joints, "The four skeleton joints shoulder,upperarm,forearm,hand "
+                                            "(default: detect common names)");
+  sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70): model lengths, BVH skeleton");
+  sub->add_flag("--deg", opt->degrees, "CSV output in degrees (q*_deg columns); bare qK input columns are degrees; "
+                                       "summary in degrees");
+  sub->callback([opt, &runner] {
+    runner = [opt] {
+      std::string ext = std::filesystem::path(opt->out).extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      if (ext != ".csv" && ext != ".bvh") throw InputError("--out " + opt->out + ": the extension must be .csv or .bvh");
+      const auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
+      const human::MotionClip clip = human::loadMotion(opt->input, o);
+      if (ext == ".csv") {
+        io::CsvWriteOptions w;
+        w.degrees = opt->degrees;
+        io::writeMotionCsv(clip, opt->out, w);
+      } else {
+        io::BvhWriteOptions w;
+        w.stature = opt->stature;
+        io::writeMotionBvh(clip, opt->out, w);
+      }
+      fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees));
+      fmt::print("wrote {}\n", opt->out);
+      return 0;
+    };
+  });
+}
+
+}  // namespace teleomap::cli

@@ -1,0 +1,71 @@
+// teleomap motion [NAME_OR_FILE] [--rate HZ] [--left-arm] [--joints A,B,C,D] [--stature M] [--deg]
+#include <fmt/core.h>
+
+#include <memory>
+
+#include "commands.hpp"
+#include "motion_summary.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/motion_source.hpp"
+
+namespace teleomap::cli {
+
+namespace {
+struct MotionOptions {
+  std::string input;
+  double rate = 0;
+  bool left = false;
+  std::string joints;
+  double stature = 1.70;
+  bool degrees = false;
+};
+}  // namespace
+
+human::MotionLoadOptions motionLoadOptions(double rate, bool left, const std::string& joints, double stature,
+                                           bool degrees) {
+  human::MotionLoadOptions o;
+  o.frame_rate_override = rate;
+  o.left_arm = left;
+  o.stature = stature;
+  o.degrees = degrees;
+  if (!joints.empty()) {
+    size_t start = 0;
+    for (int k = 0; k < 4; ++k) {
+      const size_t c = joints.find(',', start);
+      if ((c == std::string::npos) != (k == 3)) {
+        throw InputError("--joints: give four comma-separated names: shoulder,upper arm,forearm,hand");
+      }
+      o.joint_names[static_cast<size_t>(k)] = joints.substr(start, c == std::string::npos ? std::string::npos : c - start);
+      start = c + 1;
+    }
+  }
+  return o;
+}
+
+void registerMotionCommand(CLI::App& app, Runner& runner) {
+  auto opt = std::make_shared<MotionOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "motion", "List the built-in motions, or summarise one motion (built-in name, .bvh, .fbx or .csv file).");
+  sub->add_option("INPUT", opt->input, "Built-in motion name or file (default: list the built-in motions)");
+  sub->add_option("--rate", opt->rate, "Frame-rate override [Hz] (default 0: from the file; built-in motions: 100)");
+  sub->add_flag("--left-arm", opt->left, "Read the left arm of a recording, mirrored onto the right-arm model");
+  sub->add_option("--joints", opt->joints, "The four skeleton joints shoulder,upperarm,forearm,hand "
+                                            "(default: detect common names)");
+  sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70)");
+  sub->add_flag("--deg", opt->degrees, "Print angles in degrees; bare qK columns of a CSV are degrees");
+  sub->callback([opt, &runner] {
+    runner = [opt] {
+      if (opt->input.empty()) {
+        fmt::print("built-in motions:\n");
+        for (const auto& n : human::builtinMotionNames()) fmt::print("  {}\n", n);
+        return 0;
+      }
+      const auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
+      const human::MotionClip clip = human::loadMotion(opt->input, o);
+      fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees));
+      return 0;
+    };
+  });
+}
+
+}  // namespace teleomap::cli
