@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   teleomap::cli::registerFkCommand(app, runner);
   teleomap::cli::registerMapCommand(app, runner);
   teleomap::cli::registerCalibrateCommand(app, runner);
+  teleomap::cli::registerMotionCommand(app, runner);
+  teleomap::cli::registerConvertCommand(app, runner);
 
   try {
     app.parse(argc, argv);
