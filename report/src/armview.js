@@ -133,7 +133,7 @@ class Path {
 }
 
 function sceneObject(obj, color) {
-  const opacity = obj.type === 'plane' ? 0.28 : 0.55;
+  const opacity = obj.type === 'plane' ? 0.22 : 0.55;
   const transparent = material(`obstacle${opacity}`, () => new THREE.MeshLambertMaterial({
     color, transparent: true, opacity, side: THREE.DoubleSide, depthWrite: false,
   }));
@@ -275,9 +275,10 @@ export function createArmView(container, options = {}) {
   const sCam = new THREE.PerspectiveCamera(40, 1, 0.01, 100);
   hCam.up.copy(Z_UP);
   sCam.up.copy(Z_UP);
-  // Looking from the front-left-above, like the paper's 3D figures: x towards the viewer's right-front.
-  const viewDir = new THREE.Vector3(1.35, 0.9, 0.75).normalize();
-  const fit = (size) => (size * 0.62) / Math.tan(THREE.MathUtils.degToRad(20));
+  // Looking over the operator's left shoulder (from behind, left, above): nearly what the operator
+  // sees, so that the operator's left (+y) is on the left of the screen in both halves.
+  const viewDir = new THREE.Vector3(-1.3, 0.75, 0.9).normalize();
+  const fit = (size) => (size * 0.7) / Math.tan(THREE.MathUtils.degToRad(20));
   sCam.position.copy(sTarget).addScaledVector(viewDir, fit(sSize));
   sCam.lookAt(sTarget);
   const controls = new OrbitControls(sCam, canvas);

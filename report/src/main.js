@@ -218,7 +218,7 @@ class ScenarioView {
     root.append(psec);
     const hand = s.hand_path || [];
     const ee = s.ee_path || [];
-    const projections = [[0, 1, 'top view, x–y'], [0, 2, 'side view, x–z'], [1, 2, 'front view, y–z']];
+    const projections = [[0, 1, 'x–y (top view)'], [0, 2, 'x–z (side view, from the right)'], [1, 2, 'y–z (front view, facing the operator)']];
     const axisName = ['x', 'y', 'z'];
     for (const [ax, ay, name] of projections) {
       const traces = planeTraces(s.scene, ax, ay).map((g, i) => ({ ...g, color: '#8f9aa6', label: i === 0 ? 'wall / plane (edge-on)' : undefined }));
@@ -233,7 +233,7 @@ class ScenarioView {
         return [g.a[0] + u * d[0], g.a[1] + u * d[1]];
       });
       this.plots.push(createPlot(pgrid, {
-        title: `Paths, ${name}`, xLabel: `${axisName[ax]} [m]`, yLabel: `${axisName[ay]} [m]`, equalAspect: true, cursor: 'points',
+        title: `Paths in ${name}`, xLabel: `${axisName[ax]} [m]`, yLabel: `${axisName[ay]} [m]`, equalAspect: true, cursor: 'points',
         height: 300,
         series: [
           { label: 'hand (operator)', color: hex(COLORS.handPath), x: column(hand, ax), y: column(hand, ay), marker: true, width: 2.2 },

@@ -81,7 +81,7 @@ export function createPlot(container, opts) {
   container.appendChild(box);
 
   const height = opts.height || 240;
-  const margin = { left: 62, right: 14, top: 10, bottom: 44 };
+  const margin = { left: opts.yTicks ? 78 : 62, right: 14, top: 10, bottom: 44 };
   let cache = null;
   let cursor = null;
   let geom = null;

@@ -158,7 +158,7 @@ async function viewPixels(page) {
       const f = await viewPixels(page);
       check(f.red > 50, `${s.name}: fired sensors drawn in the 3D view (${f.red} red px at frame ${s.firedFrame})`);
       if (s.name.startsWith('kite_wall_table')) {
-        await page.screenshot({ path: join(shots, `view3d_${s.name}.png`), clip: await page.locator('#view3d').boundingBox() });
+        await page.locator('#view3d').screenshot({ path: join(shots, `view3d_${s.name}.png`) });
       }
     }
     if (['wrist_wrestling_table', 'lucky_cat_table', 'kite_free_table', 'kite_wall_table', 'bare_minimum'].includes(s.name)) {
