@@ -171,7 +171,8 @@ async function viewPixels(page) {
   const clock = await page.locator('#clock').textContent();
   check(/t = 1\.20 s/.test(clock), `scrubbing to frame 60 moves the clock (${clock})`);
   await page.locator('#play').click();
-  await page.waitForTimeout(700);
+  // Under load the animation may stutter: wait (up to 10 s) for it to move rather than a fixed time.
+  await page.waitForFunction(() => Number(document.querySelector('#scrub').value) > 70, null, { timeout: 10000 }).catch(() => {});
   const after = Number(await page.locator('#scrub').inputValue());
   check(after > 60, `play advances the animation (frame 60 -> ${after})`);
   await page.locator('#play').click();
