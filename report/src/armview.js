@@ -275,9 +275,9 @@ export function createArmView(container, options = {}) {
   const sCam = new THREE.PerspectiveCamera(40, 1, 0.01, 100);
   hCam.up.copy(Z_UP);
   sCam.up.copy(Z_UP);
-  // Looking over the operator's left shoulder (from behind, left, above): nearly what the operator
+  // Looking over the operator's right shoulder (from behind, right, above): nearly what the operator
   // sees, so that the operator's left (+y) is on the left of the screen in both halves.
-  const viewDir = new THREE.Vector3(-1.3, 0.75, 0.9).normalize();
+  const viewDir = new THREE.Vector3(-1.4, -0.6, 1.0).normalize();
   const fit = (size) => (size * 0.7) / Math.tan(THREE.MathUtils.degToRad(20));
   sCam.position.copy(sTarget).addScaledVector(viewDir, fit(sSize));
   sCam.lookAt(sTarget);

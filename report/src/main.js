@@ -152,6 +152,18 @@ function legend3d() {
     el('span', { class: 'legend-item muted', text: 'axes: red x forward, green y left, blue z up; grid 0.1 m; drag to rotate, wheel to zoom' }));
 }
 
+/** The 3D view, or a note and a do-nothing stand-in where the browser has no WebGL. */
+function makeView(holder, options) {
+  try {
+    return createArmView(holder, options);
+  } catch (e) {
+    holder.classList.add('no-webgl');
+    holder.append(el('p', { class: 'muted', text: `The 3D view needs WebGL, which this browser did not provide (${e.message}). The plots below do not need it.` }));
+    const nothing = () => {};
+    return { setFrame: nothing, setPaths: nothing, appendPaths: nothing, setProgress: nothing, setTime: nothing, render: nothing, resize: nothing, dispose: nothing };
+  }
+}
+
 class ScenarioView {
   constructor(root, s) {
     this.s = s;
@@ -199,7 +211,7 @@ class ScenarioView {
     for (const o of s.scene || []) for (const k of ['center', 'a', 'b']) if (isArr(o[k])) extentSlave.push(o[k]);
     const extentHuman = [];
     for (const f of s.human?.frames || []) for (const p of f || []) extentHuman.push(p);
-    this.view = createArmView(holder, {
+    this.view = makeView(holder, {
       scene: s.scene || [],
       slaveRadius: s.slave?.radius || 0.05,
       sensors: safety?.sensors || [],
@@ -212,7 +224,7 @@ class ScenarioView {
 
     // --- paths
     const psec = el('section', { class: 'card', id: 'paths' }, el('h2', { text: 'Hand path and end-effector path' }),
-      el('p', { class: 'muted small', text: 'Projections of the palm centre (operator, shoulder frame) and of the slave\'s end effector (base frame) onto the three coordinate planes, equal scale on both axes, as in the paper\'s Figs. 6–8. Both frames point the same way (x forward, y left, z up). Dots: current frame.' }));
+      el('p', { class: 'muted small', text: 'Projections of the palm centre (operator, shoulder frame) and of the slave\'s end effector (base frame) onto the three coordinate planes, equal scale on both axes, as in the paper\'s Figs. 6–8. Both frames point the same way (x forward, y left, z up). Rings: start; dots: current frame.' }));
     const pgrid = el('div', { class: 'grid3' });
     psec.append(pgrid);
     root.append(psec);

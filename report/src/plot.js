@@ -192,6 +192,17 @@ export function createPlot(container, opts) {
       c.stroke();
     }
     c.setLineDash([]);
+    // Start of a path: a ring, so that the direction of travel can be read with the cursor dot.
+    for (const s of opts.series) {
+      if (!s.marker) continue;
+      const i = s.y.findIndex((v, k) => Number.isFinite(v) && Number.isFinite(s.x[k]));
+      if (i < 0) continue;
+      c.strokeStyle = s.color;
+      c.lineWidth = 2;
+      c.beginPath();
+      c.arc(g.sx(s.x[i]), g.sy(s.y[i]), 6, 0, 2 * Math.PI);
+      c.stroke();
+    }
     for (const e of opts.events || []) {
       const px = g.sx(e.x);
       const py = g.sy(e.y);
