@@ -38,23 +38,34 @@ function fmt(v) {
 
 const isArr = Array.isArray;
 
-/** Checks the parts of one scenario the page relies on; returns human-readable problems. */
+/**
+ * Checks one scenario against "time". A wrong required array (the arms) means the scenario cannot
+ * be shown: returns {fatal}. A wrong optional per-frame array (paths, joints, safety parts) is left
+ * out of a copy of the scenario and named in {dropped}, so the rest is still shown.
+ */
 function checkScenario(s) {
-  const problems = [];
+  const fatal = [];
+  const dropped = [];
   const n = isArr(s.time) ? s.time.length : 0;
-  if (!n) problems.push('no "time" entries');
-  const perFrame = [
-    ['human.frames', s.human?.frames], ['slave.frames', s.slave?.frames], ['hand_path', s.hand_path],
-    ['ee_path', s.ee_path], ['joints.human', s.joints?.human], ['joints.slave_target', s.joints?.slave_target],
-    ['joints.slave_command', s.joints?.slave_command], ['safety.min_distance', s.safety?.min_distance],
-    ['safety.scale', s.safety?.scale], ['safety.status', s.safety?.status], ['safety.fired', s.safety?.fired],
-  ];
-  for (const [name, arr] of perFrame) {
-    if (arr !== undefined && arr !== null && (!isArr(arr) || arr.length !== n)) {
-      problems.push(`"${name}" has ${isArr(arr) ? arr.length : 'no'} entries, "time" has ${n}`);
-    }
+  if (!n) fatal.push('no "time" entries');
+  const bad = (arr) => arr !== undefined && arr !== null && (!isArr(arr) || arr.length !== n);
+  const why = (name, arr) => `"${name}" has ${isArr(arr) ? arr.length : 'no'} entries, "time" has ${n}`;
+  for (const [name, arr] of [['human.frames', s.human?.frames], ['slave.frames', s.slave?.frames]]) {
+    if (!isArr(arr) || bad(arr)) fatal.push(why(name, arr));
   }
-  return problems;
+  if (fatal.length) return { fatal, dropped, scenario: s };
+  const c = { ...s, joints: s.joints ? { ...s.joints } : undefined, safety: s.safety ? { ...s.safety } : undefined };
+  const optional = [
+    ['hand_path', c, 'hand_path'], ['ee_path', c, 'ee_path'],
+    ['joints.human', c.joints, 'human'], ['joints.slave_target', c.joints, 'slave_target'],
+    ['joints.slave_command', c.joints, 'slave_command'], ['safety.min_distance', c.safety, 'min_distance'],
+    ['safety.scale', c.safety, 'scale'], ['safety.status', c.safety, 'status'], ['safety.fired', c.safety, 'fired'],
+    ['safety.fired_positions', c.safety, 'fired_positions'], ['sensor_positions', c, 'sensor_positions'],
+  ];
+  for (const [name, obj, key] of optional) {
+    if (obj && bad(obj[key])) { dropped.push(why(name, obj[key])); delete obj[key]; }
+  }
+  return { fatal, dropped, scenario: c };
 }
 
 function column(rows, j, scale = 1) {
@@ -186,6 +197,9 @@ class ScenarioView {
     head.append(el('p', { class: 'muted', text: facts.join(' · ') }));
     const ml = metricsList(s.metrics);
     if (ml) head.append(ml);
+    if (s.__dropped?.length) {
+      head.append(el('p', { class: 'banner warn dropped', text: `Left out of this scenario because their length does not match "time": ${s.__dropped.join('; ')}.` }));
+    }
     root.append(head);
 
     // --- 3D view and controls
@@ -417,7 +431,7 @@ function main() {
   if (data.complete === false) {
     app.append(el('div', { class: 'banner warn', id: 'incomplete-banner', text: 'This report is INCOMPLETE: the run that writes it had not finished (or failed) when this page was written. Numbers and plots may be missing or partial.' }));
   }
-  const scenarios = (isArr(data.scenarios) ? data.scenarios : []);
+  const scenarios = isArr(data.scenarios) ? [...data.scenarios] : [];
   let current = null;
   const picker = el('select', { id: 'scenario-select', 'aria-label': 'scenario' });
   const markRow = renderSummary(app, data, (i) => pick(i, true));
@@ -427,11 +441,13 @@ function main() {
   app.append(holder);
   const valid = [];
   scenarios.forEach((s, i) => {
-    const problems = checkScenario(s || {});
-    if (problems.length) {
-      app.insertBefore(el('div', { class: 'banner warn', text: `Scenario "${s?.name ?? i}" cannot be shown: ${problems.join('; ')}.` }), bar);
+    const checked = checkScenario(s || {});
+    if (checked.fatal.length) {
+      app.insertBefore(el('div', { class: 'banner warn', text: `Scenario "${s?.name ?? i}" cannot be shown: ${checked.fatal.join('; ')}.` }), bar);
       return;
     }
+    scenarios[i] = checked.scenario;
+    scenarios[i].__dropped = checked.dropped;
     valid.push(i);
     picker.append(el('option', { value: String(i), text: `${s.name || `scenario ${i + 1}`}${s.mapping ? ` (${s.mapping})` : ''}` }));
   });

@@ -262,6 +262,14 @@ if (!minimal) {
   bare.description = 'Only the required parts (time, arms, paths, joints). (fixture data)';
   delete bare.metrics; delete bare.rate; delete bare.joints.slave_target;
   scenarios.push(bare);
+  // What a writer that fills only part of the safety block produces: an empty "scale", no fired
+  // sensors, no zones, an empty scene. The page must show the rest and say what it left out.
+  const sparse = JSON.parse(JSON.stringify(scenarios.find((x) => x.name === 'kite_wall_table')));
+  sparse.name = 'kite_wall_sparse';
+  sparse.description = 'The wall scenario with a partial safety block (scale empty, no fired sensors, no zones, empty scene). (fixture data)';
+  sparse.safety = { min_distance: sparse.safety.min_distance, status: sparse.safety.status, scale: [] };
+  sparse.scene = [];
+  scenarios.push(sparse);
 }
 const data = {
   title: incomplete ? 'teleomap demo (fixture, interrupted run)' : 'teleomap demo (fixture)',

@@ -37,6 +37,7 @@ function finish() {
   process.exit(failed ? 1 : 0);
 }
 function fatal(msg) { console.log(`FAIL ${msg}`); failed++; finish(); }
+process.on('uncaughtException', (e) => fatal(`test script error: ${e.stack || e}`));
 
 // ---- dependencies: installed by scripts/install-deps.sh (npm ci in report/, Debian chromium)
 const require = createRequire(join(root, 'report', 'package.json'));
@@ -135,8 +136,8 @@ async function viewPixels(page) {
   const { page, errors } = await openPage(fullUrl);
   await page.evaluate(PIXELS);
   const scenarios = await page.evaluate(() => window.TELEOMAP_REPORT.scenarios.map((s) => ({
-    name: s.name, n: s.time.length, safety: !!s.safety,
-    firedFrame: s.safety ? s.safety.fired.reduce((best, f, k, all) => (f.length > (all[best]?.length || 0) ? k : best), -1) : -1,
+    name: s.name, n: s.time.length, safety: !!s.safety, scaleOk: !!s.safety && s.safety.scale.length === s.time.length,
+    firedFrame: s.safety?.fired ? s.safety.fired.reduce((best, f, k, all) => (f.length > (all[best]?.length || 0) ? k : best), -1) : -1,
   })));
   check(scenarios.length >= 5, `fixture has several scenarios (${scenarios.length})`);
   const rows = await page.locator('#summary tbody tr').count();
@@ -149,10 +150,16 @@ async function viewPixels(page) {
     const px = await viewPixels(page);
     check(px.human > 200 && px.slave > 200, `${s.name}: 3D view drew the operator's arm (${px.human} px) and the slave arm (${px.slave} px)`);
     const plots = await page.evaluate(() => [...document.querySelectorAll('canvas.plot-canvas')].map((c) => ({ name: c.dataset.plot, ink: window.__px(c, 0, 1, window.__ink) })));
-    const expected = 3 + 2 + (s.safety ? 3 : 0);
+    // 3 path projections, 2 joint plots, and with safety: distance, scale, status (scale left out
+    // when its length is wrong, as in kite_wall_sparse).
+    const expected = 3 + 2 + (s.safety ? 2 + (s.scaleOk ? 1 : 0) : 0);
     check(plots.length >= expected, `${s.name}: ${plots.length} plots (expected at least ${expected})`);
     const blank = plots.filter((p) => p.ink < 40);
     check(blank.length === 0, `${s.name}: every plot drew its data${blank.length ? `; blank: ${blank.map((p) => p.name).join(', ')}` : ''}`);
+    if (s.name === 'kite_wall_sparse') {
+      const note = await page.locator('.dropped').textContent().catch(() => '');
+      check(/safety\.scale/.test(note), `${s.name}: the page names the part it left out (${note})`);
+    }
     if (s.firedFrame >= 0) {
       await page.evaluate((k) => window.TELEOMAP_VIEW.show(k), s.firedFrame);
       const f = await viewPixels(page);
