@@ -38,23 +38,34 @@ function fmt(v) {
 
 const isArr = Array.isArray;
 
-/** Checks the parts of one scenario the page relies on; returns human-readable problems. */
+/**
+ * Checks one scenario against "time". A wrong required array (the arms) means the scenario cannot
+ * be shown: returns {fatal}. A wrong optional per-frame array (paths, joints, safety parts) is left
+ * out of a copy of the scenario and named in {dropped}, so the rest is still shown.
+ */
 function checkScenario(s) {
-  const problems = [];
+  const fatal = [];
+  const dropped = [];
   const n = isArr(s.time) ? s.time.length : 0;
-  if (!n) problems.push('no "time" entries');
-  const perFrame = [
-    ['human.frames', s.human?.frames], ['slave.frames', s.slave?.frames], ['hand_path', s.hand_path],
-    ['ee_path', s.ee_path], ['joints.human', s.joints?.human], ['joints.slave_target', s.joints?.slave_target],
-    ['joints.slave_command', s.joints?.slave_command], ['safety.min_distance', s.safety?.min_distance],
-    ['safety.scale', s.safety?.scale], ['safety.status', s.safety?.status], ['safety.fired', s.safety?.fired],
-  ];
-  for (const [name, arr] of perFrame) {
-    if (arr !== undefined && arr !== null && (!isArr(arr) || arr.length !== n)) {
-      problems.push(`"${name}" has ${isArr(arr) ? arr.length : 'no'} entries, "time" has ${n}`);
-    }
+  if (!n) fatal.push('no "time" entries');
+  const bad = (arr) => arr !== undefined && arr !== null && (!isArr(arr) || arr.length !== n);
+  const why = (name, arr) => `"${name}" has ${isArr(arr) ? arr.length : 'no'} entries, "time" has ${n}`;
+  for (const [name, arr] of [['human.frames', s.human?.frames], ['slave.frames', s.slave?.frames]]) {
+    if (!isArr(arr) || bad(arr)) fatal.push(why(name, arr));
   }
-  return problems;
+  if (fatal.length) return { fatal, dropped, scenario: s };
+  const c = { ...s, joints: s.joints ? { ...s.joints } : undefined, safety: s.safety ? { ...s.safety } : undefined };
+  const optional = [
+    ['hand_path', c, 'hand_path'], ['ee_path', c, 'ee_path'],
+    ['joints.human', c.joints, 'human'], ['joints.slave_target', c.joints, 'slave_target'],
+    ['joints.slave_command', c.joints, 'slave_command'], ['safety.min_distance', c.safety, 'min_distance'],
+    ['safety.scale', c.safety, 'scale'], ['safety.status', c.safety, 'status'], ['safety.fired', c.safety, 'fired'],
+    ['safety.fired_positions', c.safety, 'fired_positions'], ['sensor_positions', c, 'sensor_positions'],
+  ];
+  for (const [name, obj, key] of optional) {
+    if (obj && bad(obj[key])) { dropped.push(why(name, obj[key])); delete obj[key]; }
+  }
+  return { fatal, dropped, scenario: c };
 }
 
 function column(rows, j, scale = 1) {
@@ -152,6 +163,18 @@ function legend3d() {
     el('span', { class: 'legend-item muted', text: 'axes: red x forward, green y left, blue z up; grid 0.1 m; drag to rotate, wheel to zoom' }));
 }
 
+/** The 3D view, or a note and a do-nothing stand-in where the browser has no WebGL. */
+function makeView(holder, options) {
+  try {
+    return createArmView(holder, options);
+  } catch (e) {
+    holder.classList.add('no-webgl');
+    holder.append(el('p', { class: 'muted', text: `The 3D view needs WebGL, which this browser did not provide (${e.message}). The plots below do not need it.` }));
+    const nothing = () => {};
+    return { setFrame: nothing, setPaths: nothing, appendPaths: nothing, setProgress: nothing, setTime: nothing, render: nothing, resize: nothing, dispose: nothing };
+  }
+}
+
 class ScenarioView {
   constructor(root, s) {
     this.s = s;
@@ -174,6 +197,9 @@ class ScenarioView {
     head.append(el('p', { class: 'muted', text: facts.join(' · ') }));
     const ml = metricsList(s.metrics);
     if (ml) head.append(ml);
+    if (s.__dropped?.length) {
+      head.append(el('p', { class: 'banner warn dropped', text: `Left out of this scenario because their length does not match "time": ${s.__dropped.join('; ')}.` }));
+    }
     root.append(head);
 
     // --- 3D view and controls
@@ -199,7 +225,7 @@ class ScenarioView {
     for (const o of s.scene || []) for (const k of ['center', 'a', 'b']) if (isArr(o[k])) extentSlave.push(o[k]);
     const extentHuman = [];
     for (const f of s.human?.frames || []) for (const p of f || []) extentHuman.push(p);
-    this.view = createArmView(holder, {
+    this.view = makeView(holder, {
       scene: s.scene || [],
       slaveRadius: s.slave?.radius || 0.05,
       sensors: safety?.sensors || [],
@@ -212,13 +238,13 @@ class ScenarioView {
 
     // --- paths
     const psec = el('section', { class: 'card', id: 'paths' }, el('h2', { text: 'Hand path and end-effector path' }),
-      el('p', { class: 'muted small', text: 'Projections of the palm centre (operator, shoulder frame) and of the slave\'s end effector (base frame) onto the three coordinate planes, equal scale on both axes, as in the paper\'s Figs. 6–8. Both frames point the same way (x forward, y left, z up). Dots: current frame.' }));
+      el('p', { class: 'muted small', text: 'Projections of the palm centre (operator, shoulder frame) and of the slave\'s end effector (base frame) onto the three coordinate planes, equal scale on both axes, as in the paper\'s Figs. 6–8. Both frames point the same way (x forward, y left, z up). Rings: start; dots: current frame.' }));
     const pgrid = el('div', { class: 'grid3' });
     psec.append(pgrid);
     root.append(psec);
     const hand = s.hand_path || [];
     const ee = s.ee_path || [];
-    const projections = [[0, 1, 'top view, x–y'], [0, 2, 'side view, x–z'], [1, 2, 'front view, y–z']];
+    const projections = [[0, 1, 'x–y (top view)'], [0, 2, 'x–z (side view, from the right)'], [1, 2, 'y–z (front view, facing the operator)']];
     const axisName = ['x', 'y', 'z'];
     for (const [ax, ay, name] of projections) {
       const traces = planeTraces(s.scene, ax, ay).map((g, i) => ({ ...g, color: '#8f9aa6', label: i === 0 ? 'wall / plane (edge-on)' : undefined }));
@@ -233,7 +259,7 @@ class ScenarioView {
         return [g.a[0] + u * d[0], g.a[1] + u * d[1]];
       });
       this.plots.push(createPlot(pgrid, {
-        title: `Paths, ${name}`, xLabel: `${axisName[ax]} [m]`, yLabel: `${axisName[ay]} [m]`, equalAspect: true, cursor: 'points',
+        title: `Paths in ${name}`, xLabel: `${axisName[ax]} [m]`, yLabel: `${axisName[ay]} [m]`, equalAspect: true, cursor: 'points',
         height: 300,
         series: [
           { label: 'hand (operator)', color: hex(COLORS.handPath), x: column(hand, ax), y: column(hand, ay), marker: true, width: 2.2 },
@@ -405,7 +431,7 @@ function main() {
   if (data.complete === false) {
     app.append(el('div', { class: 'banner warn', id: 'incomplete-banner', text: 'This report is INCOMPLETE: the run that writes it had not finished (or failed) when this page was written. Numbers and plots may be missing or partial.' }));
   }
-  const scenarios = (isArr(data.scenarios) ? data.scenarios : []);
+  const scenarios = isArr(data.scenarios) ? [...data.scenarios] : [];
   let current = null;
   const picker = el('select', { id: 'scenario-select', 'aria-label': 'scenario' });
   const markRow = renderSummary(app, data, (i) => pick(i, true));
@@ -415,11 +441,13 @@ function main() {
   app.append(holder);
   const valid = [];
   scenarios.forEach((s, i) => {
-    const problems = checkScenario(s || {});
-    if (problems.length) {
-      app.insertBefore(el('div', { class: 'banner warn', text: `Scenario "${s?.name ?? i}" cannot be shown: ${problems.join('; ')}.` }), bar);
+    const checked = checkScenario(s || {});
+    if (checked.fatal.length) {
+      app.insertBefore(el('div', { class: 'banner warn', text: `Scenario "${s?.name ?? i}" cannot be shown: ${checked.fatal.join('; ')}.` }), bar);
       return;
     }
+    scenarios[i] = checked.scenario;
+    scenarios[i].__dropped = checked.dropped;
     valid.push(i);
     picker.append(el('option', { value: String(i), text: `${s.name || `scenario ${i + 1}`}${s.mapping ? ` (${s.mapping})` : ''}` }));
   });
