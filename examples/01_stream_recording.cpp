@@ -2,11 +2,12 @@
 // what comes back.
 //
 //   teleomap serve udp --send 127.0.0.1:47002 &
-//   01_stream_recording cmu_141_16.bvh --to 127.0.0.1:47001 --frame-rate 60
+//   01_stream_recording cmu_141_16.bvh --to 127.0.0.1:47001 --frame-rate 60 --hold-first 5
 //
 // Options: --to HOST:PORT (default 127.0.0.1:47001), --speed X, --frame-rate HZ, --binary (the
 // compact form instead of JSON), --key FILE (sign every datagram), --listen PORT (receive the
-// commands and save them with --commands FILE).
+// commands and save them with --commands FILE), --hold-first S (send the first frame for S
+// seconds first, as an operator holds still while the slave's engage ramp runs).
 #include <fmt/core.h>
 
 #include <chrono>
@@ -26,7 +27,7 @@ namespace tr = teleomap::runtime;
 
 int main(int argc, char** argv) {
   std::string input, to = "127.0.0.1:47001", key_file, commands_file;
-  double speed = 1.0, frame_rate = 0.0;
+  double speed = 1.0, frame_rate = 0.0, hold_first = 0.0;
   bool binary = false;
   int listen_port = -1;
   for (int i = 1; i < argc; ++i) {
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     else if (a == "--speed") speed = std::stod(next());
     else if (a == "--frame-rate") frame_rate = std::stod(next());
     else if (a == "--binary") binary = true;
+    else if (a == "--hold-first") hold_first = std::stod(next());
     else if (a == "--key") key_file = next();
     else if (a == "--listen") listen_port = std::stoi(next());
     else if (a == "--commands") commands_file = next();
@@ -83,13 +85,20 @@ int main(int argc, char** argv) {
         if (commands) commands.write(reinterpret_cast<char*>(buf), n) << '\n';
       }
     };
-    const auto start = std::chrono::steady_clock::now();
-    for (std::size_t f = 0; f < clip.size(); ++f) {
-      std::this_thread::sleep_until(start + std::chrono::duration<double>(clip.time[f] / speed));
+    const auto start = std::chrono::steady_clock::now() + std::chrono::duration<double>(hold_first);
+    const double hold_period = 0.01;  // [s] 100 Hz while holding
+    const auto holds = static_cast<std::size_t>(hold_first / hold_period);
+    for (std::size_t f = 0; f < holds + clip.size(); ++f) {
+      const std::size_t frame = f < holds ? 0 : f - holds;
+      if (f < holds) {
+        std::this_thread::sleep_for(std::chrono::duration<double>(hold_period));
+      } else {
+        std::this_thread::sleep_until(start + std::chrono::duration<double>(clip.time[frame] / speed));
+      }
       const double t = tr::monotonicSeconds();  // the suit's clock
       std::size_t n = binary
-          ? tr::encodeBinaryAngles(f + 1, t, {clip.q[f].data(), 7}, buf)
-          : tr::encodeJsonAngles(f + 1, t, {clip.q[f].data(), 7}, {reinterpret_cast<char*>(buf), sizeof buf});
+          ? tr::encodeBinaryAngles(f + 1, t, {clip.q[frame].data(), 7}, buf)
+          : tr::encodeJsonAngles(f + 1, t, {clip.q[frame].data(), 7}, {reinterpret_cast<char*>(buf), sizeof buf});
       const std::uint8_t* out = buf;
       if (auth) {
         n = auth->sign({buf, n}, sig);

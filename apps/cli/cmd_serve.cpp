@@ -5,6 +5,7 @@
 #include <csignal>
 #include <memory>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "live_viewer.hpp"
 #include "teleomap/core/error.hpp"
@@ -38,6 +39,7 @@ struct ServeOptions {
   double margin = 0.35;
   double max_age = 0.05;
   int viewer = -1;
+  std::string initial;
 };
 
 void printSummary(const runtime::ControlLoop& loop, double rate) {
@@ -83,6 +85,8 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str();
   sub->add_option("--range-margin", o->margin, "Accepted excess over the master joint limits [rad]")->capture_default_str();
   sub->add_option("--max-age", o->max_age, "Datagrams later than this beyond the fastest are stale [s]")->capture_default_str();
+  sub->add_option("--initial-slave", o->initial, "The slave's pose at start, comma-separated [rad] "
+                                                 "(default: all zero); the engage ramp starts there");
   sub->add_option("--viewer", o->viewer, "Serve the live 3D view on http://127.0.0.1:PORT/live.html (0 = any free port)");
   sub->callback([o, &runner] {
     runner = [o] {
@@ -117,6 +121,13 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       c.input_limits.upper.assign(hi.data(), hi.data() + hi.size());
       c.input_limits.margin = o->margin;
       c.input_limits.max_age = o->max_age;
+      if (!o->initial.empty()) {
+        c.initial_slave = parseNumberList(o->initial, "--initial-slave");
+        if (c.initial_slave.size() != pipeline.slaveDof()) {
+          throw InputError(fmt::format("--initial-slave: {} values, the robot has {} joints",
+                                       c.initial_slave.size(), pipeline.slaveDof()));
+        }
+      }
       human::MotionClip clip;
       if (o->input != "udp") {
         human::MotionLoadOptions mo;

@@ -66,23 +66,30 @@ TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
   teleomap::human::MotionLoadOptions mo;
   mo.frame_rate_override = 60;
   teleomap::human::MotionClip clip;
-  try {
-    clip = teleomap::human::loadMotion(clip_path.string(), mo);
-  } catch (const std::exception& e) {
-    GTEST_SKIP() << "the clip cannot be imported here: " << e.what();
-  }
+  clip = teleomap::human::loadMotion(clip_path.string(), mo);
   const fs::path dir = fs::temp_directory_path() / "teleomap_e2e";
   fs::remove_all(dir);
   fs::create_directories(dir);
+  teleomap::sim::Scenario sc;
+  sc.name = "e2e";
+  sc.motion = clip_path.string();
+  sc.motion_options = mo;
+  sc.rate = 500;
+  sc.settle = 0.2;
+  const teleomap::sim::SimResult sim = teleomap::sim::runScenario(sc);
+  std::string initial;  // the slave starts where sim starts: at the mapped pose of frame 0
+  for (Eigen::Index k = 0; k < sim.command.front().size(); ++k) {
+    initial += (k ? "," : "") + std::to_string(sim.command.front()[k]);
+  }
   const std::uint16_t in_port = freePort(), out_port = freePort();
   const std::string cli = TELEOMAP_CLI_PATH;
   const std::string client = (fs::path(cli).parent_path().parent_path() / "examples" / "01_stream_recording").string();
   const pid_t server = spawn({cli, "serve", "udp", "--listen", "127.0.0.1:" + std::to_string(in_port), "--send",
-                              "127.0.0.1:" + std::to_string(out_port), "--rate", "500", "--log",
+                              "127.0.0.1:" + std::to_string(out_port), "--rate", "500", "--initial-slave", initial, "--log",
                               (dir / "serve.csv").string()});
   ASSERT_GT(server, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
-  const pid_t streamer = spawn({client, clip_path.string(), "--frame-rate", "60", "--to",
+  const pid_t streamer = spawn({client, clip_path.string(), "--frame-rate", "60", "--hold-first", "1", "--to",
                                 "127.0.0.1:" + std::to_string(in_port), "--listen", std::to_string(out_port),
                                 "--commands", (dir / "commands.jsonl").string()});
   ASSERT_GT(streamer, 0);
@@ -94,13 +101,6 @@ TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
   std::ifstream cmds(dir / "commands.jsonl");
   std::string line;
   int commands = 0;
-  teleomap::sim::Scenario sc;
-  sc.name = "e2e";
-  sc.motion = clip_path.string();
-  sc.motion_options = mo;
-  sc.rate = 500;
-  sc.settle = 0.2;
-  const teleomap::sim::SimResult sim = teleomap::sim::runScenario(sc);
   const auto& slave_lo = sim.command.front();  // sizes only
   while (std::getline(cmds, line)) {
     const auto j = nlohmann::json::parse(line);
@@ -122,8 +122,10 @@ TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
   ASSERT_GT(rows.size(), 100u);
   std::vector<double> deviations;
   const std::size_t nq = static_cast<std::size_t>(slave_lo.size());
+  ASSERT_EQ(rows[0][9 + nq + 2], "engaging");
   for (std::size_t r = 1; r < rows.size(); ++r) {
-    if (rows[r][1] != "active") continue;
+    // Compare once tracking: not during the engage ramp (engaging column).
+    if (rows[r][1] != "active" || rows[r][9 + nq + 2] != "0") continue;
     std::vector<double> q(7);
     for (int k = 0; k < 7; ++k) q[static_cast<size_t>(k)] = std::stod(rows[r][2 + static_cast<size_t>(k)]);
     // The log prints 9 digits: find the frame by nearest angles.
