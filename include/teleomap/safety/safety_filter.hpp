@@ -1,0 +1,113 @@
+#pragma once
+// The per-cycle safety layer between the mapping and the slave (SPEC 3):
+//
+//   increment   = (target_k - target_{k-1})            the operator's motion this cycle
+//               + catch-up towards target_{k-1}        bounded; makes the slave converge back
+//   increment   clamped to the velocity limits, then to the position limits
+//   increment_j *= scale_j                             Eq. 2 selects j, Eq. 3 sets the factor
+//   command     = previous command + increment
+//
+// It consumes sensor readings (distance or nothing per sensor of the rig), never the scene, so a
+// real IR rig can feed it. The configuration is validated up front (InputError); update()
+// allocates nothing and throws nothing: a bad input (wrong sizes, non-finite numbers) holds the
+// previous command and reports status Fault.
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "teleomap/kinematics/data.hpp"
+#include "teleomap/kinematics/model.hpp"
+#include "teleomap/safety/alarms.hpp"
+#include "teleomap/safety/avoidance.hpp"
+#include "teleomap/safety/sensor_rig.hpp"
+
+namespace teleomap::safety {
+
+/// Which joints a sensor slows: the paper's Eq. 2 selection, or one factor for all joints
+/// (the MoveIt Servo way; the baseline the tests compare against).
+enum class JointSelection { Jacobian, Uniform };
+
+struct SafetyConfig {
+  ZoneConfig zones;
+  AlarmConfig alarms;
+  JointSelection selection = JointSelection::Jacobian;
+  double catchup_time = 0.25;       // [s] time constant of the convergence back to the target
+  double catchup_speed = 0.5;       // fraction of each joint's velocity limit the catch-up may use
+  double velocity_scale = 1.0;      // fraction of the model's velocity limits used (0, 1]
+  double default_velocity = 1.0;    // [rad/s] for joints without a velocity limit in the model
+  double approach_filter_time = 0.05;  // [s] low-pass time constant of the approach speeds
+  double anticipation_time = 0.0;   // [s] a sensor's distance is reduced by approach speed x this
+                                    //     (obstacles coming closer count earlier); 0 = off
+  int dropout_hold_cycles = 5;      // an invalid reading repeats the last valid one this many cycles
+  int max_events = 0;               // event buffer per cycle; 0 = 2 x number of sensors
+};
+
+/// Throws InputError naming the field.
+void validate(const SafetyConfig& config);
+
+enum class SafetyStatus { Free, Caution, Stop, Fault };
+const char* toString(SafetyStatus status);
+
+struct SafetyResult {
+  Eigen::VectorXd command;              // [rad] the slave's new joint command
+  Eigen::VectorXd scale;                // per joint, the factor applied to its increment [0, 1]
+  std::vector<Zone> joint_status;       // per joint: Free (1), Caution (slowed), Stop (held)
+  SafetyStatus status = SafetyStatus::Free;  // worst zone over all sensors (Fault on bad input)
+  bool velocity_limited = false;        // some increment was clamped by a velocity limit
+  bool position_limited = false;        // some command was clamped by a position limit
+  double min_distance = Reading::kNothing;  // [m] smallest sensor distance this cycle
+  int closest_sensor = -1;
+  int invalid_readings = 0;             // readings marked invalid this cycle
+  std::span<const AlarmEvent> events;   // alarm level changes this cycle (valid until next update)
+  int events_dropped = 0;               // events beyond the buffer this cycle
+};
+
+class SafetyFilter {
+ public:
+  /// Validates the config (InputError). The model must outlive the filter.
+  SafetyFilter(const kinematics::Model& model, SensorRig rig, const SafetyConfig& config = {});
+
+  /// Forget the previous target, the approach speeds and the alarm levels; the next update treats
+  /// `q` as where the previous target was (so its increment is target - q when within limits).
+  void reset(const Eigen::Ref<const Eigen::VectorXd>& q);
+
+  /// One control cycle. `previous_command` is what the slave was sent last cycle (its pose),
+  /// `target` the mapped target q^R*, `readings` one per sensor of the rig taken at
+  /// previous_command, dt [s] the cycle time. The first call after construction or reset(),
+  /// without a previous target, sends no operator increment, only the bounded catch-up: the slave
+  /// ramps to the mapped pose. The result is valid until the next call.
+  const SafetyResult& update(const Eigen::Ref<const Eigen::VectorXd>& previous_command,
+                             const Eigen::Ref<const Eigen::VectorXd>& target,
+                             std::span<const Reading> readings, double dt);
+
+  const SensorRig& rig() const { return rig_; }
+  const SafetyConfig& config() const { return config_; }
+  const kinematics::Model& model() const { return model_; }
+  /// Filtered approach speed per sensor [m/s] and current alarm level per sensor.
+  const std::vector<ApproachState>& approach() const { return approach_; }
+  const std::vector<Zone>& alarmLevels() const { return level_; }
+  double time() const { return time_; }
+
+ private:
+  const kinematics::Model& model_;
+  SensorRig rig_;
+  SafetyConfig config_;
+  kinematics::Data data_;
+  Eigen::VectorXd lower_, upper_, vmax_;
+  Eigen::VectorXd prev_target_, increment_, contributions_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> jac_;
+  std::vector<double> distance_;       // effective distance per sensor this cycle
+  std::vector<double> held_distance_;  // last valid distance per sensor
+  std::vector<int> invalid_run_;
+  std::vector<int> active_;            // sensors inside the caution distance this cycle
+  Eigen::MatrixXd active_contrib_;     // nq x sensors: Eq. 2 terms of the active sensors
+  std::vector<double> active_factor_;
+  std::vector<ApproachState> approach_;
+  std::vector<Zone> level_;
+  std::vector<AlarmEvent> events_;
+  bool has_prev_target_ = false;
+  double time_ = 0.0;
+  SafetyResult result_;
+};
+
+}  // namespace teleomap::safety

@@ -1,0 +1,89 @@
+#pragma once
+// The proximity-sensor rig of the slave (paper section 4): infrared sensors in rings at both ends
+// and the middle of every link, spread evenly around the cross-section and pointing outward, plus
+// sensors on the distal link's end face looking along its axis (otherwise an obstacle straight
+// ahead of the gripper is never seen). Generated from the arm model's collision geometry.
+//
+// Each sensor also names the matching place on the operator's arm, where the wearable's buzzer or
+// LED for it sits: slave link -> human segment by the paper's joint-group analogy, the position
+// along the segment (proximal, middle, distal) and the side (from the sensor's direction in the
+// link frame; at the zero pose slave and operator point the same way, docs/conventions.md).
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "teleomap/kinematics/model.hpp"
+
+namespace teleomap::safety {
+
+enum class HumanSegment { Shoulder, UpperArm, Forearm, Hand };
+enum class SegmentPosition { Proximal, Middle, Distal };
+enum class Side { Front, Back, Left, Right, Top, Bottom };
+
+const char* toString(HumanSegment segment);
+const char* toString(SegmentPosition position);
+const char* toString(Side side);
+
+/// Where on the operator's arm a sensor's alarm is shown.
+struct HumanPlace {
+  HumanSegment segment = HumanSegment::Hand;
+  SegmentPosition position = SegmentPosition::Middle;
+  Side side = Side::Top;
+};
+
+struct RigConfig {
+  int sensors_per_ring = 8;        // evenly around each ring
+  bool rings_at_ends = true;       // rings at both ends of every link
+  bool ring_at_middle = true;      // and one in the middle
+  double end_inset = 0.0;          // [m] end rings this far inside the link ends
+  int axial_sensors = 5;           // on the distal link's end face: 1 on the axis + the rest on a
+                                   // circle at half the radius, all looking along the axis; 0 = none
+  double range = 0.50;             // [m] maximum distance a sensor reports
+  double cone_half_angle = 0.26;   // [rad] half opening of the sensing cone (about 15 deg)
+  int rays_per_sensor = 5;         // rays cast per sensor by the simulator: the axis + the rest
+                                   // evenly on the cone (1 = axis only)
+  bool include_fixed_links = false;  // also links no joint moves (the base): alarms only
+  /// Link name -> human segment; links not listed are assigned by name (turret/base/shoulder ->
+  /// shoulder, upper_arm -> upper arm, forearm -> forearm, wrist/gripper/hand/tool -> hand), else
+  /// by their place in the chain.
+  std::vector<std::pair<std::string, HumanSegment>> link_segments;
+};
+
+struct Sensor {
+  std::string name;             // e.g. "forearm_link/distal/3"
+  int link = -1;                // model link index
+  Eigen::Vector3d position;     // [m] on the link surface, link frame
+  Eigen::Vector3d direction;    // unit, link frame: the sensing axis, outward
+  Eigen::Vector3d cone_u;       // unit, link frame, perpendicular to direction (cone pattern)
+  double range = 0.5;           // [m]
+  double cone_half_angle = 0.0; // [rad]
+  int rays = 1;                 // rays per reading in simulation
+  bool axial = false;           // on the distal end face, looking along the link axis
+  double axial_fraction = 0.0;  // 0 = proximal end of the link, 1 = distal end
+  double angle = 0.0;           // [rad] around the ring, from the link shape's x axis
+  HumanPlace place;
+};
+
+struct SensorRig {
+  RigConfig config;
+  std::vector<Sensor> sensors;
+  int numSensors() const { return static_cast<int>(sensors.size()); }
+  /// Rays the simulator casts per cycle.
+  int numRays() const;
+};
+
+/// Generate the rig from the model's collision geometry. Throws InputError on a bad config
+/// (no sensors per ring, range or cone not positive/finite, unknown link in link_segments).
+SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config = {});
+
+/// One sensor reading: the distance [m] to the nearest object inside the sensor's range and cone,
+/// or nothing. A real IR sensor delivers exactly this; the simulator produces it by ray casting.
+struct Reading {
+  static constexpr double kNothing = std::numeric_limits<double>::infinity();
+  double distance = kNothing;  // [m] from the sensor; kNothing = nothing within range
+  bool valid = true;           // false: no reading this cycle (drop-out, fault)
+};
+
+}  // namespace teleomap::safety

@@ -1,0 +1,72 @@
+#pragma once
+// Simulated proximity sensors: each sensor of a rig casts a few rays (its axis and a cone around
+// it) from the link surface against the scene; its reading is the nearest hit within range, with
+// optional Gaussian noise and random drop-outs. The safety layer sees only the readings.
+#include <Eigen/Core>
+#include <cstdint>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "teleomap/kinematics/data.hpp"
+#include "teleomap/kinematics/model.hpp"
+#include "teleomap/safety/sensor_rig.hpp"
+#include "teleomap/sim/scene.hpp"
+
+namespace teleomap::sim {
+
+struct ProximityConfig {
+  double noise_stddev = 0.0;          // [m] Gaussian noise added to every hit distance
+  double dropout_probability = 0.0;   // per sensor and cycle: the reading is lost (valid = false)
+  std::uint64_t seed = 1;             // of the noise and drop-outs
+};
+
+/// Throws InputError naming the field.
+void validate(const ProximityConfig& config);
+
+class ProximitySimulator {
+ public:
+  /// The model and rig must outlive the simulator. Precomputes the ray pattern of every sensor.
+  ProximitySimulator(const kinematics::Model& model, const safety::SensorRig& rig,
+                     const ProximityConfig& config = {});
+
+  /// Readings of every sensor at joint configuration q and time t [s]. `out` must have one entry
+  /// per sensor. `hit_obstacle`, if not empty (one per sensor), receives the index of the
+  /// obstacle each reading comes from (-1: nothing) — ground truth for tests, no real sensor has
+  /// it. Allocates nothing.
+  void read(const Eigen::Ref<const Eigen::VectorXd>& q, const Scene& scene, double time,
+            std::span<safety::Reading> out, std::span<int> hit_obstacle = {});
+
+  /// The same from link poses already computed (data after forwardKinematics at q).
+  void readFromPoses(const kinematics::Data& data, const Scene& scene, double time,
+                     std::span<safety::Reading> out, std::span<int> hit_obstacle = {});
+
+  const kinematics::Data& data() const { return data_; }
+
+ private:
+  const kinematics::Model& model_;
+  const safety::SensorRig& rig_;
+  ProximityConfig config_;
+  kinematics::Data data_;
+  std::vector<Eigen::Vector3d> ray_dirs_;  // link frame, rays of sensor s at ray_begin_[s]...
+  std::vector<int> ray_begin_;
+  std::vector<int> links_;                 // links that carry sensors
+  std::vector<double> link_reach_;         // per link: radius of a sphere around its sensors + range
+  std::vector<Eigen::Vector3d> link_centre_;  // link frame centre of that sphere
+  std::vector<unsigned char> near_;        // per (link, obstacle) this cycle: worth ray casting
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> noise_{0.0, 1.0};
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+};
+
+/// Segment (in the base frame) and radius of a link's collision capsule (the cylinder's axis and
+/// radius); false when the link has no collision geometry.
+bool linkCapsule(const kinematics::Model& model, const kinematics::Data& data, int link,
+                 Eigen::Vector3d& a, Eigen::Vector3d& b, double& radius);
+
+/// Smallest clearance [m] between the moving links' capsules and the scene (negative = inside);
+/// `link`/`obstacle` receive the pair. Links no joint moves are skipped.
+double minimumClearance(const kinematics::Model& model, const kinematics::Data& data,
+                        const Scene& scene, double time, int* link = nullptr, int* obstacle = nullptr);
+
+}  // namespace teleomap::sim

@@ -1,0 +1,92 @@
+#pragma once
+// The simulated environment of the slave: planes (walls, floors, table tops), boxes, spheres and
+// capsules, each static or moving at a constant velocity. Loaded from YAML (validated up front,
+// errors name the file, the line and the key) or built in code. Geometry queries are exact:
+// ray casting (what a proximity sensor sees) and signed distances (what the tests check).
+#include <Eigen/Core>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace teleomap::sim {
+
+enum class ShapeType { Plane, Box, Sphere, Capsule };
+
+const char* toString(ShapeType type);
+
+/// One solid primitive. Positions are those at time 0; at time t the whole primitive is shifted
+/// by velocity * t (pure translation).
+struct Obstacle {
+  std::string name;
+  ShapeType type = ShapeType::Sphere;
+  /// Plane: a point on the surface. Box, sphere: centre. Capsule: end point a.   [m]
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  /// Plane: unit normal pointing out of the solid (the solid is n . (x - position) <= 0).
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  /// Box: half extents along the box axes [m].
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
+  /// Box: box axes in the world frame (columns), orthonormal.
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  /// Capsule: end point b [m].
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();
+  /// Sphere, capsule: radius [m].
+  double radius = 0.0;
+  /// Constant translation velocity [m/s].
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+
+  static Obstacle plane(std::string name, const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
+  static Obstacle box(std::string name, const Eigen::Vector3d& centre, const Eigen::Vector3d& size,
+                      const Eigen::Matrix3d& rotation = Eigen::Matrix3d::Identity());
+  static Obstacle sphere(std::string name, const Eigen::Vector3d& centre, double radius);
+  static Obstacle capsule(std::string name, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                          double radius);
+};
+
+struct Scene {
+  std::string name;
+  std::vector<Obstacle> obstacles;
+};
+
+/// No hit: returned by the ray casts.
+inline constexpr double kNoHit = std::numeric_limits<double>::infinity();
+
+/// Distance along the ray origin + s * direction (direction unit) to the first point of the solid,
+/// s in [0, max_range]; 0 when the origin is inside; kNoHit when nothing is hit. Exact (closed form
+/// per primitive). `time` [s] places moving obstacles.
+double rayCast(const Obstacle& obstacle, const Eigen::Vector3d& origin,
+               const Eigen::Vector3d& direction, double max_range, double time = 0.0);
+
+/// Signed distance from a point to the solid [m]: negative inside. Exact.
+double signedDistance(const Obstacle& obstacle, const Eigen::Vector3d& point, double time = 0.0);
+
+/// Smallest signed distance from the segment [a, b] to the solid [m]; a capsule of radius r around
+/// the segment enters the solid iff the result is < r. Exact for planes, spheres and capsules;
+/// boxes by golden-section search on the convex function along the segment (to 1e-12 m).
+double segmentSignedDistance(const Obstacle& obstacle, const Eigen::Vector3d& a,
+                             const Eigen::Vector3d& b, double time = 0.0);
+
+/// A conservative bounding sphere (centre at `time`, radius); planes have radius +inf.
+void boundingSphere(const Obstacle& obstacle, double time, Eigen::Vector3d& centre, double& radius);
+
+/// Throws InputError naming `source` and the obstacle when a primitive is degenerate: non-finite
+/// numbers, a zero normal, a non-positive size or radius, a capsule whose ends coincide, a box
+/// rotation that is not a rotation.
+void validateScene(const Scene& scene, const std::string& source);
+
+/// Load a scene file (or a built-in name: data/scenes/<name>.yaml). Format (docs/safety.md):
+///   name: kitchen            # optional
+///   obstacles:
+///     - {name: wall, type: plane, point: [x,y,z], normal: [x,y,z]}
+///     - {name: table, type: box, center: [..], size: [lx,ly,lz], rpy: [r,p,y]}
+///     - {type: sphere, center: [..], radius: r}
+///     - {type: capsule, a: [..], b: [..], radius: r, velocity: [vx,vy,vz]}
+/// Lengths in metres, angles in radians, velocity in m/s. Unknown keys, missing keys, NaN and
+/// degenerate sizes throw InputError with file, line and key.
+Scene loadScene(const std::filesystem::path& file_or_name);
+Scene loadSceneFromString(const std::string& yaml, const std::string& source_name);
+
+/// A file path or built-in scene name to a path.
+std::filesystem::path resolveScene(const std::string& name_or_path);
+
+}  // namespace teleomap::sim

@@ -1,0 +1,230 @@
+// The per-cycle safety filter: operator increment + bounded catch-up, limits, Eq. 2 / Eq. 3
+// scaling, alarms. Allocation-free after construction.
+#include "teleomap/safety/safety_filter.hpp"
+
+#include <algorithm>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <string>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+
+namespace teleomap::safety {
+
+namespace {
+void bad(const std::string& field, const std::string& why) {
+  throw InputError("safety config: " + field + ": " + why);
+}
+}  // namespace
+
+const char* toString(SafetyStatus status) {
+  switch (status) {
+    case SafetyStatus::Free: return "free";
+    case SafetyStatus::Caution: return "caution";
+    case SafetyStatus::Stop: return "stop";
+    case SafetyStatus::Fault: return "fault";
+  }
+  return "?";
+}
+
+void validate(const SafetyConfig& c) {
+  validate(c.zones);
+  if (!std::isfinite(c.alarms.hysteresis) || c.alarms.hysteresis < 0.0) bad("hysteresis", "must be finite and >= 0 [m]");
+  if (!std::isfinite(c.catchup_time) || !(c.catchup_time > 0.0)) bad("catchup_time", "must be > 0 [s]");
+  if (!std::isfinite(c.catchup_speed) || !(c.catchup_speed > 0.0) || c.catchup_speed > 1.0)
+    bad("catchup_speed", "must be in (0, 1] (fraction of the velocity limit)");
+  if (!std::isfinite(c.velocity_scale) || !(c.velocity_scale > 0.0) || c.velocity_scale > 1.0)
+    bad("velocity_scale", "must be in (0, 1]");
+  if (!std::isfinite(c.default_velocity) || !(c.default_velocity > 0.0)) bad("default_velocity", "must be > 0 [rad/s]");
+  if (!std::isfinite(c.approach_filter_time) || c.approach_filter_time < 0.0)
+    bad("approach_filter_time", "must be >= 0 [s]");
+  if (!std::isfinite(c.anticipation_time) || c.anticipation_time < 0.0) bad("anticipation_time", "must be >= 0 [s]");
+  if (c.dropout_hold_cycles < 0) bad("dropout_hold_cycles", "must be >= 0");
+  if (c.max_events < 0) bad("max_events", "must be >= 0");
+}
+
+SafetyFilter::SafetyFilter(const kinematics::Model& model, SensorRig rig, const SafetyConfig& config)
+    : model_(model), rig_(std::move(rig)), config_(config), data_(model) {
+  validate(config_);
+  const int nq = model.nq();
+  const int ns = rig_.numSensors();
+  for (const auto& s : rig_.sensors)
+    if (s.link < 0 || s.link >= model.numLinks())
+      throw InputError("safety filter: sensor " + s.name + " is on a link the model does not have");
+  lower_ = model.lowerLimits();
+  upper_ = model.upperLimits();
+  vmax_ = model.velocityLimits();
+  for (int j = 0; j < nq; ++j) {
+    if (!std::isfinite(vmax_[j]) || !(vmax_[j] > 0.0)) vmax_[j] = config_.default_velocity;
+    vmax_[j] *= config_.velocity_scale;
+  }
+  prev_target_ = Eigen::VectorXd::Zero(nq);
+  increment_ = Eigen::VectorXd::Zero(nq);
+  contributions_ = Eigen::VectorXd::Zero(nq);
+  jac_ = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, nq);
+  distance_.assign(static_cast<size_t>(ns), Reading::kNothing);
+  held_distance_.assign(static_cast<size_t>(ns), Reading::kNothing);
+  invalid_run_.assign(static_cast<size_t>(ns), 0);
+  active_.assign(static_cast<size_t>(ns), 0);
+  active_contrib_ = Eigen::MatrixXd::Zero(nq, std::max(ns, 1));
+  active_factor_.assign(static_cast<size_t>(ns), 1.0);
+  approach_.assign(static_cast<size_t>(ns), ApproachState{});
+  level_.assign(static_cast<size_t>(ns), Zone::Free);
+  events_.resize(static_cast<size_t>(config_.max_events > 0 ? config_.max_events : 2 * ns + 1));
+  result_.command = Eigen::VectorXd::Zero(nq);
+  result_.scale = Eigen::VectorXd::Ones(nq);
+  result_.joint_status.assign(static_cast<size_t>(nq), Zone::Free);
+}
+
+void SafetyFilter::reset(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  if (q.size() == prev_target_.size()) {
+    prev_target_ = q;
+    has_prev_target_ = true;
+  } else {
+    has_prev_target_ = false;
+  }
+  std::fill(approach_.begin(), approach_.end(), ApproachState{});
+  std::fill(level_.begin(), level_.end(), Zone::Free);
+  std::fill(invalid_run_.begin(), invalid_run_.end(), 0);
+  std::fill(held_distance_.begin(), held_distance_.end(), Reading::kNothing);
+}
+
+const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>& prev,
+                                         const Eigen::Ref<const Eigen::VectorXd>& target,
+                                         std::span<const Reading> readings, double dt) {
+  const int nq = model_.nq();
+  const int ns = rig_.numSensors();
+  SafetyResult& r = result_;
+  r.events = {};
+  r.events_dropped = 0;
+  r.invalid_readings = 0;
+  r.velocity_limited = r.position_limited = false;
+  r.min_distance = Reading::kNothing;
+  r.closest_sensor = -1;
+  r.scale.setOnes();
+  std::fill(r.joint_status.begin(), r.joint_status.end(), Zone::Free);
+
+  const bool sizes_ok = prev.size() == nq && target.size() == nq &&
+                        static_cast<int>(readings.size()) == ns;
+  if (!sizes_ok || !prev.allFinite() || !target.allFinite() || !std::isfinite(dt) || !(dt > 0.0)) {
+    // Hold still: the previous command if it is usable, else the last one sent.
+    if (prev.size() == nq && prev.allFinite()) r.command = prev;
+    r.scale.setZero();
+    std::fill(r.joint_status.begin(), r.joint_status.end(), Zone::Stop);
+    r.status = SafetyStatus::Fault;
+    return r;
+  }
+  time_ += dt;
+
+  // 1. The operator's increment plus a bounded catch-up of the lag, within the limits.
+  if (has_prev_target_) {
+    increment_ = target - prev_target_;
+  } else {
+    increment_.setZero();
+  }
+  const double gain = std::min(1.0, dt / config_.catchup_time);
+  for (int j = 0; j < nq; ++j) {
+    const double lag = target[j] - (prev[j] + increment_[j]);
+    const double cmax = config_.catchup_speed * vmax_[j] * dt;
+    increment_[j] += std::clamp(gain * lag, -cmax, cmax);
+    const double vstep = vmax_[j] * dt;
+    if (std::abs(increment_[j]) > vstep) {
+      increment_[j] = std::clamp(increment_[j], -vstep, vstep);
+      r.velocity_limited = true;
+    }
+    const double q = prev[j] + increment_[j];
+    const double qc = std::clamp(q, std::min(lower_[j], prev[j]), std::max(upper_[j], prev[j]));
+    if (qc != q) {
+      increment_[j] = qc - prev[j];
+      r.position_limited = true;
+    }
+  }
+  prev_target_ = target;
+  has_prev_target_ = true;
+
+  // 2. Readings -> distances, approach speeds, alarms; the sensors inside the caution distance
+  //    get their Eq. 2 terms at the slave's current pose.
+  kinematics::forwardKinematics(model_, data_, prev);
+  int n_active = 0;
+  Zone worst = Zone::Free;
+  size_t n_events = 0;
+  for (int s = 0; s < ns; ++s) {
+    const size_t si = static_cast<size_t>(s);
+    const Reading& rd = readings[si];
+    double d = Reading::kNothing;
+    const bool valid = rd.valid && !std::isnan(rd.distance);
+    if (valid) {
+      d = std::max(0.0, rd.distance);
+      held_distance_[si] = d;
+      invalid_run_[si] = 0;
+      updateApproachSpeed(approach_[si], d, dt, config_.approach_filter_time);
+    } else {
+      ++r.invalid_readings;
+      ++invalid_run_[si];
+      // A lost reading repeats the last valid one for a few cycles, then counts as nothing.
+      d = invalid_run_[si] <= config_.dropout_hold_cycles ? held_distance_[si] : Reading::kNothing;
+    }
+    if (config_.anticipation_time > 0.0 && std::isfinite(d))
+      d = std::max(0.0, d - std::max(0.0, approach_[si].speed) * config_.anticipation_time);
+    distance_[si] = d;
+    if (d < r.min_distance) {
+      r.min_distance = d;
+      r.closest_sensor = s;
+    }
+    const Zone zone = classifyZone(d, config_.zones);
+    if (static_cast<int>(zone) > static_cast<int>(worst)) worst = zone;
+
+    const Zone next = nextAlarmLevel(level_[si], d, config_.zones, config_.alarms);
+    if (next != level_[si]) {
+      if (n_events < events_.size()) {
+        const Sensor& sensor = rig_.sensors[si];
+        events_[n_events++] = AlarmEvent{time_, s, sensor.link, next, level_[si], d,
+                                         approach_[si].speed, sensor.place};
+      } else {
+        ++r.events_dropped;
+      }
+      level_[si] = next;
+    }
+
+    if (zone == Zone::Free) continue;
+    const Sensor& sensor = rig_.sensors[si];
+    const kinematics::Pose& T = data_.link_pose[static_cast<size_t>(sensor.link)];
+    const Eigen::Vector3d p = T * sensor.position;
+    const Eigen::Vector3d n = T.R * sensor.direction;
+    kinematics::pointLinearJacobian(model_, data_, sensor.link, p, jac_);
+    approachContributions(jac_, n, increment_, active_contrib_.col(n_active));
+    active_factor_[static_cast<size_t>(n_active)] = zoneScale(d, config_.zones);
+    active_[static_cast<size_t>(n_active)] = s;
+    ++n_active;
+  }
+  r.events = std::span<const AlarmEvent>(events_.data(), n_events);
+
+  // 3. Eq. 2 / Eq. 3: lower the scales until no active sensor's point approaches faster than its
+  //    zone allows. A limit can make another sensor's point approach (its receding joints got
+  //    slowed), so repeat; scales only decrease, so this ends.
+  const int max_passes = nq * (n_active + 1) + 2;
+  for (int pass = 0; pass < max_passes; ++pass) {
+    bool changed = false;
+    for (int k = 0; k < n_active; ++k) {
+      const double f = active_factor_[static_cast<size_t>(k)];
+      if (config_.selection == JointSelection::Jacobian) {
+        changed |= limitApproachingJoints(active_contrib_.col(k), f, r.scale);
+      } else {
+        changed |= limitAllJoints(active_contrib_.col(k), f, r.scale);
+      }
+    }
+    if (!changed) break;
+  }
+
+  for (int j = 0; j < nq; ++j) {
+    const double sc = r.scale[j];
+    r.joint_status[static_cast<size_t>(j)] = sc >= 1.0 ? Zone::Free : (sc > 0.0 ? Zone::Caution : Zone::Stop);
+    r.command[j] = prev[j] + sc * increment_[j];
+  }
+  r.status = worst == Zone::Stop ? SafetyStatus::Stop
+                                 : (worst == Zone::Caution ? SafetyStatus::Caution : SafetyStatus::Free);
+  return r;
+}
+
+}  // namespace teleomap::safety

@@ -1,0 +1,159 @@
+// Simulated proximity readings by exact ray casting, with a per-link broad phase so that only
+// obstacles within reach of a link's sensors are ray cast.
+#include "teleomap/sim/proximity.hpp"
+
+#include <algorithm>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+
+namespace teleomap::sim {
+
+using Eigen::Vector3d;
+
+void validate(const ProximityConfig& c) {
+  if (!std::isfinite(c.noise_stddev) || c.noise_stddev < 0.0)
+    throw InputError("proximity config: noise_stddev: must be finite and >= 0 [m]");
+  if (!std::isfinite(c.dropout_probability) || c.dropout_probability < 0.0 || c.dropout_probability > 1.0)
+    throw InputError("proximity config: dropout_probability: must be in [0, 1]");
+}
+
+ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const safety::SensorRig& rig,
+                                       const ProximityConfig& config)
+    : model_(model), rig_(rig), config_(config), data_(model), rng_(config.seed) {
+  validate(config_);
+  for (const auto& s : rig.sensors) {
+    if (s.link < 0 || s.link >= model.numLinks())
+      throw InputError("proximity simulator: sensor " + s.name + " is on a link the model does not have");
+    ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
+    const Vector3d a = s.direction.normalized();
+    ray_dirs_.push_back(a);
+    const Vector3d u = (s.cone_u - s.cone_u.dot(a) * a).normalized();
+    const Vector3d v = a.cross(u);
+    const double ch = std::cos(s.cone_half_angle), sh = std::sin(s.cone_half_angle);
+    for (int k = 0; k + 1 < s.rays; ++k) {
+      const double phi = 2.0 * std::numbers::pi * k / (s.rays - 1);
+      ray_dirs_.push_back((ch * a + sh * (std::cos(phi) * u + std::sin(phi) * v)).normalized());
+    }
+    if (std::find(links_.begin(), links_.end(), s.link) == links_.end()) links_.push_back(s.link);
+  }
+  ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
+  for (int l : links_) {
+    Vector3d c = Vector3d::Zero();
+    int n = 0;
+    for (const auto& s : rig.sensors)
+      if (s.link == l) {
+        c += s.position;
+        ++n;
+      }
+    c /= std::max(1, n);
+    double reach = 0.0;
+    for (const auto& s : rig.sensors)
+      if (s.link == l) reach = std::max(reach, (s.position - c).norm() + s.range);
+    link_centre_.push_back(c);
+    link_reach_.push_back(reach);
+  }
+}
+
+void ProximitySimulator::read(const Eigen::Ref<const Eigen::VectorXd>& q, const Scene& scene,
+                              double time, std::span<safety::Reading> out, std::span<int> hit) {
+  kinematics::forwardKinematics(model_, data_, q);
+  readFromPoses(data_, scene, time, out, hit);
+}
+
+void ProximitySimulator::readFromPoses(const kinematics::Data& data, const Scene& scene, double time,
+                                       std::span<safety::Reading> out, std::span<int> hit) {
+  const size_t no = scene.obstacles.size();
+  const size_t nl = links_.size();
+  if (near_.size() < nl * no) near_.resize(nl * no);  // grows only when the scene grows
+  // Broad phase: which obstacles can a link's sensors reach at all.
+  for (size_t li = 0; li < nl; ++li) {
+    const Vector3d c = data.link_pose[static_cast<size_t>(links_[li])] * link_centre_[li];
+    for (size_t o = 0; o < no; ++o) {
+      const Obstacle& ob = scene.obstacles[o];
+      bool near = true;
+      if (ob.type == ShapeType::Plane) {
+        near = signedDistance(ob, c, time) <= link_reach_[li];
+      } else {
+        Vector3d oc;
+        double r = 0.0;
+        boundingSphere(ob, time, oc, r);
+        near = (oc - c).norm() <= link_reach_[li] + r;
+      }
+      near_[li * no + o] = near ? 1 : 0;
+    }
+  }
+  const size_t ns = rig_.sensors.size();
+  const size_t n = std::min(ns, out.size());
+  size_t li = 0;
+  for (size_t s = 0; s < n; ++s) {
+    const safety::Sensor& sensor = rig_.sensors[s];
+    if (links_[li] != sensor.link) {
+      li = static_cast<size_t>(std::find(links_.begin(), links_.end(), sensor.link) - links_.begin());
+    }
+    const kinematics::Pose& T = data.link_pose[static_cast<size_t>(sensor.link)];
+    const Vector3d origin = T * sensor.position;
+    double best = kNoHit;
+    int best_o = -1;
+    for (size_t o = 0; o < no; ++o) {
+      if (!near_[li * no + o]) continue;
+      for (int k = ray_begin_[s]; k < ray_begin_[s + 1]; ++k) {
+        const Vector3d d = T.R * ray_dirs_[static_cast<size_t>(k)];
+        const double h = rayCast(scene.obstacles[o], origin, d, std::min(best, sensor.range), time);
+        if (h < best) {
+          best = h;
+          best_o = static_cast<int>(o);
+        }
+      }
+    }
+    safety::Reading rd;
+    if (config_.dropout_probability > 0.0 && uniform_(rng_) < config_.dropout_probability) {
+      rd.valid = false;
+      rd.distance = safety::Reading::kNothing;
+    } else if (best < kNoHit) {
+      double d = best;
+      if (config_.noise_stddev > 0.0) d = std::max(0.0, d + config_.noise_stddev * noise_(rng_));
+      rd.distance = d <= sensor.range ? d : safety::Reading::kNothing;
+      if (rd.distance == safety::Reading::kNothing) best_o = -1;
+    }
+    out[s] = rd;
+    if (s < hit.size()) hit[s] = rd.valid ? best_o : -1;
+  }
+}
+
+bool linkCapsule(const kinematics::Model& model, const kinematics::Data& data, int link,
+                 Vector3d& a, Vector3d& b, double& radius) {
+  const auto& g = model.link(link).geometry;
+  if (!g.present || !(g.radius > 0.0)) return false;
+  const kinematics::Pose T = data.link_pose[static_cast<size_t>(link)] * g.origin;
+  a = T * Vector3d(0, 0, -0.5 * g.length);
+  b = T * Vector3d(0, 0, 0.5 * g.length);
+  radius = g.radius;
+  return true;
+}
+
+double minimumClearance(const kinematics::Model& model, const kinematics::Data& data,
+                        const Scene& scene, double time, int* link, int* obstacle) {
+  double best = kNoHit;
+  for (int l = 0; l < model.numLinks(); ++l) {
+    if (model.coordinatesMovingLink(l) == 0) continue;
+    Vector3d a, b;
+    double r = 0.0;
+    if (!linkCapsule(model, data, l, a, b, r)) continue;
+    for (size_t o = 0; o < scene.obstacles.size(); ++o) {
+      const double d = segmentSignedDistance(scene.obstacles[o], a, b, time) - r;
+      if (d < best) {
+        best = d;
+        if (link) *link = l;
+        if (obstacle) *obstacle = static_cast<int>(o);
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace teleomap::sim
