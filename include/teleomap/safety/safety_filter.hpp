@@ -23,9 +23,14 @@
 
 namespace teleomap::safety {
 
-/// Which joints a sensor slows: the paper's Eq. 2 selection, or one factor for all joints
-/// (the MoveIt Servo way; the baseline the tests compare against).
-enum class JointSelection { Jacobian, Uniform };
+/// Which joints a sensor slows:
+///  - Jacobian: the paper's Eq. 2, only the joints moving the sensing point towards the obstacle;
+///  - Uniform: one factor for all joints from the nearest reading, whatever the direction of
+///    motion (the MoveIt Servo way; a baseline: it slows the arm even when it moves away and
+///    freezes it at the stop margin);
+///  - UniformApproaching: one factor for all joints, but only while some sensing point inside the
+///    caution distance approaches its obstacle (a stronger baseline).
+enum class JointSelection { Jacobian, Uniform, UniformApproaching };
 
 struct SafetyConfig {
   ZoneConfig zones;

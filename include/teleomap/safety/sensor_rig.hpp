@@ -35,8 +35,8 @@ struct HumanPlace {
 
 struct RigConfig {
   int sensors_per_ring = 8;        // evenly around each ring
-  bool rings_at_ends = true;       // rings at both ends of every link
-  bool ring_at_middle = true;      // and one in the middle
+  int rings_per_link = 3;          // evenly spaced from end to end: 3 = both ends and the middle
+                                   // (the paper), 1 = the middle only
   double end_inset = 0.0;          // [m] end rings this far inside the link ends
   int axial_sensors = 5;           // on the distal link's end face: 1 on the axis + the rest on a
                                    // circle at half the radius, all looking along the axis; 0 = none

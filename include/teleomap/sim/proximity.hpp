@@ -26,6 +26,8 @@ void validate(const ProximityConfig& config);
 
 class ProximitySimulator {
  public:
+  static constexpr int kMaxRays = 32;  // per sensor
+
   /// The model and rig must outlive the simulator. Precomputes the ray pattern of every sensor.
   ProximitySimulator(const kinematics::Model& model, const safety::SensorRig& rig,
                      const ProximityConfig& config = {});
@@ -50,6 +52,7 @@ class ProximitySimulator {
   kinematics::Data data_;
   std::vector<Eigen::Vector3d> ray_dirs_;  // link frame, rays of sensor s at ray_begin_[s]...
   std::vector<int> ray_begin_;
+  std::vector<double> cone_cos_, cone_sin_;  // of each sensor's half angle
   std::vector<int> links_;                 // links that carry sensors
   std::vector<double> link_reach_;         // per link: radius of a sphere around its sensors + range
   std::vector<Eigen::Vector3d> link_centre_;  // link frame centre of that sphere
@@ -65,8 +68,11 @@ bool linkCapsule(const kinematics::Model& model, const kinematics::Data& data, i
                  Eigen::Vector3d& a, Eigen::Vector3d& b, double& radius);
 
 /// Smallest clearance [m] between the moving links' capsules and the scene (negative = inside);
-/// `link`/`obstacle` receive the pair. Links no joint moves are skipped.
+/// `link`/`obstacle` receive the pair (-1 if none). Links no joint moves are skipped. Pairs
+/// provably farther than `ignore_beyond` [m] are not computed exactly: the result is then
+/// `ignore_beyond` (a lower bound), which makes contact checks cheap.
 double minimumClearance(const kinematics::Model& model, const kinematics::Data& data,
-                        const Scene& scene, double time, int* link = nullptr, int* obstacle = nullptr);
+                        const Scene& scene, double time, int* link = nullptr, int* obstacle = nullptr,
+                        double ignore_beyond = kNoHit);
 
 }  // namespace teleomap::sim

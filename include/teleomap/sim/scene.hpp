@@ -62,7 +62,8 @@ double signedDistance(const Obstacle& obstacle, const Eigen::Vector3d& point, do
 
 /// Smallest signed distance from the segment [a, b] to the solid [m]; a capsule of radius r around
 /// the segment enters the solid iff the result is < r. Exact for planes, spheres and capsules;
-/// boxes by golden-section search on the convex function along the segment (to 1e-12 m).
+/// boxes by golden-section search on the convex function along the segment (to 1e-10 m of
+/// the segment parameter, i.e. far below a micrometre in distance).
 double segmentSignedDistance(const Obstacle& obstacle, const Eigen::Vector3d& a,
                              const Eigen::Vector3d& b, double time = 0.0);
 

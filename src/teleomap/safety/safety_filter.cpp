@@ -208,10 +208,21 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
     bool changed = false;
     for (int k = 0; k < n_active; ++k) {
       const double f = active_factor_[static_cast<size_t>(k)];
-      if (config_.selection == JointSelection::Jacobian) {
-        changed |= limitApproachingJoints(active_contrib_.col(k), f, r.scale);
-      } else {
-        changed |= limitAllJoints(active_contrib_.col(k), f, r.scale);
+      switch (config_.selection) {
+        case JointSelection::Jacobian:
+          changed |= limitApproachingJoints(active_contrib_.col(k), f, r.scale);
+          break;
+        case JointSelection::UniformApproaching:
+          changed |= limitAllJoints(active_contrib_.col(k), f, r.scale);
+          break;
+        case JointSelection::Uniform:
+          for (int j = 0; j < nq; ++j) {
+            if (r.scale[j] > f) {
+              r.scale[j] = f;
+              changed = true;
+            }
+          }
+          break;
       }
     }
     if (!changed) break;

@@ -99,7 +99,7 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
     throw InputError(where + "cone_half_angle must be in [0, pi/2) [rad]");
   if (config.rays_per_sensor < 1) throw InputError(where + "rays_per_sensor must be >= 1");
   if (!(config.end_inset >= 0.0) || !std::isfinite(config.end_inset)) throw InputError(where + "end_inset must be >= 0 [m]");
-  if (!config.rings_at_ends && !config.ring_at_middle) throw InputError(where + "no rings (rings_at_ends and ring_at_middle both off)");
+  if (config.rings_per_link < 1) throw InputError(where + "rings_per_link must be >= 1");
   for (const auto& [name, seg] : config.link_segments)
     if (model.linkIndex(name) < 0) throw InputError(where + "link_segments: unknown link '" + name + "'");
 
@@ -141,15 +141,15 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
     if (e1.norm() < e0.norm() - 1e-12) std::swap(e0, e1);
     const Vector3d axis = L > 0.0 ? Vector3d((e1 - e0).normalized()) : Vector3d(g.origin.R.col(2));
     const Vector3d ux = anyPerpendicular(axis), uy = axis.cross(ux);
-    struct Ring { double s; const char* tag; };
+    struct Ring { double s; std::string tag; };
     std::vector<Ring> rings;
     const double inset = std::min(config.end_inset, 0.5 * L);
-    if (L > 0.0) {
-      if (config.rings_at_ends) rings.push_back({inset, "proximal"});
-      if (config.ring_at_middle) rings.push_back({0.5 * L, "middle"});
-      if (config.rings_at_ends) rings.push_back({L - inset, "distal"});
-    } else {
-      rings.push_back({0.0, "middle"});
+    const int nr = L > 0.0 ? config.rings_per_link : 1;
+    for (int k = 0; k < nr; ++k) {
+      const double sk = nr == 1 ? 0.5 * L : inset + (L - 2.0 * inset) * k / (nr - 1);
+      std::string tag = k == 0 && nr > 1 ? "proximal" : (k == nr - 1 && nr > 1 ? "distal" : "ring" + std::to_string(k));
+      if (std::abs(sk - 0.5 * L) < 1e-12) tag = "middle";
+      rings.push_back({sk, tag});
     }
     for (const Ring& ring : rings) {
       const Vector3d c = e0 + ring.s * axis;

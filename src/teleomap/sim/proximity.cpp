@@ -29,7 +29,11 @@ ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const saf
   for (const auto& s : rig.sensors) {
     if (s.link < 0 || s.link >= model.numLinks())
       throw InputError("proximity simulator: sensor " + s.name + " is on a link the model does not have");
+    if (s.rays > kMaxRays)
+      throw InputError("proximity simulator: sensor " + s.name + ": at most " + std::to_string(kMaxRays) + " rays per sensor");
     ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
+    cone_cos_.push_back(std::cos(s.cone_half_angle));
+    cone_sin_.push_back(std::sin(s.cone_half_angle));
     const Vector3d a = s.direction.normalized();
     ray_dirs_.push_back(a);
     const Vector3d u = (s.cone_u - s.cone_u.dot(a) * a).normalized();
@@ -97,13 +101,41 @@ void ProximitySimulator::readFromPoses(const kinematics::Data& data, const Scene
     }
     const kinematics::Pose& T = data.link_pose[static_cast<size_t>(sensor.link)];
     const Vector3d origin = T * sensor.position;
+    const Vector3d axis = T.R * sensor.direction;
+    const int r0 = ray_begin_[s], nr = ray_begin_[s + 1] - r0;
+    Vector3d dirs[kMaxRays];
+    bool have_dirs = false;  // the rays in the base frame, computed for the first candidate
+    const double cos_h = cone_cos_[s], sin_h = cone_sin_[s];
     double best = kNoHit;
     int best_o = -1;
     for (size_t o = 0; o < no; ++o) {
       if (!near_[li * no + o]) continue;
-      for (int k = ray_begin_[s]; k < ray_begin_[s + 1]; ++k) {
-        const Vector3d d = T.R * ray_dirs_[static_cast<size_t>(k)];
-        const double h = rayCast(scene.obstacles[o], origin, d, std::min(best, sensor.range), time);
+      const Obstacle& ob = scene.obstacles[o];
+      if (ob.type == ShapeType::Plane) {
+        if (signedDistance(ob, origin, time) > sensor.range) continue;
+      } else {
+        // Narrow phase per sensor: the bounding sphere out of range, or outside the cone
+        // (angle to the axis larger than the half angle plus the sphere's angular radius).
+        Vector3d oc;
+        double orad = 0.0;
+        boundingSphere(ob, time, oc, orad);
+        const Vector3d v = oc - origin;
+        const double dist2 = v.squaredNorm();
+        if (dist2 > (sensor.range + orad) * (sensor.range + orad)) continue;
+        if (dist2 > orad * orad) {
+          const double dist = std::sqrt(dist2);
+          const double sin_b = orad / dist, cos_b = std::sqrt(std::max(0.0, 1.0 - sin_b * sin_b));
+          // cos(h + b) = cos h cos b - sin h sin b; h + b < pi here or the test is moot.
+          const double cos_hb = cos_h * cos_b - sin_h * sin_b;
+          if (cos_hb > -1.0 && v.dot(axis) < cos_hb * dist) continue;
+        }
+      }
+      if (!have_dirs) {
+        for (int k = 0; k < nr; ++k) dirs[k].noalias() = T.R * ray_dirs_[static_cast<size_t>(r0 + k)];
+        have_dirs = true;
+      }
+      for (int k = 0; k < nr; ++k) {
+        const double h = rayCast(ob, origin, dirs[k], std::min(best, sensor.range), time);
         if (h < best) {
           best = h;
           best_o = static_cast<int>(o);
@@ -137,15 +169,28 @@ bool linkCapsule(const kinematics::Model& model, const kinematics::Data& data, i
 }
 
 double minimumClearance(const kinematics::Model& model, const kinematics::Data& data,
-                        const Scene& scene, double time, int* link, int* obstacle) {
-  double best = kNoHit;
+                        const Scene& scene, double time, int* link, int* obstacle,
+                        double ignore_beyond) {
+  double best = ignore_beyond;
+  if (link) *link = -1;
+  if (obstacle) *obstacle = -1;
   for (int l = 0; l < model.numLinks(); ++l) {
     if (model.coordinatesMovingLink(l) == 0) continue;
     Vector3d a, b;
     double r = 0.0;
     if (!linkCapsule(model, data, l, a, b, r)) continue;
+    const Vector3d mid = 0.5 * (a + b);
+    const double half = 0.5 * (b - a).norm() + r;
     for (size_t o = 0; o < scene.obstacles.size(); ++o) {
-      const double d = segmentSignedDistance(scene.obstacles[o], a, b, time) - r;
+      const Obstacle& ob = scene.obstacles[o];
+      if (ob.type != ShapeType::Plane) {
+        // Cheap lower bound first: the exact box distance is an iterative search.
+        Vector3d oc;
+        double orad = 0.0;
+        boundingSphere(ob, time, oc, orad);
+        if ((oc - mid).norm() - orad - half >= best) continue;
+      }
+      const double d = segmentSignedDistance(ob, a, b, time) - r;
       if (d < best) {
         best = d;
         if (link) *link = l;

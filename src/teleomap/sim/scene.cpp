@@ -213,7 +213,7 @@ double segmentSignedDistance(const Obstacle& ob, const Vector3d& a0, const Vecto
       double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
       double f1 = boxSignedDistance(ob, a + x1 * (b - a)), f2 = boxSignedDistance(ob, a + x2 * (b - a));
       const double len = (b - a).norm();
-      while ((hi - lo) * len > 1e-12 && hi - lo > 1e-15) {
+      while ((hi - lo) * len > 1e-10 && hi - lo > 1e-15) {
         if (f1 < f2) {
           hi = x2; x2 = x1; f2 = f1;
           x1 = hi - kInvPhi * (hi - lo);
