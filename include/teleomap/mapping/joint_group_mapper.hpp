@@ -107,7 +107,10 @@ class JointGroupMapper {
   };
   MappingTable table_;
   kinematics::Model master_;
-  kinematics::Data master_data_;
+  // The master chain cut after the condition links: the elbow height needs only the joints
+  // before the elbow, about half the forward kinematics of the whole arm.
+  kinematics::Model condition_model_;
+  kinematics::Data condition_data_;
   SlaveLimits limits_;
   MapperOptions options_;
   std::vector<Row> rows_;

@@ -14,7 +14,7 @@ namespace teleomap::mapping {
 JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
                                    const kinematics::Model& slave, const HabitualWorkspace* habitual,
                                    MapperOptions options)
-    : table_(std::move(table)), master_(std::move(master)), master_data_(master_), options_(options) {
+    : table_(std::move(table)), master_(std::move(master)), condition_data_(condition_model_), options_(options) {
   if (table_.masterNq() != master_.nq()) {
     throw InputError(fmt::format("{}: the table has {} master joints, the master model {} has {}",
                                  table_.source, table_.masterNq(), master_.name(), master_.nq()));
@@ -74,6 +74,16 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   for (int i = 0; i < ns && i < static_cast<int>(table_.slave_offset.size()); ++i) {
     slave_offset_[i] = table_.slave_offset[static_cast<size_t>(i)];
   }
+  if (elbow_link_ >= 0 && shoulder_link_ >= 0) {
+    // Up to the parent of the later link; that link's origin is then one fixed offset (its own
+    // joint's rotation does not move its origin).
+    const int last = std::max(std::max(elbow_link_, shoulder_link_) - 1, 0);
+    std::vector<kinematics::Link> links(master_.links().begin(), master_.links().begin() + last + 1);
+    std::vector<kinematics::Joint> joints(master_.joints().begin(), master_.joints().begin() + last);
+    condition_model_ = kinematics::Model(master_.name() + "_to_" + table_.condition.elbow_link,
+                                         std::move(links), std::move(joints));
+    condition_data_ = kinematics::Data(condition_model_);
+  }
   q_eff_ = Eigen::VectorXd::Zero(nm);
   offset_ = Eigen::VectorXd::Zero(nm);
   q_at_clutch_ = Eigen::VectorXd::Zero(nm);
@@ -112,9 +122,13 @@ void JointGroupMapper::resetAnchor() noexcept { offset_.setZero(); }
 
 double JointGroupMapper::elbowHeight(const Eigen::Ref<const Eigen::VectorXd>& q) noexcept {
   if (elbow_link_ < 0 || shoulder_link_ < 0) return 0.0;
-  kinematics::forwardKinematics(master_, master_data_, q);
-  return master_data_.link_pose[static_cast<size_t>(elbow_link_)].p.z() -
-         master_data_.link_pose[static_cast<size_t>(shoulder_link_)].p.z();
+  kinematics::forwardKinematics(condition_model_, condition_data_, q.head(condition_model_.nq()));
+  const auto origin = [&](int link) {
+    if (link < condition_model_.numLinks()) return condition_data_.link_pose[static_cast<size_t>(link)].p.z();
+    const kinematics::Pose& parent = condition_data_.link_pose[static_cast<size_t>(link - 1)];
+    return (parent * master_.joint(link - 1).origin.p).z();
+  };
+  return origin(elbow_link_) - origin(shoulder_link_);
 }
 
 void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool elbow_above,

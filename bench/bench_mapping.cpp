@@ -1,0 +1,74 @@
+// One control cycle on the same frames: the joint-group mapper (human FK for the elbow
+// condition, Table 1, habitual clamp, position and velocity limits) against the Cartesian
+// forward-inverse baseline (human FK, scaling, KDL IK warm-started from the last solution, the
+// same limits). Names "cycle/<motion>/teleomap" and "cycle/<motion>/kdl_nrjl|kdl_lma": bench_main
+// prints the ratios.
+#include <benchmark/benchmark.h>
+
+#include "teleomap/human/human_arm.hpp"
+#include "teleomap/human/synthetic_motion.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/mapping/cartesian_baseline.hpp"
+#include "teleomap/mapping/joint_group_mapper.hpp"
+
+namespace tmap = teleomap::mapping;
+namespace tk = teleomap::kinematics;
+
+namespace {
+
+struct Fixture {
+  tk::Model master = teleomap::human::loadHumanArm();
+  tk::Model slave = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
+  tmap::HabitualWorkspace habitual = tmap::loadHabitualWorkspace("lingxi5_habitual");
+  tmap::MappingTable table = tmap::loadMappingTable("lingxi5_table1", slave);
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+const teleomap::human::MotionClip& clip(const std::string& name) {
+  static const auto ww = teleomap::human::makeSyntheticMotion("wrist_wrestling");
+  static const auto kite = teleomap::human::makeSyntheticMotion("kite");
+  return name == "kite" ? kite : ww;
+}
+
+void mapperCycle(benchmark::State& state, const std::string& motion) {
+  const Fixture& f = fixture();
+  const auto& c = clip(motion);
+  tmap::JointGroupMapper m(f.table, f.master, f.slave, &f.habitual);
+  const Eigen::VectorXd start = m.update(c.q[0], 0.01).mapped;
+  m.engage(start);
+  size_t i = 0;
+  for (auto _ : state) {
+    const tmap::MapResult r = m.update(c.q[i], 0.01);
+    benchmark::DoNotOptimize(r.target.data());
+    if (++i == c.size()) i = 0;
+  }
+}
+
+void baselineCycle(benchmark::State& state, const std::string& motion, tmap::IkSolver solver) {
+  const Fixture& f = fixture();
+  const auto& c = clip(motion);
+  tmap::BaselineOptions opt;
+  opt.solver = solver;
+  tmap::CartesianBaseline b(f.master, f.slave, opt);
+  b.initialize(c.q[0]);
+  size_t i = 0;
+  for (auto _ : state) {
+    const tmap::BaselineResult r = b.update(c.q[i], 0.01);
+    benchmark::DoNotOptimize(r.target.data());
+    if (++i == c.size()) i = 0;
+  }
+  state.counters["ik_failure_rate"] = static_cast<double>(b.failures()) / static_cast<double>(std::max(1L, b.frames()));
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(mapperCycle, "wrist_wrestling", std::string("wrist_wrestling"))->Name("cycle/wrist_wrestling/teleomap");
+BENCHMARK_CAPTURE(baselineCycle, "ww_nrjl", std::string("wrist_wrestling"), tmap::IkSolver::NrJl)->Name("cycle/wrist_wrestling/kdl_nrjl");
+BENCHMARK_CAPTURE(baselineCycle, "ww_lma", std::string("wrist_wrestling"), tmap::IkSolver::Lma)->Name("cycle/wrist_wrestling/kdl_lma");
+BENCHMARK_CAPTURE(mapperCycle, "kite", std::string("kite"))->Name("cycle/kite/teleomap");
+BENCHMARK_CAPTURE(baselineCycle, "kite_nrjl", std::string("kite"), tmap::IkSolver::NrJl)->Name("cycle/kite/kdl_nrjl");
+BENCHMARK_CAPTURE(baselineCycle, "kite_lma", std::string("kite"), tmap::IkSolver::Lma)->Name("cycle/kite/kdl_lma");
