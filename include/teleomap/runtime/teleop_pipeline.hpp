@@ -13,6 +13,10 @@
 #include "teleomap/mapping/cartesian_baseline.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
 #include "teleomap/runtime/pipeline.hpp"
+#include "teleomap/runtime/safety_settings.hpp"
+#include "teleomap/safety/safety_filter.hpp"
+#include "teleomap/sim/proximity.hpp"
+#include "teleomap/sim/scene.hpp"
 
 namespace teleomap::runtime {
 
@@ -26,6 +30,8 @@ struct TeleopConfig {
   double stature = 1.70;              // [m] operator
   mapping::MapperOptions mapper;
   mapping::BaselineOptions baseline;
+  std::string scene;                  // scene file or name for simulated proximity; empty = none
+  SafetySettings safety;              // the safety layer (on by default; sensors see nothing without a scene)
 };
 
 class TeleopPipeline : public CyclePipeline {
@@ -55,6 +61,12 @@ class TeleopPipeline : public CyclePipeline {
   MappingKind mappingKind() const { return kind_; }
   long ikFailures() const;
   const std::string& tableSource() const { return table_source_; }
+  /// The safety layer's last result (nullptr when safety is disabled), the simulated scene
+  /// (nullptr without one), the rig, and the readings the last step used.
+  const safety::SafetyResult* safetyResult() const { return safety_result_; }
+  const sim::Scene* scene() const { return scene_ ? &*scene_ : nullptr; }
+  const safety::SensorRig* rig() const { return filter_ ? &filter_->rig() : nullptr; }
+  const std::vector<safety::Reading>& readings() const { return readings_; }
 
  private:
   MappingKind kind_;
@@ -69,6 +81,13 @@ class TeleopPipeline : public CyclePipeline {
   int palm_link_ = -1, tool_link_ = -1;
   bool clutched_ = false;
   std::string table_source_;
+  std::optional<sim::Scene> scene_;
+  std::optional<safety::SafetyFilter> filter_;
+  std::optional<sim::ProximitySimulator> proximity_;
+  std::vector<safety::Reading> readings_;
+  std::vector<std::string> sensor_places_;  // per sensor, for alarm notices
+  std::vector<AlarmNotice> notices_;
+  const safety::SafetyResult* safety_result_ = nullptr;
 };
 
 }  // namespace teleomap::runtime

@@ -46,6 +46,13 @@ struct SimResult {
   std::vector<Eigen::Vector3d> hand, ee;             // [m]
   std::vector<Eigen::VectorXd> target, command;      // [rad]
   std::vector<runtime::PipelineStatus> status;       // alarms span cleared
+  std::vector<Eigen::VectorXd> scale;                // per joint increment factor (safety on)
+  std::vector<std::vector<int>> fired;               // sensors seeing something, per frame
+  std::vector<std::vector<Eigen::Vector3d>> fired_positions;  // [m] their positions
+  std::vector<double> clearance;                     // [m] true link-to-scene clearance (scene only)
+  bool has_safety = false;
+  bool has_scene = false;
+  double caution_distance = 0, stop_distance = 0, kappa = 0;
   std::vector<std::string> slave_link_names, slave_joint_names;
   double slave_radius = 0.05;                        // [m] for drawing
   std::vector<AlarmRecord> alarms;

@@ -1,5 +1,6 @@
 #include "teleomap/runtime/teleop_pipeline.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "teleomap/core/data_paths.hpp"
@@ -67,12 +68,25 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
   } else {
     baseline_.emplace(master_, slave_, config.baseline);
   }
+  if (!config.scene.empty()) scene_ = sim::loadScene(config.scene);
+  if (config.safety.enabled) {
+    filter_.emplace(slave_, safety::makeSensorRig(slave_, config.safety.rig), config.safety.filter);
+    const safety::SensorRig& rig = filter_->rig();
+    readings_.assign(static_cast<size_t>(rig.numSensors()), safety::Reading{});
+    for (const auto& sensor : rig.sensors) {
+      sensor_places_.push_back(std::string(safety::toString(sensor.place.segment)) + ", " +
+                               safety::toString(sensor.place.position) + ", " + safety::toString(sensor.place.side));
+    }
+    notices_.resize(static_cast<size_t>(2 * rig.numSensors() + 8));
+    if (scene_) proximity_.emplace(slave_, rig, config.safety.proximity);
+  }
 }
 
 TeleopPipeline::~TeleopPipeline() = default;
 
 void TeleopPipeline::engage(const Eigen::VectorXd& q_slave) {
   target_ = q_slave;
+  if (filter_) filter_->reset(q_slave);
   if (mapper_) mapper_->engage(q_slave);
   if (baseline_) baseline_->reset(q_slave);
   kinematics::forwardKinematics(slave_, slave_data_, q_slave);
@@ -90,7 +104,7 @@ void TeleopPipeline::setClutch(bool on) {
   }
 }
 
-PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double /*t*/, double dt,
+PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, double dt,
                                     Eigen::Ref<Eigen::VectorXd> q_command) noexcept {
   PipelineStatus status;
   for (int k = 0; k < master_.nq() && k < 7; ++k) human_vec_[k] = q_human[k];
@@ -112,7 +126,39 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double /*t*
       status.clamped = true;
     }
   }
-  q_command = target_;
+  if (filter_) {
+    // The sensors read at the pose the slave is in: the previous command (slave_data_ holds it).
+    if (proximity_) {
+      proximity_->readFromPoses(slave_data_, *scene_, t, readings_);
+    }
+    const safety::SafetyResult& sr = filter_->update(q_command, target_, readings_, dt);
+    safety_result_ = &sr;
+    q_command = sr.command;
+    switch (sr.status) {
+      case safety::SafetyStatus::Free: status.safety = SafetyLevel::Free; break;
+      case safety::SafetyStatus::Caution: status.safety = SafetyLevel::Caution; break;
+      default: status.safety = SafetyLevel::Stop; break;  // Stop, or Fault (command held)
+    }
+    status.min_distance = std::isfinite(sr.min_distance) ? sr.min_distance : -1.0;
+    status.limited = status.limited || sr.velocity_limited || sr.position_limited;
+    std::size_t n = 0;
+    for (const safety::AlarmEvent& e : sr.events) {
+      if (n >= notices_.size()) break;
+      AlarmNotice& a = notices_[n++];
+      a.t = t;
+      a.raised = e.level != safety::Zone::Free;
+      a.level = e.level == safety::Zone::Stop ? SafetyLevel::Stop
+                : e.level == safety::Zone::Caution ? SafetyLevel::Caution
+                : (e.previous == safety::Zone::Stop ? SafetyLevel::Stop : SafetyLevel::Caution);
+      a.sensor = e.sensor;
+      a.distance = std::isfinite(e.distance) ? e.distance : -1.0;
+      a.link = slave_.link(e.link).name.c_str();
+      a.human_place = sensor_places_[static_cast<size_t>(e.sensor)].c_str();
+    }
+    status.alarms = std::span<const AlarmNotice>(notices_.data(), n);
+  } else {
+    q_command = target_;
+  }
   kinematics::forwardKinematics(slave_, slave_data_, q_command);
   return status;
 }

@@ -1,12 +1,15 @@
 #include "teleomap/sim/report_writer.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/sim/scene.hpp"
+#include <Eigen/Geometry>
 
 namespace teleomap::sim {
 
@@ -15,17 +18,49 @@ using nlohmann::json;
 
 namespace {
 
-json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+// Positions rounded to 0.1 mm: finer than any figure shows, and data.js stays small.
+double r4(double x) { return std::round(x * 1e4) / 1e4; }
+json vec3(const Eigen::Vector3d& v) { return json::array({r4(v.x()), r4(v.y()), r4(v.z())}); }
 json vecX(const Eigen::VectorXd& v) { return json(std::vector<double>(v.data(), v.data() + v.size())); }
 json nullable(double v) { return v >= 0 ? json(v) : json(); }
+
+json sceneJson(const SimResult& r) {
+  json out = json::array();
+  if (r.scenario.scene.empty()) return out;
+  const sim::Scene scene = sim::loadScene(r.scenario.scene);
+  for (const auto& o : scene.obstacles) {
+    json j;
+    switch (o.type) {
+      case sim::ShapeType::Plane:
+        j = {{"type", "plane"}, {"point", vec3(o.position)}, {"normal", vec3(o.normal)}, {"size", 3.0}};
+        break;
+      case sim::ShapeType::Box: {
+        const Eigen::Vector3d rpy = o.rotation.eulerAngles(2, 1, 0).reverse();
+        j = {{"type", "box"}, {"center", vec3(o.position)}, {"half_extents", vec3(o.half_extents)}, {"rpy", vec3(rpy)}};
+        break;
+      }
+      case sim::ShapeType::Sphere:
+        j = {{"type", "sphere"}, {"center", vec3(o.position)}, {"radius", o.radius}};
+        break;
+      case sim::ShapeType::Capsule:
+        j = {{"type", "capsule"}, {"a", vec3(o.position)}, {"b", vec3(o.end)}, {"radius", o.radius}};
+        break;
+    }
+    j["name"] = o.name;
+    if (o.velocity.norm() > 0) j["velocity"] = vec3(o.velocity);
+    out.push_back(j);
+  }
+  return out;
+}
 
 json scenarioJson(const SimResult& r, int max_frames) {
   const std::size_t n = r.time.size();
   const std::size_t stride = n > static_cast<std::size_t>(max_frames) ? (n + max_frames - 1) / max_frames : 1;
   json time = json::array(), hf = json::array(), sf = json::array(), hand = json::array(),
        ee = json::array(), jh = json::array(), jt = json::array(), jc = json::array(),
-       dist = json::array(), status = json::array(), scale = json::array();
-  bool has_safety = !r.scenario.scene.empty();
+       dist = json::array(), status = json::array(), scale = json::array(), fired = json::array(),
+       fired_pos = json::array();
+  const bool has_safety = r.has_safety;
   for (std::size_t f = 0; f < n; f += stride) {
     time.push_back(r.time[f]);
     json h = json::array();
@@ -41,6 +76,13 @@ json scenarioJson(const SimResult& r, int max_frames) {
     jc.push_back(vecX(r.command[f]));
     dist.push_back(nullable(r.status[f].min_distance));
     status.push_back(std::string(runtime::toString(r.status[f].safety)));
+    if (has_safety) {
+      scale.push_back(vecX(r.scale[f]));
+      fired.push_back(r.fired[f]);
+      json fp = json::array();
+      for (const auto& p : r.fired_positions[f]) fp.push_back(vec3(p));
+      fired_pos.push_back(fp);
+    }
   }
   const SimMetrics& m = r.metrics;
   json j = {
@@ -55,7 +97,6 @@ json scenarioJson(const SimResult& r, int max_frames) {
       {"ee_path", ee},
       {"joints", {{"human_names", {"q1", "q2", "q3", "q4", "q5", "q6", "q7"}}, {"human", jh},
                   {"slave_names", r.slave_joint_names}, {"slave_target", jt}, {"slave_command", jc}}},
-      {"scene", json::array()},
       {"alarms", json::array()},
       {"metrics", {{"shape_distance", m.similarity.shape_distance},
                    {"intuitive_distance", m.similarity.intuitive_distance},
@@ -65,8 +106,11 @@ json scenarioJson(const SimResult& r, int max_frames) {
                    {"min_obstacle_distance", nullable(m.min_obstacle_distance)},
                    {"alarms", m.alarms}}}};
   if (has_safety) {
-    j["safety"] = {{"min_distance", dist}, {"status", status}, {"scale", scale}};
+    j["safety"] = {{"min_distance", dist}, {"status", status}, {"scale", scale}, {"fired", fired},
+                   {"fired_positions", fired_pos},
+                   {"zones", {{"caution", r.caution_distance}, {"stop", r.stop_distance}, {"kappa", r.kappa}}}};
   }
+  j["scene"] = sceneJson(r);
   for (const auto& a : r.alarms) {
     j["alarms"].push_back({{"t", a.t}, {"level", a.level}, {"event", a.event}, {"sensor", a.sensor},
                            {"link", a.link}, {"distance", a.distance}, {"human_place", a.human_place}});

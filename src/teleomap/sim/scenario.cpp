@@ -150,6 +150,8 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
     out << safety;
     s.safety_yaml = out.c_str();
   }
+  s.teleop.scene = s.scene;
+  s.teleop.safety = runtime::parseSafetySettings(s.safety_yaml, source);
   s.rate = getNumber(root, "rate", 100.0, ctx);
   if (s.rate < 1.0 || s.rate > 1000.0) ctx.fail("rate", "must be in [1, 1000] Hz");
   s.duration = getNumber(root, "duration", 0.0, ctx);

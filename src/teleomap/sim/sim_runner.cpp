@@ -8,6 +8,7 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/motion_source.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
+#include "teleomap/sim/proximity.hpp"
 
 namespace teleomap::sim {
 
@@ -85,8 +86,35 @@ SimResult runScenario(const Scenario& scenario) {
     r.command.push_back(command);
     r.status.push_back(st);
     if (st.clamped) ++r.metrics.clamped_frames;
+    if (const safety::SafetyResult* sr = pipeline.safetyResult()) {
+      r.scale.push_back(sr->scale);
+      std::vector<int> fired;
+      std::vector<Eigen::Vector3d> fired_pos;
+      const auto& readings = pipeline.readings();
+      const safety::SensorRig& rig = *pipeline.rig();
+      for (int s = 0; s < rig.numSensors(); ++s) {
+        if (readings[static_cast<size_t>(s)].valid && std::isfinite(readings[static_cast<size_t>(s)].distance)) {
+          fired.push_back(s);
+          const auto& sensor = rig.sensors[static_cast<size_t>(s)];
+          // The readings were taken at the previous pose; draw them where they sit now.
+          fired_pos.push_back(pipeline.slaveData().link_pose[static_cast<size_t>(sensor.link)] * sensor.position);
+        }
+      }
+      r.fired.push_back(std::move(fired));
+      r.fired_positions.push_back(std::move(fired_pos));
+    }
+    if (const sim::Scene* scene = pipeline.scene()) {
+      const double c = minimumClearance(slave, pipeline.slaveData(), *scene, t);
+      r.clearance.push_back(c);
+      r.metrics.min_obstacle_distance = f == 0 ? c : std::min(r.metrics.min_obstacle_distance, c);
+    }
   }
   r.metrics.frames = static_cast<int>(frames);
+  r.has_safety = pipeline.safetyResult() != nullptr;
+  r.has_scene = pipeline.scene() != nullptr;
+  r.caution_distance = scenario.teleop.safety.filter.zones.caution_distance;
+  r.stop_distance = scenario.teleop.safety.filter.zones.stop_distance;
+  r.kappa = scenario.teleop.safety.filter.zones.kappa;
   r.metrics.similarity = pathSimilarity(r.hand, r.ee);
   r.metrics.smoothness = jointSmoothness(r.command, r.time);
   r.metrics.ik_failures = pipeline.ikFailures();
@@ -105,7 +133,12 @@ void writeSimOutputs(const SimResult& r, const std::filesystem::path& dir) {
   csv << ",hand_x,hand_y,hand_z";
   for (const auto& n : r.slave_joint_names) csv << ",target_" << n;
   for (const auto& n : r.slave_joint_names) csv << ",cmd_" << n;
-  csv << ",ee_x,ee_y,ee_z,safety,min_distance,engaging,clamped,limited\n";
+  csv << ",ee_x,ee_y,ee_z,safety,min_distance,engaging,clamped,limited";
+  if (r.has_safety) {
+    for (const auto& n : r.slave_joint_names) csv << ",scale_" << n;
+  }
+  if (r.has_scene) csv << ",clearance";
+  csv << "\n";
   csv.precision(10);
   for (std::size_t f = 0; f < r.time.size(); ++f) {
     csv << r.time[f];
@@ -117,7 +150,12 @@ void writeSimOutputs(const SimResult& r, const std::filesystem::path& dir) {
     const auto& st = r.status[f];
     csv << ',' << runtime::toString(st.safety) << ',';
     if (st.min_distance >= 0) csv << st.min_distance;
-    csv << ',' << st.engaging << ',' << st.clamped << ',' << st.limited << '\n';
+    csv << ',' << st.engaging << ',' << st.clamped << ',' << st.limited;
+    if (r.has_safety) {
+      for (Eigen::Index k = 0; k < r.scale[f].size(); ++k) csv << ',' << r.scale[f][k];
+    }
+    if (r.has_scene) csv << ',' << r.clearance[f];
+    csv << '\n';
   }
   std::ofstream alarms(dir / "alarms.jsonl");
   for (const auto& a : r.alarms) {

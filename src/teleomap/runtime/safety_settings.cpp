@@ -1,0 +1,220 @@
+#include "teleomap/runtime/safety_settings.hpp"
+
+#include <fmt/core.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "teleomap/core/error.hpp"
+
+namespace teleomap::runtime {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Param {
+  ParameterInfo info;
+  double lo = -kInf, hi = kInf;  // numbers and integers
+  std::vector<std::string> choices;
+  std::function<void(SafetySettings&, const YAML::Node&, const std::string& where)> apply;
+};
+
+std::string fmtNum(double v) {
+  std::string s = std::to_string(v);
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
+double number(const YAML::Node& n, const std::string& where, double lo, double hi) {
+  double v = 0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(where + ": expected a number");
+  }
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    throw InputError(fmt::format("{}: {} is outside [{}, {}]", where, fmtNum(v), fmtNum(lo),
+                                 std::isinf(hi) ? std::string("inf") : fmtNum(hi)));
+  }
+  return v;
+}
+
+Param num(std::string key, double def, std::string unit, double lo, double hi, std::string meaning,
+          std::function<void(SafetySettings&, double)> set) {
+  Param p;
+  p.info = {key, "number", fmtNum(def), std::move(unit),
+            fmt::format("[{}, {}]", fmtNum(lo), std::isinf(hi) ? std::string("inf") : fmtNum(hi)), std::move(meaning)};
+  p.lo = lo;
+  p.hi = hi;
+  p.apply = [lo, hi, set](SafetySettings& s, const YAML::Node& n, const std::string& where) {
+    set(s, number(n, where, lo, hi));
+  };
+  return p;
+}
+
+Param integer(std::string key, int def, int lo, int hi, std::string meaning,
+              std::function<void(SafetySettings&, int)> set) {
+  Param p;
+  p.info = {key, "integer", std::to_string(def), "", fmt::format("[{}, {}]", lo, hi), std::move(meaning)};
+  p.apply = [lo, hi, set](SafetySettings& s, const YAML::Node& n, const std::string& where) {
+    const double v = number(n, where, lo, hi);
+    if (v != std::floor(v)) throw InputError(where + ": expected a whole number");
+    set(s, static_cast<int>(v));
+  };
+  return p;
+}
+
+Param choice(std::string key, std::string def, std::vector<std::string> choices, std::string meaning,
+             std::function<void(SafetySettings&, const std::string&)> set) {
+  Param p;
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : " | ") + c;
+  p.info = {key, "choice", def, "", list, std::move(meaning)};
+  p.apply = [choices, list, set](SafetySettings& s, const YAML::Node& n, const std::string& where) {
+    std::string v;
+    try {
+      v = n.as<std::string>();
+    } catch (const YAML::Exception&) {
+      throw InputError(where + ": expected one of " + list);
+    }
+    if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+      throw InputError(where + ": '" + v + "' is not one of " + list);
+    }
+    set(s, v);
+  };
+  return p;
+}
+
+const std::vector<Param>& params() {
+  static const std::vector<Param> table = [] {
+    const SafetySettings d;
+    std::vector<Param> t;
+    {
+      Param p;
+      p.info = {"enabled", "bool", "true", "", "true | false", "run the safety layer at all"};
+      p.apply = [](SafetySettings& s, const YAML::Node& n, const std::string& where) {
+        try {
+          s.enabled = n.as<bool>();
+        } catch (const YAML::Exception&) {
+          throw InputError(where + ": expected true or false");
+        }
+      };
+      t.push_back(p);
+    }
+    t.push_back(choice("selection", "jacobian", {"jacobian", "uniform", "uniform_approaching"},
+                       "which joints a sensor slows: the paper's Eq. 2 (jacobian), or one factor for all (MoveIt Servo way)",
+                       [](SafetySettings& s, const std::string& v) {
+                         s.filter.selection = v == "jacobian" ? safety::JointSelection::Jacobian
+                                              : v == "uniform" ? safety::JointSelection::Uniform
+                                                               : safety::JointSelection::UniformApproaching;
+                       }));
+    t.push_back(choice("law", "step", {"step", "ramp"},
+                       "Eq. 3 factor in the cautious zone: the paper's step 1/kappa, or a continuous ramp",
+                       [](SafetySettings& s, const std::string& v) {
+                         s.filter.zones.law = v == "step" ? safety::ScalingLaw::Step : safety::ScalingLaw::Ramp;
+                       }));
+    t.push_back(num("caution_distance", d.filter.zones.caution_distance, "m", 0.001, 5.0,
+                    "C: beyond it increments pass with factor 1",
+                    [](SafetySettings& s, double v) { s.filter.zones.caution_distance = v; }));
+    t.push_back(num("stop_distance", d.filter.zones.stop_distance, "m", 0.0, 5.0,
+                    "stop margin: no motion towards the obstacle inside it",
+                    [](SafetySettings& s, double v) { s.filter.zones.stop_distance = v; }));
+    t.push_back(num("kappa", d.filter.zones.kappa, "", 1.0001, 1000.0,
+                    "Eq. 3: increments towards the obstacle divided by kappa in the cautious zone",
+                    [](SafetySettings& s, double v) { s.filter.zones.kappa = v; }));
+    t.push_back(num("alarm_hysteresis", d.filter.alarms.hysteresis, "m", 0.0, 1.0,
+                    "an alarm level is left only this far beyond the distance that raised it",
+                    [](SafetySettings& s, double v) { s.filter.alarms.hysteresis = v; }));
+    t.push_back(num("catchup_time", d.filter.catchup_time, "s", 0.001, 60.0,
+                    "time constant of the convergence back to the mapped target",
+                    [](SafetySettings& s, double v) { s.filter.catchup_time = v; }));
+    t.push_back(num("catchup_speed", d.filter.catchup_speed, "", 0.0, 1.0,
+                    "share of each joint's velocity limit the catch-up may use",
+                    [](SafetySettings& s, double v) { s.filter.catchup_speed = v; }));
+    t.push_back(num("velocity_scale", d.filter.velocity_scale, "", 0.001, 1.0,
+                    "share of the model's velocity limits used",
+                    [](SafetySettings& s, double v) { s.filter.velocity_scale = v; }));
+    t.push_back(num("approach_filter_time", d.filter.approach_filter_time, "s", 0.0, 10.0,
+                    "low-pass time constant of the approach speed per sensor",
+                    [](SafetySettings& s, double v) { s.filter.approach_filter_time = v; }));
+    t.push_back(num("anticipation_time", d.filter.anticipation_time, "s", 0.0, 10.0,
+                    "distance reduced by approach speed x this (0 = off)",
+                    [](SafetySettings& s, double v) { s.filter.anticipation_time = v; }));
+    t.push_back(integer("dropout_hold_cycles", d.filter.dropout_hold_cycles, 0, 1000,
+                        "an invalid reading repeats the last valid one this many cycles",
+                        [](SafetySettings& s, int v) { s.filter.dropout_hold_cycles = v; }));
+    t.push_back(integer("sensors_per_ring", d.rig.sensors_per_ring, 1, 64, "sensors evenly around each ring",
+                        [](SafetySettings& s, int v) { s.rig.sensors_per_ring = v; }));
+    t.push_back(integer("rings_per_link", d.rig.rings_per_link, 1, 16,
+                        "rings from end to end of each link (3 = both ends and the middle, the paper)",
+                        [](SafetySettings& s, int v) { s.rig.rings_per_link = v; }));
+    t.push_back(integer("axial_sensors", d.rig.axial_sensors, 0, 32,
+                        "sensors on the distal link's end face looking along its axis",
+                        [](SafetySettings& s, int v) { s.rig.axial_sensors = v; }));
+    t.push_back(num("range", d.rig.range, "m", 0.01, 5.0, "maximum distance a sensor reports",
+                    [](SafetySettings& s, double v) { s.rig.range = v; }));
+    t.push_back(num("cone_half_angle", d.rig.cone_half_angle, "rad", 0.0, 1.5, "half opening of a sensor's cone",
+                    [](SafetySettings& s, double v) { s.rig.cone_half_angle = v; }));
+    t.push_back(integer("rays_per_sensor", d.rig.rays_per_sensor, 1, 32, "rays the simulator casts per sensor",
+                        [](SafetySettings& s, int v) { s.rig.rays_per_sensor = v; }));
+    t.push_back(num("noise_stddev", d.proximity.noise_stddev, "m", 0.0, 1.0, "simulated Gaussian noise of a reading",
+                    [](SafetySettings& s, double v) { s.proximity.noise_stddev = v; }));
+    t.push_back(num("dropout_probability", d.proximity.dropout_probability, "", 0.0, 1.0,
+                    "simulated chance that a reading is lost, per sensor and cycle",
+                    [](SafetySettings& s, double v) { s.proximity.dropout_probability = v; }));
+    t.push_back(integer("seed", 1, 0, 2147483647, "seed of the simulated noise and drop-outs",
+                        [](SafetySettings& s, int v) { s.proximity.seed = static_cast<std::uint64_t>(v); }));
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
+const std::vector<ParameterInfo>& safetyParameters() {
+  static const std::vector<ParameterInfo> infos = [] {
+    std::vector<ParameterInfo> v;
+    for (const auto& p : params()) v.push_back(p.info);
+    return v;
+  }();
+  return infos;
+}
+
+SafetySettings parseSafetySettings(const std::string& yaml, const std::string& source) {
+  SafetySettings s;
+  if (yaml.empty()) return s;
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": safety: " + e.msg);
+  }
+  if (root.IsNull()) return s;
+  if (!root.IsMap()) throw InputError(source + ": safety: expected a mapping of parameters");
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string where = source + ": safety." + key;
+    const auto& table = params();
+    const auto it = std::find_if(table.begin(), table.end(), [&](const Param& p) { return p.info.key == key; });
+    if (it == table.end()) {
+      std::string list;
+      for (const auto& p : table) list += (list.empty() ? "" : ", ") + p.info.key;
+      throw InputError(where + ": unknown parameter (known: " + list + ")");
+    }
+    it->apply(s, kv.second, where);
+  }
+  // The relations between parameters, checked by the safety layer itself.
+  try {
+    safety::validate(s.filter);
+    sim::validate(s.proximity);
+  } catch (const InputError& e) {
+    throw InputError(source + ": safety: " + e.what());
+  }
+  return s;
+}
+
+}  // namespace teleomap::runtime
