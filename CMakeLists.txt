@@ -33,6 +33,7 @@ add_subdirectory(apps)
 if(TELEOMAP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)  # a short libFuzzer run (clang), skipped without clang
 endif()
 if(TELEOMAP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

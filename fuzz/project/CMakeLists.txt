@@ -1,0 +1,31 @@
+# A small separate project: the libFuzzer targets, compiled with clang (-fsanitize=fuzzer,address,
+# undefined) from only the library sources they need (core, kinematics, human, io), so that the
+# fuzz run in CI costs one small build, not a second build of everything.
+cmake_minimum_required(VERSION 3.22)
+project(teleomap_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+get_filename_component(ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(fmt REQUIRED)
+find_package(assimp REQUIRED)
+file(GLOB SOURCES CONFIGURE_DEPENDS
+  "${ROOT}/src/teleomap/core/*.cpp" "${ROOT}/src/teleomap/kinematics/*.cpp"
+  "${ROOT}/src/teleomap/human/*.cpp" "${ROOT}/src/teleomap/io/*.cpp")
+set(SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -g -O1)
+add_library(teleomap_fuzzlib STATIC ${SOURCES})
+target_include_directories(teleomap_fuzzlib PUBLIC "${ROOT}/include")
+target_compile_definitions(teleomap_fuzzlib PRIVATE TELEOMAP_DEFAULT_DATA_DIR="${ROOT}/data")
+target_compile_options(teleomap_fuzzlib PRIVATE ${SAN} -fsanitize=fuzzer-no-link)
+target_link_libraries(teleomap_fuzzlib PUBLIC Eigen3::Eigen urdfdom::urdfdom_model fmt::fmt assimp::assimp)
+foreach(name fuzz_motion_csv fuzz_bvh)
+  add_executable(${name} "${ROOT}/fuzz/${name}.cpp")
+  target_compile_options(${name} PRIVATE ${SAN} -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=address,undefined,fuzzer)
+  target_link_libraries(${name} PRIVATE teleomap_fuzzlib)
+endforeach()
