@@ -41,7 +41,7 @@ TEST(ArmDecomposition, RecoversRandomPosesFromForwardKinematics) {
   for (int i = 0; i < teleomap::test::testCount(2000); ++i) {
     const th::ArmAngles q = teleomap::test::randomConfiguration(f.model, rng);
     // Away from the gimbal (q2 = 90 deg) the angles are unique; there only q1 -+ q3 is.
-    if (std::abs(q[1] - M_PI / 2) < 1.5 * kDeg) continue;
+    if (std::abs(q[1] - M_PI / 2) < 1.5 * kDeg) continue;  // no previous frame: only the inner band
     tk::forwardKinematics(f.model, f.data, q);
     th::ArmSegments seg;
     seg.upper_arm = f.pose("elbow_link").p - f.pose("upper_arm").p;
@@ -119,4 +119,41 @@ TEST(ArmDecomposition, PalmIkReachesTargetsWithElbowDown) {
     }
   }
   EXPECT_GT(solved, 100);
+}
+
+TEST(ArmDecomposition, SweepThroughTheGimbalStaysContinuousAndClose) {
+  // The upper arm sweeps past straight-right (q2 = 90 deg) at 0.5 deg distance, from below-front to
+  // above-back; the exact q1 would turn by about 180 deg within a few frames.
+  th::ArmAngles lo = th::ArmAngles::Constant(-4), hi = th::ArmAngles::Constant(4);
+  th::ArmAngles prev;
+  bool have_prev = false;
+  double worst_dir = 0, worst_step = 0;
+  int gimbal = 0;
+  const int n = 2000;
+  for (int i = 0; i <= n; ++i) {
+    const double t = -1.0 + 2.0 * i / n;  // path parameter
+    const double miss = 0.5 * M_PI / 180;
+    // Directions near -y: a great-circle arc passing `miss` from it.
+    const Eigen::Vector3d u = Eigen::Vector3d(std::sin(0.3 * t), -1.0, std::sin(miss) + 0.2 * t).normalized();
+    th::ArmAngles qtrue;
+    qtrue << 0, 0, 0, 1.0, 0, 0, 0;  // forearm: bent 1 rad, some direction
+    th::ArmSegments seg;
+    seg.upper_arm = u;
+    seg.forearm = Eigen::Vector3d(0.3, -0.2, 0.9);
+    th::DecompositionInfo info;
+    const th::ArmAngles q = th::decomposeArm(seg, have_prev ? &prev : nullptr, lo, hi, {}, &info);
+    gimbal += info.gimbal;
+    const Eigen::Vector3d mu = th::upperArmFrame(q[0], q[1], q[2]).col(0);
+    worst_dir = std::max(worst_dir, std::acos(std::clamp(mu.dot(u), -1.0, 1.0)));
+    // The forearm is exact whatever q1 does.
+    EXPECT_LT((th::elbowFrame(q).col(0) - seg.forearm.normalized()).norm(), 1e-9);
+    if (have_prev) worst_step = std::max(worst_step, std::abs(std::remainder(q[0] - prev[0], 2 * M_PI)));
+    prev = q;
+    have_prev = true;
+  }
+  EXPECT_GT(gimbal, 0);
+  EXPECT_LT(worst_dir, 3.0 * M_PI / 180);
+  EXPECT_LT(worst_step, 0.1);  // the exact solution would jump by ~pi/2 per frame at the closest point
+  std::cout << "gimbal sweep: worst upper-arm error " << worst_dir * 180 / M_PI << " deg, largest q1 step "
+            << worst_step << " rad, " << gimbal << " frames in the band\n";
 }

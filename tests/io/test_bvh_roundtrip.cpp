@@ -39,8 +39,10 @@ TEST(BvhRoundTrip, RandomPosesInsideLimitsComeBackWithin1e6Rad) {
   const int n = teleomap::test::testCount(2000);
   while (static_cast<int>(clip.size()) < n) {
     const th::ArmAngles q = teleomap::test::randomConfiguration(model, rng);
-    // At the gimbal (upper arm within 1.5 deg of straight sideways) only q1 - q3 is defined.
-    if (std::abs(q[1] - M_PI / 2) < 1.5 * kDeg) continue;
+    // Within 3 deg of the gimbal (upper arm straight sideways) the importer deliberately trades
+    // exactness for a continuous q1 (DecompositionSettings::gimbal_blend_band): leave those out;
+    // SyntheticMotionsIncludingTheLuckyCatGimbal covers them.
+    if (std::abs(q[1] - M_PI / 2) < 3.5 * kDeg) continue;
     // Near a straight elbow, q3 comes from the bone roll, which is exact too; keep them.
     clip.time.push_back(static_cast<double>(clip.size()) / clip.rate);
     clip.q.push_back(q);
@@ -115,7 +117,7 @@ TEST(BvhRoundTrip, LeftArmIsMirrored) {
   EXPECT_NEAR(right.q[0][1], M_PI / 2, 1e-6);
 }
 
-TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryRepresentableFrame) {
+TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
   if (!std::filesystem::exists(mocapDir())) GTEST_SKIP() << "no " << mocapDir();
   const tk::Model model = th::loadHumanArm();
   tk::Data data(model);
@@ -148,11 +150,13 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryRepresentableFrame) {
       const th::ArmAngles& q = clip.q[static_cast<size_t>(i)];
       bool inside = true;
       for (int k = 0; k < 7; ++k) inside = inside && q[k] >= lo[k] && q[k] <= hi[k];
+      // Angles are not clamped, so the model (ignoring its limits) must follow every frame; the
+      // frames outside the limits are the ones a real arm of the model could not take.
       if (!inside) {
         ++outside;
-        continue;
+      } else {
+        ++representable;
       }
-      ++representable;
       ti::globalPose(anim, i, gr, gp);
       const Eigen::Matrix3d b = (gr[body] * rr[body].conjugate()).toRotationMatrix() * b_rest;
       tk::forwardKinematics(model, data, q);

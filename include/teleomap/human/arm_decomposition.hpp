@@ -33,6 +33,10 @@ struct DecompositionSettings {
   /// is kept from the previous frame and q2 fitted to it: the upper-arm direction is then off by
   /// at most this angle, instead of q1 swinging wildly on noise.
   double gimbal_band = 1.0 * M_PI / 180.0;  // [rad]
+  /// Between gimbal_band and this angle (with a previous frame), q1 moves only part of the way
+  /// from the previous frame's value towards the exact one (none at the inner edge, all at the
+  /// outer), so it stays continuous; the upper arm is off by less than this angle.
+  double gimbal_blend_band = 3.0 * M_PI / 180.0;  // [rad]
   /// Below `straight_elbow_lo` of elbow flexion q3 comes from the upper-arm frame (or the previous
   /// frame); above `straight_elbow_hi` from the forearm direction; blended between.
   double straight_elbow_lo = 5.0 * M_PI / 180.0;   // [rad]

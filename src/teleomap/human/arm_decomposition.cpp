@@ -113,6 +113,20 @@ ArmAngles decomposeArm(const ArmSegments& seg, const ArmAngles* previous, const 
     q[2] = c[2];
     q[3] = q4;
     straight = use_b ? sb : sa;
+    // Near the gimbal the exact q1 swings fast on small motions; between the two bands q1 moves
+    // from the previous frame's value only part of the way (none at the inner band, all at the
+    // outer), so it stays continuous. The upper arm is then off by less than the outer band.
+    const double sin_in = std::sin(settings.gimbal_band), sin_out = std::sin(settings.gimbal_blend_band);
+    if (previous && sin_out > sin_in && c2 < sin_out) {
+      const double s = std::clamp((c2 - sin_in) / (sin_out - sin_in), 0.0, 1.0);
+      if (s < 1.0) {
+        local_info.gimbal = true;
+        q[0] = wrapPi((*previous)[0] + s * wrapPi(q[0] - (*previous)[0]));
+        const Eigen::Vector3d v = rotY(-q[0]).transpose() * u;
+        q[1] = std::atan2(-v.y(), v.x());
+        roll(q[0], q[1], q[2], q[3], straight);
+      }
+    }
   }
   local_info.straight_elbow = straight;
 

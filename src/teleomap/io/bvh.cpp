@@ -302,9 +302,19 @@ std::string motionBvhToString(const human::MotionClip& clip, const BvhWriteOptio
   c.col(0) = Eigen::Vector3d::UnitZ();
   c.col(1) = Eigen::Vector3d::UnitX();
   c.col(2) = Eigen::Vector3d::UnitY();
-  // The model's link frames in the rest T-pose (arm straight right, palm down): Rz(-90 deg).
-  const Eigen::Matrix3d rest = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  auto world = [&](const Eigen::Matrix3d& link) -> Eigen::Matrix3d { return c * link * rest.transpose() * c.transpose(); };
+  // The model's link frames in the rest T-pose, as the importer assumes them: arm straight to
+  // the right; upper arm and forearm with the elbow pit forward (flexion would move the forearm
+  // forward: frame z forward); hand palm down (z up).
+  Eigen::Matrix3d rest_arm, rest_hand;
+  rest_arm.col(0) = -Eigen::Vector3d::UnitY();
+  rest_arm.col(2) = Eigen::Vector3d::UnitX();
+  rest_arm.col(1) = rest_arm.col(2).cross(rest_arm.col(0));
+  rest_hand.col(0) = -Eigen::Vector3d::UnitY();
+  rest_hand.col(2) = Eigen::Vector3d::UnitZ();
+  rest_hand.col(1) = rest_hand.col(2).cross(rest_hand.col(0));
+  auto world = [&](const Eigen::Matrix3d& link, const Eigen::Matrix3d& rest) -> Eigen::Matrix3d {
+    return c * link * rest.transpose() * c.transpose();
+  };
   auto zyx = [](const Eigen::Matrix3d& m) {
     const Eigen::Vector3d e = m.eulerAngles(2, 1, 0);  // R = Rz(e0) Ry(e1) Rx(e2)
     return fmt::format(" {:.10f} {:.10f} {:.10f}", e[0] / kDeg, e[1] / kDeg, e[2] / kDeg);
@@ -312,9 +322,10 @@ std::string motionBvhToString(const human::MotionClip& clip, const BvhWriteOptio
   const std::string zero3 = " 0 0 0";
   const double hip_height = 0.53 * s;
   for (const human::ArmAngles& q : clip.q) {
-    const Eigen::Matrix3d ua = world(human::upperArmFrame(q[0], q[1], q[2]));
-    const Eigen::Matrix3d fa = world(human::elbowFrame(q) * Eigen::AngleAxisd(q[4], Eigen::Vector3d::UnitX()).toRotationMatrix());
-    const Eigen::Matrix3d hd = world(human::handFrame(q));
+    const Eigen::Matrix3d ua = world(human::upperArmFrame(q[0], q[1], q[2]), rest_arm);
+    const Eigen::Matrix3d fa =
+        world(human::elbowFrame(q) * Eigen::AngleAxisd(q[4], Eigen::Vector3d::UnitX()).toRotationMatrix(), rest_arm);
+    const Eigen::Matrix3d hd = world(human::handFrame(q), rest_hand);
     std::string f = fmt::format("0 {:.6f} 0 0 0 0", hip_height);
     f += zero3 + zero3;                        // chest, head
     f += zero3 + zero3 + zero3 + zero3;        // left arm, at rest

@@ -61,15 +61,14 @@ std::string instantiate(const char* pattern, bool left) {
   return out;
 }
 
-Eigen::Matrix3d restFrame(const Eigen::Vector3d& x_dir) {
-  // x along the bone, z as close to up as the bone allows (palm down in a T-pose); a bone
-  // pointing (nearly) straight down or up takes z forward instead.
+/// A bone's model-equivalent frame in the rest pose (shoulder-frame coordinates): x along the
+/// bone, z as close to `z_hint` as the bone allows, or to `z_fallback` when the bone points
+/// (nearly) along the hint.
+Eigen::Matrix3d restFrame(const Eigen::Vector3d& x_dir, const Eigen::Vector3d& z_hint,
+                          const Eigen::Vector3d& z_fallback) {
   const Eigen::Vector3d x = x_dir.normalized();
-  Eigen::Vector3d z = Eigen::Vector3d::UnitZ() - x.z() * x;
-  if (z.norm() < 0.3) {
-    const Eigen::Vector3d fwd(x.z() < 0 ? 1.0 : -1.0, 0.0, 0.0);
-    z = fwd - fwd.dot(x) * x;
-  }
+  Eigen::Vector3d z = z_hint - z_hint.dot(x) * x;
+  if (z.norm() < 0.3) z = z_fallback - z_fallback.dot(x) * x;
   z.normalize();
   Eigen::Matrix3d f;
   f.col(0) = x;
@@ -242,11 +241,17 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const human::M
     }
     return d;
   };
-  const Eigen::Matrix3d f_ua_rest = restFrame(toBodyRest(bone(rp, ua, fa, "upper-arm")));
+  // Rest-pose assumptions (docs/motion-sources.md): the elbow pit faces forward, as in the
+  // anatomical position and in a T-pose reached by abduction (so positive elbow flexion moves the
+  // forearm forward); the palm faces down in a T-pose (back of the hand up), or towards the thigh
+  // when the arm hangs.
+  const Eigen::Vector3d fwd(1, 0, 0), upb(0, 0, 1), outward(0, -1, 0);
+  const Eigen::Matrix3d f_ua_rest = restFrame(toBodyRest(bone(rp, ua, fa, "upper-arm")), fwd, upb);
   const Eigen::Matrix3d f_hd_rest =
       restFrame(rep.hand_end >= 0 && (rp[static_cast<size_t>(rep.hand_end)] - rp[hd]).norm() > 1e-9
                     ? toBodyRest(rp[static_cast<size_t>(rep.hand_end)] - rp[hd])
-                    : toBodyRest(bone(rp, fa, hd, "forearm")));
+                    : toBodyRest(bone(rp, fa, hd, "forearm")),
+                upb, outward);
 
   const kinematics::Model model = human::loadHumanArm(o.stature);
   const human::ArmAngles lo = model.lowerLimits(), hi = model.upperLimits();
