@@ -36,7 +36,7 @@ void registerConvertCommand(CLI::App& app, Runner& runner) {
                  "a BVH any viewer plays.");
   sub->add_option("INPUT", opt->input, "Built-in motion name or .bvh/.fbx/.csv file")->required();
   sub->add_option("--out", opt->out, "Output file; .csv (angles) or .bvh (skeleton) by extension")->required();
-  sub->add_option("--rate", opt->rate, "Frame-rate override of the input [Hz] (default 0: from the file)");
+  sub->add_option("--rate", opt->rate, "Frame-rate override of the input [Hz] (default 0: from the file; built-in motions: 100)");
   sub->add_flag("--left-arm", opt->left, "Read the left arm, mirrored onto the right-arm model");
   sub->add_option("--joints", opt->joints, "The four skeleton joints shoulder,upperarm,forearm,hand "
                                             "(default: detect common names)");

@@ -71,7 +71,19 @@ MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& 
     }
     return clip;
   }
-  const std::filesystem::path path = resolveDataFile(name_or_path, "motions", kFileExtensions);
+  std::filesystem::path path;
+  std::error_code ec;
+  if (std::filesystem::exists(name_or_path, ec)) {
+    path = resolveDataFile(name_or_path, "motions", kFileExtensions);
+  } else {
+    try {
+      path = resolveDataFile(name_or_path, "motions", kFileExtensions);
+    } catch (const InputError&) {
+      std::string known;
+      for (const auto& n : builtinMotionNames()) known += (known.empty() ? "" : ", ") + n;
+      throw InputError(name_or_path + ": no such file, and not a built-in motion (built-in: " + known + ")");
+    }
+  }
   const std::string ext = lower(path.extension().string());
   MotionClip clip;
   if (ext == ".csv") {
