@@ -183,3 +183,28 @@ TEST(Cli, MotionAndConvertVerbs) {
   EXPECT_EQ(WEXITSTATUS(rc2), 2);
   for (const char* ext : {".txt", ".bvh", ".csv", "_bad.csv"}) std::filesystem::remove(out + ext);
 }
+
+TEST(Bvh, DetectsCommonJointNamingConventions) {
+  const th::MotionClip clip = th::makeSyntheticMotion("kite");
+  const std::string good = ti::motionBvhToString(clip);
+  const std::vector<std::array<std::string, 4>> conventions = {
+      {"mixamorig:RightShoulder", "mixamorig:RightArm", "mixamorig:RightForeArm", "mixamorig:RightHand"},
+      {"clavicle_r", "upperarm_r", "lowerarm_r", "hand_r"},
+      {"rCollar", "rShldr", "rForeArm", "rHand"},
+      {"R_Collar", "R_Shoulder", "R_Elbow", "R_Wrist"},
+  };
+  const std::array<std::string, 4> cmu = {"RightShoulder", "RightArm", "RightForeArm", "RightHand"};
+  for (const auto& names : conventions) {
+    ti::SkeletonAnimation anim = ti::parseBvh(good, "named.bvh");
+    for (auto& j : anim.joints) {
+      for (int k = 0; k < 4; ++k) {
+        if (j.name == cmu[static_cast<size_t>(k)]) j.name = names[static_cast<size_t>(k)];
+      }
+    }
+    const th::MotionClip back = ti::extractArmMotion(anim, {});
+    EXPECT_LT((back.q[300] - clip.q[300]).cwiseAbs().maxCoeff(), 1e-6) << names[1];
+  }
+  th::MotionLoadOptions bad;
+  bad.stature = 0.5;
+  EXPECT_THROW(ti::extractArmMotion(ti::parseBvh(good, "s.bvh"), bad), teleomap::InputError);
+}

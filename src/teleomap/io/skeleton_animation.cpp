@@ -253,8 +253,16 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const human::M
                     : toBodyRest(bone(rp, fa, hd, "forearm")),
                 upb, outward);
 
-  const kinematics::Model model = human::loadHumanArm(o.stature);
-  const human::ArmAngles lo = model.lowerLimits(), hi = model.upperLimits();
+  if (!std::isfinite(o.stature) || o.stature < 1.0 || o.stature > 2.5) {
+    throw InputError(fmt::format("stature {} m is outside [1.0, 2.5] m", o.stature));
+  }
+  // The joint limits do not depend on the stature: read them once (also keeps fuzzing fast).
+  static const std::pair<human::ArmAngles, human::ArmAngles> kLimits = [] {
+    const kinematics::Model m = human::loadHumanArm();
+    return std::make_pair(human::ArmAngles(m.lowerLimits()), human::ArmAngles(m.upperLimits()));
+  }();
+  const human::ArmAngles& lo = kLimits.first;
+  const human::ArmAngles& hi = kLimits.second;
   const double l1 = human::SegmentRatios::upper_arm * o.stature, l2 = human::SegmentRatios::forearm * o.stature,
                lp = 0.5 * human::SegmentRatios::hand * o.stature;
 
