@@ -53,15 +53,35 @@ TEST(BvhRoundTrip, RandomPosesInsideLimitsComeBackWithin1e6Rad) {
   const ti::SkeletonAnimation anim = ti::readBvhFile(path);
   ASSERT_EQ(anim.frames(), n);
   th::MotionLoadOptions o;
-  const th::MotionClip back = ti::extractArmMotion(anim, o);
-  ASSERT_EQ(back.size(), clip.size());
+  // Frame by frame, without continuity (unrelated random poses): the angles come back exactly.
+  const size_t nj = anim.joints.size();
   double worst = 0;
   for (size_t i = 0; i < clip.size(); ++i) {
+    ti::SkeletonAnimation one = anim;
+    one.time = {0.0};
+    one.rotation.assign(anim.rotation.begin() + static_cast<long>(i * nj), anim.rotation.begin() + static_cast<long>((i + 1) * nj));
+    one.translation.assign(anim.translation.begin() + static_cast<long>(i * nj),
+                           anim.translation.begin() + static_cast<long>((i + 1) * nj));
+    const th::MotionClip b1 = ti::extractArmMotion(one, o);
     for (int k = 0; k < 7; ++k) {
-      worst = std::max(worst, std::abs(back.q[i][k] - clip.q[i][k]));
-      EXPECT_NEAR(back.q[i][k], clip.q[i][k], 1e-6) << "frame " << i << " q" << k + 1;
+      worst = std::max(worst, std::abs(b1.q[0][k] - clip.q[i][k]));
+      EXPECT_NEAR(b1.q[0][k], clip.q[i][k], 1e-6) << "frame " << i << " q" << k + 1;
     }
   }
+  // As one clip, continuity keeps the shoulder branch of the previous frame while it is less than
+  // 20 deg outside the limits: only poses with q3 within 20 deg of a limit may come back as the
+  // other branch, and then as the same arm.
+  const th::MotionClip back = ti::extractArmMotion(anim, o);
+  ASSERT_EQ(back.size(), clip.size());
+  int other_branch = 0;
+  for (size_t i = 0; i < clip.size(); ++i) {
+    if ((back.q[i] - clip.q[i]).cwiseAbs().maxCoeff() < 1e-6) continue;
+    ++other_branch;
+    const double q3 = clip.q[i][2];
+    EXPECT_TRUE(q3 < -80 * kDeg + 20 * kDeg || q3 > 95 * kDeg - 20 * kDeg) << "frame " << i;
+    EXPECT_LT((th::handFrame(back.q[i]) - th::handFrame(clip.q[i])).norm(), 1e-6) << "frame " << i;
+  }
+  EXPECT_LT(other_branch, n / 5);
   EXPECT_NEAR(back.rate, 100.0, 1e-6);
   std::cout << "worst round-trip error " << worst << " rad over " << n << " poses\n";
   // Through loadMotion as well.

@@ -41,6 +41,10 @@ struct DecompositionSettings {
   /// frame); above `straight_elbow_hi` from the forearm direction; blended between.
   double straight_elbow_lo = 5.0 * M_PI / 180.0;   // [rad]
   double straight_elbow_hi = 15.0 * M_PI / 180.0;  // [rad]
+  /// The shoulder has two solutions, (q1, q2, q3) and (q1 + pi, pi - q2, q3 + pi). With a previous
+  /// frame the one nearest it is kept until it is this far outside a joint limit and the other is
+  /// less so: near the q3 limits both are, and flipping would turn q1 and q3 by ~pi.
+  double branch_hysteresis = 20.0 * M_PI / 180.0;  // [rad] about the spread of the published q3 limits
 };
 
 struct DecompositionInfo {
@@ -48,9 +52,9 @@ struct DecompositionInfo {
   bool straight_elbow = false; // q3 not (only) from the forearm direction
 };
 
-/// Angles for one frame. `previous` (the last frame's angles) picks the branch closest to it and
-/// fills the angles that the pose leaves undetermined; without it, the branch inside the joint
-/// limits (lower/upper, 7 each) is preferred. Angles are not clamped to the limits.
+/// Angles for one frame. `previous` (the last frame's angles) picks the branch closest to it (see
+/// branch_hysteresis) and fills the angles that the pose leaves undetermined; without it, the
+/// branch inside the joint limits (lower/upper, 7 each) is preferred. Angles are not clamped.
 ArmAngles decomposeArm(const ArmSegments& segments, const ArmAngles* previous,
                        const ArmAngles& lower, const ArmAngles& upper,
                        const DecompositionSettings& settings = {}, DecompositionInfo* info = nullptr);

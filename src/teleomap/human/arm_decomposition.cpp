@@ -86,11 +86,12 @@ ArmAngles decomposeArm(const ArmSegments& seg, const ArmAngles* previous, const 
     b[0] = wrapPi(a[0] + M_PI);
     roll(a[0], a[1], a[2], q4, sa);
     roll(b[0], b[1], b[2], q4, sb);
-    // The branch inside the limits wins; if both or neither are, the one nearest the previous
-    // frame, else the one with the smaller limit violation.
+    // Without a previous frame: the branch inside the limits, else the smaller violation. With
+    // one: stay on the branch nearest the previous frame (switching turns q1 and q3 by ~pi)
+    // unless it is more than `branch_hysteresis` outside the limits and the other is not worse.
     auto violation = [&](const double* c) {
       double v = 0.0;
-      for (int k = 0; k < 3; ++k) v += limitViolation(c[k], lower[k], upper[k]);
+      for (int k = 0; k < 3; ++k) v = std::max(v, limitViolation(c[k], lower[k], upper[k]));
       return v;
     };
     auto distance = [&](const double* c) {
@@ -100,10 +101,12 @@ ArmAngles decomposeArm(const ArmSegments& seg, const ArmAngles* previous, const 
     };
     const double va = violation(a), vb = violation(b);
     bool use_b;
-    if ((va == 0.0) != (vb == 0.0)) {
+    if (previous) {
+      const bool near_b = distance(b) < distance(a);
+      const double v_near = near_b ? vb : va, v_far = near_b ? va : vb;
+      use_b = (v_near <= settings.branch_hysteresis || v_near <= v_far) ? near_b : !near_b;
+    } else if ((va == 0.0) != (vb == 0.0)) {
       use_b = vb == 0.0;
-    } else if (previous) {
-      use_b = distance(b) < distance(a);
     } else {
       use_b = vb < va;
     }
