@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/motion_source.hpp"
@@ -170,6 +171,18 @@ TEST(Cli, MotionAndConvertVerbs) {
   const std::string dir = std::filesystem::temp_directory_path().string();
   const std::string out = dir + "/teleomap_cli_" + std::to_string(::getpid());
   EXPECT_EQ(std::system((cli + " motion > " + out + ".txt").c_str()), 0);
+  {
+    std::ifstream in(out + ".txt");
+    const std::string listing((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const char* n : {"wrist_wrestling", "lucky_cat", "kite"}) EXPECT_NE(listing.find(n), std::string::npos) << n;
+  }
+  EXPECT_EQ(std::system((cli + " motion lucky_cat --deg > " + out + ".txt").c_str()), 0);
+  {
+    std::ifstream in(out + ".txt");
+    const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(summary.find("501 frames, 100.000 Hz"), std::string::npos) << summary;
+    EXPECT_NE(summary.find("0 of 501 frames outside the habitual workspace"), std::string::npos) << summary;
+  }
   EXPECT_EQ(std::system((cli + " motion kite > /dev/null").c_str()), 0);
   EXPECT_EQ(std::system((cli + " convert wrist_wrestling --out " + out + ".bvh > /dev/null").c_str()), 0);
   EXPECT_EQ(std::system((cli + " convert " + out + ".bvh --out " + out + ".csv --deg > /dev/null").c_str()), 0);
