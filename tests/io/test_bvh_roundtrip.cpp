@@ -144,9 +144,15 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
   const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
   const int il[4] = {0, model.linkIndex("elbow_link"), model.linkIndex("wrist_link"), model.linkIndex("palm")};
   for (const char* file : {"cmu_13_26_direct_traffic_wave.bvh", "cmu_141_16_wave_hello.bvh", "cmu_16_11_walk_veer_left.bvh"}) {
+   for (bool left_arm : {false, true}) {
     const ti::SkeletonAnimation anim = ti::readBvhFile(mocapDir() + "/" + file);
     ti::ExtractionReport rep;
-    const th::MotionClip clip = ti::extractArmMotion(anim, {}, &rep);
+    th::MotionLoadOptions lo_opt;
+    lo_opt.left_arm = left_arm;
+    const th::MotionClip clip = ti::extractArmMotion(anim, lo_opt, &rep);
+    // The left arm is mirrored onto the right-arm model: y -> -y in the torso frame.
+    const Eigen::Matrix3d mirror = left_arm ? Eigen::Vector3d(1, -1, 1).asDiagonal().toDenseMatrix()
+                                            : Eigen::Matrix3d::Identity();
     ASSERT_EQ(static_cast<int>(clip.size()), anim.frames());
     // The clip's directions, in the world frame of the file; the model's, rotated into it by the
     // torso frame computed here independently of the importer.
@@ -154,10 +160,10 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
     std::vector<Eigen::Vector3d> rp, gp;
     ti::globalPose(anim, -1, rr, rp);
     const size_t ua = static_cast<size_t>(rep.joints[1]);
-    const size_t other = static_cast<size_t>(anim.jointIndex("LeftArm"));
+    const size_t other = static_cast<size_t>(anim.jointIndex(left_arm ? "RightArm" : "LeftArm"));
     const size_t body = static_cast<size_t>(rep.body);
     const Eigen::Vector3d up(0, 1, 0);
-    Eigen::Vector3d left = rp[other] - rp[ua];
+    Eigen::Vector3d left = left_arm ? Eigen::Vector3d(rp[ua] - rp[other]) : Eigen::Vector3d(rp[other] - rp[ua]);
     left = (left - left.dot(up) * up).normalized();
     Eigen::Matrix3d b_rest;
     b_rest << left.cross(up), left, up;
@@ -183,21 +189,25 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
       for (int s = 0; s < 3; ++s) {
         const Eigen::Vector3d clip_dir = (gp[pts[s + 1]] - gp[pts[s]]).normalized();
         const Eigen::Vector3d model_dir =
-            b * (data.link_pose[static_cast<size_t>(il[s + 1])].p - data.link_pose[static_cast<size_t>(il[s])].p).normalized();
+            b * mirror * (data.link_pose[static_cast<size_t>(il[s + 1])].p - data.link_pose[static_cast<size_t>(il[s])].p).normalized();
         const double err = std::acos(std::clamp(clip_dir.dot(model_dir), -1.0, 1.0));
         if (err > worst[s]) {
           worst[s] = err;
           worst_frame[s] = i;
         }
-        EXPECT_LT(err, 3.0 * kDeg) << file << " frame " << i << " segment " << s;
+        EXPECT_LT(err, 3.0 * kDeg) << file << (left_arm ? " left" : "") << " frame " << i << " segment " << s;
       }
     }
-    std::cout << file << ": " << anim.frames() << " frames, " << representable << " inside the limits, " << outside
+    std::cout << file << (left_arm ? " (left arm)" : "") << ": " << anim.frames() << " frames, " << representable << " inside the limits, " << outside
               << " outside; gimbal frames " << rep.gimbal_frames << ", straight-elbow frames " << rep.straight_elbow_frames
               << "; worst upper-arm " << worst[0] / kDeg << " deg (frame " << worst_frame[0] << "), forearm "
               << worst[1] / kDeg << " deg (frame " << worst_frame[1] << "), hand " << worst[2] / kDeg << " deg (frame "
               << worst_frame[2] << ")\n";
-    EXPECT_GT(representable, 0);
+    // (The left arm of 141_16 hangs with the wrist turned 38-46 deg, past q7's 30 deg, all along.)
+    if (!left_arm) {
+      EXPECT_GT(representable, 0);
+    }
+   }
   }
 }
 
