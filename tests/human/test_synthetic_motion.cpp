@@ -97,6 +97,7 @@ TEST(SyntheticMotion, KiteHandPathIsTheKiteWithinAMillimetre) {
     }
   }
   EXPECT_LT(worst, 1e-3);
+  std::cout << "kite: worst distance of the FK palm from the kite " << worst << " m over " << c.size() << " frames\n";
   // It passes every corner and closes.
   for (const auto& corner : corners) {
     double best = 1e9;
