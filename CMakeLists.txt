@@ -34,6 +34,7 @@ add_subdirectory(examples)
 if(TELEOMAP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)  # a short libFuzzer run (clang), skipped without clang
 endif()
 if(TELEOMAP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
