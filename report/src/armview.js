@@ -209,6 +209,7 @@ function boundsOf(pointLists, fallbackRadius) {
  * Creates the view inside `container` (which should have a size; the canvas fills it).
  * options: {scene: [objects], slaveRadius [m], sensors: S x 3 [m] (optional),
  *           humanRadius [m], extent: {human: [[x,y,z]...], slave: [[x,y,z]...]} points to frame,
+ *           reach: {human, slave} [m] chain lengths (the views frame at least that much),
  *           pathCapacity: expected number of frames}
  * Returns {canvas, setFrame(humanPoints, slavePoints, firedSensorIndices, firedPositions),
  *          setPaths(handPath, eePath), appendPaths(hand, ee), setProgress(index), setTime(t),
@@ -264,8 +265,9 @@ export function createArmView(container, options = {}) {
   const sb = boundsOf([options.extent?.slave || [[0, 0, 0], [1.2, 0, 0.2]]], 1.4);
   const hTarget = hb.getCenter(new THREE.Vector3());
   const sTarget = sb.getCenter(new THREE.Vector3());
-  const hSize = Math.max(0.5, hb.getSize(new THREE.Vector3()).length());
-  const sSize = Math.max(0.8, sb.getSize(new THREE.Vector3()).length());
+  // An arm that stays folded must not fill its half: frame at least the arm's reach.
+  const hSize = Math.max(0.5, 1.3 * (options.reach?.human || 0), hb.getSize(new THREE.Vector3()).length());
+  const sSize = Math.max(0.8, 1.3 * (options.reach?.slave || 0), sb.getSize(new THREE.Vector3()).length());
   axes(humanScene, 0.15);
   axes(slaveScene, 0.25);
   floorGrid(humanScene, Math.ceil(hSize * 2 * 10) / 10 + 0.4, hb.min.z - 0.02);

@@ -163,6 +163,16 @@ function legend3d() {
     el('span', { class: 'legend-item muted', text: 'axes: red x forward, green y left, blue z up; grid 0.1 m; drag to rotate, wheel to zoom' }));
 }
 
+function chainLength(points) {
+  let sum = 0;
+  for (let i = 1; i < (points || []).length; i++) {
+    const a = points[i - 1];
+    const b = points[i];
+    if (isArr(a) && isArr(b)) sum += Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+  }
+  return sum;
+}
+
 /** The 3D view, or a note and a do-nothing stand-in where the browser has no WebGL. */
 function makeView(holder, options) {
   try {
@@ -232,6 +242,7 @@ class ScenarioView {
       humanPointCount: s.human?.points?.length || s.human?.frames?.[0]?.length || 4,
       slavePointCount: s.slave?.points?.length || s.slave?.frames?.[0]?.length || 7,
       extent: { human: extentHuman, slave: extentSlave },
+      reach: { human: chainLength(s.human?.frames?.[0]), slave: chainLength(s.slave?.frames?.[0]) },
       pathCapacity: this.n,
     });
     this.view.setPaths(s.hand_path || [], s.ee_path || []);
