@@ -108,6 +108,12 @@ class Path {
 
   push(p) {
     if (!Array.isArray(p)) return;
+    if (this.limit && this.count >= this.limit) {
+      // Live feeds run for hours: keep the newest half of the limit.
+      const keep = Math.floor(this.limit / 2);
+      this.positions.copyWithin(0, (this.count - keep) * 3, this.count * 3);
+      this.count = keep;
+    }
     if (this.count >= this.capacity) this.grow();
     this.positions.set([p[0], p[1], p[2]], this.count * 3);
     this.count++;
@@ -210,7 +216,7 @@ function boundsOf(pointLists, fallbackRadius) {
  * options: {scene: [objects], slaveRadius [m], sensors: S x 3 [m] (optional),
  *           humanRadius [m], extent: {human: [[x,y,z]...], slave: [[x,y,z]...]} points to frame,
  *           reach: {human, slave} [m] chain lengths (the views frame at least that much),
- *           pathCapacity: expected number of frames}
+ *           pathCapacity: expected number of frames, pathLimit: most path points kept (live; 0 = all)}
  * Returns {canvas, setFrame(humanPoints, slavePoints, firedSensorIndices, firedPositions),
  *          setPaths(handPath, eePath), appendPaths(hand, ee), setProgress(index), setTime(t),
  *          render(), resize(), dispose()}.
@@ -246,6 +252,8 @@ export function createArmView(container, options = {}) {
   const slave = new Chain(slaveScene, options.slavePointCount || 7, slaveRadius, COLORS.slave, COLORS.slaveJoint);
   const handPath = new Path(humanScene, COLORS.handPath, options.pathCapacity || 256);
   const eePath = new Path(slaveScene, COLORS.eePath, options.pathCapacity || 256);
+  handPath.limit = options.pathLimit || 0;
+  eePath.limit = options.pathLimit || 0;
 
   const movers = [];
   for (const obj of options.scene || []) {

@@ -430,11 +430,70 @@ class ScenarioView {
 function main() {
   const app = document.getElementById('app');
   const data = window.TELEOMAP_REPORT;
-  if (!data || typeof data !== 'object') {
-    app.append(el('div', { class: 'banner error', text: 'No report data: data.js is missing next to index.html, or it does not set window.TELEOMAP_REPORT. Run `teleomap demo --out DIR` or `teleomap sim SCENARIO --out DIR` to write a report folder.' }));
-    window.TELEOMAP_READY = true;
+  if ((!data || typeof data !== 'object') && location.protocol.startsWith('http')) {
+    // Served by `teleomap serve --viewer`: no data.js, but a live feed (see docs/report-format.md).
+    startLive(app).catch(() => noData(app));
     return;
   }
+  if (!data || typeof data !== 'object') {
+    noData(app);
+    return;
+  }
+  report(app, data);
+}
+
+function noData(app) {
+  app.append(el('div', { class: 'banner error', text: 'No report data: data.js is missing next to index.html, or it does not set window.TELEOMAP_REPORT. Run `teleomap demo --out DIR` or `teleomap sim SCENARIO --out DIR` to write a report folder.' }));
+  window.TELEOMAP_READY = true;
+}
+
+/** The live viewer: the same 3D view, fed from the runtime's HTTP server (config + events). */
+async function startLive(app) {
+  const res = await fetch('config', { cache: 'no-store' });
+  if (!res.ok) throw new Error(`config: HTTP ${res.status}`);
+  const cfg = await res.json();
+  document.title = 'teleomap live';
+  app.append(el('header', { class: 'page-header' }, el('h1', { text: cfg.title || 'teleomap live viewer' }),
+    el('span', { class: 'muted', text: 'the operator\'s arm and the slave, as the running loop commands them' })));
+  const sec = el('section', { class: 'card', id: 'view3d' });
+  const holder = el('div', { class: 'arm-view' });
+  const conn = el('span', { class: 'status-chip status-caution', id: 'live-connection', text: 'connecting' });
+  const clock = el('span', { class: 'clock', id: 'clock', text: 't = —' });
+  const state = el('span', { class: 'muted', id: 'live-state' });
+  const chip = el('span', { class: 'status-chip hidden', id: 'status-chip' });
+  const angles = el('div', { class: 'live-angles muted small', id: 'live-angles' });
+  sec.append(holder, legend3d(), el('div', { class: 'controls' }, conn, clock, state, chip), angles);
+  app.append(sec);
+  const view = makeView(holder, {
+    scene: cfg.scene || [], slaveRadius: cfg.slave_radius || 0.05, sensors: cfg.sensors || [],
+    humanPointCount: (cfg.human_points || []).length || 4, slavePointCount: (cfg.slave_points || []).length || 7,
+    reach: cfg.reach || { human: 0.65, slave: 1.4 },
+    extent: cfg.extent, pathCapacity: 1024, pathLimit: 20000,
+  });
+  window.TELEOMAP_VIEW = { view };
+  let frames = 0;
+  const deg = (q) => (isArr(q) ? q.map((v) => (Number.isFinite(v) ? (v * DEG).toFixed(1) : '—')).join(', ') : '—');
+  const source = new EventSource('events');
+  source.onopen = () => { conn.textContent = 'live'; conn.className = 'status-chip status-free'; };
+  source.onerror = () => { conn.textContent = 'disconnected, retrying'; conn.className = 'status-chip status-stop'; };
+  source.onmessage = (e) => {
+    let s;
+    try { s = JSON.parse(e.data); } catch { return; }
+    if (!s || !Number.isFinite(s.t)) return;
+    frames++;
+    view.setFrame(s.human, s.slave, s.fired || [], s.fired_positions || null);
+    view.appendPaths(isArr(s.human) ? s.human[s.human.length - 1] : null, isArr(s.slave) ? s.slave[s.slave.length - 1] : null);
+    clock.textContent = `t = ${s.t.toFixed(2)} s`;
+    state.textContent = `${s.state || ''}${Number.isFinite(s.min_distance) ? ` · nearest obstacle ${s.min_distance.toFixed(3)} m` : ''}`;
+    chip.textContent = s.safety || '';
+    chip.className = `status-chip ${s.safety ? `status-${s.safety}` : 'hidden'}`;
+    angles.textContent = `operator [deg]: ${deg(s.q_human)}   ·   slave command [deg]: ${deg(s.q_command)}`;
+    window.TELEOMAP_LIVE_FRAMES = frames;
+  };
+  window.TELEOMAP_READY = true;
+}
+
+function report(app, data) {
   document.title = data.title || 'teleomap report';
   const header = el('header', { class: 'page-header' }, el('h1', { text: data.title || 'teleomap report' }));
   if (data.generated) header.append(el('span', { class: 'muted', text: `generated ${data.generated}` }));

@@ -4,11 +4,14 @@
 //  2. the page with a realistic fixture (report/tools/make-fixture.mjs) opens from file:// with no
 //     console error and no page error, for every scenario: the 3D view drew both arms, every plot
 //     drew its data, fired sensors show up in the kite-against-a-wall scenario, play and scrub work;
-//  3. an interrupted run (complete: false) shows the banner; a folder without data.js says so.
+//  3. an interrupted run (complete: false) shows the banner; a folder without data.js says so;
+//  4. served over HTTP without data.js, the page is the live viewer: a stand-in for
+//     `teleomap serve --viewer` (GET config, server-sent events) feeds it and the 3D view draws.
 // Screenshots go to --out DIR (the build dir). Exit 0 when all checks pass.
 //
 // usage: node report_test.mjs --out DIR [--chromium /usr/bin/chromium]
 import { spawnSync } from 'node:child_process';
+import { createServer } from 'node:http';
 import { copyFileSync, existsSync, mkdirSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { dirname, join, resolve } from 'node:path';
@@ -207,6 +210,52 @@ async function viewPixels(page) {
   check(/data\.js is missing/.test(text || ''), 'a folder without data.js says so');
   check(errors.length === 0, `no other errors without data.js${errors.length ? `:\n  ${errors.join('\n  ')}` : ''}`);
   await page.close();
+}
+
+// ---- 4. the live viewer over HTTP (a stand-in for the runtime's server, same protocol)
+{
+  const holder = {};
+  new Function('window', readFileSync(join(out, 'report_fixture', 'data.js'), 'utf8'))(holder);
+  const sc = holder.TELEOMAP_REPORT.scenarios.find((x) => x.name === 'kite_wall_table');
+  const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
+  const timers = new Set();
+  const server = createServer((req, res) => {
+    const url = new URL(req.url, 'http://x');
+    if (url.pathname === '/config') {
+      res.writeHead(200, { 'content-type': 'application/json' });
+      res.end(JSON.stringify({ human_points: sc.human.points, slave_points: sc.slave.points, slave_radius: sc.slave.radius, scene: sc.scene }));
+    } else if (url.pathname === '/events') {
+      res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-cache' });
+      let k = 0;
+      const timer = setInterval(() => {
+        const f = k++ % sc.time.length;
+        res.write(`data: ${JSON.stringify({ t: sc.time[f], state: 'teleoperating', human: sc.human.frames[f], slave: sc.slave.frames[f], q_human: sc.joints.human[f], q_command: sc.joints.slave_command[f], safety: sc.safety.status[f], min_distance: sc.safety.min_distance[f], fired: sc.safety.fired[f], fired_positions: sc.safety.fired_positions[f] })}\n\n`);
+      }, 20);
+      timers.add(timer);
+      req.on('close', () => { clearInterval(timer); timers.delete(timer); });
+    } else {
+      const file = join(committed, url.pathname === '/' ? 'index.html' : url.pathname.slice(1));
+      if (!file.startsWith(committed) || !existsSync(file)) { res.writeHead(404); res.end(); return; }
+      res.writeHead(200, { 'content-type': types[file.slice(file.lastIndexOf('.'))] || 'application/octet-stream' });
+      res.end(readFileSync(file));
+    }
+  });
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  const url = `http://127.0.0.1:${server.address().port}/`;
+  // data.js is absent in live mode: its 404 is expected, nothing else is.
+  const { page, errors } = await openPage(url, ['data.js', '404 (Not Found)']);
+  await page.evaluate(PIXELS);
+  const got = await page.waitForFunction(() => (window.TELEOMAP_LIVE_FRAMES || 0) > 40, null, { timeout: 15000 }).then(() => true, () => false);
+  check(got, `live viewer received frames over server-sent events (${await page.evaluate(() => window.TELEOMAP_LIVE_FRAMES || 0)})`);
+  check((await page.locator('#live-connection').textContent()) === 'live', 'live viewer says it is connected');
+  const px = await viewPixels(page);
+  check(px.human > 200 && px.slave > 200, `live 3D view drew both arms (${px.human} px, ${px.slave} px)`);
+  await page.locator('#view3d').screenshot({ path: join(shots, 'live_viewer.png') });
+  check(errors.length === 0, `no console or page errors in the live viewer${errors.length ? `:\n  ${errors.join('\n  ')}` : ''}`);
+  await page.close();
+  for (const t of timers) clearInterval(t);
+  server.closeAllConnections?.();
+  server.close();
 }
 await browser.close();
 finish();
