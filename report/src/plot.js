@@ -77,6 +77,8 @@ export function createPlot(container, opts) {
   const canvas = document.createElement('canvas');
   canvas.className = 'plot-canvas';
   canvas.dataset.plot = opts.title;
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', `${opts.title}: ${opts.yLabel} against ${opts.xLabel}`);
   box.appendChild(canvas);
   container.appendChild(box);
 

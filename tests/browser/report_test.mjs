@@ -74,7 +74,7 @@ function folder(name, fixtureArgs) {
   return pathToFileURL(join(dir, 'index.html')).href;
 }
 const fullUrl = folder('report_fixture', []);
-const incompleteUrl = folder('report_incomplete', ['--incomplete']);
+const incompleteUrl = folder('report_incomplete', ['--incomplete', '--minimal']);
 const emptyUrl = folder('report_no_data', null);
 
 // ---- browser
@@ -171,7 +171,7 @@ async function viewPixels(page) {
         await page.locator('#view3d').screenshot({ path: join(shots, `view3d_${s.name}.png`) });
       }
     }
-    if (['wrist_wrestling_table', 'lucky_cat_table', 'kite_free_table', 'kite_wall_table', 'bare_minimum'].includes(s.name)) {
+    if (['wrist_wrestling_table', 'kite_free_table', 'kite_wall_table', 'bare_minimum'].includes(s.name)) {
       await page.screenshot({ path: join(shots, `report_${s.name}.png`), fullPage: true });
     }
   }
