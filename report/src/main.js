@@ -281,7 +281,8 @@ class ScenarioView {
       }));
     }
 
-    // --- time plots
+    // --- time plots (a click or drag on one moves the animation to that time)
+    const seek = (time) => { this.pause(); this.show(this.frameAt(time)); };
     const tsec = el('section', { class: 'card', id: 'timeplots' }, el('h2', { text: 'Over time' }));
     const tgrid = el('div', { class: 'grid2' });
     tsec.append(tgrid);
@@ -292,7 +293,7 @@ class ScenarioView {
     if (isArr(j.human)) {
       const names = j.human_names || j.human[0].map((_, k) => `q${k + 1}`);
       this.plots.push(createPlot(tgrid, {
-        title: 'Operator joint angles', xLabel: 'time [s]', yLabel: 'angle [deg]', cursor: 'vline',
+        title: 'Operator joint angles', xLabel: 'time [s]', yLabel: 'angle [deg]', cursor: 'vline', onPick: seek,
         series: names.map((nm, k) => ({ label: nm, color: PALETTE[k % PALETTE.length], x: t, y: column(j.human, k, DEG) })),
       }));
     }
@@ -307,7 +308,7 @@ class ScenarioView {
       });
       const p = createPlot(tgrid, {
         title: isArr(j.slave_command) && isArr(j.slave_target) ? 'Slave joint angles: command (solid) vs mapped target (dashed)' : 'Slave joint angles',
-        xLabel: 'time [s]', yLabel: 'angle [deg]', cursor: 'vline', series, bands, bandLegend,
+        xLabel: 'time [s]', yLabel: 'angle [deg]', cursor: 'vline', onPick: seek, series, bands, bandLegend,
       });
       this.plots.push(p);
     }
@@ -318,7 +319,7 @@ class ScenarioView {
         if (Number.isFinite(z.caution)) hlines.push({ y: z.caution, label: `caution zone starts (${fmt(z.caution)} m)`, color: '#c99400' });
         if (Number.isFinite(z.stop)) hlines.push({ y: z.stop, label: `stop margin (${fmt(z.stop)} m)`, color: '#cc2222' });
         this.plots.push(createPlot(tgrid, {
-          title: 'Smallest sensed obstacle distance', xLabel: 'time [s]', yLabel: 'distance [m]', cursor: 'vline',
+          title: 'Smallest sensed obstacle distance', xLabel: 'time [s]', yLabel: 'distance [m]', cursor: 'vline', onPick: seek,
           series: [{ label: 'min over all sensors (gap = nothing in range)', color: '#7a2ea0', x: t, y: safety.min_distance, width: 2 }],
           hlines, bands, bandLegend,
         }));
@@ -326,7 +327,7 @@ class ScenarioView {
       if (isArr(safety.scale)) {
         const names = j.slave_names || (safety.scale[0] || []).map((_, k) => `joint ${k + 1}`);
         this.plots.push(createPlot(tgrid, {
-          title: 'Increment scale factor per slave joint (1 = free, 0 = stopped)', xLabel: 'time [s]', yLabel: 'scale [–]', cursor: 'vline',
+          title: 'Increment scale factor per slave joint (1 = free, 0 = stopped)', xLabel: 'time [s]', yLabel: 'scale [–]', cursor: 'vline', onPick: seek,
           yRange: [-0.05, 1.1], bands, bandLegend,
           series: names.map((nm, k) => ({ label: nm, color: PALETTE[k % PALETTE.length], x: t, y: column(safety.scale, k), step: true, width: 2 - k * 0.15 })),
         }));
@@ -338,7 +339,7 @@ class ScenarioView {
         }));
         const series = level.length ? [{ label: 'safety status', color: '#1f4e9a', x: t, y: level, step: true, width: 2 }] : [];
         this.plots.push(createPlot(tgrid, {
-          title: 'Safety status and alarm events (▲ raise or clear)', xLabel: 'time [s]', yLabel: 'status', cursor: 'vline',
+          title: 'Safety status and alarm events (▲ raise or clear)', xLabel: 'time [s]', yLabel: 'status', cursor: 'vline', onPick: seek,
           xRange: [t[0], t[this.n - 1]], yRange: [-0.3, 2.4],
           yTicks: [{ v: 0, label: 'free' }, { v: 1, label: 'caution' }, { v: 2, label: 'stop' }],
           series, events, bands, bandLegend,

@@ -46,7 +46,8 @@ function finiteRange(series, key) {
  *        equalAspect?, xRange?, yRange?, yTicks?: [{v, label}], bands?: [{x0, x1, color}],
  *        hlines?: [{y, label, color}], segments?: [{a: [x, y], b: [x, y], color, label}],
  *        events?: [{x, y, color, label}], cursor?: 'vline' | 'points', height?,
- *        rangePoints?: {x: [], y: []} (included in the axis ranges, not drawn)}
+ *        rangePoints?: {x: [], y: []} (included in the axis ranges, not drawn),
+ *        onPick?: (xValue) => void (click or drag on the plot)}
  * Returns {canvas, setCursor(xValue, index), redraw()}.
  */
 export function createPlot(container, opts) {
@@ -272,6 +273,19 @@ export function createPlot(container, opts) {
       c.lineTo(x, margin.top + g.ph);
       c.stroke();
     }
+  }
+
+  if (opts.onPick) {
+    // Click or drag on a time plot to move the animation there.
+    canvas.style.cursor = 'crosshair';
+    const pick = (e) => {
+      if (!geom) return;
+      const r = canvas.getBoundingClientRect();
+      const x = geom.x0 + ((e.clientX - r.left - margin.left) / geom.pw) * (geom.x1 - geom.x0);
+      if (x >= geom.x0 && x <= geom.x1) opts.onPick(x);
+    };
+    canvas.addEventListener('pointerdown', (e) => { pick(e); canvas.setPointerCapture(e.pointerId); });
+    canvas.addEventListener('pointermove', (e) => { if (e.buttons & 1) pick(e); });
   }
 
   drawData();

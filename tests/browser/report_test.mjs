@@ -180,6 +180,13 @@ async function viewPixels(page) {
   await page.locator('#scrub').fill('60');
   const clock = await page.locator('#clock').textContent();
   check(/t = 1\.20 s/.test(clock), `scrubbing to frame 60 moves the clock (${clock})`);
+  // A click in the middle of a time plot's axes seeks there (4 s scenario: t = 2 s).
+  const plot = page.locator('canvas[data-plot="Operator joint angles"]');
+  const box = await plot.boundingBox();
+  await plot.click({ position: { x: 62 + (box.width - 76) / 2, y: box.height / 2 } });
+  const seekClock = await page.locator('#clock').textContent();
+  const seekT = Number((/t = ([0-9.]+)/.exec(seekClock) || [])[1]);
+  check(Math.abs(seekT - 2) < 0.1, `a click on a time plot seeks the animation (${seekClock})`);
   await page.locator('#play').click();
   // Under load the animation may stutter: wait (up to 10 s) for it to move rather than a fixed time.
   await page.waitForFunction(() => Number(document.querySelector('#scrub').value) > 70, null, { timeout: 10000 }).catch(() => {});
