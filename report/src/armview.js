@@ -108,6 +108,12 @@ class Path {
 
   push(p) {
     if (!Array.isArray(p)) return;
+    if (this.limit && this.count >= this.limit) {
+      // Live feeds run for hours: keep the newest half of the limit.
+      const keep = Math.floor(this.limit / 2);
+      this.positions.copyWithin(0, (this.count - keep) * 3, this.count * 3);
+      this.count = keep;
+    }
     if (this.count >= this.capacity) this.grow();
     this.positions.set([p[0], p[1], p[2]], this.count * 3);
     this.count++;
@@ -209,7 +215,8 @@ function boundsOf(pointLists, fallbackRadius) {
  * Creates the view inside `container` (which should have a size; the canvas fills it).
  * options: {scene: [objects], slaveRadius [m], sensors: S x 3 [m] (optional),
  *           humanRadius [m], extent: {human: [[x,y,z]...], slave: [[x,y,z]...]} points to frame,
- *           pathCapacity: expected number of frames}
+ *           reach: {human, slave} [m] chain lengths (the views frame at least that much),
+ *           pathCapacity: expected number of frames, pathLimit: most path points kept (live; 0 = all)}
  * Returns {canvas, setFrame(humanPoints, slavePoints, firedSensorIndices, firedPositions),
  *          setPaths(handPath, eePath), appendPaths(hand, ee), setProgress(index), setTime(t),
  *          render(), resize(), dispose()}.
@@ -245,6 +252,8 @@ export function createArmView(container, options = {}) {
   const slave = new Chain(slaveScene, options.slavePointCount || 7, slaveRadius, COLORS.slave, COLORS.slaveJoint);
   const handPath = new Path(humanScene, COLORS.handPath, options.pathCapacity || 256);
   const eePath = new Path(slaveScene, COLORS.eePath, options.pathCapacity || 256);
+  handPath.limit = options.pathLimit || 0;
+  eePath.limit = options.pathLimit || 0;
 
   const movers = [];
   for (const obj of options.scene || []) {
@@ -264,8 +273,9 @@ export function createArmView(container, options = {}) {
   const sb = boundsOf([options.extent?.slave || [[0, 0, 0], [1.2, 0, 0.2]]], 1.4);
   const hTarget = hb.getCenter(new THREE.Vector3());
   const sTarget = sb.getCenter(new THREE.Vector3());
-  const hSize = Math.max(0.5, hb.getSize(new THREE.Vector3()).length());
-  const sSize = Math.max(0.8, sb.getSize(new THREE.Vector3()).length());
+  // An arm that stays folded must not fill its half: frame at least the arm's reach.
+  const hSize = Math.max(0.5, 1.3 * (options.reach?.human || 0), hb.getSize(new THREE.Vector3()).length());
+  const sSize = Math.max(0.8, 1.3 * (options.reach?.slave || 0), sb.getSize(new THREE.Vector3()).length());
   axes(humanScene, 0.15);
   axes(slaveScene, 0.25);
   floorGrid(humanScene, Math.ceil(hSize * 2 * 10) / 10 + 0.4, hb.min.z - 0.02);

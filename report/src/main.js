@@ -163,6 +163,16 @@ function legend3d() {
     el('span', { class: 'legend-item muted', text: 'axes: red x forward, green y left, blue z up; grid 0.1 m; drag to rotate, wheel to zoom' }));
 }
 
+function chainLength(points) {
+  let sum = 0;
+  for (let i = 1; i < (points || []).length; i++) {
+    const a = points[i - 1];
+    const b = points[i];
+    if (isArr(a) && isArr(b)) sum += Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+  }
+  return sum;
+}
+
 /** The 3D view, or a note and a do-nothing stand-in where the browser has no WebGL. */
 function makeView(holder, options) {
   try {
@@ -232,6 +242,7 @@ class ScenarioView {
       humanPointCount: s.human?.points?.length || s.human?.frames?.[0]?.length || 4,
       slavePointCount: s.slave?.points?.length || s.slave?.frames?.[0]?.length || 7,
       extent: { human: extentHuman, slave: extentSlave },
+      reach: { human: chainLength(s.human?.frames?.[0]), slave: chainLength(s.slave?.frames?.[0]) },
       pathCapacity: this.n,
     });
     this.view.setPaths(s.hand_path || [], s.ee_path || []);
@@ -270,7 +281,8 @@ class ScenarioView {
       }));
     }
 
-    // --- time plots
+    // --- time plots (a click or drag on one moves the animation to that time)
+    const seek = (time) => { this.pause(); this.show(this.frameAt(time)); };
     const tsec = el('section', { class: 'card', id: 'timeplots' }, el('h2', { text: 'Over time' }));
     const tgrid = el('div', { class: 'grid2' });
     tsec.append(tgrid);
@@ -281,7 +293,7 @@ class ScenarioView {
     if (isArr(j.human)) {
       const names = j.human_names || j.human[0].map((_, k) => `q${k + 1}`);
       this.plots.push(createPlot(tgrid, {
-        title: 'Operator joint angles', xLabel: 'time [s]', yLabel: 'angle [deg]', cursor: 'vline',
+        title: 'Operator joint angles', xLabel: 'time [s]', yLabel: 'angle [deg]', cursor: 'vline', onPick: seek,
         series: names.map((nm, k) => ({ label: nm, color: PALETTE[k % PALETTE.length], x: t, y: column(j.human, k, DEG) })),
       }));
     }
@@ -296,7 +308,7 @@ class ScenarioView {
       });
       const p = createPlot(tgrid, {
         title: isArr(j.slave_command) && isArr(j.slave_target) ? 'Slave joint angles: command (solid) vs mapped target (dashed)' : 'Slave joint angles',
-        xLabel: 'time [s]', yLabel: 'angle [deg]', cursor: 'vline', series, bands, bandLegend,
+        xLabel: 'time [s]', yLabel: 'angle [deg]', cursor: 'vline', onPick: seek, series, bands, bandLegend,
       });
       this.plots.push(p);
     }
@@ -307,7 +319,7 @@ class ScenarioView {
         if (Number.isFinite(z.caution)) hlines.push({ y: z.caution, label: `caution zone starts (${fmt(z.caution)} m)`, color: '#c99400' });
         if (Number.isFinite(z.stop)) hlines.push({ y: z.stop, label: `stop margin (${fmt(z.stop)} m)`, color: '#cc2222' });
         this.plots.push(createPlot(tgrid, {
-          title: 'Smallest sensed obstacle distance', xLabel: 'time [s]', yLabel: 'distance [m]', cursor: 'vline',
+          title: 'Smallest sensed obstacle distance', xLabel: 'time [s]', yLabel: 'distance [m]', cursor: 'vline', onPick: seek,
           series: [{ label: 'min over all sensors (gap = nothing in range)', color: '#7a2ea0', x: t, y: safety.min_distance, width: 2 }],
           hlines, bands, bandLegend,
         }));
@@ -315,7 +327,7 @@ class ScenarioView {
       if (isArr(safety.scale)) {
         const names = j.slave_names || (safety.scale[0] || []).map((_, k) => `joint ${k + 1}`);
         this.plots.push(createPlot(tgrid, {
-          title: 'Increment scale factor per slave joint (1 = free, 0 = stopped)', xLabel: 'time [s]', yLabel: 'scale [–]', cursor: 'vline',
+          title: 'Increment scale factor per slave joint (1 = free, 0 = stopped)', xLabel: 'time [s]', yLabel: 'scale [–]', cursor: 'vline', onPick: seek,
           yRange: [-0.05, 1.1], bands, bandLegend,
           series: names.map((nm, k) => ({ label: nm, color: PALETTE[k % PALETTE.length], x: t, y: column(safety.scale, k), step: true, width: 2 - k * 0.15 })),
         }));
@@ -327,7 +339,7 @@ class ScenarioView {
         }));
         const series = level.length ? [{ label: 'safety status', color: '#1f4e9a', x: t, y: level, step: true, width: 2 }] : [];
         this.plots.push(createPlot(tgrid, {
-          title: 'Safety status and alarm events (▲ raise or clear)', xLabel: 'time [s]', yLabel: 'status', cursor: 'vline',
+          title: 'Safety status and alarm events (▲ raise or clear)', xLabel: 'time [s]', yLabel: 'status', cursor: 'vline', onPick: seek,
           xRange: [t[0], t[this.n - 1]], yRange: [-0.3, 2.4],
           yTicks: [{ v: 0, label: 'free' }, { v: 1, label: 'caution' }, { v: 2, label: 'stop' }],
           series, events, bands, bandLegend,
@@ -419,11 +431,70 @@ class ScenarioView {
 function main() {
   const app = document.getElementById('app');
   const data = window.TELEOMAP_REPORT;
-  if (!data || typeof data !== 'object') {
-    app.append(el('div', { class: 'banner error', text: 'No report data: data.js is missing next to index.html, or it does not set window.TELEOMAP_REPORT. Run `teleomap demo --out DIR` or `teleomap sim SCENARIO --out DIR` to write a report folder.' }));
-    window.TELEOMAP_READY = true;
+  if ((!data || typeof data !== 'object') && location.protocol.startsWith('http')) {
+    // Served by `teleomap serve --viewer`: no data.js, but a live feed (see docs/report-format.md).
+    startLive(app).catch(() => noData(app));
     return;
   }
+  if (!data || typeof data !== 'object') {
+    noData(app);
+    return;
+  }
+  report(app, data);
+}
+
+function noData(app) {
+  app.append(el('div', { class: 'banner error', text: 'No report data: data.js is missing next to index.html, or it does not set window.TELEOMAP_REPORT. Run `teleomap demo --out DIR` or `teleomap sim SCENARIO --out DIR` to write a report folder.' }));
+  window.TELEOMAP_READY = true;
+}
+
+/** The live viewer: the same 3D view, fed from the runtime's HTTP server (config + events). */
+async function startLive(app) {
+  const res = await fetch('config', { cache: 'no-store' });
+  if (!res.ok) throw new Error(`config: HTTP ${res.status}`);
+  const cfg = await res.json();
+  document.title = 'teleomap live';
+  app.append(el('header', { class: 'page-header' }, el('h1', { text: cfg.title || 'teleomap live viewer' }),
+    el('span', { class: 'muted', text: 'the operator\'s arm and the slave, as the running loop commands them' })));
+  const sec = el('section', { class: 'card', id: 'view3d' });
+  const holder = el('div', { class: 'arm-view' });
+  const conn = el('span', { class: 'status-chip status-caution', id: 'live-connection', text: 'connecting' });
+  const clock = el('span', { class: 'clock', id: 'clock', text: 't = —' });
+  const state = el('span', { class: 'muted', id: 'live-state' });
+  const chip = el('span', { class: 'status-chip hidden', id: 'status-chip' });
+  const angles = el('div', { class: 'live-angles muted small', id: 'live-angles' });
+  sec.append(holder, legend3d(), el('div', { class: 'controls' }, conn, clock, state, chip), angles);
+  app.append(sec);
+  const view = makeView(holder, {
+    scene: cfg.scene || [], slaveRadius: cfg.slave_radius || 0.05, sensors: cfg.sensors || [],
+    humanPointCount: (cfg.human_points || []).length || 4, slavePointCount: (cfg.slave_points || []).length || 7,
+    reach: cfg.reach || { human: 0.65, slave: 1.4 },
+    extent: cfg.extent, pathCapacity: 1024, pathLimit: 20000,
+  });
+  window.TELEOMAP_VIEW = { view };
+  let frames = 0;
+  const deg = (q) => (isArr(q) ? q.map((v) => (Number.isFinite(v) ? (v * DEG).toFixed(1) : '—')).join(', ') : '—');
+  const source = new EventSource('events');
+  source.onopen = () => { conn.textContent = 'live'; conn.className = 'status-chip status-free'; };
+  source.onerror = () => { conn.textContent = 'disconnected, retrying'; conn.className = 'status-chip status-stop'; };
+  source.onmessage = (e) => {
+    let s;
+    try { s = JSON.parse(e.data); } catch { return; }
+    if (!s || !Number.isFinite(s.t)) return;
+    frames++;
+    view.setFrame(s.human, s.slave, s.fired || [], s.fired_positions || null);
+    view.appendPaths(isArr(s.human) ? s.human[s.human.length - 1] : null, isArr(s.slave) ? s.slave[s.slave.length - 1] : null);
+    clock.textContent = `t = ${s.t.toFixed(2)} s`;
+    state.textContent = `${s.state || ''}${Number.isFinite(s.min_distance) ? ` · nearest obstacle ${s.min_distance.toFixed(3)} m` : ''}`;
+    chip.textContent = s.safety || '';
+    chip.className = `status-chip ${s.safety ? `status-${s.safety}` : 'hidden'}`;
+    angles.textContent = `operator [deg]: ${deg(s.q_human)}   ·   slave command [deg]: ${deg(s.q_command)}`;
+    window.TELEOMAP_LIVE_FRAMES = frames;
+  };
+  window.TELEOMAP_READY = true;
+}
+
+function report(app, data) {
   document.title = data.title || 'teleomap report';
   const header = el('header', { class: 'page-header' }, el('h1', { text: data.title || 'teleomap report' }));
   if (data.generated) header.append(el('span', { class: 'muted', text: `generated ${data.generated}` }));
