@@ -29,7 +29,10 @@
        the paper's motions need 90 deg of medial rotation, which the AAOS 70 would not allow:
        [-80, 95] deg
     q4 elbow flexion 150, extension 0 (AAOS): [0, 150] deg
-    q5 pronation 80, supination 80 (AAOS): [-80, 80] deg
+    q5 pronation 80, supination 80 (AAOS), measured from the thumb-up neutral, which is q5 = 90 deg
+       here (q5 = 0 is palm down, i.e. 90 deg of pronation): [10, 170] deg; the pronation end is
+       widened to -10 deg so that the palm-down zero pose, reached in practice with a little
+       shoulder rotation, lies inside: [-10, 170] deg
     q6 wrist flexion 80, extension 70 (AAOS): [-80, 70] deg
     q7 radial deviation 20, ulnar deviation 30 (AAOS): [-20, 30] deg
   Velocity limits are not anatomical data: 10 rad/s, above the fastest deliberate arm motions.
@@ -73,7 +76,7 @@
     <parent link="elbow_link"/><child link="forearm"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-1.3963" upper="1.3963" velocity="10" effort="0"/>
+    <limit lower="-0.1745" upper="2.9671" velocity="10" effort="0"/>
   </joint>
   <link name="forearm">
     <collision>
