@@ -63,7 +63,7 @@ int runMap(const MapOptions& o) {
   const bool baseline = o.mapping == "baseline";
   const std::string table_name = (o.mapping == "table" || baseline) ? o.table : o.mapping;
   const size_t n = clip.size();
-  std::vector<Eigen::VectorXd> q_slave(n);
+  std::vector<Eigen::VectorXd> q_slave(n), q_goal(n);
   std::vector<std::uint32_t> flags(n, 0);
   std::vector<double> frame_time(n, 0.0);
   long ik_failures = 0, clamped = 0, at_limit = 0, vel_limited = 0, rejected = 0, engaging = 0;
@@ -97,6 +97,7 @@ int runMap(const MapOptions& o) {
       const mapping::MapResult r = m.update(clip.q[i], dt);
       frame_time[i] = nowSeconds() - t0;
       q_slave[i] = r.target;
+      q_goal[i] = r.mapped;
       flags[i] = r.status.flags;
       clamped += r.status.has(mapping::kOutsideHabitual);
       at_limit += r.status.has(mapping::kAtPositionLimit);
@@ -138,6 +139,7 @@ int runMap(const MapOptions& o) {
       const mapping::BaselineResult r = b.update(clip.q[i], dt);
       frame_time[i] = nowSeconds() - t0;
       q_slave[i] = r.target;
+      q_goal[i] = r.solution;
       flags[i] = r.flags;
       vel_limited += (r.flags & mapping::kBaselineVelocityLimited) != 0;
       rejected += (r.flags & mapping::kBaselineInputRejected) != 0;
@@ -156,14 +158,19 @@ int runMap(const MapOptions& o) {
 
   // Paths: the hand (master FK, palm) and the end effector (slave FK).
   kinematics::Data md(master), sd(slave);
-  std::vector<Eigen::Vector3d> hand(n), ee(n);
+  std::vector<Eigen::Vector3d> hand(n), ee(n), ee_goal(n);
   for (size_t i = 0; i < n; ++i) {
     kinematics::forwardKinematics(master, md, clip.q[i]);
     hand[i] = md.link_pose[static_cast<size_t>(palm)].p;
     kinematics::forwardKinematics(slave, sd, q_slave[i]);
     ee[i] = sd.link_pose[static_cast<size_t>(tip)].p;
+    kinematics::forwardKinematics(slave, sd, q_goal[i]);
+    ee_goal[i] = sd.link_pose[static_cast<size_t>(tip)].p;
   }
   const sim::PathSimilarity sim = sim::pathSimilarity(hand, ee);
+  // The same for the goal poses before the velocity limits: the geometry of the mapping alone,
+  // apart from how fast this slave can follow.
+  const sim::PathSimilarity sim_goal = sim::pathSimilarity(hand, ee_goal);
   const sim::JointSmoothness smooth = sim::jointSmoothness(q_slave, clip.time);
   const sim::TimingStats timing = sim::timingStats(frame_time);
 
@@ -201,6 +208,10 @@ int runMap(const MapOptions& o) {
                      {"hand_rms_size_m", sim.hand_rms_size},
                      {"robot_rms_size_m", sim.robot_rms_size},
                      {"definition", "dimensionless in [0,1]; see include/teleomap/sim/metrics.hpp"}};
+  j["similarity_goal"] = {{"shape_distance", orNull(sim_goal.shape_distance)},
+                          {"intuitive_distance", orNull(sim_goal.intuitive_distance)},
+                          {"valid", sim_goal.valid},
+                          {"note", "goal poses (mapped / IK solution) before the velocity limits"}};
   j["smoothness"] = {{"peak_joint_speed_rad_s", smooth.peak_speed}, {"peak_joint_speed_joint", smooth.peak_speed_joint},
                      {"peak_joint_accel_rad_s2", smooth.peak_accel},
                      {"peak_joint_jerk_rad_s3", smooth.peak_jerk}, {"rms_joint_jerk_rad_s3", smooth.rms_jerk}};
@@ -221,6 +232,8 @@ int runMap(const MapOptions& o) {
     fmt::print("  shape distance      {:.4f}   (Procrustes: rotation {:.1f} deg, scale {:.3f}; 0 = same shape)\n",
                sim.shape_distance, sim.rotation_angle * 180 / M_PI, sim.shape_scale);
     fmt::print("  intuitive distance  {:.4f}   (scale and translation only)\n", sim.intuitive_distance);
+    fmt::print("  before vel. limits  shape {:.4f}, intuitive {:.4f} (the mapping's geometry alone)\n",
+               sim_goal.shape_distance, sim_goal.intuitive_distance);
     fmt::print("  path RMS size       hand {:.3f} m, end effector {:.3f} m\n", sim.hand_rms_size, sim.robot_rms_size);
     fmt::print("  peak joint speed    {:.3f} rad/s (joint {}), peak jerk {:.1f} rad/s^3\n", smooth.peak_speed,
                smooth.peak_speed_joint + 1, smooth.peak_jerk);

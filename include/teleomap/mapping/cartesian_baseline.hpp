@@ -43,7 +43,8 @@ enum BaselineFlag : std::uint32_t {
 };
 
 struct BaselineResult {
-  const Eigen::VectorXd& target;  // [rad] slave nq, inside the limits
+  const Eigen::VectorXd& target;    // [rad] slave nq, inside the limits
+  const Eigen::VectorXd& solution;  // [rad] last good IK solution (the goal before the velocity limits)
   std::uint32_t flags = 0;
   int ik_error = 0;               // KDL error code of this cycle's solve (0 = ok)
   double position_error = 0.0;    // [m] |FK(solution) - desired| before holding

@@ -144,7 +144,7 @@ BaselineResult CartesianBaseline::update(const Eigen::Ref<const Eigen::VectorXd>
   Impl& m = *impl_;
   ++m.frames;
   if (qh.size() != m.master.nq() || !qh.allFinite() || !std::isfinite(dt) || !(dt > 0)) {
-    return BaselineResult{m.target, kBaselineInputRejected, 0, 0.0};
+    return BaselineResult{m.target, m.last_good, kBaselineInputRejected, 0, 0.0};
   }
   kinematics::forwardKinematics(m.master, m.master_data, qh);
   const kinematics::Pose& base = m.master_data.link_pose[static_cast<size_t>(m.master_base)];
@@ -194,7 +194,7 @@ BaselineResult CartesianBaseline::update(const Eigen::Ref<const Eigen::VectorXd>
   if (rateLimit(m.target, m.last_good, m.limits, m.opt.velocity_fraction, h, m.target) != 0) {
     flags |= kBaselineVelocityLimited;
   }
-  return BaselineResult{m.target, flags, err, perr};
+  return BaselineResult{m.target, m.last_good, flags, err, perr};
 }
 
 bool CartesianBaseline::initialize(const Eigen::Ref<const Eigen::VectorXd>& qh) {
