@@ -1,0 +1,90 @@
+// `teleomap map` and `teleomap calibrate` as a user meets them.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(TELEOMAP_CLI_PATH) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  Result r{-1, ""};
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::filesystem::path tempDir(const std::string& name) {
+  auto p = std::filesystem::temp_directory_path() / ("teleomap_test_map_" + name);
+  std::filesystem::remove_all(p);
+  return p;
+}
+
+}  // namespace
+
+TEST(MapCli, TableAndBaselineWriteCsvAndMetrics) {
+  const auto dir = tempDir("ww");
+  Result r = run("map wrist_wrestling --repeat 1 --out " + (dir / "t").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("shape distance"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("discontinuity"), std::string::npos) << r.output;  // the table's warning
+  std::ifstream js(dir / "t" / "metrics.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  EXPECT_EQ(j["motion"]["frames"].get<int>(), 501);
+  EXPECT_LT(j["similarity"]["intuitive_distance"].get<double>(), 0.2);
+  EXPECT_EQ(j["counts"]["velocity_limited"].get<int>(), 0);
+  std::ifstream csv(dir / "t" / "slave.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("time_s,base_yaw_rad,shoulder_pitch_rad,elbow_pitch_rad,wrist_pitch_rad,wrist_roll_rad,ee_x_m", 0), 0u) << header;
+  int lines = 0;
+  for (std::string l; std::getline(csv, l);) ++lines;
+  EXPECT_EQ(lines, 501);
+
+  r = run("map wrist_wrestling --repeat 1 --mapping baseline --ik lma --out " + (dir / "b").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream jb(dir / "b" / "metrics.json");
+  const nlohmann::json b = nlohmann::json::parse(jb);
+  EXPECT_EQ(b["counts"]["ik_failures"].get<int>(), 0);
+  EXPECT_LT(b["similarity"]["shape_distance"].get<double>(), 1e-3);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MapCli, BadInputExitsTwoAndNamesIt) {
+  Result r = run("map no_such_motion");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("no_such_motion"), std::string::npos) << r.output;
+  r = run("map wrist_wrestling --mapping /nonexistent/table.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/table.yaml"), std::string::npos) << r.output;
+  r = run("map wrist_wrestling --mapping baseline --ik foo");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(run("map wrist_wrestling --start somewhere").code, 2);
+}
+
+TEST(MapCli, CalibrateDerivesKAndD) {
+  Result r = run("calibrate --master upper_arm_roll --slave shoulder_pitch --master-range 0,0.7853981634 "
+                 "--slave-range 0.7063,1 --reversed");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("k: -0.3739"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("d: 1,"), std::string::npos) << r.output;
+  r = run("calibrate --master shoulder_yaw --slave base_yaw");  // ranges from the habitual file
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("AAOS"), std::string::npos) << r.output;
+  EXPECT_EQ(run("calibrate --master nope --slave base_yaw").code, 2);
+  EXPECT_EQ(run("calibrate --master shoulder_yaw --slave base_yaw --master-range 1,0").code, 2);
+}
