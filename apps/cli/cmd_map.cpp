@@ -127,6 +127,7 @@ int runMap(const MapOptions& o) {
     bo.slave_tip = o.tip;
     const auto make = [&] {
       mapping::CartesianBaseline b(master, slave, bo);
+      if (o.start == "zero") b.reset(Eigen::VectorXd::Zero(slave.nq()));
       if (o.start == "mapped" && !b.initialize(clip.q[0])) {
         fmt::print(stderr, "teleomap: warning: the baseline's IK found no solution for the first frame\n");
       }

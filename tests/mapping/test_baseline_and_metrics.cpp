@@ -166,3 +166,31 @@ TEST(Metrics, JointSmoothnessOfAKnownPolynomial) {
   EXPECT_DOUBLE_EQ(ts1.mean, 2);
   EXPECT_DOUBLE_EQ(ts1.max, 3);
 }
+
+// The baseline passes the same limits: random frames (jumps, NaN, out of reach) never give a
+// target outside the position limits or a step beyond the velocity limits.
+TEST(BaselineProperty, NoLimitViolationsOnRandomFrames) {
+  const int n = teleomap::test::testCount(1000000) / 500;  // IK is ~1000x slower than the mapper
+  std::mt19937_64 rng(teleomap::test::testSeed(5));
+  tmap::CartesianBaseline b(human(), slave());
+  const Eigen::VectorXd lo = slave().lowerLimits(), hi = slave().upperLimits(), v = slave().velocityLimits();
+  Eigen::VectorXd prev = slave().neutralConfiguration();
+  b.reset(prev);
+  std::uniform_real_distribution<double> u(0, 1);
+  Eigen::VectorXd q = teleomap::test::randomConfiguration(human(), rng);
+  long violations = 0;
+  for (int i = 0; i < n; ++i) {
+    if (u(rng) < 0.05) q = teleomap::test::randomConfiguration(human(), rng);
+    else q += 0.02 * Eigen::VectorXd::Random(7);
+    if (u(rng) < 0.01) q[0] = std::numeric_limits<double>::quiet_NaN();
+    const double dt = 0.001 + 0.02 * u(rng);
+    const tmap::BaselineResult r = b.update(q, dt);
+    for (int k = 0; k < 5; ++k) {
+      if (!(r.target[k] >= lo[k] && r.target[k] <= hi[k])) ++violations;
+      if (std::abs(r.target[k] - prev[k]) > v[k] * std::min(dt, 0.05) + 1e-12) ++violations;
+    }
+    prev = r.target;
+    if (!std::isfinite(q[0])) q[0] = 0;
+  }
+  EXPECT_EQ(violations, 0);
+}
