@@ -14,12 +14,8 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/human/motion_source.hpp"
-#include "teleomap/kinematics/data.hpp"
-#include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
-#include "teleomap/mapping/cartesian_baseline.hpp"
-#include "teleomap/mapping/joint_group_mapper.hpp"
-#include "teleomap/sim/metrics.hpp"
+#include "teleomap/mapping/clip_runner.hpp"
 
 namespace teleomap::cli {
 
@@ -41,10 +37,6 @@ struct MapOptions {
   bool quiet = false;
 };
 
-double nowSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 nlohmann::json orNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 int runMap(const MapOptions& o) {
@@ -56,126 +48,36 @@ int runMap(const MapOptions& o) {
   const kinematics::Model master = human::loadHumanArm(o.stature);
   const auto slave_path = kinematics::resolveRobot(o.robot);
   const kinematics::Model slave = kinematics::loadUrdfModel(slave_path);
-  const int tip = slave.linkIndex(o.tip);
-  if (tip < 0) throw InputError(fmt::format("map: {} has no link '{}' (--tip)", slave_path.string(), o.tip));
-  const int palm = master.linkIndex("palm");
+  if (slave.linkIndex(o.tip) < 0) {
+    throw InputError(fmt::format("map: {} has no link '{}' (--tip)", slave_path.string(), o.tip));
+  }
 
-  const bool baseline = o.mapping == "baseline";
-  const std::string table_name = (o.mapping == "table" || baseline) ? o.table : o.mapping;
+  mapping::ClipRunOptions ro;
+  ro.baseline = o.mapping == "baseline";
+  ro.table = (o.mapping == "table" || ro.baseline) ? o.table : o.mapping;
+  ro.habitual = o.habitual;
+  ro.start_at_mapped = o.start == "mapped";
+  ro.timing_repeat = o.repeat;
+  ro.tip_link = o.tip;
+  if (o.ik == "nrjl") ro.baseline_options.solver = mapping::IkSolver::NrJl;
+  else if (o.ik == "lma") ro.baseline_options.solver = mapping::IkSolver::Lma;
+  else throw InputError("map: --ik must be nrjl or lma, got '" + o.ik + "'");
+  ro.baseline_options.scale = o.scale;
+  const mapping::ClipRun run = mapping::runClip(clip, master, slave, ro);
   const size_t n = clip.size();
-  std::vector<Eigen::VectorXd> q_slave(n), q_goal(n);
-  std::vector<std::uint32_t> flags(n, 0);
-  std::vector<double> frame_time(n, 0.0);
-  long ik_failures = 0, clamped = 0, at_limit = 0, vel_limited = 0, rejected = 0, engaging = 0;
-  std::vector<std::string> warnings;
+  const auto& sim = run.similarity;
+  const auto& sim_goal = run.similarity_goal;
+  const auto& smooth = run.smoothness;
+  const auto& c = run.counts;
   nlohmann::json config;
-  std::string method;
-  double mean_cycle = 0.0;
-
-  if (!baseline) {
-    mapping::MappingTable table = mapping::loadMappingTable(table_name, slave);
-    warnings = table.warnings;
-    std::unique_ptr<mapping::HabitualWorkspace> hab;
-    if (o.habitual != "none") {
-      hab = std::make_unique<mapping::HabitualWorkspace>(mapping::loadHabitualWorkspace(o.habitual, &master, &slave));
-    }
-    const std::string table_source = table.source;
-    const auto make = [&] { return mapping::JointGroupMapper(table, master, slave, hab.get()); };
-    const auto engageAtStart = [&](mapping::JointGroupMapper& m) {
-      if (o.start == "mapped") {
-        const Eigen::VectorXd start = m.update(clip.q[0], 1.0 / std::max(clip.rate, 1.0)).mapped;
-        m.engage(start);
-      } else {
-        m.engage(Eigen::VectorXd::Zero(slave.nq()));
-      }
-    };
-    mapping::JointGroupMapper m = make();
-    engageAtStart(m);
-    for (size_t i = 0; i < n; ++i) {
-      const double dt = i == 0 ? 1.0 / std::max(clip.rate, 1.0) : clip.time[i] - clip.time[i - 1];
-      const double t0 = nowSeconds();
-      const mapping::MapResult r = m.update(clip.q[i], dt);
-      frame_time[i] = nowSeconds() - t0;
-      q_slave[i] = r.target;
-      q_goal[i] = r.mapped;
-      flags[i] = r.status.flags;
-      clamped += r.status.has(mapping::kOutsideHabitual);
-      at_limit += r.status.has(mapping::kAtPositionLimit);
-      vel_limited += r.status.has(mapping::kVelocityLimited);
-      rejected += r.status.has(mapping::kInputRejected);
-      engaging += r.status.has(mapping::kEngaging);
-    }
-    // Mean cycle time without the clock calls: the whole clip, repeated.
-    mapping::JointGroupMapper timing = make();
-    engageAtStart(timing);
-    const double t0 = nowSeconds();
-    double sink = 0.0;
-    for (int rep = 0; rep < o.repeat; ++rep) {
-      for (size_t i = 1; i < n; ++i) sink += timing.update(clip.q[i], clip.time[i] - clip.time[i - 1]).target[0];
-    }
-    mean_cycle = (nowSeconds() - t0) / static_cast<double>(o.repeat * static_cast<int>(n - 1));
-    if (!std::isfinite(sink)) fmt::print(stderr, "teleomap: warning: non-finite target in the timing pass\n");
-    method = "joint-group table";
-    config = {{"table", table_source}, {"habitual", hab ? hab->source : std::string("none")},
-              {"start", o.start}, {"discontinuity_max_rad", table.maxDiscontinuity()}};
+  if (ro.baseline) {
+    config = {{"ik", o.ik}, {"scale", run.baseline_scale}, {"start", o.start}};
   } else {
-    mapping::BaselineOptions bo;
-    if (o.ik == "nrjl") bo.solver = mapping::IkSolver::NrJl;
-    else if (o.ik == "lma") bo.solver = mapping::IkSolver::Lma;
-    else throw InputError("map: --ik must be nrjl or lma, got '" + o.ik + "'");
-    bo.scale = o.scale;
-    bo.slave_tip = o.tip;
-    const auto make = [&] {
-      mapping::CartesianBaseline b(master, slave, bo);
-      if (o.start == "zero") b.reset(Eigen::VectorXd::Zero(slave.nq()));
-      if (o.start == "mapped" && !b.initialize(clip.q[0])) {
-        fmt::print(stderr, "teleomap: warning: the baseline's IK found no solution for the first frame\n");
-      }
-      return b;
-    };
-    mapping::CartesianBaseline b = make();
-    for (size_t i = 0; i < n; ++i) {
-      const double dt = i == 0 ? 1.0 / std::max(clip.rate, 1.0) : clip.time[i] - clip.time[i - 1];
-      const double t0 = nowSeconds();
-      const mapping::BaselineResult r = b.update(clip.q[i], dt);
-      frame_time[i] = nowSeconds() - t0;
-      q_slave[i] = r.target;
-      q_goal[i] = r.solution;
-      flags[i] = r.flags;
-      vel_limited += (r.flags & mapping::kBaselineVelocityLimited) != 0;
-      rejected += (r.flags & mapping::kBaselineInputRejected) != 0;
-    }
-    ik_failures = b.failures();
-    mapping::CartesianBaseline timing = make();
-    const int reps = std::max(1, o.repeat / 10);
-    const double t0 = nowSeconds();
-    for (int rep = 0; rep < reps; ++rep) {
-      for (size_t i = 1; i < n; ++i) timing.update(clip.q[i], clip.time[i] - clip.time[i - 1]);
-    }
-    mean_cycle = (nowSeconds() - t0) / static_cast<double>(reps * static_cast<int>(n - 1));
-    method = fmt::format("Cartesian baseline (KDL {})", o.ik == "nrjl" ? "ChainIkSolverPos_NR_JL" : "ChainIkSolverPos_LMA");
-    config = {{"ik", o.ik}, {"scale", b.scale()}, {"start", o.start}};
+    config = {{"table", run.table_source}, {"habitual", run.habitual_source.empty() ? std::string("none") : run.habitual_source},
+              {"start", o.start}, {"discontinuity_max_rad", run.max_discontinuity}};
   }
 
-  // Paths: the hand (master FK, palm) and the end effector (slave FK).
-  kinematics::Data md(master), sd(slave);
-  std::vector<Eigen::Vector3d> hand(n), ee(n), ee_goal(n);
-  for (size_t i = 0; i < n; ++i) {
-    kinematics::forwardKinematics(master, md, clip.q[i]);
-    hand[i] = md.link_pose[static_cast<size_t>(palm)].p;
-    kinematics::forwardKinematics(slave, sd, q_slave[i]);
-    ee[i] = sd.link_pose[static_cast<size_t>(tip)].p;
-    kinematics::forwardKinematics(slave, sd, q_goal[i]);
-    ee_goal[i] = sd.link_pose[static_cast<size_t>(tip)].p;
-  }
-  const sim::PathSimilarity sim = sim::pathSimilarity(hand, ee);
-  // The same for the goal poses before the velocity limits: the geometry of the mapping alone,
-  // apart from how fast this slave can follow.
-  const sim::PathSimilarity sim_goal = sim::pathSimilarity(hand, ee_goal);
-  const sim::JointSmoothness smooth = sim::jointSmoothness(q_slave, clip.time);
-  const sim::TimingStats timing = sim::timingStats(frame_time);
-
-  const std::filesystem::path out = o.out.empty() ? std::filesystem::path("map_" + clip.name + (baseline ? "_baseline" : "")) : std::filesystem::path(o.out);
+  const std::filesystem::path out = o.out.empty() ? std::filesystem::path("map_" + clip.name + (ro.baseline ? "_baseline" : "")) : std::filesystem::path(o.out);
   std::filesystem::create_directories(out);
   {
     std::ofstream csv(out / "slave.csv");
@@ -187,9 +89,9 @@ int runMap(const MapOptions& o) {
     csv << "\n";
     for (size_t i = 0; i < n; ++i) {
       csv << fmt::format("{:.6f}", clip.time[i]);
-      for (int k = 0; k < slave.nq(); ++k) csv << fmt::format(",{:.9g}", q_slave[i][k]);
-      csv << fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}", ee[i].x(), ee[i].y(), ee[i].z(),
-                         hand[i].x(), hand[i].y(), hand[i].z(), flags[i]);
+      for (int k = 0; k < slave.nq(); ++k) csv << fmt::format(",{:.9g}", run.target[i][k]);
+      csv << fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}", run.ee[i].x(), run.ee[i].y(), run.ee[i].z(),
+                         run.hand[i].x(), run.hand[i].y(), run.hand[i].z(), run.flags[i]);
       for (int k = 0; k < master.nq(); ++k) csv << fmt::format(",{:.9g}", clip.q[i][k]);
       csv << "\n";
     }
@@ -197,7 +99,7 @@ int runMap(const MapOptions& o) {
   nlohmann::json j;
   j["motion"] = {{"name", clip.name}, {"source", clip.source}, {"frames", n}, {"duration_s", clip.duration()},
                  {"rate_hz", clip.rate}};
-  j["mapping"] = method;
+  j["mapping"] = run.method;
   j["robot"] = slave_path.string();
   j["config"] = config;
   j["similarity"] = {{"shape_distance", orNull(sim.shape_distance)},
@@ -216,19 +118,20 @@ int runMap(const MapOptions& o) {
   j["smoothness"] = {{"peak_joint_speed_rad_s", smooth.peak_speed}, {"peak_joint_speed_joint", smooth.peak_speed_joint},
                      {"peak_joint_accel_rad_s2", smooth.peak_accel},
                      {"peak_joint_jerk_rad_s3", smooth.peak_jerk}, {"rms_joint_jerk_rad_s3", smooth.rms_jerk}};
-  j["timing"] = {{"mean_cycle_s", mean_cycle}, {"per_frame_p50_s", timing.p50}, {"per_frame_p99_s", timing.p99},
-                 {"per_frame_max_s", timing.max}};
-  j["counts"] = {{"ik_failures", ik_failures},       {"outside_habitual", clamped}, {"at_position_limit", at_limit},
-                 {"velocity_limited", vel_limited},  {"input_rejected", rejected},  {"engaging", engaging}};
-  j["warnings"] = warnings;
+  j["timing"] = {{"mean_cycle_s", run.mean_cycle}, {"per_frame_p50_s", run.timing.p50}, {"per_frame_p99_s", run.timing.p99},
+                 {"per_frame_max_s", run.timing.max}};
+  j["counts"] = {{"ik_failures", c.ik_failures},           {"outside_habitual", c.outside_habitual},
+                 {"at_position_limit", c.at_position_limit}, {"velocity_limited", c.velocity_limited},
+                 {"input_rejected", c.input_rejected},       {"engaging", c.engaging}};
+  j["warnings"] = run.warnings;
   {
     std::ofstream js(out / "metrics.json");
     if (!js) throw InputError((out / "metrics.json").string() + ": cannot write");
     js << j.dump(2) << "\n";
   }
   if (!o.quiet) {
-    for (const auto& w : warnings) fmt::print(stderr, "teleomap: warning: {}\n", w);
-    fmt::print("{} -> {} via {}\n", clip.name, slave.name(), method);
+    for (const auto& w : run.warnings) fmt::print(stderr, "teleomap: warning: {}\n", w);
+    fmt::print("{} -> {} via {}\n", clip.name, slave.name(), run.method);
     fmt::print("  frames {} over {:.2f} s ({:.0f} Hz)\n", n, clip.duration(), clip.rate);
     fmt::print("  shape distance      {:.4f}   (Procrustes: rotation {:.1f} deg, scale {:.3f}; 0 = same shape)\n",
                sim.shape_distance, sim.rotation_angle * 180 / M_PI, sim.shape_scale);
@@ -238,10 +141,11 @@ int runMap(const MapOptions& o) {
     fmt::print("  path RMS size       hand {:.3f} m, end effector {:.3f} m\n", sim.hand_rms_size, sim.robot_rms_size);
     fmt::print("  peak joint speed    {:.3f} rad/s (joint {}), peak jerk {:.1f} rad/s^3\n", smooth.peak_speed,
                smooth.peak_speed_joint + 1, smooth.peak_jerk);
-    fmt::print("  time per frame      mean {:.3f} us, p99 {:.3f} us, max {:.3f} us\n", mean_cycle * 1e6,
-               timing.p99 * 1e6, timing.max * 1e6);
+    fmt::print("  time per frame      mean {:.3f} us, p99 {:.3f} us, max {:.3f} us\n", run.mean_cycle * 1e6,
+               run.timing.p99 * 1e6, run.timing.max * 1e6);
     fmt::print("  frames: IK failures {}, outside habitual {}, at position limit {}, velocity limited {}, "
-               "rejected {}, engaging {}\n", ik_failures, clamped, at_limit, vel_limited, rejected, engaging);
+               "rejected {}, engaging {}\n", c.ik_failures, c.outside_habitual, c.at_position_limit,
+               c.velocity_limited, c.input_rejected, c.engaging);
     fmt::print("  wrote {} and {}\n", (out / "slave.csv").string(), (out / "metrics.json").string());
   }
   return 0;

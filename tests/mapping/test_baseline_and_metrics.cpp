@@ -11,7 +11,9 @@
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/human/synthetic_motion.hpp"
 #include "teleomap/mapping/cartesian_baseline.hpp"
+#include "teleomap/mapping/clip_runner.hpp"
 #include "teleomap/sim/metrics.hpp"
 
 namespace tmap = teleomap::mapping;
@@ -193,4 +195,25 @@ TEST(BaselineProperty, NoLimitViolationsOnRandomFrames) {
     if (!std::isfinite(q[0])) q[0] = 0;
   }
   EXPECT_EQ(violations, 0);
+}
+
+// The finding of docs/mapping.md, pinned: Table 1 with the Lingxi elbow zero reproduces the
+// paper's roll demonstrations; applied literally to lingxi5.urdf it folds the forearm back.
+TEST(ClipRunner, ElbowZeroFixesThePapersRollDemonstrations) {
+  const auto clip = teleomap::human::makeSyntheticMotion("wrist_wrestling");
+  tmap::ClipRunOptions o;
+  o.timing_repeat = 1;
+  const tmap::ClipRun fixed = tmap::runClip(clip, human(), slave(), o);
+  EXPECT_LT(fixed.similarity.intuitive_distance, 0.12);
+  EXPECT_LT(fixed.similarity.shape_distance, 0.09);
+  EXPECT_EQ(fixed.counts.at_position_limit, 0);
+  o.table = "lingxi5_table1_no_offset";
+  const tmap::ClipRun literal = tmap::runClip(clip, human(), slave(), o);
+  EXPECT_GT(literal.similarity.intuitive_distance, 0.8);
+  EXPECT_LT(literal.ee.front().x(), 0.0);  // the tool starts behind the shoulder
+  o.baseline = true;
+  const tmap::ClipRun base = tmap::runClip(clip, human(), slave(), o);
+  EXPECT_EQ(base.counts.ik_failures, 0);
+  EXPECT_LT(base.similarity.shape_distance, 1e-3);
+  EXPECT_EQ(base.target.size(), clip.size());
 }

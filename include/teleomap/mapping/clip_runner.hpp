@@ -1,0 +1,64 @@
+#pragma once
+// A whole motion clip through the joint-group mapper or the Cartesian baseline, with the paths,
+// metrics and timing that `teleomap map` reports: one function for the CLI, the report and the
+// benchmarks, so all of them measure the same thing.
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "teleomap/human/motion_clip.hpp"
+#include "teleomap/kinematics/model.hpp"
+#include "teleomap/mapping/cartesian_baseline.hpp"
+#include "teleomap/mapping/joint_group_mapper.hpp"
+#include "teleomap/sim/metrics.hpp"
+
+namespace teleomap::mapping {
+
+struct ClipRunOptions {
+  bool baseline = false;                      // false: the joint-group table
+  std::string table = "lingxi5_table1";       // table file or built-in name
+  std::string habitual = "lingxi5_habitual";  // habitual workspace; "" or "none": table ranges only
+  MapperOptions mapper;
+  BaselineOptions baseline_options;
+  bool start_at_mapped = true;  // engage at the first frame's target (else ramp from zero)
+  int timing_repeat = 20;       // passes over the clip for the mean cycle time
+  std::string hand_link = "palm";    // master link compared with ...
+  std::string tip_link = "tool_link";  // ... the slave's end effector
+};
+
+struct ClipRunCounts {
+  long ik_failures = 0;
+  long outside_habitual = 0;
+  long at_position_limit = 0;
+  long velocity_limited = 0;
+  long input_rejected = 0;
+  long engaging = 0;
+};
+
+struct ClipRun {
+  std::string method;                        // e.g. "joint-group table"
+  std::vector<Eigen::VectorXd> target;       // [rad] per frame: the command (inside the limits)
+  std::vector<Eigen::VectorXd> goal;         // [rad] per frame: mapped pose / IK solution before the velocity limits
+  std::vector<std::uint32_t> flags;          // MapFlag or BaselineFlag bits per frame
+  std::vector<Eigen::Vector3d> hand;         // [m] master hand point per frame (shoulder frame)
+  std::vector<Eigen::Vector3d> ee;           // [m] slave end effector at the target (base frame)
+  std::vector<Eigen::Vector3d> ee_goal;      // [m] ... at the goal
+  std::vector<double> frame_time;            // [s] per update call, including the clock reads
+  double mean_cycle = 0.0;                   // [s] per frame, repeated passes without clock reads
+  ClipRunCounts counts;
+  sim::PathSimilarity similarity;            // hand vs ee
+  sim::PathSimilarity similarity_goal;       // hand vs ee_goal
+  sim::JointSmoothness smoothness;           // of target
+  sim::TimingStats timing;                   // of frame_time
+  std::vector<std::string> warnings;         // table warnings, first-frame IK failure
+  std::string table_source, habitual_source;
+  double max_discontinuity = 0.0;            // [rad] of the table
+  double baseline_scale = 0.0;               // [-] of the baseline
+};
+
+/// Throws InputError for bad tables, workspaces, links or a clip with fewer than 2 frames.
+ClipRun runClip(const human::MotionClip& clip, const kinematics::Model& master,
+                const kinematics::Model& slave, const ClipRunOptions& options = {});
+
+}  // namespace teleomap::mapping

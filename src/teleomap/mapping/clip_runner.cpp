@@ -1,0 +1,141 @@
+#include "teleomap/mapping/clip_runner.hpp"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/data.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+
+namespace teleomap::mapping {
+
+namespace {
+double nowSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+ClipRun runClip(const human::MotionClip& clip, const kinematics::Model& master,
+                const kinematics::Model& slave, const ClipRunOptions& o) {
+  const size_t n = clip.size();
+  if (n < 2 || clip.time.size() != n) {
+    throw InputError(fmt::format("{}: {} frame(s); need at least 2", clip.source, n));
+  }
+  const int tip = slave.linkIndex(o.tip_link);
+  if (tip < 0) throw InputError(fmt::format("{}: no link '{}'", slave.name(), o.tip_link));
+  const int hand = master.linkIndex(o.hand_link);
+  if (hand < 0) throw InputError(fmt::format("{}: no link '{}'", master.name(), o.hand_link));
+  const int repeat = std::max(1, o.timing_repeat);
+  const double dt0 = 1.0 / std::max(clip.rate, 1.0);
+
+  ClipRun run;
+  run.target.resize(n);
+  run.goal.resize(n);
+  run.flags.assign(n, 0);
+  run.frame_time.assign(n, 0.0);
+  ClipRunCounts& c = run.counts;
+
+  if (!o.baseline) {
+    const MappingTable table = loadMappingTable(o.table, slave);
+    run.warnings = table.warnings;
+    run.table_source = table.source;
+    run.max_discontinuity = table.maxDiscontinuity();
+    std::unique_ptr<HabitualWorkspace> hab;
+    if (!o.habitual.empty() && o.habitual != "none") {
+      hab = std::make_unique<HabitualWorkspace>(loadHabitualWorkspace(o.habitual, &master, &slave));
+      run.habitual_source = hab->source;
+    }
+    const auto make = [&] {
+      JointGroupMapper m(table, master, slave, hab.get(), o.mapper);
+      if (o.start_at_mapped) {
+        const Eigen::VectorXd start = m.update(clip.q[0], dt0).mapped;
+        m.engage(start);
+      } else {
+        m.engage(Eigen::VectorXd::Zero(slave.nq()));
+      }
+      return m;
+    };
+    JointGroupMapper m = make();
+    for (size_t i = 0; i < n; ++i) {
+      const double dt = i == 0 ? dt0 : clip.time[i] - clip.time[i - 1];
+      const double t0 = nowSeconds();
+      const MapResult r = m.update(clip.q[i], dt);
+      run.frame_time[i] = nowSeconds() - t0;
+      run.target[i] = r.target;
+      run.goal[i] = r.mapped;
+      run.flags[i] = r.status.flags;
+      c.outside_habitual += r.status.has(kOutsideHabitual);
+      c.at_position_limit += r.status.has(kAtPositionLimit);
+      c.velocity_limited += r.status.has(kVelocityLimited);
+      c.input_rejected += r.status.has(kInputRejected);
+      c.engaging += r.status.has(kEngaging);
+    }
+    JointGroupMapper timing = make();
+    double sink = 0.0;
+    const double t0 = nowSeconds();
+    for (int rep = 0; rep < repeat; ++rep) {
+      for (size_t i = 1; i < n; ++i) sink += timing.update(clip.q[i], clip.time[i] - clip.time[i - 1]).target[0];
+    }
+    run.mean_cycle = (nowSeconds() - t0) / static_cast<double>(repeat * static_cast<long>(n - 1));
+    if (!std::isfinite(sink)) run.warnings.push_back("non-finite target in the timing pass");
+    run.method = "joint-group table";
+  } else {
+    BaselineOptions bo = o.baseline_options;
+    bo.slave_tip = o.tip_link;
+    bo.master_tip = o.hand_link;
+    bool first_ok = true;
+    const auto make = [&] {
+      CartesianBaseline b(master, slave, bo);
+      if (!o.start_at_mapped) b.reset(Eigen::VectorXd::Zero(slave.nq()));
+      if (o.start_at_mapped && !b.initialize(clip.q[0])) first_ok = false;
+      return b;
+    };
+    CartesianBaseline b = make();
+    if (!first_ok) run.warnings.push_back("the baseline's IK found no solution for the first frame");
+    for (size_t i = 0; i < n; ++i) {
+      const double dt = i == 0 ? dt0 : clip.time[i] - clip.time[i - 1];
+      const double t0 = nowSeconds();
+      const BaselineResult r = b.update(clip.q[i], dt);
+      run.frame_time[i] = nowSeconds() - t0;
+      run.target[i] = r.target;
+      run.goal[i] = r.solution;
+      run.flags[i] = r.flags;
+      c.velocity_limited += (r.flags & kBaselineVelocityLimited) != 0;
+      c.input_rejected += (r.flags & kBaselineInputRejected) != 0;
+    }
+    c.ik_failures = b.failures();
+    run.baseline_scale = b.scale();
+    CartesianBaseline timing = make();
+    const int reps = std::max(1, repeat / 10);  // the IK is ~100x slower
+    const double t0 = nowSeconds();
+    for (int rep = 0; rep < reps; ++rep) {
+      for (size_t i = 1; i < n; ++i) timing.update(clip.q[i], clip.time[i] - clip.time[i - 1]);
+    }
+    run.mean_cycle = (nowSeconds() - t0) / static_cast<double>(reps * static_cast<long>(n - 1));
+    run.method = fmt::format("Cartesian baseline (KDL {})", bo.solver == IkSolver::NrJl ? "ChainIkSolverPos_NR_JL"
+                                                                                       : "ChainIkSolverPos_LMA");
+  }
+
+  kinematics::Data md(master), sd(slave);
+  run.hand.resize(n);
+  run.ee.resize(n);
+  run.ee_goal.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    kinematics::forwardKinematics(master, md, clip.q[i]);
+    run.hand[i] = md.link_pose[static_cast<size_t>(hand)].p;
+    kinematics::forwardKinematics(slave, sd, run.target[i]);
+    run.ee[i] = sd.link_pose[static_cast<size_t>(tip)].p;
+    kinematics::forwardKinematics(slave, sd, run.goal[i]);
+    run.ee_goal[i] = sd.link_pose[static_cast<size_t>(tip)].p;
+  }
+  run.similarity = sim::pathSimilarity(run.hand, run.ee);
+  run.similarity_goal = sim::pathSimilarity(run.hand, run.ee_goal);
+  run.smoothness = sim::jointSmoothness(run.target, clip.time);
+  run.timing = sim::timingStats(run.frame_time);
+  return run;
+}
+
+}  // namespace teleomap::mapping
