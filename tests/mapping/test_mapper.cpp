@@ -9,6 +9,7 @@
 #include "support/kdl_oracle.hpp"
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/human/motion_clip.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
 
@@ -139,6 +140,19 @@ TEST(Mapper, ElbowConditionSwitchesWithHysteresis) {
   for (int s = 0; s < 1000; ++s) {
     q[0] = noise(rng);
     EXPECT_EQ(m.update(q, 0.01).status.has(tmap::kElbowAbove), state);
+  }
+}
+
+TEST(Mapper, ElbowHeightMatchesFullForwardKinematics) {
+  tmap::JointGroupMapper m = makeMapper();
+  tk::Data d(human());
+  std::mt19937_64 rng(99);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::VectorXd q = teleomap::test::randomConfiguration(human(), rng) * 1.5;
+    tk::forwardKinematics(human(), d, q);
+    const double h = d.link_pose[static_cast<size_t>(human().linkIndex("elbow_link"))].p.z() -
+                     d.link_pose[static_cast<size_t>(human().linkIndex("shoulder"))].p.z();
+    ASSERT_NEAR(m.elbowHeight(q), h, 1e-12) << q.transpose();
   }
 }
 

@@ -84,7 +84,8 @@ class JointGroupMapper {
   /// tests and tools). `out` must have slave nq entries.
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& q_human, bool elbow_above,
                 Eigen::Ref<Eigen::VectorXd> out) const noexcept;
-  /// Elbow height above the shoulder [m] from the master FK (uses the mapper's workspace).
+  /// Elbow height above the shoulder [m] from the master model's kinematics (the origins of
+  /// the two condition links, propagated as points through the joints before them).
   double elbowHeight(const Eigen::Ref<const Eigen::VectorXd>& q_human) noexcept;
 
   const MappingTable& table() const { return table_; }
@@ -107,10 +108,6 @@ class JointGroupMapper {
   };
   MappingTable table_;
   kinematics::Model master_;
-  // The master chain cut after the condition links: the elbow height needs only the joints
-  // before the elbow, about half the forward kinematics of the whole arm.
-  kinematics::Model condition_model_;
-  kinematics::Data condition_data_;
   SlaveLimits limits_;
   MapperOptions options_;
   std::vector<Row> rows_;

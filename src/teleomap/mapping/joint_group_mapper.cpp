@@ -2,19 +2,21 @@
 
 #include <fmt/core.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "teleomap/core/error.hpp"
-#include "teleomap/kinematics/forward_kinematics.hpp"
+#include "teleomap/core/fast_math.hpp"
 
 namespace teleomap::mapping {
 
 JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
                                    const kinematics::Model& slave, const HabitualWorkspace* habitual,
                                    MapperOptions options)
-    : table_(std::move(table)), master_(std::move(master)), condition_data_(condition_model_), options_(options) {
+    : table_(std::move(table)), master_(std::move(master)), options_(options) {
   if (table_.masterNq() != master_.nq()) {
     throw InputError(fmt::format("{}: the table has {} master joints, the master model {} has {}",
                                  table_.source, table_.masterNq(), master_.name(), master_.nq()));
@@ -74,16 +76,6 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   for (int i = 0; i < ns && i < static_cast<int>(table_.slave_offset.size()); ++i) {
     slave_offset_[i] = table_.slave_offset[static_cast<size_t>(i)];
   }
-  if (elbow_link_ >= 0 && shoulder_link_ >= 0) {
-    // Up to the parent of the later link; that link's origin is then one fixed offset (its own
-    // joint's rotation does not move its origin).
-    const int last = std::max(std::max(elbow_link_, shoulder_link_) - 1, 0);
-    std::vector<kinematics::Link> links(master_.links().begin(), master_.links().begin() + last + 1);
-    std::vector<kinematics::Joint> joints(master_.joints().begin(), master_.joints().begin() + last);
-    condition_model_ = kinematics::Model(master_.name() + "_to_" + table_.condition.elbow_link,
-                                         std::move(links), std::move(joints));
-    condition_data_ = kinematics::Data(condition_model_);
-  }
   q_eff_ = Eigen::VectorXd::Zero(nm);
   offset_ = Eigen::VectorXd::Zero(nm);
   q_at_clutch_ = Eigen::VectorXd::Zero(nm);
@@ -120,15 +112,46 @@ void JointGroupMapper::release() noexcept {
 
 void JointGroupMapper::resetAnchor() noexcept { offset_.setZero(); }
 
+namespace {
+
+// Position of the origin of `link` in the base frame, propagated from the link back to the
+// base: p <- origin.p + origin.R * Rot(axis, q) * p. Only a point is carried, not the frames,
+// which makes this several times cheaper than full forward kinematics for the elbow condition.
+double linkOriginHeight(const kinematics::Model& model, int link,
+                        const Eigen::Ref<const Eigen::VectorXd>& q) noexcept {
+  const auto& steps = model.steps();
+  if (link <= 0) return 0.0;
+  // The link's own joint does not move its origin: start from that joint's origin.
+  Eigen::Vector3d p = steps[static_cast<size_t>(link - 1)].origin.p;
+  for (int i = link - 2; i >= 0; --i) {
+    const kinematics::Model::Step& st = steps[static_cast<size_t>(i)];
+    if (st.type == kinematics::JointType::Revolute) {
+      double sn = 0.0, cs = 1.0;
+      math::sincos(q[st.q_index], sn, cs);
+      if (st.axis_kind != kinematics::Model::AxisKind::General) {
+        const int k = static_cast<int>(st.axis_kind) - 1;
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        sn *= st.axis_sign;
+        const double pa = p[a], pb = p[b];
+        p[a] = cs * pa - sn * pb;
+        p[b] = sn * pa + cs * pb;
+      } else {
+        const Eigen::Vector3d& u = st.axis;
+        p = cs * p + sn * u.cross(p) + (1.0 - cs) * u.dot(p) * u;
+      }
+    } else if (st.type == kinematics::JointType::Prismatic) {
+      p += q[st.q_index] * st.axis;
+    }
+    p = st.origin_rotation_is_identity ? Eigen::Vector3d(p + st.origin.p) : Eigen::Vector3d(st.origin.R * p + st.origin.p);
+  }
+  return p.z();
+}
+
+}  // namespace
+
 double JointGroupMapper::elbowHeight(const Eigen::Ref<const Eigen::VectorXd>& q) noexcept {
   if (elbow_link_ < 0 || shoulder_link_ < 0) return 0.0;
-  kinematics::forwardKinematics(condition_model_, condition_data_, q.head(condition_model_.nq()));
-  const auto origin = [&](int link) {
-    if (link < condition_model_.numLinks()) return condition_data_.link_pose[static_cast<size_t>(link)].p.z();
-    const kinematics::Pose& parent = condition_data_.link_pose[static_cast<size_t>(link - 1)];
-    return (parent * master_.joint(link - 1).origin.p).z();
-  };
-  return origin(elbow_link_) - origin(shoulder_link_);
+  return linkOriginHeight(master_, elbow_link_, q) - linkOriginHeight(master_, shoulder_link_, q);
 }
 
 void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool elbow_above,
