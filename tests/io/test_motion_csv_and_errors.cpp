@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/motion_source.hpp"
@@ -170,6 +171,18 @@ TEST(Cli, MotionAndConvertVerbs) {
   const std::string dir = std::filesystem::temp_directory_path().string();
   const std::string out = dir + "/teleomap_cli_" + std::to_string(::getpid());
   EXPECT_EQ(std::system((cli + " motion > " + out + ".txt").c_str()), 0);
+  {
+    std::ifstream in(out + ".txt");
+    const std::string listing((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const char* n : {"wrist_wrestling", "lucky_cat", "kite"}) EXPECT_NE(listing.find(n), std::string::npos) << n;
+  }
+  EXPECT_EQ(std::system((cli + " motion lucky_cat --deg > " + out + ".txt").c_str()), 0);
+  {
+    std::ifstream in(out + ".txt");
+    const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(summary.find("501 frames, 100.000 Hz"), std::string::npos) << summary;
+    EXPECT_NE(summary.find("0 of 501 frames outside the habitual workspace"), std::string::npos) << summary;
+  }
   EXPECT_EQ(std::system((cli + " motion kite > /dev/null").c_str()), 0);
   EXPECT_EQ(std::system((cli + " convert wrist_wrestling --out " + out + ".bvh > /dev/null").c_str()), 0);
   EXPECT_EQ(std::system((cli + " convert " + out + ".bvh --out " + out + ".csv --deg > /dev/null").c_str()), 0);
@@ -182,4 +195,29 @@ TEST(Cli, MotionAndConvertVerbs) {
   const int rc2 = std::system((cli + " convert kite --out " + out + ".txt 2> /dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(rc2), 2);
   for (const char* ext : {".txt", ".bvh", ".csv", "_bad.csv"}) std::filesystem::remove(out + ext);
+}
+
+TEST(Bvh, DetectsCommonJointNamingConventions) {
+  const th::MotionClip clip = th::makeSyntheticMotion("kite");
+  const std::string good = ti::motionBvhToString(clip);
+  const std::vector<std::array<std::string, 4>> conventions = {
+      {"mixamorig:RightShoulder", "mixamorig:RightArm", "mixamorig:RightForeArm", "mixamorig:RightHand"},
+      {"clavicle_r", "upperarm_r", "lowerarm_r", "hand_r"},
+      {"rCollar", "rShldr", "rForeArm", "rHand"},
+      {"R_Collar", "R_Shoulder", "R_Elbow", "R_Wrist"},
+  };
+  const std::array<std::string, 4> cmu = {"RightShoulder", "RightArm", "RightForeArm", "RightHand"};
+  for (const auto& names : conventions) {
+    ti::SkeletonAnimation anim = ti::parseBvh(good, "named.bvh");
+    for (auto& j : anim.joints) {
+      for (int k = 0; k < 4; ++k) {
+        if (j.name == cmu[static_cast<size_t>(k)]) j.name = names[static_cast<size_t>(k)];
+      }
+    }
+    const th::MotionClip back = ti::extractArmMotion(anim, {});
+    EXPECT_LT((back.q[300] - clip.q[300]).cwiseAbs().maxCoeff(), 1e-6) << names[1];
+  }
+  th::MotionLoadOptions bad;
+  bad.stature = 0.5;
+  EXPECT_THROW(ti::extractArmMotion(ti::parseBvh(good, "s.bvh"), bad), teleomap::InputError);
 }
