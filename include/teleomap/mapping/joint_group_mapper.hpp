@@ -40,7 +40,8 @@ enum MapFlag : std::uint32_t {
   kInputRejected = 1u << 4,    // non-finite angle, wrong size or bad dt: the last target is held
   kClutched = 1u << 5,         // clutch pressed: the target is held, master motion ignored
   kNotEngaged = 1u << 6,       // engage() not called yet: the target is held
-  kElbowAbove = 1u << 7,       // condition state: elbow above the shoulder (else below)
+  kElbowAbove = 1u << 7,       // condition state: elbow above the shoulder (else below; never set
+                               // when the table has no elbow condition)
 };
 
 struct MapStatus {

@@ -221,7 +221,7 @@ MapResult JointGroupMapper::update(const Eigen::Ref<const Eigen::VectorXd>& q_hu
   if (state_ == State::Engaging) st.flags |= kEngaging;
   if (state_ == State::Clutched) st.flags |= kClutched;
   if (state_ == State::NotEngaged) st.flags |= kNotEngaged;
-  if (elbow_above_) st.flags |= kElbowAbove;
+  if (uses_condition_ && elbow_above_) st.flags |= kElbowAbove;
   return MapResult{target_, mapped_, st};
 }
 
