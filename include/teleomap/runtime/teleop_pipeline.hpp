@@ -47,6 +47,10 @@ class TeleopPipeline : public CyclePipeline {
   void setClutch(bool on) override;
   PipelineStatus step(const human::ArmAngles& q_human, double t, double dt,
                       Eigen::Ref<Eigen::VectorXd> q_command) noexcept override;
+  /// Simulation only: put the slave at the mapped pose of `q_human` as if the engage ramp had
+  /// already run (the table: the ramp is run to its end on this frame; the baseline: its IK
+  /// solved from several guesses). `q_command` receives that pose. Not for the real-time loop.
+  void startEngagedAt(const human::ArmAngles& q_human, double dt, Eigen::VectorXd& q_command);
 
   // What the last step() saw and did, for logs and reports.
   const kinematics::Model& master() const { return master_; }

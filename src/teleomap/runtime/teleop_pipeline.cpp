@@ -163,6 +163,26 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
   return status;
 }
 
+void TeleopPipeline::startEngagedAt(const human::ArmAngles& q_human, double dt, Eigen::VectorXd& q_command) {
+  if (baseline_) {
+    for (int k = 0; k < master_.nq() && k < 7; ++k) human_vec_[k] = q_human[k];
+    if (baseline_->initialize(human_vec_)) {
+      // initialize() starts the baseline at its solution: one update reads it out.
+      q_command = baseline_->update(human_vec_, dt).target;
+    }
+    engage(q_command);
+    baseline_->reset(q_command);
+    return;
+  }
+  engage(q_command);
+  for (int i = 0; i < static_cast<int>(120.0 / dt); ++i) {
+    const PipelineStatus st = step(q_human, 0.0, dt, q_command);
+    if (!st.engaging && i > 0) break;
+  }
+  engage(q_command);  // from rest at the mapped pose: the filter's history starts here
+  step(q_human, 0.0, dt, q_command);
+}
+
 const Eigen::Vector3d& TeleopPipeline::handPoint() const {
   return master_data_.link_pose[static_cast<size_t>(palm_link_)].p;
 }

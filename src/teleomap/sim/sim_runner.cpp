@@ -44,14 +44,12 @@ SimResult runScenario(const Scenario& scenario) {
     command = scenario.initial_slave;
   }
   command = command.cwiseMax(pipeline.slaveLower()).cwiseMin(pipeline.slaveUpper());
-  pipeline.engage(command);
   if (scenario.start_engaged) {
-    // Pre-roll on the first frame until the engage ramp is done: the recording starts with the
-    // slave already at the mapped pose, as after pressing "engage" before the motion.
-    for (int i = 0; i < static_cast<int>(120.0 / dt); ++i) {
-      const runtime::PipelineStatus st = pipeline.step(clip.q.front(), 0.0, dt, command);
-      if (!st.engaging && i > 0) break;
-    }
+    // The recording starts with the slave already at the mapped pose, as after pressing
+    // "engage" before the motion.
+    pipeline.startEngagedAt(clip.q.front(), dt, command);
+  } else {
+    pipeline.engage(command);
   }
 
   const double end = scenario.duration > 0 ? scenario.duration : clip.duration() + scenario.settle;
