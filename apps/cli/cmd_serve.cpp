@@ -12,6 +12,7 @@
 #include "teleomap/human/motion_source.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
+#include "teleomap/sim/report_writer.hpp"
 
 namespace teleomap::cli {
 
@@ -40,6 +41,8 @@ struct ServeOptions {
   double max_age = 0.05;
   int viewer = -1;
   std::string initial;
+  std::string scene;
+  bool no_safety = false;
 };
 
 void printSummary(const runtime::ControlLoop& loop, double rate) {
@@ -87,6 +90,8 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--max-age", o->max_age, "Datagrams later than this beyond the fastest are stale [s]")->capture_default_str();
   sub->add_option("--initial-slave", o->initial, "The slave's pose at start, comma-separated [rad] "
                                                  "(default: all zero); the engage ramp starts there");
+  sub->add_option("--scene", o->scene, "Simulate the proximity sensors against this scene (file or built-in)");
+  sub->add_flag("--no-safety", o->no_safety, "Run without the safety layer (mapping only)");
   sub->add_option("--viewer", o->viewer, "Serve the live 3D view on http://127.0.0.1:PORT/live.html (0 = any free port)");
   sub->callback([o, &runner] {
     runner = [o] {
@@ -101,6 +106,8 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       }
       tc.table = o->table;
       tc.stature = o->stature;
+      tc.scene = o->scene;
+      tc.safety.enabled = !o->no_safety;
       runtime::TeleopPipeline pipeline(tc);
 
       runtime::ServeConfig c;
@@ -139,7 +146,8 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       runtime::ControlLoop loop(c, pipeline);
       std::unique_ptr<viewer::LiveViewer> live;
       if (o->viewer >= 0) {
-        live = std::make_unique<viewer::LiveViewer>(loop.snapshot(), pipeline.master(), pipeline.slave(), o->viewer);
+        live = std::make_unique<viewer::LiveViewer>(loop.snapshot(), pipeline.master(), pipeline.slave(), o->viewer,
+                                                    sim::sceneJsonText(o->scene));
         fmt::print("live viewer: http://127.0.0.1:{}/live.html\n", live->port());
       }
       g_stop = false;

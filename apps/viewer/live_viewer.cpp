@@ -56,22 +56,29 @@ struct LiveViewer::Impl {
 };
 
 LiveViewer::LiveViewer(const runtime::StateSnapshot& snapshot, kinematics::Model master,
-                       kinematics::Model slave, int port, double stream_rate)
+                       kinematics::Model slave, int port, std::string scene_json, double stream_rate)
     : impl_(std::make_unique<Impl>(snapshot, std::move(master), std::move(slave), stream_rate)) {
   Impl& im = *impl_;
+  const nlohmann::json scene = nlohmann::json::parse(scene_json);
+  // No report data in live mode: the page then connects to /config and /events.
+  im.server.Get("/data.js", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content("// teleomap serve --viewer: live mode, no recorded report\n", "application/javascript");
+  });
   const std::string assets = (dataDir() / "report").string();
   im.server.set_mount_point("/", assets);
+  im.server.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
   im.server.Get("/state", [&im](const httplib::Request&, httplib::Response& res) {
     res.set_content(im.state(), "application/json");
   });
-  im.server.Get("/config", [&im](const httplib::Request&, httplib::Response& res) {
+  im.server.Get("/config", [&im, scene](const httplib::Request&, httplib::Response& res) {
     nlohmann::json links = nlohmann::json::array();
     double radius = 0.05;
     for (const auto& l : im.slave.links()) {
       links.push_back(l.name);
       if (l.geometry.present) radius = l.geometry.radius;
     }
-    res.set_content(nlohmann::json{{"slave_points", links}, {"slave_radius", radius},
+    res.set_content(nlohmann::json{{"title", "teleomap serve: live view"}, {"slave_points", links},
+                                   {"slave_radius", radius}, {"scene", scene},
                                    {"human_points", {"shoulder", "elbow", "wrist", "palm"}}}
                         .dump(),
                     "application/json");

@@ -16,8 +16,9 @@ namespace teleomap::viewer {
 class LiveViewer {
  public:
   /// Binds 127.0.0.1:port (0 = any free port) or throws InputError.
+  /// `scene_json`: the scene as the page draws it (JSON array), "[]" for none.
   LiveViewer(const runtime::StateSnapshot& snapshot, kinematics::Model master, kinematics::Model slave,
-             int port, double stream_rate = 25.0);
+             int port, std::string scene_json = "[]", double stream_rate = 25.0);
   ~LiveViewer();
   int port() const;
   /// The state as the page receives it (one JSON object).

@@ -15,6 +15,9 @@ struct ReportOptions {
   int max_frames = 1500;  // per scenario; longer runs are subsampled evenly for the page
 };
 
+/// A scene as the report page draws it (a JSON array of objects, docs/report-format.md).
+std::string sceneJsonText(const std::string& scene_name_or_path);
+
 /// Write the report folder `dir` (replacing an existing one). Throws InputError if it cannot.
 void writeReport(const std::vector<SimResult>& results, const std::filesystem::path& dir,
                  const ReportOptions& options = {});

@@ -24,10 +24,10 @@ json vec3(const Eigen::Vector3d& v) { return json::array({r4(v.x()), r4(v.y()), 
 json vecX(const Eigen::VectorXd& v) { return json(std::vector<double>(v.data(), v.data() + v.size())); }
 json nullable(double v) { return v >= 0 ? json(v) : json(); }
 
-json sceneJson(const SimResult& r) {
+json sceneJsonOf(const std::string& name) {
   json out = json::array();
-  if (r.scenario.scene.empty()) return out;
-  const sim::Scene scene = sim::loadScene(r.scenario.scene);
+  if (name.empty()) return out;
+  const sim::Scene scene = sim::loadScene(name);
   for (const auto& o : scene.obstacles) {
     json j;
     switch (o.type) {
@@ -52,6 +52,8 @@ json sceneJson(const SimResult& r) {
   }
   return out;
 }
+
+json sceneJson(const SimResult& r) { return sceneJsonOf(r.scenario.scene); }
 
 json scenarioJson(const SimResult& r, int max_frames) {
   const std::size_t n = r.time.size();
@@ -128,6 +130,8 @@ std::string isoNow() {
 }  // namespace
 
 json summaryJson(const std::vector<SimResult>& results);
+
+std::string sceneJsonText(const std::string& scene_name_or_path) { return sceneJsonOf(scene_name_or_path).dump(); }
 
 json summaryJson(const std::vector<SimResult>& results) {
   json rows = json::array();
