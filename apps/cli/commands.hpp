@@ -13,6 +13,7 @@ void registerFkCommand(CLI::App& app, Runner& runner);
 void registerDemoCommand(CLI::App& app, Runner& runner);
 void registerSimCommand(CLI::App& app, Runner& runner);
 void registerServeCommand(CLI::App& app, Runner& runner);
+void registerReportCommand(CLI::App& app, Runner& runner);
 void registerMapCommand(CLI::App& app, Runner& runner);
 void registerCalibrateCommand(CLI::App& app, Runner& runner);
 void registerMotionCommand(CLI::App& app, Runner& runner);

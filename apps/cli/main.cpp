@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   teleomap::cli::registerFkCommand(app, runner);
   teleomap::cli::registerSimCommand(app, runner);
   teleomap::cli::registerServeCommand(app, runner);
+  teleomap::cli::registerReportCommand(app, runner);
   teleomap::cli::registerMapCommand(app, runner);
   teleomap::cli::registerCalibrateCommand(app, runner);
   teleomap::cli::registerMotionCommand(app, runner);

@@ -12,6 +12,9 @@
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/protocol.hpp"
+#include "teleomap/runtime/teleop_pipeline.hpp"
+#include "support/alloc_counter.hpp"
+#include <filesystem>
 
 namespace tr = teleomap::runtime;
 using namespace std::chrono_literals;
@@ -227,6 +230,55 @@ TEST(ControlLoop, BadSettingsFailUpFront) {
   c = baseConfig(1);
   c.watchdog_timeout = 0;
   EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError);
+}
+
+}  // namespace
+
+namespace {
+
+// The real-time part of the loop, with the real pipeline (mapping and safety), input arriving,
+// commands and the log going out: no heap allocation in the loop's thread.
+TEST(ControlLoop, CyclesAllocateNothing) {
+  teleomap::runtime::TeleopPipeline pipeline(teleomap::runtime::TeleopConfig{});
+  tr::UdpSocket receiver;
+  receiver.bind({"127.0.0.1", 0});
+  tr::ServeConfig c = baseConfig(receiver.boundPort());
+  c.input_limits.lower.assign(7, -3.0);
+  c.input_limits.upper.assign(7, 3.0);
+  c.log_path = (std::filesystem::temp_directory_path() / "teleomap_alloc_log.csv").string();
+  tr::ControlLoop loop(c, pipeline);
+  const sockaddr_in server = tr::toSockaddr({"127.0.0.1", loop.listenPort()});
+  std::atomic<bool> stop{false};
+  std::thread sender([&] {
+    tr::UdpSocket s;
+    char buf[512];
+    for (std::uint64_t i = 1; i <= 60; ++i) {
+      const double q[7] = {0.1, 0.2, 0.3, 1.0 + 0.001 * static_cast<double>(i), 0, 0, 0};
+      const std::size_t n = tr::encodeJsonAngles(i, tr::monotonicSeconds(), q, buf);
+      s.send({reinterpret_cast<const std::uint8_t*>(buf), n}, server);
+      if (i == 30) {
+        const std::string req = R"({"type":"status"})";
+        s.send({reinterpret_cast<const std::uint8_t*>(req.data()), req.size()}, server);
+      }
+      std::this_thread::sleep_for(5ms);
+    }
+    std::this_thread::sleep_for(200ms);  // and a watchdog stop
+    stop = true;
+  });
+  loop.start();
+  std::size_t allocations = 0;
+  {
+    teleomap::test::AllocationCounter counter;
+    loop.cycles(stop);
+    allocations = counter.count();
+  }
+  loop.finish();
+  sender.join();
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_GT(loop.summary().input.accepted(), 40u);
+  EXPECT_EQ(loop.summary().watchdog_stops, 1u);
+  EXPECT_EQ(loop.summary().status_requests, 1u);
+  EXPECT_GT(loop.summary().commands_sent, 100u);
 }
 
 }  // namespace

@@ -17,6 +17,8 @@
 
 #include "teleomap/human/motion_source.hpp"
 #include "teleomap/runtime/udp.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/sim/serve_log.hpp"
 #include "teleomap/sim/sim_runner.hpp"
 
 extern char** environ;
@@ -154,6 +156,36 @@ TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
   EXPECT_LT(median, 1e-3) << "median deviation " << median;
   EXPECT_LT(p90, 0.05) << "90th percentile deviation " << p90;
   RecordProperty("median_deviation_rad", std::to_string(median));
+
+  // The session's log makes the same report as a simulation.
+  const teleomap::sim::SimResult from_log = teleomap::sim::readServeLog(dir / "serve.csv");
+  EXPECT_EQ(from_log.time.size(), rows.size() - 1);
+  const pid_t reporter = spawn({cli, "report", (dir / "serve.csv").string(), "--out", (dir / "report").string()});
+  EXPECT_EQ(waitFor(reporter), 0);
+  EXPECT_TRUE(fs::exists(dir / "report" / "index.html"));
+  EXPECT_TRUE(fs::exists(dir / "report" / "data.js"));
+}
+
+TEST(ServeLog, MalformedLogsNameTheFileAndLine) {
+  const fs::path p = fs::temp_directory_path() / "teleomap_bad_log.csv";
+  auto errorOf = [&](const std::string& text) {
+    std::ofstream(p) << text;
+    try {
+      teleomap::sim::readServeLog(p);
+    } catch (const teleomap::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string header = "t,state,qh1,qh2,qh3,qh4,qh5,qh6,qh7,cmd1,cmd2,cmd3,cmd4,cmd5,safety,min_distance,engaging,clamped,limited\n";
+  EXPECT_NE(errorOf("").find("empty"), std::string::npos);
+  EXPECT_NE(errorOf("t,state\n").find("line 1"), std::string::npos);
+  EXPECT_NE(errorOf(header).find("no cycles"), std::string::npos);
+  EXPECT_NE(errorOf(header + "0,active,0,0,0,0,0,0,0,0,0,0,0\n").find("line 2"), std::string::npos);
+  EXPECT_NE(errorOf(header + "0,active,0,0,nan,0,0,0,0,0,0,0,0,0,free,,0,0,0\n").find("line 2"), std::string::npos);
+  EXPECT_NE(errorOf(header + "0,active,0,0,0,0,0,0,0,0,0,0,0,0,free,,0,0,0\n0,active,0,0,0,0,0,0,0,0,0,0,0,0,free,,0,0,0\n")
+                .find("line 3: time does not increase"), std::string::npos);
+  EXPECT_EQ(errorOf(header + "0,active,0,0,0,1.5,0,0,0,0,0,0,0,0,caution,0.2,0,0,0\n"), "");
 }
 
 }  // namespace

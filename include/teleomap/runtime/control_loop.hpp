@@ -79,7 +79,13 @@ class ControlLoop {
   ~ControlLoop();
   std::uint16_t listenPort() const;
   /// Runs until `stop` is set or the duration has passed. Summary and log flushed on return.
+  /// The same as start(); cycles(stop); finish().
   void run(const std::atomic<bool>& stop);
+  /// The parts of run(): start() may allocate (the logger thread); cycles() is the real-time
+  /// part and allocates nothing; finish() joins the logger.
+  void start();
+  void cycles(const std::atomic<bool>& stop);
+  void finish();
   const ServeSummary& summary() const { return summary_; }
   const StateSnapshot& snapshot() const { return snapshot_; }
   /// Format the summary / status as one JSON object into `out`; returns its length.

@@ -352,10 +352,19 @@ std::size_t ControlLoop::formatStatus(std::span<char> out) const {
 }
 
 void ControlLoop::run(const std::atomic<bool>& stop) {
-  if (!config_.log_path.empty()) logger_ = std::thread([this] { loggerMain(); });
-  const double period = 1.0 / config_.rate;
+  start();
+  cycles(stop);
+  finish();
+}
+
+void ControlLoop::start() {
+  if (!config_.log_path.empty() && !logger_.joinable()) logger_ = std::thread([this] { loggerMain(); });
   start_ = monotonicSeconds();
-  double scheduled = start_;
+}
+
+void ControlLoop::cycles(const std::atomic<bool>& stop) {
+  const double period = 1.0 / config_.rate;
+  double scheduled = monotonicSeconds();
   while (!stop.load(std::memory_order_relaxed)) {
     const double wake = monotonicSeconds();
     summary_.stats.jitter.record(std::abs(wake - scheduled));
@@ -379,6 +388,9 @@ void ControlLoop::run(const std::atomic<bool>& stop) {
     }
     sleepUntil(scheduled);
   }
+}
+
+void ControlLoop::finish() {
   logger_stop_ = true;
   if (logger_.joinable()) logger_.join();
   summary_.input = validator_.counters();

@@ -1,0 +1,47 @@
+// teleomap report LOG [--robot R] [--stature M] [--out DIR]: the report of a `serve --log` session.
+#include <fmt/core.h>
+
+#include <memory>
+
+#include "commands.hpp"
+#include "sim_summary.hpp"
+#include "teleomap/sim/report_writer.hpp"
+#include "teleomap/sim/serve_log.hpp"
+
+namespace teleomap::cli {
+
+namespace {
+struct ReportOptions {
+  std::string log;
+  std::string robot = "lingxi5";
+  double stature = 1.70;
+  std::string out;
+  int max_frames = 3000;
+};
+}  // namespace
+
+void registerReportCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "report", "The offline HTML report of a `teleomap serve --log` session (the same page as sim).");
+  sub->add_option("LOG", o->log, "Cycle log written by teleomap serve --log")->required();
+  sub->add_option("--robot", o->robot, "The slave the session drove (URDF or built-in)")->capture_default_str();
+  sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str();
+  sub->add_option("--out", o->out, "Report folder (default: report-<log name>)");
+  sub->add_option("--max-frames", o->max_frames, "Cycles shown in the page (evenly subsampled)")->capture_default_str();
+  sub->callback([o, &runner] {
+    runner = [o] {
+      const sim::SimResult r = sim::readServeLog(o->log, o->robot, o->stature);
+      const std::string out = o->out.empty() ? "report-" + r.scenario.name : o->out;
+      sim::ReportOptions ro;
+      ro.title = "teleomap serve session: " + o->log;
+      ro.max_frames = o->max_frames;
+      sim::writeReport({r}, out, ro);
+      printSimSummary({r});
+      fmt::print("{} cycles; report: {}/index.html\n", r.time.size(), out);
+      return 0;
+    };
+  });
+}
+
+}  // namespace teleomap::cli

@@ -1,0 +1,119 @@
+#include "teleomap/sim/serve_log.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/human_arm.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+
+namespace teleomap::sim {
+
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string c;
+  while (std::getline(ss, c, ',')) cells.push_back(c);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+double number(const std::string& cell, const std::string& where) {
+  double v = 0;
+  const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  if (r.ec != std::errc() || r.ptr != cell.data() + cell.size() || !std::isfinite(v)) {
+    throw InputError(where + ": '" + cell + "' is not a finite number");
+  }
+  return v;
+}
+
+runtime::SafetyLevel level(const std::string& s, const std::string& where) {
+  if (s == "free") return runtime::SafetyLevel::Free;
+  if (s == "caution") return runtime::SafetyLevel::Caution;
+  if (s == "stop") return runtime::SafetyLevel::Stop;
+  throw InputError(where + ": safety '" + s + "' is not free, caution or stop");
+}
+
+}  // namespace
+
+SimResult readServeLog(const std::filesystem::path& log, const std::string& robot, double stature) {
+  std::ifstream in(log);
+  if (!in) throw InputError(log.string() + ": cannot open the serve log");
+  const kinematics::Model master = human::loadHumanArm(stature);
+  const kinematics::Model slave = kinematics::loadUrdfModel(kinematics::resolveRobot(robot));
+  kinematics::Data md(master), sd(slave);
+  const int nq = slave.nq();
+  SimResult r;
+  r.scenario.name = log.stem().string();
+  r.scenario.description = "teleomap serve log " + log.string();
+  r.scenario.source = log.string();
+  r.motion_source = log.string();
+  for (const auto& l : slave.links()) r.slave_link_names.push_back(l.name);
+  for (int k = 0; k < nq; ++k) r.slave_joint_names.push_back(slave.coordinateName(k));
+  std::string line;
+  int lineno = 0;
+  bool header_seen = false;
+  std::vector<int> draw;
+  for (const char* name : {"shoulder", "elbow_link", "wrist_link", "palm"}) draw.push_back(master.linkIndex(name));
+  const std::size_t columns = 2 + 7 + static_cast<std::size_t>(nq) + 5;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    const std::string where = log.string() + ": line " + std::to_string(lineno);
+    const auto cells = splitCsv(line);
+    if (!header_seen) {
+      if (cells.size() != columns || cells[0] != "t" || cells[1] != "state") {
+        throw InputError(where + ": not a serve log header for a " + std::to_string(nq) +
+                         "-joint slave (expected " + std::to_string(columns) + " columns t,state,qh1..)");
+      }
+      header_seen = true;
+      continue;
+    }
+    if (cells.size() != columns) {
+      throw InputError(where + ": " + std::to_string(cells.size()) + " columns, expected " + std::to_string(columns));
+    }
+    const double t = number(cells[0], where);
+    if (!r.time.empty() && !(t > r.time.back())) throw InputError(where + ": time does not increase");
+    human::ArmAngles qh;
+    for (int k = 0; k < 7; ++k) qh[k] = number(cells[static_cast<size_t>(2 + k)], where);
+    Eigen::VectorXd cmd(nq);
+    for (int k = 0; k < nq; ++k) cmd[k] = number(cells[static_cast<size_t>(9 + k)], where);
+    runtime::PipelineStatus st;
+    const std::size_t base = static_cast<std::size_t>(9 + nq);
+    st.safety = level(cells[base], where);
+    st.min_distance = cells[base + 1].empty() ? -1.0 : number(cells[base + 1], where);
+    st.engaging = cells[base + 2] == "1";
+    st.clamped = cells[base + 3] == "1";
+    st.limited = cells[base + 4] == "1";
+    Eigen::VectorXd qhv = qh;
+    kinematics::forwardKinematics(master, md, qhv);
+    kinematics::forwardKinematics(slave, sd, cmd);
+    std::array<Eigen::Vector3d, 4> hp;
+    for (int k = 0; k < 4; ++k) hp[static_cast<size_t>(k)] = md.link_pose[static_cast<size_t>(draw[static_cast<size_t>(k)])].p;
+    std::vector<Eigen::Vector3d> sp;
+    for (const auto& pose : sd.link_pose) sp.push_back(pose.p);
+    r.time.push_back(t);
+    r.human.push_back(qh);
+    r.human_points.push_back(hp);
+    r.slave_points.push_back(std::move(sp));
+    r.hand.push_back(hp[3]);
+    r.ee.push_back(sd.link_pose.back().p);
+    r.target.push_back(cmd);
+    r.command.push_back(cmd);
+    r.status.push_back(st);
+  }
+  if (!header_seen) throw InputError(log.string() + ": empty serve log");
+  if (r.time.empty()) throw InputError(log.string() + ": the log has a header but no cycles");
+  r.scenario.rate = r.time.size() > 1 ? (static_cast<double>(r.time.size()) - 1) / (r.time.back() - r.time.front()) : 0.0;
+  r.metrics.frames = static_cast<int>(r.time.size());
+  r.metrics.similarity = pathSimilarity(r.hand, r.ee);
+  r.metrics.smoothness = jointSmoothness(r.command, r.time);
+  return r;
+}
+
+}  // namespace teleomap::sim
