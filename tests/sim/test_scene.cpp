@@ -59,7 +59,7 @@ TEST(Scene, RayCastsEqualSphereTracingForEveryPrimitive) {
     const Vector3d origin = 1.5 * randomUnit(rng) * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
     // Aim roughly at the obstacle half of the time so that hits are common.
     Vector3d dir = randomUnit(rng);
-    if (i % 2 == 0) dir = (o.position - origin + 0.3 * randomUnit(rng)).normalized();
+    if ((i / 4) % 2 == 0) dir = (o.position - origin + 0.1 * randomUnit(rng)).normalized();
     const double range = 3.0;
     const double s = tsim::rayCast(o, origin, dir, range);
     const double ref = sphereTrace(o, origin, dir, range);
