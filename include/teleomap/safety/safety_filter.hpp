@@ -1,11 +1,11 @@
 #pragma once
 // The per-cycle safety layer between the mapping and the slave (SPEC 3):
 //
-//   increment   = (target_k - target_{k-1})            the operator's motion this cycle
-//               + catch-up towards target_{k-1}        bounded; makes the slave converge back
-//   increment   clamped to the velocity limits, then to the position limits
-//   increment_j *= scale_j                             Eq. 2 selects j, Eq. 3 sets the factor
-//   command     = previous command + increment
+//   u           = target_k - target_{k-1}              the operator's motion this cycle
+//   c           = catch-up of the remaining lag        bounded; makes the slave converge back
+//   u, c        within the velocity and position limits (any scaling of them stays inside)
+//   command     = previous + scale_j u_j + cscale_j c_j   Eq. 2 selects the joints, Eq. 3 sets
+//                                                      the factors, for u and c separately
 //
 // It consumes sensor readings (distance or nothing per sensor of the rig), never the scene, so a
 // real IR rig can feed it. The configuration is validated up front (InputError); update()
@@ -55,7 +55,8 @@ const char* toString(SafetyStatus status);
 
 struct SafetyResult {
   Eigen::VectorXd command;              // [rad] the slave's new joint command
-  Eigen::VectorXd scale;                // per joint, the factor applied to its increment [0, 1]
+  Eigen::VectorXd scale;                // per joint, the factor applied to the operator's increment [0, 1]
+  Eigen::VectorXd catchup_scale;        // per joint, the factor applied to the catch-up [0, 1]
   std::vector<Zone> joint_status;       // per joint: Free (1), Caution (slowed), Stop (held)
   SafetyStatus status = SafetyStatus::Free;  // worst zone over all sensors (Fault on bad input)
   bool velocity_limited = false;        // some increment was clamped by a velocity limit
@@ -99,13 +100,16 @@ class SafetyFilter {
   SafetyConfig config_;
   kinematics::Data data_;
   Eigen::VectorXd lower_, upper_, vmax_;
-  Eigen::VectorXd prev_target_, increment_, contributions_;
+  void limitScales(int n_active, const Eigen::MatrixXd& contrib, Eigen::VectorXd& scale) const;
+
+  Eigen::VectorXd prev_target_, increment_, catchup_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> jac_;
   std::vector<double> distance_;       // effective distance per sensor this cycle
   std::vector<double> held_distance_;  // last valid distance per sensor
   std::vector<int> invalid_run_;
   std::vector<int> active_;            // sensors inside the caution distance this cycle
-  Eigen::MatrixXd active_contrib_;     // nq x sensors: Eq. 2 terms of the active sensors
+  Eigen::MatrixXd active_contrib_;     // nq x sensors: Eq. 2 terms of the active sensors (u)
+  Eigen::MatrixXd active_contrib_c_;   // the same for the catch-up c
   std::vector<double> active_factor_;
   std::vector<ApproachState> approach_;
   std::vector<Zone> level_;

@@ -61,19 +61,21 @@ SafetyFilter::SafetyFilter(const kinematics::Model& model, SensorRig rig, const 
   }
   prev_target_ = Eigen::VectorXd::Zero(nq);
   increment_ = Eigen::VectorXd::Zero(nq);
-  contributions_ = Eigen::VectorXd::Zero(nq);
+  catchup_ = Eigen::VectorXd::Zero(nq);
   jac_ = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, nq);
   distance_.assign(static_cast<size_t>(ns), Reading::kNothing);
   held_distance_.assign(static_cast<size_t>(ns), Reading::kNothing);
   invalid_run_.assign(static_cast<size_t>(ns), 0);
   active_.assign(static_cast<size_t>(ns), 0);
   active_contrib_ = Eigen::MatrixXd::Zero(nq, std::max(ns, 1));
+  active_contrib_c_ = Eigen::MatrixXd::Zero(nq, std::max(ns, 1));
   active_factor_.assign(static_cast<size_t>(ns), 1.0);
   approach_.assign(static_cast<size_t>(ns), ApproachState{});
   level_.assign(static_cast<size_t>(ns), Zone::Free);
   events_.resize(static_cast<size_t>(config_.max_events > 0 ? config_.max_events : 2 * ns + 1));
   result_.command = Eigen::VectorXd::Zero(nq);
   result_.scale = Eigen::VectorXd::Ones(nq);
+  result_.catchup_scale = Eigen::VectorXd::Ones(nq);
   result_.joint_status.assign(static_cast<size_t>(nq), Zone::Free);
 }
 
@@ -90,6 +92,37 @@ void SafetyFilter::reset(const Eigen::Ref<const Eigen::VectorXd>& q) {
   std::fill(held_distance_.begin(), held_distance_.end(), Reading::kNothing);
 }
 
+void SafetyFilter::limitScales(int n_active, const Eigen::MatrixXd& contrib, Eigen::VectorXd& scale) const {
+  // Lower the scales until no active sensor's point approaches faster than its zone allows. A
+  // limit can make another sensor's point approach (its receding joints got slowed), so repeat;
+  // scales only decrease, so this ends.
+  const int nq = model_.nq();
+  const int max_passes = nq * (n_active + 1) + 2;
+  for (int pass = 0; pass < max_passes; ++pass) {
+    bool changed = false;
+    for (int k = 0; k < n_active; ++k) {
+      const double f = active_factor_[static_cast<size_t>(k)];
+      switch (config_.selection) {
+        case JointSelection::Jacobian:
+          changed |= limitApproachingJoints(contrib.col(k), f, scale);
+          break;
+        case JointSelection::UniformApproaching:
+          changed |= limitAllJoints(contrib.col(k), f, scale);
+          break;
+        case JointSelection::Uniform:
+          for (int j = 0; j < nq; ++j) {
+            if (scale[j] > f) {
+              scale[j] = f;
+              changed = true;
+            }
+          }
+          break;
+      }
+    }
+    if (!changed) break;
+  }
+}
+
 const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>& prev,
                                          const Eigen::Ref<const Eigen::VectorXd>& target,
                                          std::span<const Reading> readings, double dt) {
@@ -103,6 +136,7 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
   r.min_distance = Reading::kNothing;
   r.closest_sensor = -1;
   r.scale.setOnes();
+  r.catchup_scale.setOnes();
   std::fill(r.joint_status.begin(), r.joint_status.end(), Zone::Free);
 
   const bool sizes_ok = prev.size() == nq && target.size() == nq &&
@@ -111,13 +145,18 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
     // Hold still: the previous command if it is usable, else the last one sent.
     if (prev.size() == nq && prev.allFinite()) r.command = prev;
     r.scale.setZero();
+    r.catchup_scale.setZero();
     std::fill(r.joint_status.begin(), r.joint_status.end(), Zone::Stop);
     r.status = SafetyStatus::Fault;
     return r;
   }
   time_ += dt;
 
-  // 1. The operator's increment plus a bounded catch-up of the lag, within the limits.
+  // 1. The operator's increment u and the catch-up c of the lag, kept apart so that the safety
+  //    layer scales each by its own direction: a catch-up pushing into an obstacle is held while
+  //    the operator's motion along it still passes (Eq. 3 scales the operator's increments).
+  //    Limits: |u| + |c| within the velocity limit, and prev, prev + u, prev + c, prev + u + c
+  //    within the position limits, so that any scaling of the two stays inside both.
   if (has_prev_target_) {
     increment_ = target - prev_target_;
   } else {
@@ -125,20 +164,24 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
   }
   const double gain = std::min(1.0, dt / config_.catchup_time);
   for (int j = 0; j < nq; ++j) {
-    const double lag = target[j] - (prev[j] + increment_[j]);
-    const double cmax = config_.catchup_speed * vmax_[j] * dt;
-    increment_[j] += std::clamp(gain * lag, -cmax, cmax);
+    const double lo = std::min(lower_[j], prev[j]), hi = std::max(upper_[j], prev[j]);
     const double vstep = vmax_[j] * dt;
-    if (std::abs(increment_[j]) > vstep) {
-      increment_[j] = std::clamp(increment_[j], -vstep, vstep);
+    double u = increment_[j];
+    if (std::abs(u) > vstep) {
+      u = std::clamp(u, -vstep, vstep);
       r.velocity_limited = true;
     }
-    const double q = prev[j] + increment_[j];
-    const double qc = std::clamp(q, std::min(lower_[j], prev[j]), std::max(upper_[j], prev[j]));
-    if (qc != q) {
-      increment_[j] = qc - prev[j];
-      r.position_limited = true;
-    }
+    const double uc = std::clamp(prev[j] + u, lo, hi) - prev[j];
+    if (uc != u) r.position_limited = true;
+    u = uc;
+    const double lag = target[j] - (prev[j] + u);
+    const double cmax = std::min(config_.catchup_speed * vmax_[j] * dt, vstep - std::abs(u));
+    double c = std::clamp(gain * lag, -cmax, cmax);
+    const double c_lo = std::max(lo - prev[j], lo - prev[j] - u), c_hi = std::min(hi - prev[j], hi - prev[j] - u);
+    const double cc = std::clamp(c, std::min(c_lo, 0.0), std::max(c_hi, 0.0));
+    if (cc != c) r.position_limited = true;
+    increment_[j] = u;
+    catchup_[j] = cc;
   }
   prev_target_ = target;
   has_prev_target_ = true;
@@ -194,6 +237,7 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
     const Eigen::Vector3d n = T.R * sensor.direction;
     kinematics::pointLinearJacobian(model_, data_, sensor.link, p, jac_);
     approachContributions(jac_, n, increment_, active_contrib_.col(n_active));
+    approachContributions(jac_, n, catchup_, active_contrib_c_.col(n_active));
     active_factor_[static_cast<size_t>(n_active)] = zoneScale(d, config_.zones);
     active_[static_cast<size_t>(n_active)] = s;
     ++n_active;
@@ -203,35 +247,13 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
   // 3. Eq. 2 / Eq. 3: lower the scales until no active sensor's point approaches faster than its
   //    zone allows. A limit can make another sensor's point approach (its receding joints got
   //    slowed), so repeat; scales only decrease, so this ends.
-  const int max_passes = nq * (n_active + 1) + 2;
-  for (int pass = 0; pass < max_passes; ++pass) {
-    bool changed = false;
-    for (int k = 0; k < n_active; ++k) {
-      const double f = active_factor_[static_cast<size_t>(k)];
-      switch (config_.selection) {
-        case JointSelection::Jacobian:
-          changed |= limitApproachingJoints(active_contrib_.col(k), f, r.scale);
-          break;
-        case JointSelection::UniformApproaching:
-          changed |= limitAllJoints(active_contrib_.col(k), f, r.scale);
-          break;
-        case JointSelection::Uniform:
-          for (int j = 0; j < nq; ++j) {
-            if (r.scale[j] > f) {
-              r.scale[j] = f;
-              changed = true;
-            }
-          }
-          break;
-      }
-    }
-    if (!changed) break;
-  }
+  limitScales(n_active, active_contrib_, r.scale);
+  limitScales(n_active, active_contrib_c_, r.catchup_scale);
 
   for (int j = 0; j < nq; ++j) {
     const double sc = r.scale[j];
     r.joint_status[static_cast<size_t>(j)] = sc >= 1.0 ? Zone::Free : (sc > 0.0 ? Zone::Caution : Zone::Stop);
-    r.command[j] = prev[j] + sc * increment_[j];
+    r.command[j] = prev[j] + sc * increment_[j] + r.catchup_scale[j] * catchup_[j];
   }
   r.status = worst == Zone::Stop ? SafetyStatus::Stop
                                  : (worst == Zone::Caution ? SafetyStatus::Caution : SafetyStatus::Free);
