@@ -41,8 +41,9 @@ void approachContributions(const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen
                            Eigen::Ref<Eigen::VectorXd> out);
 
 /// Apply one sensor's limit to the per-joint scale given its Eq. 2 contributions (computed for the
-/// unscaled increments): when the point approaches (sum_j scale_j c_j > 0), every joint with
-/// c_j > 0 gets scale_j = min(scale_j, factor); joints moving the point away are left alone.
+/// unscaled increments): when the point approaches (sum_j scale_j c_j > 1e-12 m), every joint
+/// with c_j > 1e-12 m gets scale_j = min(scale_j, factor); joints moving the point away (or along,
+/// up to rounding) are left alone.
 /// Returns true when some scale changed.
 bool limitApproachingJoints(const Eigen::Ref<const Eigen::VectorXd>& contributions, double factor,
                             Eigen::Ref<Eigen::VectorXd> scale);

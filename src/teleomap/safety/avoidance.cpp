@@ -63,7 +63,7 @@ bool limitApproachingJoints(const Eigen::Ref<const Eigen::VectorXd>& c, double f
   if (scale.dot(c) <= kApproachEpsilon) return false;  // moving away or along: never slowed
   bool changed = false;
   for (Eigen::Index j = 0; j < c.size(); ++j) {
-    if (c[j] > 0.0 && scale[j] > factor) {
+    if (c[j] > kApproachEpsilon && scale[j] > factor) {
       scale[j] = factor;
       changed = true;
     }

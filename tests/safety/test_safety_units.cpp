@@ -1,0 +1,447 @@
+// The safety layer's parts, each against an independent expectation: the rig layout (geometry of
+// the model), Eq. 3 zones and factors, Eq. 2 terms against finite differences of the forward
+// kinematics, joint selection, approach-speed filter, alarm hysteresis and JSON, and the filter's
+// per-cycle contract (limits, convergence, faults, no allocation).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "support/alloc_counter.hpp"
+#include "support/kdl_oracle.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/safety/safety_filter.hpp"
+#include "teleomap/sim/proximity.hpp"
+
+namespace tk = teleomap::kinematics;
+namespace ts = teleomap::safety;
+namespace tsim = teleomap::sim;
+using Eigen::Vector3d;
+
+namespace {
+const tk::Model& lingxi() {
+  static const tk::Model m = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
+  return m;
+}
+std::vector<ts::Reading> nothing(const ts::SensorRig& rig) {
+  return std::vector<ts::Reading>(static_cast<size_t>(rig.numSensors()));
+}
+}  // namespace
+
+TEST(SensorRig, DefaultLayoutFollowsTheLinkGeometry) {
+  const tk::Model& m = lingxi();
+  const ts::SensorRig rig = ts::makeSensorRig(m);
+  // 5 moving links with cylinders x 3 rings x 8 + 5 on the gripper's end face.
+  EXPECT_EQ(rig.numSensors(), 5 * 3 * 8 + 5);
+  EXPECT_EQ(rig.numRays(), rig.numSensors() * 5);
+  for (const ts::Sensor& s : rig.sensors) {
+    const auto& g = m.link(s.link).geometry;
+    const Vector3d local = g.origin.inverse() * s.position;     // in the cylinder frame
+    const Vector3d dir = g.origin.R.transpose() * s.direction;
+    EXPECT_NEAR(s.direction.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(s.cone_u.dot(s.direction), 0.0, 1e-12);
+    if (!s.axial) {
+      EXPECT_NEAR(std::hypot(local.x(), local.y()), g.radius, 1e-12) << s.name;  // on the surface
+      EXPECT_NEAR(dir.z(), 0.0, 1e-12) << s.name;  // perpendicular to the axis
+      EXPECT_NEAR(Vector3d(local.x(), local.y(), 0).normalized().dot(dir), 1.0, 1e-12) << s.name;  // outward
+      EXPECT_TRUE(std::abs(std::abs(local.z()) - 0.5 * g.length) < 1e-12 || std::abs(local.z()) < 1e-12) << s.name;
+    } else {
+      EXPECT_EQ(m.link(s.link).name, "gripper_link");
+      EXPECT_NEAR(std::abs(local.z()), 0.5 * g.length, 1e-12);
+      EXPECT_NEAR(std::abs(dir.z()), 1.0, 1e-12);
+      // Looking away from the wrist, along the link.
+      EXPECT_GT(s.direction.dot(s.position), 0.0);
+    }
+  }
+  // Human places by the joint-group analogy.
+  auto segmentOf = [&](const std::string& link) {
+    for (const auto& s : rig.sensors)
+      if (m.link(s.link).name == link) return s.place.segment;
+    return ts::HumanSegment::Hand;
+  };
+  EXPECT_EQ(segmentOf("turret_link"), ts::HumanSegment::Shoulder);
+  EXPECT_EQ(segmentOf("upper_arm_link"), ts::HumanSegment::UpperArm);
+  EXPECT_EQ(segmentOf("forearm_link"), ts::HumanSegment::Forearm);
+  EXPECT_EQ(segmentOf("wrist_link"), ts::HumanSegment::Hand);
+  EXPECT_EQ(segmentOf("gripper_link"), ts::HumanSegment::Hand);
+  for (const auto& s : rig.sensors) {
+    if (s.name == "upper_arm_link/proximal/0") {
+      EXPECT_EQ(s.place.position, ts::SegmentPosition::Proximal);
+    }
+    if (s.name == "upper_arm_link/middle/0") {
+      EXPECT_EQ(s.place.position, ts::SegmentPosition::Middle);
+    }
+    if (s.name == "upper_arm_link/distal/0") {
+      EXPECT_EQ(s.place.position, ts::SegmentPosition::Distal);
+    }
+    if (s.axial) {
+      EXPECT_EQ(s.place.side, ts::Side::Front);
+    }
+  }
+  // Sides at the zero pose: the sensor pointing left (+y) says left.
+  int left = 0, right = 0, top = 0, bottom = 0;
+  for (const auto& s : rig.sensors) {
+    if (s.axial || m.link(s.link).name != "forearm_link") continue;
+    if (s.direction.y() > 0.99) { EXPECT_EQ(s.place.side, ts::Side::Left); ++left; }
+    if (s.direction.y() < -0.99) { EXPECT_EQ(s.place.side, ts::Side::Right); ++right; }
+    if (s.direction.z() > 0.99) { EXPECT_EQ(s.place.side, ts::Side::Top); ++top; }
+    if (s.direction.z() < -0.99) { EXPECT_EQ(s.place.side, ts::Side::Bottom); ++bottom; }
+  }
+  EXPECT_EQ(left, 3);
+  EXPECT_EQ(right, 3);
+  EXPECT_EQ(top, 3);
+  EXPECT_EQ(bottom, 3);
+}
+
+TEST(SensorRig, ConfigurableAndValidated) {
+  const tk::Model& m = lingxi();
+  ts::RigConfig c;
+  c.sensors_per_ring = 6;
+  c.rings_per_link = 5;
+  c.axial_sensors = 0;
+  c.include_fixed_links = true;  // the base too
+  EXPECT_EQ(ts::makeSensorRig(m, c).numSensors(), 6 * 6 * 5);
+  c = {};
+  c.link_segments = {{"forearm_link", ts::HumanSegment::Hand}};
+  for (const auto& s : ts::makeSensorRig(m, c).sensors)
+    if (m.link(s.link).name == "forearm_link") {
+      EXPECT_EQ(s.place.segment, ts::HumanSegment::Hand);
+    }
+  using RigEdit = void (*)(ts::RigConfig&);
+  for (RigEdit bad : std::initializer_list<RigEdit>{[](ts::RigConfig& r) { r.sensors_per_ring = 0; }, [](ts::RigConfig& r) { r.range = 0; },
+                   [](ts::RigConfig& r) { r.cone_half_angle = 2.0; }, [](ts::RigConfig& r) { r.rays_per_sensor = 0; },
+                   [](ts::RigConfig& r) { r.rings_per_link = 0; },
+                   [](ts::RigConfig& r) { r.link_segments = {{"nope", ts::HumanSegment::Hand}}; }}) {
+    ts::RigConfig r;
+    bad(r);
+    EXPECT_THROW(ts::makeSensorRig(m, r), teleomap::InputError);
+  }
+}
+
+TEST(Avoidance, Eq3ZonesAndFactors) {
+  ts::ZoneConfig z;  // C = 0.20, stop = 0.06, kappa = 4, step
+  EXPECT_EQ(ts::classifyZone(ts::Reading::kNothing, z), ts::Zone::Free);
+  EXPECT_EQ(ts::classifyZone(0.25, z), ts::Zone::Free);
+  EXPECT_EQ(ts::classifyZone(0.20, z), ts::Zone::Free);
+  EXPECT_EQ(ts::classifyZone(0.1999, z), ts::Zone::Caution);
+  EXPECT_EQ(ts::classifyZone(0.06, z), ts::Zone::Caution);
+  EXPECT_EQ(ts::classifyZone(0.0599, z), ts::Zone::Stop);
+  EXPECT_DOUBLE_EQ(ts::zoneScale(0.5, z), 1.0);
+  EXPECT_DOUBLE_EQ(ts::zoneScale(0.1, z), 0.25);
+  EXPECT_DOUBLE_EQ(ts::zoneScale(0.01, z), 0.0);
+  z.law = ts::ScalingLaw::Ramp;
+  EXPECT_DOUBLE_EQ(ts::zoneScale(0.20, z), 1.0);
+  EXPECT_NEAR(ts::zoneScale(0.13, z), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(ts::zoneScale(0.06, z), 0.0);
+  using ZoneEdit = void (*)(ts::ZoneConfig&);
+  for (ZoneEdit bad : std::initializer_list<ZoneEdit>{[](ts::ZoneConfig& c) { c.kappa = 1.0; }, [](ts::ZoneConfig& c) { c.stop_distance = 0.3; },
+                   [](ts::ZoneConfig& c) { c.stop_distance = -0.1; }, [](ts::ZoneConfig& c) { c.caution_distance = NAN; }}) {
+    ts::ZoneConfig c;
+    bad(c);
+    EXPECT_THROW(ts::validate(c), teleomap::InputError);
+  }
+}
+
+TEST(Avoidance, Eq2TermsEqualFiniteDifferencesOfTheSensorPoint) {
+  const tk::Model& m = lingxi();
+  const ts::SensorRig rig = ts::makeSensorRig(m);
+  tk::Data d(m), d2(m);
+  std::mt19937_64 rng(teleomap::test::testSeed(11));
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, m.nq());
+  Eigen::VectorXd c(m.nq());
+  const int n = teleomap::test::testCount(2000);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::VectorXd q = teleomap::test::randomConfiguration(m, rng);
+    const Eigen::VectorXd dq = 1e-6 * Eigen::VectorXd::Random(m.nq());
+    const ts::Sensor& s = rig.sensors[static_cast<size_t>(i) % rig.sensors.size()];
+    tk::forwardKinematics(m, d, q);
+    const Vector3d p = d.link_pose[static_cast<size_t>(s.link)] * s.position;
+    const Vector3d nrm = d.link_pose[static_cast<size_t>(s.link)].R * s.direction;
+    tk::pointLinearJacobian(m, d, s.link, p, J);
+    ts::approachContributions(J, nrm, dq, c);
+    for (int j = 0; j < m.nq(); ++j) {
+      Eigen::VectorXd qj = q;
+      qj[j] += dq[j];
+      tk::forwardKinematics(m, d2, qj);
+      const Vector3d pj = d2.link_pose[static_cast<size_t>(s.link)] * s.position;
+      EXPECT_NEAR(c[j], nrm.dot(pj - p), 1e-11) << s.name << " joint " << j;
+      // Joints past the sensor's link never move it.
+      if (j >= m.coordinatesMovingLink(s.link)) {
+        EXPECT_EQ(c[j], 0.0);
+      }
+    }
+  }
+}
+
+TEST(Avoidance, OnlyApproachingJointsAreSlowedAndNeverBelowTheirFactor) {
+  Eigen::VectorXd c(4), scale = Eigen::VectorXd::Ones(4);
+  c << 0.3, -0.1, 0.0, 0.2;  // joints 0 and 3 move the point towards the obstacle
+  EXPECT_TRUE(ts::limitApproachingJoints(c, 0.25, scale));
+  EXPECT_EQ(scale, (Eigen::VectorXd(4) << 0.25, 1.0, 1.0, 0.25).finished());
+  EXPECT_FALSE(ts::limitApproachingJoints(c, 0.25, scale));  // idempotent
+  // The point moves away in total: nothing is slowed.
+  c << 0.1, -0.3, 0.0, 0.0;
+  scale.setOnes();
+  EXPECT_FALSE(ts::limitApproachingJoints(c, 0.0, scale));
+  EXPECT_EQ(scale, Eigen::VectorXd::Ones(4));
+  // Stop: the scaled approach is no longer positive.
+  c << 0.3, -0.1, 0.05, 0.2;
+  scale.setOnes();
+  ts::limitApproachingJoints(c, 0.0, scale);
+  EXPECT_LE(scale.dot(c), 0.0);
+  // The uniform baseline slows every joint.
+  scale.setOnes();
+  ts::limitAllJoints(c, 0.25, scale);
+  EXPECT_EQ(scale, Eigen::VectorXd::Constant(4, 0.25));
+}
+
+TEST(Avoidance, ApproachSpeedIsFilteredAndResetByNothing) {
+  ts::ApproachState st;
+  const double dt = 0.01, v = 0.3;
+  for (int k = 0; k < 200; ++k) ts::updateApproachSpeed(st, 0.5 - v * k * dt, dt, 0.05);
+  EXPECT_NEAR(st.speed, v, 1e-9);
+  // Noise is attenuated: alternating +-1 mm readings at standstill.
+  ts::ApproachState noisy;
+  double peak = 0.0;
+  for (int k = 0; k < 200; ++k) peak = std::max(peak, std::abs(ts::updateApproachSpeed(noisy, 0.3 + (k % 2 ? 1e-3 : -1e-3), dt, 0.05)));
+  EXPECT_LT(peak, 0.2 * 0.2 / dt);  // raw differences would be 0.2 m/s; filtered well below
+  ts::updateApproachSpeed(st, ts::Reading::kNothing, dt, 0.05);
+  EXPECT_FALSE(st.has_last);
+  EXPECT_EQ(st.speed, 0.0);
+}
+
+TEST(Alarms, HysteresisRaisesAtOnceAndLowersOnlyBeyondTheMargin) {
+  const ts::ZoneConfig z;
+  const ts::AlarmConfig a;  // 0.02 m
+  ts::Zone l = ts::Zone::Free;
+  l = ts::nextAlarmLevel(l, 0.19, z, a);
+  EXPECT_EQ(l, ts::Zone::Caution);
+  l = ts::nextAlarmLevel(l, 0.21, z, a);
+  EXPECT_EQ(l, ts::Zone::Caution);  // within the hysteresis
+  l = ts::nextAlarmLevel(l, 0.05, z, a);
+  EXPECT_EQ(l, ts::Zone::Stop);
+  l = ts::nextAlarmLevel(l, 0.07, z, a);
+  EXPECT_EQ(l, ts::Zone::Stop);
+  l = ts::nextAlarmLevel(l, 0.09, z, a);
+  EXPECT_EQ(l, ts::Zone::Caution);
+  l = ts::nextAlarmLevel(l, 0.5, z, a);
+  EXPECT_EQ(l, ts::Zone::Free);
+  EXPECT_EQ(ts::nextAlarmLevel(ts::Zone::Stop, ts::Reading::kNothing, z, a), ts::Zone::Free);
+}
+
+TEST(Alarms, EventsNameSensorLinkDistanceAndTheOperatorsArm) {
+  const tk::Model& m = lingxi();
+  const ts::SensorRig rig = ts::makeSensorRig(m);
+  ts::SafetyFilter f(m, rig);
+  auto readings = nothing(rig);
+  int sensor = -1;
+  for (int s = 0; s < rig.numSensors(); ++s)
+    if (rig.sensors[static_cast<size_t>(s)].name == "forearm_link/distal/2") sensor = s;
+  ASSERT_GE(sensor, 0);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());
+  f.reset(q);
+  readings[static_cast<size_t>(sensor)].distance = 0.15;
+  const ts::SafetyResult& r = f.update(q, q, readings, 0.01);
+  ASSERT_EQ(r.events.size(), 1u);
+  const auto j = nlohmann::json::parse(ts::alarmEventJson(r.events[0], rig, m));
+  EXPECT_EQ(j["level"], "caution");
+  EXPECT_EQ(j["previous"], "free");
+  EXPECT_EQ(j["sensor"], "forearm_link/distal/2");
+  EXPECT_EQ(j["link"], "forearm_link");
+  EXPECT_DOUBLE_EQ(j["distance"].get<double>(), 0.15);
+  EXPECT_EQ(j["human"]["segment"], "forearm");
+  EXPECT_EQ(j["human"]["position"], "distal");
+  EXPECT_EQ(j["human"]["side"], "top");  // ring sensor 2 of 8 points up at the zero pose
+  // Same level next cycle: no event; cleared when nothing is seen.
+  EXPECT_TRUE(f.update(q, q, readings, 0.01).events.empty());
+  readings[static_cast<size_t>(sensor)] = ts::Reading{};
+  const ts::SafetyResult& r2 = f.update(q, q, readings, 0.01);
+  ASSERT_EQ(r2.events.size(), 1u);
+  const auto j2 = nlohmann::json::parse(ts::alarmEventJson(r2.events[0], rig, m));
+  EXPECT_EQ(j2["level"], "free");
+  EXPECT_TRUE(j2["distance"].is_null());
+}
+
+TEST(SafetyFilter, FreeFollowsTheTargetWithinVelocityAndPositionLimits) {
+  const tk::Model& m = lingxi();
+  const ts::SensorRig rig = ts::makeSensorRig(m);
+  ts::SafetyFilter f(m, rig);
+  const auto readings = nothing(rig);
+  const Eigen::VectorXd lo = m.lowerLimits(), hi = m.upperLimits(), vmax = m.velocityLimits();
+  std::mt19937_64 rng(teleomap::test::testSeed(12));
+  const double dt = 0.01;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());
+  f.reset(q);
+  // Slow targets are followed exactly.
+  for (int k = 1; k <= 100; ++k) {
+    const Eigen::VectorXd t = Eigen::VectorXd::Constant(m.nq(), 0.3 * std::sin(0.02 * k));
+    const ts::SafetyResult& r = f.update(q, t, readings, dt);
+    EXPECT_EQ(r.status, ts::SafetyStatus::Free);
+    EXPECT_LT((r.command - t).cwiseAbs().maxCoeff(), 1e-12);
+    q = r.command;
+  }
+  // Random jumping targets, also outside the limits: every command inside the limits, every step
+  // within the velocity limits, and a held target is reached.
+  for (int k = 0; k < 2000; ++k) {
+    Eigen::VectorXd t = teleomap::test::randomConfiguration(m, rng) * 1.3;
+    for (int rep = 0; rep < (k % 50 == 0 ? 3000 : 1); ++rep) {
+      const ts::SafetyResult& r = f.update(q, t, readings, dt);
+      for (int j = 0; j < m.nq(); ++j) {
+        ASSERT_LE(std::abs(r.command[j] - q[j]), vmax[j] * dt * (1 + 1e-12));
+        ASSERT_GE(r.command[j], lo[j] - 1e-12);
+        ASSERT_LE(r.command[j], hi[j] + 1e-12);
+      }
+      q = r.command;
+    }
+    if (k % 50 == 0) {
+      const Eigen::VectorXd reachable = t.cwiseMax(lo).cwiseMin(hi);
+      EXPECT_LT((q - reachable).cwiseAbs().maxCoeff(), 1e-6) << "held target not reached";
+    }
+  }
+}
+
+TEST(SafetyFilter, CautionSlowsOnlyTheApproachingJointsAndStopHoldsThem) {
+  const tk::Model& m = lingxi();
+  const ts::SensorRig rig = ts::makeSensorRig(m);
+  ts::SafetyFilter f(m, rig);
+  auto readings = nothing(rig);
+  // Zero pose: arm straight ahead. The upper arm's middle sensor pointing down (-z) sees a table.
+  int sensor = -1;
+  for (int s = 0; s < rig.numSensors(); ++s) {
+    const auto& se = rig.sensors[static_cast<size_t>(s)];
+    if (m.link(se.link).name == "upper_arm_link" && se.direction.z() < -0.99 && se.place.position == ts::SegmentPosition::Middle) sensor = s;
+  }
+  ASSERT_GE(sensor, 0);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());
+  // Increment: shoulder down (towards the table), base yaw (sideways), elbow and wrist moves.
+  Eigen::VectorXd dq(m.nq());
+  dq << 0.004, -0.004, 0.004, 0.004, 0.004;
+  for (double d : {0.30, 0.10, 0.03}) {
+    readings[static_cast<size_t>(sensor)].distance = d;
+    f.reset(q);
+    const ts::SafetyResult& r = f.update(q, q + dq, readings, 0.01);
+    const double expected = d > 0.2 ? 1.0 : (d > 0.06 ? 0.25 : 0.0);
+    EXPECT_DOUBLE_EQ(r.scale[1], expected) << "shoulder pitch down, d = " << d;
+    // Base yaw moves the point sideways, the elbow and wrist are past the link: untouched.
+    EXPECT_DOUBLE_EQ(r.scale[0], 1.0);
+    EXPECT_DOUBLE_EQ(r.scale[2], 1.0);
+    EXPECT_DOUBLE_EQ(r.scale[3], 1.0);
+    EXPECT_DOUBLE_EQ(r.scale[4], 1.0);
+    EXPECT_NEAR(r.command[1], q[1] + expected * dq[1], 1e-15);
+    EXPECT_EQ(r.joint_status[1], d > 0.2 ? ts::Zone::Free : (d > 0.06 ? ts::Zone::Caution : ts::Zone::Stop));
+    EXPECT_EQ(r.status, d > 0.2 ? ts::SafetyStatus::Free : (d > 0.06 ? ts::SafetyStatus::Caution : ts::SafetyStatus::Stop));
+    // Lifting the shoulder (away from the table) is never slowed, even at the stop margin.
+    Eigen::VectorXd up = dq;
+    up[1] = 0.004;
+    f.reset(q);
+    EXPECT_DOUBLE_EQ(f.update(q, q + up, readings, 0.01).scale[1], 1.0);
+  }
+  // The uniform baseline slows everything, lifting included.
+  ts::SafetyConfig uc;
+  uc.selection = ts::JointSelection::Uniform;
+  ts::SafetyFilter u(m, rig, uc);
+  readings[static_cast<size_t>(sensor)].distance = 0.10;
+  u.reset(q);
+  EXPECT_EQ(u.update(q, q - dq, readings, 0.01).scale, Eigen::VectorXd::Constant(m.nq(), 0.25));
+}
+
+TEST(SafetyFilter, LagsNearAnObstacleThenConvergesBackAtBoundedSpeed) {
+  const tk::Model& m = lingxi();
+  const ts::SensorRig rig = ts::makeSensorRig(m);
+  ts::SafetyFilter f(m, rig);
+  tsim::ProximitySimulator prox(m, rig);
+  // A table under the upper arm; the target pushes the shoulder down into it, then lifts it away.
+  tsim::Scene scene;
+  scene.obstacles.push_back(tsim::Obstacle::box("table", Vector3d(0.5, 0, -0.05), Vector3d(0.6, 0.6, 0.1)));
+  std::vector<ts::Reading> readings(static_cast<size_t>(rig.numSensors()));
+  tk::Data d(m);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());
+  q[1] = 0.5;
+  f.reset(q);
+  const double dt = 0.01;
+  double max_lag = 0.0;
+  for (int k = 1; k <= 800; ++k) {
+    Eigen::VectorXd t = Eigen::VectorXd::Zero(m.nq());
+    t[1] = k < 200 ? 0.5 - 0.8 * k / 200.0 : (k < 300 ? -0.3 : 0.4);
+    t[0] = 0.3 * std::sin(0.01 * k);  // sideways motion all along
+    prox.read(q, scene, 0.0, readings);
+    const ts::SafetyResult& r = f.update(q, t, readings, dt);
+    q = r.command;
+    tk::forwardKinematics(m, d, q);
+    ASSERT_GE(tsim::minimumClearance(m, d, scene, 0.0), 0.0) << "cycle " << k;
+    max_lag = std::max(max_lag, std::abs(q[1] - t[1]));
+    if (k > 700) {
+      EXPECT_NE(r.status, ts::SafetyStatus::Stop);
+      EXPECT_LT((q - t).cwiseAbs().maxCoeff(), 1e-3) << "cycle " << k;
+    }
+  }
+  EXPECT_GT(max_lag, 0.2);  // the table held the shoulder back
+}
+
+TEST(SafetyFilter, DropoutsHoldTheLastReadingAndBadInputIsAFault) {
+  const tk::Model& m = lingxi();
+  const ts::SensorRig rig = ts::makeSensorRig(m);
+  ts::SafetyFilter f(m, rig);
+  auto readings = nothing(rig);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());
+  f.reset(q);
+  readings[0].distance = 0.03;
+  f.update(q, q, readings, 0.01);
+  readings[0].valid = false;
+  for (int k = 0; k < 5; ++k) {
+    const ts::SafetyResult& r = f.update(q, q, readings, 0.01);
+    EXPECT_EQ(r.status, ts::SafetyStatus::Stop) << "held reading, cycle " << k;
+    EXPECT_EQ(r.invalid_readings, 1);
+  }
+  EXPECT_EQ(f.update(q, q, readings, 0.01).status, ts::SafetyStatus::Free);  // hold expired
+  // Faults: wrong sizes, NaN, bad dt: hold still, no throw.
+  EXPECT_EQ(f.update(q, Eigen::VectorXd::Zero(3), readings, 0.01).status, ts::SafetyStatus::Fault);
+  Eigen::VectorXd bad = q;
+  bad[2] = NAN;
+  const ts::SafetyResult& r = f.update(q, bad, readings, 0.01);
+  EXPECT_EQ(r.status, ts::SafetyStatus::Fault);
+  EXPECT_EQ(r.command, q);
+  EXPECT_EQ(f.update(q, q, readings, 0.0).status, ts::SafetyStatus::Fault);
+  EXPECT_EQ(f.update(q, q, std::span<const ts::Reading>(readings.data(), 3), 0.01).status, ts::SafetyStatus::Fault);
+  // Bad configs throw up front.
+  ts::SafetyConfig c;
+  c.catchup_speed = 0.0;
+  EXPECT_THROW(ts::SafetyFilter(m, rig, c), teleomap::InputError);
+  c = {};
+  c.zones.kappa = 0.5;
+  EXPECT_THROW(ts::SafetyFilter(m, rig, c), teleomap::InputError);
+}
+
+TEST(SafetyFilter, ACycleWithRayCastingAllocatesNothing) {
+  const tk::Model& m = lingxi();
+  const ts::SensorRig rig = ts::makeSensorRig(m);
+  ts::SafetyFilter f(m, rig);
+  tsim::ProximityConfig pc;
+  pc.noise_stddev = 0.002;
+  pc.dropout_probability = 0.05;
+  tsim::ProximitySimulator prox(m, rig, pc);
+  const tsim::Scene scene = tsim::loadScene("kitchen");
+  std::vector<ts::Reading> readings(static_cast<size_t>(rig.numSensors()));
+  std::vector<int> hits(readings.size());
+  Eigen::VectorXd q = m.neutralConfiguration(), t = q;
+  f.reset(q);
+  prox.read(q, scene, 0.0, readings, hits);  // sizes the per-scene scratch once
+  std::size_t allocations = 0;
+  int events = 0;
+  {
+    teleomap::test::AllocationCounter counter;
+    for (int k = 0; k < 500; ++k) {
+      t[1] = 0.5 * std::sin(0.02 * k);
+      t[2] = 0.8 * std::sin(0.013 * k);
+      prox.read(q, scene, 0.01 * k, readings, hits);
+      const ts::SafetyResult& r = f.update(q, t, readings, 0.01);
+      events += static_cast<int>(r.events.size());
+      q = r.command;
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_GT(events, 0);
+}
