@@ -54,8 +54,10 @@ class ProximitySimulator {
   std::vector<int> ray_begin_;
   std::vector<double> cone_cos_, cone_sin_;  // of each sensor's half angle
   std::vector<int> links_;                 // links that carry sensors
-  std::vector<double> link_reach_;         // per link: radius of a sphere around its sensors + range
-  std::vector<Eigen::Vector3d> link_centre_;  // link frame centre of that sphere
+  std::vector<Eigen::Vector3d> link_a_, link_b_;  // per link: axis segment (link frame) ...
+  std::vector<double> link_reach_;         // ... and the capsule radius holding every sensor's reach
+  std::vector<Eigen::Vector3d> obstacle_centre_;  // per obstacle this cycle: bounding sphere
+  std::vector<double> obstacle_radius_;
   std::vector<unsigned char> near_;        // per (link, obstacle) this cycle: worth ray casting
   std::mt19937_64 rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};

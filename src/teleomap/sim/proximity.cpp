@@ -46,19 +46,33 @@ ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const saf
     if (std::find(links_.begin(), links_.end(), s.link) == links_.end()) links_.push_back(s.link);
   }
   ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
+  // Per link, a capsule around all its sensors' reach: the cylinder axis (or the sensors'
+  // centroid) and the largest sensor distance from it plus the range.
   for (int l : links_) {
-    Vector3d c = Vector3d::Zero();
-    int n = 0;
-    for (const auto& s : rig.sensors)
-      if (s.link == l) {
-        c += s.position;
-        ++n;
-      }
-    c /= std::max(1, n);
+    const auto& g = model.link(l).geometry;
+    Vector3d a = Vector3d::Zero(), b = Vector3d::Zero();
+    if (g.present) {
+      a = g.origin * Vector3d(0, 0, -0.5 * g.length);
+      b = g.origin * Vector3d(0, 0, 0.5 * g.length);
+    } else {
+      int n = 0;
+      for (const auto& s : rig.sensors)
+        if (s.link == l) {
+          a += s.position;
+          ++n;
+        }
+      a /= std::max(1, n);
+      b = a;
+    }
     double reach = 0.0;
-    for (const auto& s : rig.sensors)
-      if (s.link == l) reach = std::max(reach, (s.position - c).norm() + s.range);
-    link_centre_.push_back(c);
+    for (const auto& s : rig.sensors) {
+      if (s.link != l) continue;
+      const Vector3d ab = b - a;
+      const double t = ab.squaredNorm() > 0.0 ? std::clamp((s.position - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      reach = std::max(reach, (s.position - (a + t * ab)).norm() + s.range);
+    }
+    link_a_.push_back(a);
+    link_b_.push_back(b);
     link_reach_.push_back(reach);
   }
 }
@@ -74,19 +88,27 @@ void ProximitySimulator::readFromPoses(const kinematics::Data& data, const Scene
   const size_t no = scene.obstacles.size();
   const size_t nl = links_.size();
   if (near_.size() < nl * no) near_.resize(nl * no);  // grows only when the scene grows
-  // Broad phase: which obstacles can a link's sensors reach at all.
+  if (obstacle_centre_.size() < no) {
+    obstacle_centre_.resize(no);
+    obstacle_radius_.resize(no);
+  }
+  for (size_t o = 0; o < no; ++o) boundingSphere(scene.obstacles[o], time, obstacle_centre_[o], obstacle_radius_[o]);
+  // Broad phase: which obstacles can a link's sensors reach at all (capsule around the link).
   for (size_t li = 0; li < nl; ++li) {
-    const Vector3d c = data.link_pose[static_cast<size_t>(links_[li])] * link_centre_[li];
+    const kinematics::Pose& T = data.link_pose[static_cast<size_t>(links_[li])];
+    const Vector3d a = T * link_a_[li], b = T * link_b_[li];
+    const Vector3d ab = b - a;
+    const double len2 = ab.squaredNorm();
     for (size_t o = 0; o < no; ++o) {
       const Obstacle& ob = scene.obstacles[o];
       bool near = true;
       if (ob.type == ShapeType::Plane) {
-        near = signedDistance(ob, c, time) <= link_reach_[li];
+        near = std::min(signedDistance(ob, a, time), signedDistance(ob, b, time)) <= link_reach_[li];
       } else {
-        Vector3d oc;
-        double r = 0.0;
-        boundingSphere(ob, time, oc, r);
-        near = (oc - c).norm() <= link_reach_[li] + r;
+        const Vector3d& c = obstacle_centre_[o];
+        const double t = len2 > 0.0 ? std::clamp((c - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+        const double reach = link_reach_[li] + obstacle_radius_[o];
+        near = (a + t * ab - c).squaredNorm() <= reach * reach;
       }
       near_[li * no + o] = near ? 1 : 0;
     }
@@ -111,17 +133,28 @@ void ProximitySimulator::readFromPoses(const kinematics::Data& data, const Scene
     for (size_t o = 0; o < no; ++o) {
       if (!near_[li * no + o]) continue;
       const Obstacle& ob = scene.obstacles[o];
+      // Narrow phase per sensor, all exact: farther than the range (or than the best hit so
+      // far) cannot be seen; inside is 0; a plane whose normal the whole cone faces away from,
+      // or a bounding sphere outside the cone (angle to the axis larger than the half angle
+      // plus the sphere's angular radius), cannot be hit.
+      const double reach = std::min(best, sensor.range);
+      if (ob.type != ShapeType::Plane) {
+        const double lim = reach + obstacle_radius_[o];
+        if ((obstacle_centre_[o] - origin).squaredNorm() > lim * lim) continue;  // cheap first
+      }
+      const double sd = signedDistance(ob, origin, time);
+      if (sd > reach) continue;
+      if (sd <= 0.0) {
+        best = 0.0;
+        best_o = static_cast<int>(o);
+        break;
+      }
       if (ob.type == ShapeType::Plane) {
-        if (signedDistance(ob, origin, time) > sensor.range) continue;
+        if (axis.dot(ob.normal) >= sin_h) continue;
       } else {
-        // Narrow phase per sensor: the bounding sphere out of range, or outside the cone
-        // (angle to the axis larger than the half angle plus the sphere's angular radius).
-        Vector3d oc;
-        double orad = 0.0;
-        boundingSphere(ob, time, oc, orad);
-        const Vector3d v = oc - origin;
+        const double orad = obstacle_radius_[o];
+        const Vector3d v = obstacle_centre_[o] - origin;
         const double dist2 = v.squaredNorm();
-        if (dist2 > (sensor.range + orad) * (sensor.range + orad)) continue;
         if (dist2 > orad * orad) {
           const double dist = std::sqrt(dist2);
           const double sin_b = orad / dist, cos_b = std::sqrt(std::max(0.0, 1.0 - sin_b * sin_b));
