@@ -57,6 +57,17 @@ inline constexpr double kNoHit = std::numeric_limits<double>::infinity();
 double rayCast(const Obstacle& obstacle, const Eigen::Vector3d& origin,
                const Eigen::Vector3d& direction, double max_range, double time = 0.0);
 
+/// The same for an origin known to be outside the solid (signedDistance > 0): skips the inside
+/// tests (the simulator knows it from its culling).
+double rayCastFromOutside(const Obstacle& obstacle, const Eigen::Vector3d& origin,
+                          const Eigen::Vector3d& direction, double max_range, double time = 0.0);
+
+/// Slab test of a ray given in a box's own frame (origin outside, direction unit), against the
+/// half extents: the simulator transforms a sensor's origin into the box frame once for all its
+/// rays. kNoHit when missed or beyond max_range.
+double rayCastBoxLocal(const Eigen::Vector3d& half_extents, const Eigen::Vector3d& origin_local,
+                       const Eigen::Vector3d& direction_local, double max_range);
+
 /// Signed distance from a point to the solid [m]: negative inside. Exact.
 double signedDistance(const Obstacle& obstacle, const Eigen::Vector3d& point, double time = 0.0);
 

@@ -167,8 +167,21 @@ void ProximitySimulator::readFromPoses(const kinematics::Data& data, const Scene
         for (int k = 0; k < nr; ++k) dirs[k].noalias() = T.R * ray_dirs_[static_cast<size_t>(r0 + k)];
         have_dirs = true;
       }
+      if (ob.type == ShapeType::Box) {
+        // The origin into the box frame once for all rays.
+        const Eigen::Matrix3d Rt = ob.rotation.transpose();
+        const Vector3d lo = Rt * (origin - time * ob.velocity - ob.position);
+        for (int k = 0; k < nr; ++k) {
+          const double h = rayCastBoxLocal(ob.half_extents, lo, Rt * dirs[k], std::min(best, sensor.range));
+          if (h < best) {
+            best = h;
+            best_o = static_cast<int>(o);
+          }
+        }
+        continue;
+      }
       for (int k = 0; k < nr; ++k) {
-        const double h = rayCast(ob, origin, dirs[k], std::min(best, sensor.range), time);
+        const double h = rayCastFromOutside(ob, origin, dirs[k], std::min(best, sensor.range), time);
         if (h < best) {
           best = h;
           best_o = static_cast<int>(o);

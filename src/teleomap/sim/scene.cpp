@@ -56,7 +56,7 @@ double raySphere(const Vector3d& o, const Vector3d& d, const Vector3d& c, double
   const Vector3d oc = o - c;
   const double b = oc.dot(d);
   const double cc = oc.squaredNorm() - r * r;
-  if (cc <= 0.0) return 0.0;
+  if (cc <= 0.0) return 0.0;  // inside (for a capsule's cap: inside the capsule)
   if (b > 0.0) return kNoHit;
   const double h = b * b - cc;
   if (h < 0.0) return kNoHit;
@@ -64,8 +64,8 @@ double raySphere(const Vector3d& o, const Vector3d& d, const Vector3d& c, double
 }
 
 double rayCapsule(const Vector3d& o, const Vector3d& d, const Vector3d& a, const Vector3d& b,
-                  double r) {
-  if (pointSegmentDistance(o, a, b) <= r) return 0.0;
+                  double r, bool known_outside = false) {
+  if (!known_outside && pointSegmentDistance(o, a, b) <= r) return 0.0;
   double best = std::min(raySphere(o, d, a, r), raySphere(o, d, b, r));
   // The cylinder body between the caps (Quilez's capsule intersection, body part).
   const Vector3d ba = b - a, oa = o - a;
@@ -85,11 +85,7 @@ double rayCapsule(const Vector3d& o, const Vector3d& d, const Vector3d& a, const
   return best;
 }
 
-double rayBox(const Obstacle& box, const Vector3d& o, const Vector3d& d) {
-  const Vector3d lo = box.rotation.transpose() * (o - box.position);
-  const Vector3d ld = box.rotation.transpose() * d;
-  const Vector3d& h = box.half_extents;
-  if ((lo.array().abs() <= h.array()).all()) return 0.0;
+double slab(const Vector3d& h, const Vector3d& lo, const Vector3d& ld) {
   double tmin = 0.0, tmax = kNoHit;
   for (int i = 0; i < 3; ++i) {
     if (std::abs(ld[i]) < 1e-300) {
@@ -104,6 +100,13 @@ double rayBox(const Obstacle& box, const Vector3d& o, const Vector3d& d) {
     if (tmin > tmax) return kNoHit;
   }
   return tmin;
+}
+
+double rayBox(const Obstacle& box, const Vector3d& o, const Vector3d& d) {
+  const Vector3d lo = box.rotation.transpose() * (o - box.position);
+  const Vector3d ld = box.rotation.transpose() * d;
+  if ((lo.array().abs() <= box.half_extents.array()).all()) return 0.0;
+  return slab(box.half_extents, lo, ld);
 }
 
 double boxSignedDistance(const Obstacle& box, const Vector3d& x) {
@@ -184,6 +187,32 @@ double rayCast(const Obstacle& ob, const Vector3d& origin, const Vector3d& direc
     case ShapeType::Capsule: s = rayCapsule(o, direction, ob.position, ob.end, ob.radius); break;
     case ShapeType::Box: s = rayBox(ob, o, direction); break;
   }
+  return s <= max_range ? s : kNoHit;
+}
+
+double rayCastFromOutside(const Obstacle& ob, const Vector3d& origin, const Vector3d& direction,
+                          double max_range, double time) {
+  const Vector3d o = origin - time * ob.velocity;
+  double s = kNoHit;
+  switch (ob.type) {
+    case ShapeType::Plane: {
+      const double dn = ob.normal.dot(direction);
+      if (dn >= 0.0) return kNoHit;
+      s = -ob.normal.dot(o - ob.position) / dn;
+      break;
+    }
+    case ShapeType::Sphere: s = raySphere(o, direction, ob.position, ob.radius); break;
+    case ShapeType::Capsule: s = rayCapsule(o, direction, ob.position, ob.end, ob.radius, true); break;
+    case ShapeType::Box:
+      s = slab(ob.half_extents, ob.rotation.transpose() * (o - ob.position), ob.rotation.transpose() * direction);
+      break;
+  }
+  return s <= max_range ? s : kNoHit;
+}
+
+double rayCastBoxLocal(const Vector3d& half_extents, const Vector3d& origin_local,
+                       const Vector3d& direction_local, double max_range) {
+  const double s = slab(half_extents, origin_local, direction_local);
   return s <= max_range ? s : kNoHit;
 }
 
