@@ -29,10 +29,12 @@ get_filename_component(TELEOMAP_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../share
 
 add_subdirectory(src)
 add_subdirectory(apps)
+add_subdirectory(examples)
 
 if(TELEOMAP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)  # a short libFuzzer run (clang), skipped without clang
 endif()
 if(TELEOMAP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -11,6 +11,8 @@ using Runner = std::function<int()>;
 
 void registerFkCommand(CLI::App& app, Runner& runner);
 void registerDemoCommand(CLI::App& app, Runner& runner);
+void registerSimCommand(CLI::App& app, Runner& runner);
+void registerServeCommand(CLI::App& app, Runner& runner);
 void registerMapCommand(CLI::App& app, Runner& runner);
 void registerCalibrateCommand(CLI::App& app, Runner& runner);
 void registerMotionCommand(CLI::App& app, Runner& runner);

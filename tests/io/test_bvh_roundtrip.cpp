@@ -39,8 +39,10 @@ TEST(BvhRoundTrip, RandomPosesInsideLimitsComeBackWithin1e6Rad) {
   const int n = teleomap::test::testCount(2000);
   while (static_cast<int>(clip.size()) < n) {
     const th::ArmAngles q = teleomap::test::randomConfiguration(model, rng);
-    // At the gimbal (upper arm within 1.5 deg of straight sideways) only q1 - q3 is defined.
-    if (std::abs(q[1] - M_PI / 2) < 1.5 * kDeg) continue;
+    // Within 3 deg of the gimbal (upper arm straight sideways) the importer deliberately trades
+    // exactness for a continuous q1 (DecompositionSettings::gimbal_blend_band): leave those out;
+    // SyntheticMotionsIncludingTheLuckyCatGimbal covers them.
+    if (std::abs(q[1] - M_PI / 2) < 3.5 * kDeg) continue;
     // Near a straight elbow, q3 comes from the bone roll, which is exact too; keep them.
     clip.time.push_back(static_cast<double>(clip.size()) / clip.rate);
     clip.q.push_back(q);
@@ -51,15 +53,35 @@ TEST(BvhRoundTrip, RandomPosesInsideLimitsComeBackWithin1e6Rad) {
   const ti::SkeletonAnimation anim = ti::readBvhFile(path);
   ASSERT_EQ(anim.frames(), n);
   th::MotionLoadOptions o;
-  const th::MotionClip back = ti::extractArmMotion(anim, o);
-  ASSERT_EQ(back.size(), clip.size());
+  // Frame by frame, without continuity (unrelated random poses): the angles come back exactly.
+  const size_t nj = anim.joints.size();
   double worst = 0;
   for (size_t i = 0; i < clip.size(); ++i) {
+    ti::SkeletonAnimation one = anim;
+    one.time = {0.0};
+    one.rotation.assign(anim.rotation.begin() + static_cast<long>(i * nj), anim.rotation.begin() + static_cast<long>((i + 1) * nj));
+    one.translation.assign(anim.translation.begin() + static_cast<long>(i * nj),
+                           anim.translation.begin() + static_cast<long>((i + 1) * nj));
+    const th::MotionClip b1 = ti::extractArmMotion(one, o);
     for (int k = 0; k < 7; ++k) {
-      worst = std::max(worst, std::abs(back.q[i][k] - clip.q[i][k]));
-      EXPECT_NEAR(back.q[i][k], clip.q[i][k], 1e-6) << "frame " << i << " q" << k + 1;
+      worst = std::max(worst, std::abs(b1.q[0][k] - clip.q[i][k]));
+      EXPECT_NEAR(b1.q[0][k], clip.q[i][k], 1e-6) << "frame " << i << " q" << k + 1;
     }
   }
+  // As one clip, continuity keeps the shoulder branch of the previous frame while it is less than
+  // 20 deg outside the limits: only poses with q3 within 20 deg of a limit may come back as the
+  // other branch, and then as the same arm.
+  const th::MotionClip back = ti::extractArmMotion(anim, o);
+  ASSERT_EQ(back.size(), clip.size());
+  int other_branch = 0;
+  for (size_t i = 0; i < clip.size(); ++i) {
+    if ((back.q[i] - clip.q[i]).cwiseAbs().maxCoeff() < 1e-6) continue;
+    ++other_branch;
+    const double q3 = clip.q[i][2];
+    EXPECT_TRUE(q3 < -80 * kDeg + 20 * kDeg || q3 > 95 * kDeg - 20 * kDeg) << "frame " << i;
+    EXPECT_LT((th::handFrame(back.q[i]) - th::handFrame(clip.q[i])).norm(), 1e-6) << "frame " << i;
+  }
+  EXPECT_LT(other_branch, n / 5);
   EXPECT_NEAR(back.rate, 100.0, 1e-6);
   std::cout << "worst round-trip error " << worst << " rad over " << n << " poses\n";
   // Through loadMotion as well.
@@ -115,16 +137,22 @@ TEST(BvhRoundTrip, LeftArmIsMirrored) {
   EXPECT_NEAR(right.q[0][1], M_PI / 2, 1e-6);
 }
 
-TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryRepresentableFrame) {
+TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
   if (!std::filesystem::exists(mocapDir())) GTEST_SKIP() << "no " << mocapDir();
   const tk::Model model = th::loadHumanArm();
   tk::Data data(model);
   const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
   const int il[4] = {0, model.linkIndex("elbow_link"), model.linkIndex("wrist_link"), model.linkIndex("palm")};
   for (const char* file : {"cmu_13_26_direct_traffic_wave.bvh", "cmu_141_16_wave_hello.bvh", "cmu_16_11_walk_veer_left.bvh"}) {
+   for (bool left_arm : {false, true}) {
     const ti::SkeletonAnimation anim = ti::readBvhFile(mocapDir() + "/" + file);
     ti::ExtractionReport rep;
-    const th::MotionClip clip = ti::extractArmMotion(anim, {}, &rep);
+    th::MotionLoadOptions lo_opt;
+    lo_opt.left_arm = left_arm;
+    const th::MotionClip clip = ti::extractArmMotion(anim, lo_opt, &rep);
+    // The left arm is mirrored onto the right-arm model: y -> -y in the torso frame.
+    const Eigen::Matrix3d mirror = left_arm ? Eigen::Vector3d(1, -1, 1).asDiagonal().toDenseMatrix()
+                                            : Eigen::Matrix3d::Identity();
     ASSERT_EQ(static_cast<int>(clip.size()), anim.frames());
     // The clip's directions, in the world frame of the file; the model's, rotated into it by the
     // torso frame computed here independently of the importer.
@@ -132,10 +160,10 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryRepresentableFrame) {
     std::vector<Eigen::Vector3d> rp, gp;
     ti::globalPose(anim, -1, rr, rp);
     const size_t ua = static_cast<size_t>(rep.joints[1]);
-    const size_t other = static_cast<size_t>(anim.jointIndex("LeftArm"));
+    const size_t other = static_cast<size_t>(anim.jointIndex(left_arm ? "RightArm" : "LeftArm"));
     const size_t body = static_cast<size_t>(rep.body);
     const Eigen::Vector3d up(0, 1, 0);
-    Eigen::Vector3d left = rp[other] - rp[ua];
+    Eigen::Vector3d left = left_arm ? Eigen::Vector3d(rp[ua] - rp[other]) : Eigen::Vector3d(rp[other] - rp[ua]);
     left = (left - left.dot(up) * up).normalized();
     Eigen::Matrix3d b_rest;
     b_rest << left.cross(up), left, up;
@@ -148,32 +176,38 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryRepresentableFrame) {
       const th::ArmAngles& q = clip.q[static_cast<size_t>(i)];
       bool inside = true;
       for (int k = 0; k < 7; ++k) inside = inside && q[k] >= lo[k] && q[k] <= hi[k];
+      // Angles are not clamped, so the model (ignoring its limits) must follow every frame; the
+      // frames outside the limits are the ones a real arm of the model could not take.
       if (!inside) {
         ++outside;
-        continue;
+      } else {
+        ++representable;
       }
-      ++representable;
       ti::globalPose(anim, i, gr, gp);
       const Eigen::Matrix3d b = (gr[body] * rr[body].conjugate()).toRotationMatrix() * b_rest;
       tk::forwardKinematics(model, data, q);
       for (int s = 0; s < 3; ++s) {
         const Eigen::Vector3d clip_dir = (gp[pts[s + 1]] - gp[pts[s]]).normalized();
         const Eigen::Vector3d model_dir =
-            b * (data.link_pose[static_cast<size_t>(il[s + 1])].p - data.link_pose[static_cast<size_t>(il[s])].p).normalized();
+            b * mirror * (data.link_pose[static_cast<size_t>(il[s + 1])].p - data.link_pose[static_cast<size_t>(il[s])].p).normalized();
         const double err = std::acos(std::clamp(clip_dir.dot(model_dir), -1.0, 1.0));
         if (err > worst[s]) {
           worst[s] = err;
           worst_frame[s] = i;
         }
-        EXPECT_LT(err, 3.0 * kDeg) << file << " frame " << i << " segment " << s;
+        EXPECT_LT(err, 3.0 * kDeg) << file << (left_arm ? " left" : "") << " frame " << i << " segment " << s;
       }
     }
-    std::cout << file << ": " << anim.frames() << " frames, " << representable << " inside the limits, " << outside
+    std::cout << file << (left_arm ? " (left arm)" : "") << ": " << anim.frames() << " frames, " << representable << " inside the limits, " << outside
               << " outside; gimbal frames " << rep.gimbal_frames << ", straight-elbow frames " << rep.straight_elbow_frames
               << "; worst upper-arm " << worst[0] / kDeg << " deg (frame " << worst_frame[0] << "), forearm "
               << worst[1] / kDeg << " deg (frame " << worst_frame[1] << "), hand " << worst[2] / kDeg << " deg (frame "
               << worst_frame[2] << ")\n";
-    EXPECT_GT(representable, 0);
+    // (The left arm of 141_16 hangs with the wrist turned 38-46 deg, past q7's 30 deg, all along.)
+    if (!left_arm) {
+      EXPECT_GT(representable, 0);
+    }
+   }
   }
 }
 

@@ -11,7 +11,9 @@
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/human/synthetic_motion.hpp"
 #include "teleomap/mapping/cartesian_baseline.hpp"
+#include "teleomap/mapping/clip_runner.hpp"
 #include "teleomap/sim/metrics.hpp"
 
 namespace tmap = teleomap::mapping;
@@ -165,4 +167,53 @@ TEST(Metrics, JointSmoothnessOfAKnownPolynomial) {
   const ts::TimingStats ts1 = ts::timingStats({3, 1, 2});
   EXPECT_DOUBLE_EQ(ts1.mean, 2);
   EXPECT_DOUBLE_EQ(ts1.max, 3);
+}
+
+// The baseline passes the same limits: random frames (jumps, NaN, out of reach) never give a
+// target outside the position limits or a step beyond the velocity limits.
+TEST(BaselineProperty, NoLimitViolationsOnRandomFrames) {
+  const int n = teleomap::test::testCount(1000000) / 500;  // IK is ~1000x slower than the mapper
+  std::mt19937_64 rng(teleomap::test::testSeed(5));
+  tmap::CartesianBaseline b(human(), slave());
+  const Eigen::VectorXd lo = slave().lowerLimits(), hi = slave().upperLimits(), v = slave().velocityLimits();
+  Eigen::VectorXd prev = slave().neutralConfiguration();
+  b.reset(prev);
+  std::uniform_real_distribution<double> u(0, 1);
+  Eigen::VectorXd q = teleomap::test::randomConfiguration(human(), rng);
+  long violations = 0;
+  for (int i = 0; i < n; ++i) {
+    if (u(rng) < 0.05) q = teleomap::test::randomConfiguration(human(), rng);
+    else q += 0.02 * Eigen::VectorXd::Random(7);
+    if (u(rng) < 0.01) q[0] = std::numeric_limits<double>::quiet_NaN();
+    const double dt = 0.001 + 0.02 * u(rng);
+    const tmap::BaselineResult r = b.update(q, dt);
+    for (int k = 0; k < 5; ++k) {
+      if (!(r.target[k] >= lo[k] && r.target[k] <= hi[k])) ++violations;
+      if (std::abs(r.target[k] - prev[k]) > v[k] * std::min(dt, 0.05) + 1e-12) ++violations;
+    }
+    prev = r.target;
+    if (!std::isfinite(q[0])) q[0] = 0;
+  }
+  EXPECT_EQ(violations, 0);
+}
+
+// The finding of docs/mapping.md, pinned: Table 1 with the Lingxi elbow zero reproduces the
+// paper's roll demonstrations; applied literally to lingxi5.urdf it folds the forearm back.
+TEST(ClipRunner, ElbowZeroFixesThePapersRollDemonstrations) {
+  const auto clip = teleomap::human::makeSyntheticMotion("wrist_wrestling");
+  tmap::ClipRunOptions o;
+  o.timing_repeat = 1;
+  const tmap::ClipRun fixed = tmap::runClip(clip, human(), slave(), o);
+  EXPECT_LT(fixed.similarity.intuitive_distance, 0.12);
+  EXPECT_LT(fixed.similarity.shape_distance, 0.09);
+  EXPECT_EQ(fixed.counts.at_position_limit, 0);
+  o.table = "lingxi5_table1_no_offset";
+  const tmap::ClipRun literal = tmap::runClip(clip, human(), slave(), o);
+  EXPECT_GT(literal.similarity.intuitive_distance, 0.8);
+  EXPECT_LT(literal.ee.front().x(), 0.0);  // the tool starts behind the shoulder
+  o.baseline = true;
+  const tmap::ClipRun base = tmap::runClip(clip, human(), slave(), o);
+  EXPECT_EQ(base.counts.ik_failures, 0);
+  EXPECT_LT(base.similarity.shape_distance, 1e-3);
+  EXPECT_EQ(base.target.size(), clip.size());
 }

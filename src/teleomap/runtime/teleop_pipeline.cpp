@@ -1,0 +1,196 @@
+#include "teleomap/runtime/teleop_pipeline.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "teleomap/core/data_paths.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/human_arm.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/mapping/habitual_workspace.hpp"
+#include "teleomap/mapping/mapping_table.hpp"
+
+namespace teleomap::runtime {
+
+namespace {
+
+kinematics::Model loadSlave(const std::string& robot) {
+  return kinematics::loadUrdfModel(kinematics::resolveRobot(robot));
+}
+
+std::string robotStem(const std::string& robot) {
+  return std::filesystem::path(robot).stem().string();
+}
+
+bool builtinExists(const std::string& name, const char* category) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(dataDir() / category / (name + ".yaml"), ec);
+}
+
+}  // namespace
+
+TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
+    : kind_(config.mapping),
+      master_(human::loadHumanArm(config.stature)),
+      slave_(loadSlave(config.robot)),
+      master_data_(master_),
+      slave_data_(slave_) {
+  lower_ = slave_.lowerLimits();
+  upper_ = slave_.upperLimits();
+  target_ = Eigen::VectorXd::Zero(slave_.nq()).cwiseMax(lower_).cwiseMin(upper_);
+  human_vec_ = Eigen::VectorXd::Zero(master_.nq());
+  for (const char* name : {"shoulder", "elbow_link", "wrist_link", "palm"}) {
+    const int i = master_.linkIndex(name);
+    if (i < 0) throw InputError(std::string("the human arm model has no link '") + name + "'");
+    master_draw_.push_back(i);
+  }
+  palm_link_ = master_.linkIndex("palm");
+  tool_link_ = slave_.numLinks() - 1;
+  if (kind_ == MappingKind::Table) {
+    std::string table = config.table;
+    if (table.empty()) {
+      table = robotStem(config.robot) + "_table1";
+      if (!builtinExists(table, "tables")) {
+        throw InputError("no default mapping table for robot '" + config.robot +
+                         "': give one (data/tables/<robot>_table1.yaml is looked for)");
+      }
+    }
+    mapping::MappingTable t = mapping::loadMappingTable(table, slave_);
+    table_source_ = t.source;
+    std::optional<mapping::HabitualWorkspace> habitual;
+    std::string hab = config.habitual;
+    if (hab.empty() && builtinExists(robotStem(config.robot) + "_habitual", "tables")) {
+      hab = robotStem(config.robot) + "_habitual";
+    }
+    if (!hab.empty()) habitual = mapping::loadHabitualWorkspace(hab, &master_, &slave_);
+    mapper_.emplace(std::move(t), master_, slave_, habitual ? &*habitual : nullptr, config.mapper);
+  } else {
+    baseline_.emplace(master_, slave_, config.baseline);
+  }
+  if (!config.scene.empty()) scene_ = sim::loadScene(config.scene);
+  if (config.safety.enabled) {
+    filter_.emplace(slave_, safety::makeSensorRig(slave_, config.safety.rig), config.safety.filter);
+    const safety::SensorRig& rig = filter_->rig();
+    readings_.assign(static_cast<size_t>(rig.numSensors()), safety::Reading{});
+    for (const auto& sensor : rig.sensors) {
+      sensor_places_.push_back(std::string(safety::toString(sensor.place.segment)) + ", " +
+                               safety::toString(sensor.place.position) + ", " + safety::toString(sensor.place.side));
+    }
+    notices_.resize(static_cast<size_t>(2 * rig.numSensors() + 8));
+    if (scene_) proximity_.emplace(slave_, rig, config.safety.proximity);
+  }
+}
+
+TeleopPipeline::~TeleopPipeline() = default;
+
+void TeleopPipeline::engage(const Eigen::VectorXd& q_slave) {
+  target_ = q_slave;
+  if (filter_) filter_->reset(q_slave);
+  if (mapper_) mapper_->engage(q_slave);
+  if (baseline_) baseline_->reset(q_slave);
+  kinematics::forwardKinematics(slave_, slave_data_, q_slave);
+}
+
+void TeleopPipeline::setClutch(bool on) {
+  if (on == clutched_) return;
+  clutched_ = on;
+  if (mapper_) {
+    if (on) {
+      mapper_->clutch();
+    } else {
+      mapper_->release();
+    }
+  }
+}
+
+PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, double dt,
+                                    Eigen::Ref<Eigen::VectorXd> q_command) noexcept {
+  PipelineStatus status;
+  for (int k = 0; k < master_.nq() && k < 7; ++k) human_vec_[k] = q_human[k];
+  kinematics::forwardKinematics(master_, master_data_, human_vec_);
+  if (mapper_) {
+    const mapping::MapResult r = mapper_->update(human_vec_, dt);
+    target_ = r.target;
+    status.engaging = r.status.has(mapping::kEngaging);
+    status.clamped = r.status.has(mapping::kOutsideHabitual);
+    status.limited = r.status.has(mapping::kAtPositionLimit) || r.status.has(mapping::kVelocityLimited);
+  } else if (baseline_ && !clutched_) {
+    try {
+      const mapping::BaselineResult r = baseline_->update(human_vec_, dt);
+      target_ = r.target;
+      status.limited = (r.flags & mapping::kBaselineVelocityLimited) != 0;
+      status.clamped = (r.flags & mapping::kIkFailed) != 0;
+    } catch (...) {
+      // The baseline is a comparison path built on KDL; a failure holds the last target.
+      status.clamped = true;
+    }
+  }
+  if (filter_) {
+    // The sensors read at the pose the slave is in: the previous command (slave_data_ holds it).
+    if (proximity_) {
+      proximity_->readFromPoses(slave_data_, *scene_, t, readings_);
+    }
+    const safety::SafetyResult& sr = filter_->update(q_command, target_, readings_, dt);
+    safety_result_ = &sr;
+    q_command = sr.command;
+    switch (sr.status) {
+      case safety::SafetyStatus::Free: status.safety = SafetyLevel::Free; break;
+      case safety::SafetyStatus::Caution: status.safety = SafetyLevel::Caution; break;
+      default: status.safety = SafetyLevel::Stop; break;  // Stop, or Fault (command held)
+    }
+    status.min_distance = std::isfinite(sr.min_distance) ? sr.min_distance : -1.0;
+    status.limited = status.limited || sr.velocity_limited || sr.position_limited;
+    std::size_t n = 0;
+    for (const safety::AlarmEvent& e : sr.events) {
+      if (n >= notices_.size()) break;
+      AlarmNotice& a = notices_[n++];
+      a.t = t;
+      a.raised = e.level != safety::Zone::Free;
+      a.level = e.level == safety::Zone::Stop ? SafetyLevel::Stop
+                : e.level == safety::Zone::Caution ? SafetyLevel::Caution
+                : (e.previous == safety::Zone::Stop ? SafetyLevel::Stop : SafetyLevel::Caution);
+      a.sensor = e.sensor;
+      a.distance = std::isfinite(e.distance) ? e.distance : -1.0;
+      a.link = slave_.link(e.link).name.c_str();
+      a.human_place = sensor_places_[static_cast<size_t>(e.sensor)].c_str();
+    }
+    status.alarms = std::span<const AlarmNotice>(notices_.data(), n);
+  } else {
+    q_command = target_;
+  }
+  kinematics::forwardKinematics(slave_, slave_data_, q_command);
+  return status;
+}
+
+void TeleopPipeline::startEngagedAt(const human::ArmAngles& q_human, double dt, Eigen::VectorXd& q_command) {
+  if (baseline_) {
+    for (int k = 0; k < master_.nq() && k < 7; ++k) human_vec_[k] = q_human[k];
+    if (baseline_->initialize(human_vec_)) {
+      // initialize() starts the baseline at its solution: one update reads it out.
+      q_command = baseline_->update(human_vec_, dt).target;
+    }
+    engage(q_command);
+    baseline_->reset(q_command);
+    return;
+  }
+  engage(q_command);
+  for (int i = 0; i < static_cast<int>(120.0 / dt); ++i) {
+    const PipelineStatus st = step(q_human, 0.0, dt, q_command);
+    if (!st.engaging && i > 0) break;
+  }
+  engage(q_command);  // from rest at the mapped pose: the filter's history starts here
+  step(q_human, 0.0, dt, q_command);
+}
+
+const Eigen::Vector3d& TeleopPipeline::handPoint() const {
+  return master_data_.link_pose[static_cast<size_t>(palm_link_)].p;
+}
+
+const Eigen::Vector3d& TeleopPipeline::endEffector() const {
+  return slave_data_.link_pose[static_cast<size_t>(tool_link_)].p;
+}
+
+long TeleopPipeline::ikFailures() const { return baseline_ ? baseline_->failures() : 0; }
+
+}  // namespace teleomap::runtime
