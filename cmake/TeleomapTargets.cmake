@@ -8,12 +8,18 @@ function(teleomap_target_defaults target)
 endfunction()
 
 # A GoogleTest executable registered with CTest: teleomap_add_test(NAME SOURCES... [LIBS ...])
+# SERIAL: its tests run alone (timing-sensitive end-to-end tests on a 2-core machine).
 function(teleomap_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   teleomap_target_defaults(${name})
   target_link_libraries(${name} PRIVATE teleomap::teleomap GTest::gtest ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     TELEOMAP_TEST_DATA_DIR="${TELEOMAP_DATA_DIR}" TELEOMAP_SHARED_DIR="${TELEOMAP_SHARED_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "TELEOMAP_DATA_DIR=${TELEOMAP_DATA_DIR}")
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "TELEOMAP_DATA_DIR=${TELEOMAP_DATA_DIR}" RUN_SERIAL ${serial})
 endfunction()

@@ -9,12 +9,17 @@ target_link_libraries(teleomap_test_support PUBLIC teleomap::teleomap teleomap_d
 target_compile_definitions(teleomap_test_support PRIVATE TELEOMAP_TEST_DATA_DIR="${TELEOMAP_DATA_DIR}")
 
 # One test program per pipeline stage folder: tests/<stage>/*.cpp.
-foreach(stage core kinematics human mapping safety sim io runtime cli)
+# e2e: processes talking over loopback at real time; its tests run alone.
+foreach(stage core kinematics human mapping safety sim io runtime cli e2e)
   file(GLOB stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp")
   if(stage_sources)
-    teleomap_add_test(test_${stage} SOURCES ${stage_sources} LIBS teleomap_test_support)
+    set(serial "")
+    if(stage STREQUAL "e2e")
+      set(serial SERIAL)
+    endif()
+    teleomap_add_test(test_${stage} SOURCES ${stage_sources} LIBS teleomap_test_support ${serial})
     target_compile_definitions(test_${stage} PRIVATE TELEOMAP_CLI_PATH="$<TARGET_FILE:teleomap_cli>")
-    add_dependencies(test_${stage} teleomap_cli)
+    add_dependencies(test_${stage} teleomap_cli 01_stream_recording)
   endif()
 endforeach()
 add_subdirectory(browser)

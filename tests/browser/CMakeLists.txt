@@ -10,7 +10,7 @@ if(TELEOMAP_NODE)
   add_test(NAME live_viewer_browser
     COMMAND ${TELEOMAP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/live_viewer_test.mjs --cli $<TARGET_FILE:teleomap_cli>
             --out ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(live_viewer_browser PROPERTIES TIMEOUT 120 LABELS browser
+  set_tests_properties(live_viewer_browser PROPERTIES TIMEOUT 120 LABELS browser RUN_SERIAL TRUE
     ENVIRONMENT "TELEOMAP_DATA_DIR=${TELEOMAP_DATA_DIR}")
 else()
   message(STATUS "node not found: test report_browser will be skipped (scripts/install-deps.sh installs nodejs)")

@@ -25,7 +25,7 @@ let passed = 0, failed = 0;
 const check = (ok, what) => { if (ok) { passed++; } else { failed++; console.log(`FAIL ${what}`); } };
 
 const port = await new Promise((res) => { const s = createServer().listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => res(p)); }); });
-const server = spawn(cli, ['serve', 'kite', '--no-send', '--rate', '200', '--scene', 'kitchen', '--viewer', String(port), '--duration', '40'],
+const server = spawn(cli, ['serve', 'kite', '--speed', '0.25', '--no-send', '--rate', '200', '--scene', 'kitchen', '--viewer', String(port), '--duration', '60'],
   { stdio: ['ignore', 'pipe', 'pipe'] });
 let serverOut = '';
 server.stdout.on('data', (d) => { serverOut += d; });
