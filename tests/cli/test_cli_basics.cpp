@@ -1,6 +1,8 @@
 // The command line as a user meets it: exit codes, help, errors naming the file.
 #include <gtest/gtest.h>
 
+#include "support/cli_runner.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -9,23 +11,8 @@
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(TELEOMAP_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  Result r{-1, ""};
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = teleomap::test::CliResult;
+Result run(const std::string& args) { return teleomap::test::runCli(args); }
 
 TEST(Cli, HelpExitsZeroAndListsVerbs) {
   const Result r = run("--help");

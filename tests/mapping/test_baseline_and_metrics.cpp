@@ -2,6 +2,8 @@
 // similarity metrics (against brute force over rotations).
 #include <gtest/gtest.h>
 
+#include "support/models.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
@@ -21,14 +23,8 @@ namespace tk = teleomap::kinematics;
 namespace ts = teleomap::sim;
 
 namespace {
-const tk::Model& slave() {
-  static const tk::Model m = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
-  return m;
-}
-const tk::Model& human() {
-  static const tk::Model m = teleomap::human::loadHumanArm();
-  return m;
-}
+const tk::Model& slave() { return teleomap::test::builtinSlave(); }
+const tk::Model& human() { return teleomap::test::builtinHuman(); }
 Eigen::Vector3d tool(const Eigen::VectorXd& q) {
   tk::Data d(slave());
   tk::forwardKinematics(slave(), d, q);

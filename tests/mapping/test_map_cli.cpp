@@ -1,6 +1,8 @@
 // `teleomap map` and `teleomap calibrate` as a user meets them.
 #include <gtest/gtest.h>
 
+#include "support/cli_runner.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -10,23 +12,8 @@
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(TELEOMAP_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  Result r{-1, ""};
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = teleomap::test::CliResult;
+Result run(const std::string& args) { return teleomap::test::runCli(args); }
 
 std::filesystem::path tempDir(const std::string& name) {
   auto p = std::filesystem::temp_directory_path() / ("teleomap_test_map_" + name);

@@ -2,6 +2,8 @@
 // rejection of bad frames, no allocation.
 #include <gtest/gtest.h>
 
+#include "support/models.hpp"
+
 #include <cmath>
 #include <random>
 
@@ -18,14 +20,8 @@ namespace tk = teleomap::kinematics;
 
 namespace {
 
-const tk::Model& slave() {
-  static const tk::Model m = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
-  return m;
-}
-const tk::Model& human() {
-  static const tk::Model m = teleomap::human::loadHumanArm();
-  return m;
-}
+const tk::Model& slave() { return teleomap::test::builtinSlave(); }
+const tk::Model& human() { return teleomap::test::builtinHuman(); }
 
 tmap::JointGroupMapper makeMapper(tmap::MapperOptions opt = {}) {
   static const tmap::HabitualWorkspace h = tmap::loadHabitualWorkspace("lingxi5_habitual");

@@ -1,6 +1,8 @@
 // The table loader and Eq. 1 against the paper's Table 1 values, exactly.
 #include <gtest/gtest.h>
 
+#include "support/models.hpp"
+
 #include <cmath>
 
 #include "support/kdl_oracle.hpp"
@@ -16,14 +18,8 @@ namespace tk = teleomap::kinematics;
 
 namespace {
 
-const tk::Model& slave() {
-  static const tk::Model m = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
-  return m;
-}
-const tk::Model& human() {
-  static const tk::Model m = teleomap::human::loadHumanArm();
-  return m;
-}
+const tk::Model& slave() { return teleomap::test::builtinSlave(); }
+const tk::Model& human() { return teleomap::test::builtinHuman(); }
 
 tmap::MappingTable fromText(const std::string& rows, const std::string& extra = "") {
   return tmap::loadMappingTableFromString("name: t\n" + extra + "rows:\n" + rows, "test.yaml", slave(), &human());

@@ -100,39 +100,44 @@ void forwardKinematicsAndJacobians(const Model& model, Data& data,
   computeLinkJacobians(model, data);
 }
 
-void pointLinearJacobian(const Model& model, const Data& data, int link,
-                         const Eigen::Vector3d& point,
-                         Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> jacobian) {
+namespace {
+
+// Columns of the Jacobian of a point fixed on `link`: linear rows always, angular rows when the
+// matrix has six (one loop for both public functions).
+template <typename Matrix>
+void fillPointJacobian(const Model& model, const Data& data, int link, const Eigen::Vector3d& point,
+                       Matrix& jacobian) {
+  constexpr bool kAngular = Matrix::RowsAtCompileTime == 6;
   const auto& steps = model.steps();
   for (int i = 0; i < link; ++i) {
     const Model::Step& st = steps[static_cast<size_t>(i)];
     if (st.q_index < 0) continue;
     const Eigen::Vector3d& z = data.joint_axis[static_cast<size_t>(i)];
-    if (st.type == JointType::Revolute) {
-      jacobian.col(st.q_index) = z.cross(point - data.joint_position[static_cast<size_t>(i)]);
-    } else {
-      jacobian.col(st.q_index) = z;
+    const bool revolute = st.type == JointType::Revolute;
+    jacobian.col(st.q_index).template head<3>() =
+        revolute ? Eigen::Vector3d(z.cross(point - data.joint_position[static_cast<size_t>(i)])) : z;
+    if constexpr (kAngular) {
+      if (revolute) {
+        jacobian.col(st.q_index).template tail<3>() = z;
+      } else {
+        jacobian.col(st.q_index).template tail<3>().setZero();
+      }
     }
   }
   for (int k = model.coordinatesMovingLink(link); k < model.nq(); ++k) jacobian.col(k).setZero();
 }
 
+}  // namespace
+
+void pointLinearJacobian(const Model& model, const Data& data, int link,
+                         const Eigen::Vector3d& point,
+                         Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> jacobian) {
+  fillPointJacobian(model, data, link, point, jacobian);
+}
+
 void pointJacobian(const Model& model, const Data& data, int link, const Eigen::Vector3d& point,
                    Eigen::Ref<Matrix6Xd> jacobian) {
-  const auto& steps = model.steps();
-  for (int i = 0; i < link; ++i) {
-    const Model::Step& st = steps[static_cast<size_t>(i)];
-    if (st.q_index < 0) continue;
-    const Eigen::Vector3d& z = data.joint_axis[static_cast<size_t>(i)];
-    if (st.type == JointType::Revolute) {
-      jacobian.col(st.q_index).head<3>() = z.cross(point - data.joint_position[static_cast<size_t>(i)]);
-      jacobian.col(st.q_index).tail<3>() = z;
-    } else {
-      jacobian.col(st.q_index).head<3>() = z;
-      jacobian.col(st.q_index).tail<3>().setZero();
-    }
-  }
-  for (int k = model.coordinatesMovingLink(link); k < model.nq(); ++k) jacobian.col(k).setZero();
+  fillPointJacobian(model, data, link, point, jacobian);
 }
 
 }  // namespace teleomap::kinematics

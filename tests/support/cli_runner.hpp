@@ -1,0 +1,30 @@
+#pragma once
+// Run the teleomap command line as a user does and capture its exit code and output (stdout and
+// stderr together). TELEOMAP_CLI_PATH is defined for every test program.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace teleomap::test {
+
+struct CliResult {
+  int code = -1;
+  std::string output;
+};
+
+inline CliResult runCli(const std::string& args) {
+  const std::string cmd = std::string(TELEOMAP_CLI_PATH) + " " + args + " 2>&1";
+  CliResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace teleomap::test
