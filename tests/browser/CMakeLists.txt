@@ -6,6 +6,12 @@ if(TELEOMAP_NODE)
   add_test(NAME report_browser
     COMMAND ${TELEOMAP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.mjs --out ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(report_browser PROPERTIES TIMEOUT 150 LABELS browser)
+  # The report `teleomap demo` writes, every scenario.
+  add_test(NAME demo_report_browser
+    COMMAND ${TELEOMAP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/demo_report_test.mjs --cli $<TARGET_FILE:teleomap_cli>
+            --out ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(demo_report_browser PROPERTIES TIMEOUT 240 LABELS browser
+    ENVIRONMENT "TELEOMAP_DATA_DIR=${TELEOMAP_DATA_DIR}")
   # The live viewer of the real `teleomap serve --viewer`.
   add_test(NAME live_viewer_browser
     COMMAND ${TELEOMAP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/live_viewer_test.mjs --cli $<TARGET_FILE:teleomap_cli>

@@ -11,6 +11,7 @@
 //
 // usage: node report_test.mjs --out DIR [--chromium /usr/bin/chromium]
 import { spawnSync } from 'node:child_process';
+import { PIXELS, nextFrames, viewPixels } from './page_checks.mjs';
 import { createServer } from 'node:http';
 import { copyFileSync, existsSync, mkdirSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -101,37 +102,6 @@ async function openPage(url, allowed = []) {
   await page.goto(url);
   await page.waitForFunction(() => window.TELEOMAP_READY === true, null, { timeout: 20000 });
   return { page, errors };
-}
-
-// Pixel counting in the page: copy a canvas (the WebGL one keeps its buffer) into a 2D canvas.
-const PIXELS = `(() => {
-  window.__px = (canvas, x0, x1, pred) => {
-    const c = document.createElement('canvas');
-    c.width = canvas.width; c.height = canvas.height;
-    const g = c.getContext('2d');
-    g.drawImage(canvas, 0, 0);
-    const w = Math.max(1, Math.floor((x1 - x0) * canvas.width));
-    const d = g.getImageData(Math.floor(x0 * canvas.width), 0, w, canvas.height).data;
-    let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (pred(d[i], d[i + 1], d[i + 2])) n++;
-    return n;
-  };
-  window.__human = (r, g, b) => r > g && g > b && r - b > 60;          // orange arm / hand path
-  window.__slave = (r, g, b) => b > r + 40 && b > g;                      // blue arm / ee path
-  window.__red = (r, g, b) => r > 170 && g < 90 && b < 90;                // fired sensors
-  window.__ink = (r, g, b) => Math.max(r, g, b) - Math.min(r, g, b) > 80; // coloured data series
-})()`;
-
-async function nextFrames(page) {
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-}
-
-async function viewPixels(page) {
-  await nextFrames(page);
-  return page.evaluate(() => {
-    const c = document.querySelector('.arm-canvas');
-    return { human: window.__px(c, 0, 0.5, window.__human), slave: window.__px(c, 0.5, 1, window.__slave), red: window.__px(c, 0.5, 1, window.__red) };
-  });
 }
 
 // ---- 2. the full fixture

@@ -1,0 +1,84 @@
+// The report that `teleomap demo` writes, in a real browser: run the demo, open its index.html
+// from file://, and for every scenario check that the 3D view drew both arms, that every plot drew
+// its data and, where sensors fired, that they are drawn; no console or page error anywhere.
+// Screenshots go to --out DIR/screenshots.
+//
+// usage: node demo_report_test.mjs --cli PATH/teleomap --out DIR [--chromium /usr/bin/chromium]
+import { spawnSync } from 'node:child_process';
+import { mkdirSync, rmSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { PIXELS, viewPixels } from './page_checks.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = resolve(here, '..', '..');
+const require = createRequire(join(root, 'report', 'package.json'));
+const { chromium } = require('playwright-core');
+const args = process.argv.slice(2);
+const opt = (name, dflt) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : dflt; };
+const cli = opt('--cli');
+const out = resolve(opt('--out', '.'));
+const shots = join(out, 'screenshots');
+mkdirSync(shots, { recursive: true });
+let passed = 0, failed = 0;
+const check = (ok, what) => { if (ok) { passed++; } else { failed++; console.log(`FAIL ${what}`); } };
+
+const reportDir = join(out, 'demo-report');
+rmSync(reportDir, { recursive: true, force: true });
+const demo = spawnSync(cli, ['demo', '--out', reportDir], { encoding: 'utf8', timeout: 120000 });
+check(demo.status === 0, `teleomap demo exits 0 (${demo.status}; ${demo.stderr})`);
+
+const userData = join(out, 'chromium-profile-demo');
+rmSync(userData, { recursive: true, force: true });
+const browser = await chromium.launchPersistentContext(userData, {
+  executablePath: opt('--chromium', '/usr/bin/chromium'), headless: true, viewport: { width: 1400, height: 900 },
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
+    '--disable-default-apps', '--disable-extensions'],
+});
+try {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
+  await page.goto(pathToFileURL(join(reportDir, 'index.html')).href);
+  await page.waitForFunction(() => window.TELEOMAP_READY === true, null, { timeout: 30000 });
+  await page.evaluate(PIXELS);
+  const scenarios = await page.evaluate(() => window.TELEOMAP_REPORT.scenarios.map((s) => ({
+    name: s.name, n: s.time.length, safety: !!s.safety,
+    firedFrame: s.safety?.fired ? s.safety.fired.reduce((best, f, k, all) => (f.length > (all[best]?.length || 0) ? k : best), -1) : -1,
+  })));
+  check(scenarios.length >= 14, `the demo report has every shipped scenario (${scenarios.length})`);
+  const rows = await page.locator('#summary tbody tr').count();
+  check(rows === scenarios.length, `summary table has one row per scenario (${rows})`);
+  for (let i = 0; i < scenarios.length; i++) {
+    const s = scenarios[i];
+    await page.evaluate((k) => window.TELEOMAP_PICK(k), i);
+    await page.evaluate((k) => window.TELEOMAP_VIEW.show(k), Math.floor(s.n / 2));
+    const px = await viewPixels(page);
+    check(px.human > 200 && px.slave > 200, `${s.name}: 3D view drew the operator's arm (${px.human} px) and the slave (${px.slave} px)`);
+    const plots = await page.evaluate(() => [...document.querySelectorAll('canvas.plot-canvas')].map((c) => ({ name: c.dataset.plot, ink: window.__px(c, 0, 1, window.__ink) })));
+    const expected = 3 + 2 + (s.safety ? 3 : 0);
+    check(plots.length >= expected, `${s.name}: ${plots.length} plots (expected at least ${expected})`);
+    const blank = plots.filter((p) => p.ink < 40);
+    check(blank.length === 0, `${s.name}: every plot drew its data${blank.length ? `; blank: ${blank.map((p) => p.name).join(', ')}` : ''}`);
+    if (s.name === 'kite_wall_table') {
+      check(s.firedFrame >= 0, `${s.name}: sensors fired near the wall`);
+      if (s.firedFrame >= 0) {
+        await page.evaluate((k) => window.TELEOMAP_VIEW.show(k), s.firedFrame);
+        const f = await viewPixels(page);
+        check(f.red > 50, `${s.name}: fired sensors drawn (${f.red} red px at frame ${s.firedFrame})`);
+      }
+    }
+    if (['wrist_wrestling_table', 'lucky_cat_table', 'kite_table', 'kite_wall_table', 'cmu_13_26_table'].includes(s.name)) {
+      await page.screenshot({ path: join(shots, `demo_${s.name}.png`), fullPage: true });
+    }
+  }
+  check(errors.length === 0, `no console, page or request errors (${errors.slice(0, 5).join(' | ')})`);
+} finally {
+  await browser.close();
+}
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed === 0 ? 0 : 1);
