@@ -18,7 +18,10 @@ inline void sincos(double x, double& s, double& c) {
   constexpr double kPio2Hi = 1.57079632673412561417e+00;   // first 33 bits of pi/2
   constexpr double kPio2Mid = 6.07710050630396597660e-11;  // next 33 bits
   constexpr double kPio2Lo = 2.02226624879595063154e-21;   // pi/2 - kPio2Hi - kPio2Mid
-  const double n = std::nearbyint(x * kTwoOverPi);
+  // Round to the nearest integer by adding and removing 1.5 * 2^52 (exact for |x| < 2^51; the
+  // default rounding mode rounds to nearest): std::nearbyint is a library call on baseline x86-64.
+  constexpr double kRoundShift = 6755399441055744.0;
+  const double n = (x * kTwoOverPi + kRoundShift) - kRoundShift;
   const double r = ((x - n * kPio2Hi) - n * kPio2Mid) - n * kPio2Lo;
   const double z = r * r;
   constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,

@@ -126,11 +126,15 @@ double linkOriginHeight(const kinematics::Model& model, int link,
   for (int i = link - 2; i >= 0; --i) {
     const kinematics::Model::Step& st = steps[static_cast<size_t>(i)];
     if (st.type == kinematics::JointType::Revolute) {
+      const int k = static_cast<int>(st.axis_kind) - 1;
+      const int a = (k + 1) % 3, b = (k + 2) % 3;
+      // A point on a coordinate rotation axis does not move (the upper-arm roll and the elbow
+      // point): skip the sincos.
+      const bool on_axis = st.axis_kind != kinematics::Model::AxisKind::General && p[a] == 0.0 && p[b] == 0.0;
       double sn = 0.0, cs = 1.0;
-      math::sincos(q[st.q_index], sn, cs);
-      if (st.axis_kind != kinematics::Model::AxisKind::General) {
-        const int k = static_cast<int>(st.axis_kind) - 1;
-        const int a = (k + 1) % 3, b = (k + 2) % 3;
+      if (!on_axis) math::sincos(q[st.q_index], sn, cs);
+      if (on_axis) {
+      } else if (st.axis_kind != kinematics::Model::AxisKind::General) {
         sn *= st.axis_sign;
         const double pa = p[a], pb = p[b];
         p[a] = cs * pa - sn * pb;
