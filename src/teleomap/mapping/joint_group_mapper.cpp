@@ -160,13 +160,15 @@ double JointGroupMapper::elbowHeight(const Eigen::Ref<const Eigen::VectorXd>& q)
 
 void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool elbow_above,
                                 Eigen::Ref<Eigen::VectorXd> out) const noexcept {
-  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = slave_offset_[i];
+  double* o = out.data();
+  const double* x_of = q.data();
+  for (Eigen::Index i = 0; i < out.size(); ++i) o[i] = slave_offset_[i];
   const Condition state = elbow_above ? Condition::ElbowAboveShoulder : Condition::ElbowBelowShoulder;
   for (const Row& r : rows_) {
     if (r.condition != Condition::None && r.condition != state) continue;
-    const double x = q[r.master];
+    const double x = x_of[r.master];
     if (r.has_range && !(x >= r.lo && (x < r.hi || (r.top_inclusive && x <= r.hi)))) continue;
-    out[r.slave] += r.k * (x - r.q0) + r.d;
+    o[r.slave] += r.k * (x - r.q0) + r.d;
   }
 }
 
@@ -186,11 +188,17 @@ MapResult JointGroupMapper::update(const Eigen::Ref<const Eigen::VectorXd>& q_hu
     have_input_ = true;
   }
   if (valid && state_ != State::Clutched) {
-    q_eff_ = q_human - offset_;
+    // One pass: remove the clutch offset and clamp into the habitual / table ranges.
+    const double* qh = q_human.data();
+    const double* off = offset_.data();
+    const double* lo = master_lower_.data();
+    const double* hi = master_upper_.data();
+    double* qe = q_eff_.data();
     for (Eigen::Index j = 0; j < q_eff_.size(); ++j) {
-      const double v = std::clamp(q_eff_[j], master_lower_[j], master_upper_[j]);
-      if (v != q_eff_[j]) st.master_clamped |= jointBit(static_cast<int>(j));
-      q_eff_[j] = v;
+      const double raw = qh[j] - off[j];
+      const double v = std::clamp(raw, lo[j], hi[j]);
+      if (v != raw) st.master_clamped |= jointBit(static_cast<int>(j));
+      qe[j] = v;
     }
     if (st.master_clamped != 0) st.flags |= kOutsideHabitual;
     if (uses_condition_) {
