@@ -60,7 +60,11 @@ TEST(Cli, FkBadInputExitsTwoAndNamesTheProblem) {
 }
 
 TEST(Cli, DemoRunsOnBuiltinDefaults) {
-  const Result r = run("demo");
+  // Into a temporary folder: the test must not leave a report wherever it is run from.
+  const auto out = std::filesystem::temp_directory_path() / "teleomap_cli_demo";
+  std::filesystem::remove_all(out);
+  const Result r = run("demo --out " + out.string());
+  EXPECT_TRUE(std::filesystem::exists(out / "index.html")) << r.output;
   EXPECT_EQ(r.code, 0) << r.output;
 }
 
