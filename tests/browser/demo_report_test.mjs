@@ -9,7 +9,7 @@ import { mkdirSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-import { PIXELS, viewPixels } from './page_checks.mjs';
+import { PIXELS, launchChromium, viewPixels } from './page_checks.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, '..', '..');
@@ -31,12 +31,7 @@ check(demo.status === 0, `teleomap demo exits 0 (${demo.status}; ${demo.stderr})
 
 const userData = join(out, 'chromium-profile-demo');
 rmSync(userData, { recursive: true, force: true });
-const browser = await chromium.launchPersistentContext(userData, {
-  executablePath: opt('--chromium', '/usr/bin/chromium'), headless: true, viewport: { width: 1400, height: 900 },
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
-    '--disable-default-apps', '--disable-extensions'],
-});
+const browser = await launchChromium(chromium, userData, opt('--chromium', '/usr/bin/chromium'));
 try {
   const page = await browser.newPage();
   const errors = [];

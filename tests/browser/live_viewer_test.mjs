@@ -9,6 +9,7 @@ import { createServer } from 'node:net';
 import { createRequire } from 'node:module';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { launchChromium } from './page_checks.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, '..', '..');
@@ -36,12 +37,7 @@ check(serverOut.includes('live viewer:'), `server started (${serverOut.trim()})`
 
 const userData = join(out, 'chromium-profile-live');
 rmSync(userData, { recursive: true, force: true });
-const browser = await chromium.launchPersistentContext(userData, {
-  executablePath: chromiumPath, headless: true, viewport: { width: 1400, height: 900 },
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
-    '--disable-default-apps', '--disable-extensions'],
-});
+const browser = await launchChromium(chromium, userData, chromiumPath);
 try {
   const page = await browser.newPage();
   const errors = [];

@@ -1,4 +1,22 @@
-// Checks shared by the browser tests: pixel counting in a page's canvases.
+// What the browser tests share: launching Debian's Chromium headless on this closed network, and
+// pixel counting in a page's canvases.
+
+// Headless Chromium as root, WebGL through SwiftShader, no background connections (the machine
+// has no network beyond the package registries), a fresh profile.
+export function launchChromium(chromium, userData, chromiumPath) {
+  return chromium.launchPersistentContext(userData, {
+    executablePath: chromiumPath,
+    headless: true,
+    viewport: { width: 1400, height: 900 },
+    deviceScaleFactor: 1,
+    args: [
+      '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
+      '--disable-default-apps', '--disable-extensions',
+    ],
+  });
+}
+
 // Pixel counting in the page: copy a canvas (the WebGL one keeps its buffer) into a 2D canvas.
 export const PIXELS = `(() => {
   window.__px = (canvas, x0, x1, pred) => {

@@ -11,7 +11,7 @@
 //
 // usage: node report_test.mjs --out DIR [--chromium /usr/bin/chromium]
 import { spawnSync } from 'node:child_process';
-import { PIXELS, nextFrames, viewPixels } from './page_checks.mjs';
+import { PIXELS, launchChromium, nextFrames, viewPixels } from './page_checks.mjs';
 import { createServer } from 'node:http';
 import { copyFileSync, existsSync, mkdirSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -81,17 +81,7 @@ const emptyUrl = folder('report_no_data', null);
 // ---- browser
 const userData = join(out, 'chromium-profile');
 rmSync(userData, { recursive: true, force: true });
-const browser = await chromium.launchPersistentContext(userData, {
-  executablePath: chromiumPath,
-  headless: true,
-  viewport: { width: 1400, height: 900 },
-  deviceScaleFactor: 1,
-  args: [
-    '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
-    '--disable-default-apps', '--disable-extensions',
-  ],
-});
+const browser = await launchChromium(chromium, userData, chromiumPath);
 
 async function openPage(url, allowed = []) {
   const page = await browser.newPage();
