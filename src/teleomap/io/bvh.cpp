@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "teleomap/core/error.hpp"
+#include "teleomap/core/file_io.hpp"
 #include "teleomap/human/arm_decomposition.hpp"
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/human/motion_source.hpp"
@@ -162,19 +163,9 @@ Eigen::Quaterniond axisRotation(Channel c, double deg) {
   }
 }
 
-std::string readWholeFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
-SkeletonAnimation readBvhFile(const std::string& path) { return parseBvh(readWholeFile(path), path); }
+SkeletonAnimation readBvhFile(const std::string& path) { return parseBvh(readTextFile(path), path); }
 
 SkeletonAnimation parseBvh(const std::string& text, const std::string& src) {
   Lexer lx(text, src);

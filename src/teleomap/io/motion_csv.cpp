@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "teleomap/core/error.hpp"
+#include "teleomap/core/file_io.hpp"
 #include "teleomap/human/motion_source.hpp"
 
 namespace teleomap::io {
@@ -34,16 +35,6 @@ std::vector<std::string_view> splitComma(std::string_view line) {
     start = c + 1;
   }
   return out;
-}
-
-std::string readWholeFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 }  // namespace
@@ -79,7 +70,7 @@ void writeMotionCsv(const human::MotionClip& clip, const std::string& path, cons
 }
 
 human::MotionClip readMotionCsv(const std::string& path, const CsvReadOptions& o) {
-  return readMotionCsvFromString(readWholeFile(path), path, o);
+  return readMotionCsvFromString(readTextFile(path), path, o);
 }
 
 human::MotionClip readMotionCsvFromString(const std::string& text, const std::string& src,

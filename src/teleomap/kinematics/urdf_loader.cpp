@@ -11,6 +11,7 @@
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/core/file_io.hpp"
 
 namespace teleomap::kinematics {
 
@@ -191,12 +192,9 @@ Model loadUrdfModelFromString(const std::string& xml, const std::string& source,
 }
 
 Model loadUrdfModel(const std::filesystem::path& file, const ChainSelection& selection) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().empty()) throw InputError(file.string() + ": empty file");
-  return loadUrdfModelFromString(text.str(), file.string(), selection);
+  const std::string text = readTextFile(file, "URDF");
+  if (text.empty()) throw InputError(file.string() + ": empty file");
+  return loadUrdfModelFromString(text, file.string(), selection);
 }
 
 std::filesystem::path resolveRobot(const std::string& name_or_path) {

@@ -11,6 +11,7 @@
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/core/file_io.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 
 namespace teleomap::mapping {
@@ -362,11 +363,7 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
 
 MappingTable loadMappingTable(const std::string& name_or_path, const kinematics::Model& slave) {
   const auto path = resolveDataFile(name_or_path, "tables", {".yaml", ".yml"});
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return loadMappingTableFromString(ss.str(), path.string(), slave);
+  return loadMappingTableFromString(readTextFile(path, "mapping table"), path.string(), slave);
 }
 
 }  // namespace teleomap::mapping

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "teleomap/core/error.hpp"
+#include "teleomap/core/file_io.hpp"
 
 namespace teleomap::runtime {
 
@@ -23,12 +24,8 @@ void ensureSodium() {
 }  // namespace
 
 AuthKey loadAuthKey(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open key file");
-  std::stringstream ss;
-  ss << in.rdbuf();
   std::string hex;
-  for (char ch : ss.str()) {
+  for (char ch : readTextFile(file, "key file")) {
     if (!std::isspace(static_cast<unsigned char>(ch))) hex.push_back(ch);
   }
   AuthKey key{};

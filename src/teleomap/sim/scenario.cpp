@@ -10,6 +10,7 @@
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/core/file_io.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 
 namespace teleomap::sim {
@@ -182,11 +183,7 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
 
 Scenario loadScenario(const std::string& name_or_path) {
   const auto path = resolveDataFile(name_or_path, "scenarios", {".yaml", ".yml"});
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open scenario");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return loadScenarioFromString(ss.str(), path.string(), path.parent_path());
+  return loadScenarioFromString(readTextFile(path, "scenario"), path.string(), path.parent_path());
 }
 
 std::vector<std::string> builtinScenarioNames() { return builtinNames("scenarios", {".yaml"}); }

@@ -10,6 +10,7 @@
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/core/file_io.hpp"
 #include "teleomap/sim/scene.hpp"
 
 namespace teleomap::sim {
@@ -146,11 +147,7 @@ Scene loadSceneFromString(const std::string& yaml, const std::string& source_nam
 
 Scene loadScene(const std::filesystem::path& file_or_name) {
   const std::filesystem::path file = resolveScene(file_or_name.string());
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return loadSceneFromString(ss.str(), file.string());
+  return loadSceneFromString(readTextFile(file, "scene"), file.string());
 }
 
 }  // namespace teleomap::sim
