@@ -7,6 +7,7 @@
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/human/human_arm.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 
 namespace teleomap::viewer {
@@ -15,6 +16,7 @@ struct LiveViewer::Impl {
   const runtime::StateSnapshot& snapshot;
   kinematics::Model master, slave;
   kinematics::Data master_data, slave_data;
+  std::array<int, human::kDrawPoints> draw;
   std::mutex fk_mutex;
   httplib::Server server;
   std::thread thread;
@@ -24,6 +26,7 @@ struct LiveViewer::Impl {
 
   Impl(const runtime::StateSnapshot& s, kinematics::Model m, kinematics::Model sl, double rate)
       : snapshot(s), master(std::move(m)), slave(std::move(sl)), master_data(master), slave_data(slave),
+        draw(human::drawLinkIndices(master)),
         stream_rate(rate) {}
 
   std::string state() {
@@ -37,10 +40,7 @@ struct LiveViewer::Impl {
     kinematics::forwardKinematics(slave, slave_data, qs);
     auto pt = [](const Eigen::Vector3d& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
     nlohmann::json human = nlohmann::json::array(), sl = nlohmann::json::array();
-    for (const char* name : {"shoulder", "elbow_link", "wrist_link", "palm"}) {
-      const int i = master.linkIndex(name);
-      if (i >= 0) human.push_back(pt(master_data.link_pose[static_cast<size_t>(i)].p));
-    }
+    for (const int i : draw) human.push_back(pt(master_data.link_pose[static_cast<size_t>(i)].p));
     for (const auto& pose : slave_data.link_pose) sl.push_back(pt(pose.p));
     nlohmann::json j = {{"t", r.t},
                         {"state", std::string(runtime::toString(r.state))},

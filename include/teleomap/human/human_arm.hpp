@@ -1,6 +1,7 @@
 #pragma once
 // The operator's right arm as a kinematic model: the built-in human_right_arm URDF (paper joint
 // order, SPEC 1 zero pose and signs) scaled to the operator's stature.
+#include <array>
 #include <string>
 
 #include "teleomap/kinematics/model.hpp"
@@ -23,6 +24,13 @@ inline constexpr int kArmJoints = 7;                 // q1..q7 in the paper's or
 inline constexpr const char* kJointNames[kArmJoints] = {
     "shoulder_pitch", "shoulder_yaw", "upper_arm_roll", "elbow_pitch",
     "forearm_roll",   "wrist_pitch",  "wrist_yaw"};
+
+/// The points of the arm drawn in reports and the live view: shoulder, elbow, wrist, palm centre.
+inline constexpr int kDrawPoints = 4;
+inline constexpr const char* kDrawLinks[kDrawPoints] = {"shoulder", "elbow_link", "wrist_link", "palm"};
+
+/// Link indices of kDrawLinks in `model`; throws InputError naming a missing link.
+std::array<int, kDrawPoints> drawLinkIndices(const kinematics::Model& model);
 
 /// Load the human right-arm model for an operator of `stature` metres (or another URDF with the
 /// same seven joints). Throws InputError for a stature outside [1.0, 2.5] m.

@@ -3,11 +3,13 @@
 // so that both produce the same commands from the same master angles: mapping (the joint-group
 // table, or the Cartesian forward-inverse baseline for comparison), then the safety layer.
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "teleomap/human/human_arm.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/model.hpp"
 #include "teleomap/mapping/cartesian_baseline.hpp"
@@ -56,12 +58,14 @@ class TeleopPipeline : public CyclePipeline {
   const kinematics::Model& master() const { return master_; }
   const kinematics::Model& slave() const { return slave_; }
   const Eigen::VectorXd& target() const { return target_; }   // [rad] mapped target (before safety)
-  const kinematics::Data& masterData() const { return master_data_; }  // FK at the last input
+  /// FK of the master at the last input. Computed on first use after a step, not in the cycle:
+  /// only reports and logs need the operator's arm poses.
+  const kinematics::Data& masterData() const;
   const kinematics::Data& slaveData() const { return slave_data_; }    // FK at the last command
   const Eigen::Vector3d& handPoint() const;   // [m] palm centre, shoulder frame
   const Eigen::Vector3d& endEffector() const; // [m] slave tool point, base frame
-  /// Chain points drawn in reports: indices into the master/slave link lists.
-  const std::vector<int>& masterDrawLinks() const { return master_draw_; }
+  /// The master's drawn points (human::kDrawLinks) as link indices.
+  const std::array<int, human::kDrawPoints>& masterDrawLinks() const { return master_draw_; }
   MappingKind mappingKind() const { return kind_; }
   long ikFailures() const;
   const std::string& tableSource() const { return table_source_; }
@@ -76,12 +80,14 @@ class TeleopPipeline : public CyclePipeline {
   MappingKind kind_;
   kinematics::Model master_;
   kinematics::Model slave_;
-  kinematics::Data master_data_;
+  mutable kinematics::Data master_data_;
+  mutable bool master_fk_current_ = false;
+  human::ArmAngles last_human_ = human::ArmAngles::Zero();
   kinematics::Data slave_data_;
   std::optional<mapping::JointGroupMapper> mapper_;
   std::optional<mapping::CartesianBaseline> baseline_;
-  Eigen::VectorXd lower_, upper_, target_, human_vec_;
-  std::vector<int> master_draw_;
+  Eigen::VectorXd lower_, upper_, target_;
+  std::array<int, human::kDrawPoints> master_draw_{};
   int palm_link_ = -1, tool_link_ = -1;
   bool clutched_ = false;
   std::string table_source_;

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "teleomap/human/human_arm.hpp"
 #include "teleomap/human/motion_clip.hpp"
+#include "teleomap/kinematics/data.hpp"
 #include "teleomap/runtime/pipeline.hpp"
 #include "teleomap/sim/metrics.hpp"
 #include "teleomap/sim/scenario.hpp"
@@ -41,7 +43,7 @@ struct SimResult {
   std::string motion_source;
   std::vector<double> time;                          // [s]
   std::vector<human::ArmAngles> human;               // [rad]
-  std::vector<std::array<Eigen::Vector3d, 4>> human_points;  // shoulder, elbow, wrist, palm [m]
+  std::vector<std::array<Eigen::Vector3d, human::kDrawPoints>> human_points;  // human::kDrawLinks [m]
   std::vector<std::vector<Eigen::Vector3d>> slave_points;    // every slave link origin [m]
   std::vector<Eigen::Vector3d> hand, ee;             // [m]
   std::vector<Eigen::VectorXd> target, command;      // [rad]
@@ -58,6 +60,12 @@ struct SimResult {
   std::vector<AlarmRecord> alarms;
   SimMetrics metrics;
 };
+
+/// Append one frame's arm poses to `r`: the master's drawn points (`draw`, human::kDrawLinks;
+/// the last is the palm, the hand point), every slave link origin, and the slave's tip link as
+/// the end effector. Shared by the sim runner and the serve-log reader.
+void recordArmPoses(SimResult& r, const kinematics::Data& master,
+                    const std::array<int, human::kDrawPoints>& draw, const kinematics::Data& slave);
 
 /// Run a scenario. Throws InputError for anything its files contain that is unusable.
 SimResult runScenario(const Scenario& scenario);

@@ -7,6 +7,17 @@
 
 namespace teleomap::human {
 
+std::array<int, kDrawPoints> drawLinkIndices(const kinematics::Model& model) {
+  std::array<int, kDrawPoints> out{};
+  for (int k = 0; k < kDrawPoints; ++k) {
+    out[static_cast<size_t>(k)] = model.linkIndex(kDrawLinks[k]);
+    if (out[static_cast<size_t>(k)] < 0) {
+      throw InputError(model.name() + ": the human arm model has no link '" + kDrawLinks[k] + "'");
+    }
+  }
+  return out;
+}
+
 kinematics::Model loadHumanArm(double stature, const std::string& urdf) {
   if (!std::isfinite(stature) || stature < 1.0 || stature > 2.5) {
     throw InputError("stature " + std::to_string(stature) +

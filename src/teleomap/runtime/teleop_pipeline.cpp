@@ -39,13 +39,8 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
   lower_ = slave_.lowerLimits();
   upper_ = slave_.upperLimits();
   target_ = Eigen::VectorXd::Zero(slave_.nq()).cwiseMax(lower_).cwiseMin(upper_);
-  human_vec_ = Eigen::VectorXd::Zero(master_.nq());
-  for (const char* name : {"shoulder", "elbow_link", "wrist_link", "palm"}) {
-    const int i = master_.linkIndex(name);
-    if (i < 0) throw InputError(std::string("the human arm model has no link '") + name + "'");
-    master_draw_.push_back(i);
-  }
-  palm_link_ = master_.linkIndex("palm");
+  master_draw_ = human::drawLinkIndices(master_);
+  palm_link_ = master_draw_.back();
   tool_link_ = slave_.numLinks() - 1;
   if (kind_ == MappingKind::Table) {
     std::string table = config.table;
@@ -107,17 +102,17 @@ void TeleopPipeline::setClutch(bool on) {
 PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, double dt,
                                     Eigen::Ref<Eigen::VectorXd> q_command) noexcept {
   PipelineStatus status;
-  for (int k = 0; k < master_.nq() && k < 7; ++k) human_vec_[k] = q_human[k];
-  kinematics::forwardKinematics(master_, master_data_, human_vec_);
+  last_human_ = q_human;
+  master_fk_current_ = false;
   if (mapper_) {
-    const mapping::MapResult r = mapper_->update(human_vec_, dt);
+    const mapping::MapResult r = mapper_->update(q_human, dt);
     target_ = r.target;
     status.engaging = r.status.has(mapping::kEngaging);
     status.clamped = r.status.has(mapping::kOutsideHabitual);
     status.limited = r.status.has(mapping::kAtPositionLimit) || r.status.has(mapping::kVelocityLimited);
   } else if (baseline_ && !clutched_) {
     try {
-      const mapping::BaselineResult r = baseline_->update(human_vec_, dt);
+      const mapping::BaselineResult r = baseline_->update(q_human, dt);
       target_ = r.target;
       status.limited = (r.flags & mapping::kBaselineVelocityLimited) != 0;
       status.clamped = (r.flags & mapping::kIkFailed) != 0;
@@ -165,10 +160,9 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
 
 void TeleopPipeline::startEngagedAt(const human::ArmAngles& q_human, double dt, Eigen::VectorXd& q_command) {
   if (baseline_) {
-    for (int k = 0; k < master_.nq() && k < 7; ++k) human_vec_[k] = q_human[k];
-    if (baseline_->initialize(human_vec_)) {
+    if (baseline_->initialize(q_human)) {
       // initialize() starts the baseline at its solution: one update reads it out.
-      q_command = baseline_->update(human_vec_, dt).target;
+      q_command = baseline_->update(q_human, dt).target;
     }
     engage(q_command);
     baseline_->reset(q_command);
@@ -183,8 +177,16 @@ void TeleopPipeline::startEngagedAt(const human::ArmAngles& q_human, double dt, 
   step(q_human, 0.0, dt, q_command);
 }
 
+const kinematics::Data& TeleopPipeline::masterData() const {
+  if (!master_fk_current_) {
+    kinematics::forwardKinematics(master_, master_data_, last_human_);
+    master_fk_current_ = true;
+  }
+  return master_data_;
+}
+
 const Eigen::Vector3d& TeleopPipeline::handPoint() const {
-  return master_data_.link_pose[static_cast<size_t>(palm_link_)].p;
+  return masterData().link_pose[static_cast<size_t>(palm_link_)].p;
 }
 
 const Eigen::Vector3d& TeleopPipeline::endEffector() const {

@@ -127,12 +127,6 @@ std::string isoNow() {
   return buf;
 }
 
-}  // namespace
-
-json summaryJson(const std::vector<SimResult>& results);
-
-std::string sceneJsonText(const std::string& scene_name_or_path) { return sceneJsonOf(scene_name_or_path).dump(); }
-
 json summaryJson(const std::vector<SimResult>& results) {
   json rows = json::array();
   for (const auto& r : results) {
@@ -146,6 +140,10 @@ json summaryJson(const std::vector<SimResult>& results) {
                        "min obstacle distance [m]", "alarms", "IK failures", "time per frame [us]"}},
           {"rows", rows}};
 }
+
+}  // namespace
+
+std::string sceneJsonText(const std::string& scene_name_or_path) { return sceneJsonOf(scene_name_or_path).dump(); }
 
 void writeReport(const std::vector<SimResult>& results, const fs::path& dir, const ReportOptions& options) {
   const fs::path assets = dataDir() / "report";

@@ -57,8 +57,7 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
   std::string line;
   int lineno = 0;
   bool header_seen = false;
-  std::vector<int> draw;
-  for (const char* name : {"shoulder", "elbow_link", "wrist_link", "palm"}) draw.push_back(master.linkIndex(name));
+  const std::array<int, human::kDrawPoints> draw = human::drawLinkIndices(master);
   const std::size_t columns = 2 + 7 + static_cast<std::size_t>(nq) + 5;
   while (std::getline(in, line)) {
     ++lineno;
@@ -90,19 +89,11 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
     st.engaging = cells[base + 2] == "1";
     st.clamped = cells[base + 3] == "1";
     st.limited = cells[base + 4] == "1";
-    Eigen::VectorXd qhv = qh;
-    kinematics::forwardKinematics(master, md, qhv);
+    kinematics::forwardKinematics(master, md, qh);
     kinematics::forwardKinematics(slave, sd, cmd);
-    std::array<Eigen::Vector3d, 4> hp;
-    for (int k = 0; k < 4; ++k) hp[static_cast<size_t>(k)] = md.link_pose[static_cast<size_t>(draw[static_cast<size_t>(k)])].p;
-    std::vector<Eigen::Vector3d> sp;
-    for (const auto& pose : sd.link_pose) sp.push_back(pose.p);
     r.time.push_back(t);
     r.human.push_back(qh);
-    r.human_points.push_back(hp);
-    r.slave_points.push_back(std::move(sp));
-    r.hand.push_back(hp[3]);
-    r.ee.push_back(sd.link_pose.back().p);
+    recordArmPoses(r, md, draw, sd);
     r.target.push_back(cmd);
     r.command.push_back(cmd);
     r.status.push_back(st);

@@ -12,11 +12,18 @@
 
 namespace teleomap::sim {
 
-namespace {
-
-std::vector<double> toVector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
-
-}  // namespace
+void recordArmPoses(SimResult& r, const kinematics::Data& master,
+                    const std::array<int, human::kDrawPoints>& draw, const kinematics::Data& slave) {
+  std::array<Eigen::Vector3d, human::kDrawPoints> hp;
+  for (size_t k = 0; k < hp.size(); ++k) hp[k] = master.link_pose[static_cast<size_t>(draw[k])].p;
+  std::vector<Eigen::Vector3d> sp;
+  sp.reserve(slave.link_pose.size());
+  for (const auto& pose : slave.link_pose) sp.push_back(pose.p);
+  r.human_points.push_back(hp);
+  r.slave_points.push_back(std::move(sp));
+  r.hand.push_back(hp.back());
+  r.ee.push_back(slave.link_pose.back().p);
+}
 
 SimResult runScenario(const Scenario& scenario) {
   SimResult r;
@@ -71,15 +78,7 @@ SimResult runScenario(const Scenario& scenario) {
     st.alarms = {};
     r.time.push_back(t);
     r.human.push_back(clip.q[index]);
-    const auto& md = pipeline.masterData();
-    std::array<Eigen::Vector3d, 4> hp;
-    for (int k = 0; k < 4; ++k) hp[static_cast<size_t>(k)] = md.link_pose[static_cast<size_t>(pipeline.masterDrawLinks()[static_cast<size_t>(k)])].p;
-    r.human_points.push_back(hp);
-    std::vector<Eigen::Vector3d> sp;
-    for (const auto& pose : pipeline.slaveData().link_pose) sp.push_back(pose.p);
-    r.slave_points.push_back(std::move(sp));
-    r.hand.push_back(pipeline.handPoint());
-    r.ee.push_back(pipeline.endEffector());
+    recordArmPoses(r, pipeline.masterData(), pipeline.masterDrawLinks(), pipeline.slaveData());
     r.target.push_back(pipeline.target());
     r.command.push_back(command);
     r.status.push_back(st);
@@ -184,7 +183,6 @@ void writeSimOutputs(const SimResult& r, const std::filesystem::path& dir) {
       {"alarms", m.alarms},
       {"clamped_frames", m.clamped_frames}};
   std::ofstream(dir / "metrics.json") << j.dump(2) << '\n';
-  (void)toVector;
 }
 
 }  // namespace teleomap::sim
