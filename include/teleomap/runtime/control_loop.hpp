@@ -115,6 +115,7 @@ class ControlLoop {
   PipelineStatus status_;
   std::array<std::uint8_t, kMaxDatagram + kAuthTagBytes + 64> rx_{};
   std::array<char, 4096> tx_{};
+  std::array<std::uint8_t, 4096 + kAuthTagBytes> signed_tx_{};  // tx_ plus its tag (with a key)
   double start_ = 0.0;
   std::size_t replay_index_ = 0;
   std::unique_ptr<SpscRing<CycleRecord, 1 << 14>> log_ring_;

@@ -277,10 +277,9 @@ void ControlLoop::sendCommand(double now) {
     return;
   }
   std::span<const std::uint8_t> out(reinterpret_cast<const std::uint8_t*>(tx_.data()), len);
-  std::array<std::uint8_t, 4096 + kAuthTagBytes> signed_buf{};
   if (auth_) {
-    const std::size_t n = auth_->sign(out, signed_buf);
-    out = std::span<const std::uint8_t>(signed_buf.data(), n);
+    const std::size_t n = auth_->sign(out, signed_tx_);
+    out = std::span<const std::uint8_t>(signed_tx_.data(), n);
   }
   if (socket_.send(out, *send_addr_)) {
     ++summary_.commands_sent;
