@@ -5,6 +5,8 @@
 // prints the ratios.
 #include <benchmark/benchmark.h>
 
+#include "mapping_fixture.hpp"
+
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/human/synthetic_motion.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
@@ -16,12 +18,7 @@ namespace tk = teleomap::kinematics;
 
 namespace {
 
-struct Fixture {
-  tk::Model master = teleomap::human::loadHumanArm();
-  tk::Model slave = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
-  tmap::HabitualWorkspace habitual = tmap::loadHabitualWorkspace("lingxi5_habitual");
-  tmap::MappingTable table = tmap::loadMappingTable("lingxi5_table1", slave);
-};
+using Fixture = teleomap::bench::MappingFixture;
 
 const Fixture& fixture() {
   static const Fixture f;

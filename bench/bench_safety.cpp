@@ -10,6 +10,8 @@
 // tests/safety/test_safety_units.cpp, ACycleWithRayCastingAllocatesNothing).
 #include <benchmark/benchmark.h>
 
+#include "mapping_fixture.hpp"
+
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/human/synthetic_motion.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
@@ -25,11 +27,7 @@ namespace tmap = teleomap::mapping;
 
 namespace {
 
-struct Fixture {
-  tk::Model master = teleomap::human::loadHumanArm();
-  tk::Model slave = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
-  tmap::HabitualWorkspace habitual = tmap::loadHabitualWorkspace("lingxi5_habitual");
-  tmap::MappingTable table = tmap::loadMappingTable("lingxi5_table1", slave);
+struct Fixture : teleomap::bench::MappingFixture {
   teleomap::human::MotionClip kite = teleomap::human::makeSyntheticMotion("kite");
   tsim::Scene scene = tsim::loadScene("kitchen");
   ts::SensorRig rig = ts::makeSensorRig(slave);

@@ -4,6 +4,8 @@
 // per-cycle contract (limits, convergence, faults, no allocation).
 #include <gtest/gtest.h>
 
+#include "support/models.hpp"
+
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -21,10 +23,7 @@ namespace tsim = teleomap::sim;
 using Eigen::Vector3d;
 
 namespace {
-const tk::Model& lingxi() {
-  static const tk::Model m = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
-  return m;
-}
+const tk::Model& lingxi() { return teleomap::test::builtinSlave(); }
 std::vector<ts::Reading> nothing(const ts::SensorRig& rig) {
   return std::vector<ts::Reading>(static_cast<size_t>(rig.numSensors()));
 }

@@ -2,6 +2,8 @@
 // drop-out statistics, the broad phase being exact (same readings as brute force).
 #include <gtest/gtest.h>
 
+#include "support/models.hpp"
+
 #include <Eigen/Geometry>
 #include <random>
 
@@ -17,10 +19,7 @@ namespace tsim = teleomap::sim;
 using Eigen::Vector3d;
 
 namespace {
-const tk::Model& lingxi() {
-  static const tk::Model m = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
-  return m;
-}
+const tk::Model& lingxi() { return teleomap::test::builtinSlave(); }
 int sensorNamed(const ts::SensorRig& rig, const std::string& name) {
   for (int s = 0; s < rig.numSensors(); ++s)
     if (rig.sensors[static_cast<size_t>(s)].name == name) return s;

@@ -1,0 +1,18 @@
+#pragma once
+// The built-in master, slave, habitual workspace and Table 1, loaded once, for the benchmarks
+// that run the mapping.
+#include "teleomap/human/human_arm.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/mapping/habitual_workspace.hpp"
+#include "teleomap/mapping/mapping_table.hpp"
+
+namespace teleomap::bench {
+
+struct MappingFixture {
+  kinematics::Model master = human::loadHumanArm();
+  kinematics::Model slave = kinematics::loadUrdfModel(kinematics::resolveRobot("lingxi5"));
+  mapping::HabitualWorkspace habitual = mapping::loadHabitualWorkspace("lingxi5_habitual");
+  mapping::MappingTable table = mapping::loadMappingTable("lingxi5_table1", slave);
+};
+
+}  // namespace teleomap::bench
