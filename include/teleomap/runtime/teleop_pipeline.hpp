@@ -61,7 +61,9 @@ class TeleopPipeline : public CyclePipeline {
   /// FK of the master at the last input. Computed on first use after a step, not in the cycle:
   /// only reports and logs need the operator's arm poses.
   const kinematics::Data& masterData() const;
-  const kinematics::Data& slaveData() const { return slave_data_; }    // FK at the last command
+  /// FK of the slave at the last command, computed on first use (the simulated sensors use it
+  /// at the start of the next cycle; without a scene only reports do).
+  const kinematics::Data& slaveData() const;
   const Eigen::Vector3d& handPoint() const;   // [m] palm centre, shoulder frame
   const Eigen::Vector3d& endEffector() const; // [m] slave tool point, base frame
   /// The master's drawn points (human::kDrawLinks) as link indices.
@@ -83,7 +85,9 @@ class TeleopPipeline : public CyclePipeline {
   mutable kinematics::Data master_data_;
   mutable bool master_fk_current_ = false;
   human::ArmAngles last_human_ = human::ArmAngles::Zero();
-  kinematics::Data slave_data_;
+  mutable kinematics::Data slave_data_;
+  mutable bool slave_fk_current_ = false;
+  Eigen::VectorXd last_command_;
   std::optional<mapping::JointGroupMapper> mapper_;
   std::optional<mapping::CartesianBaseline> baseline_;
   Eigen::VectorXd lower_, upper_, target_;

@@ -39,6 +39,7 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
   lower_ = slave_.lowerLimits();
   upper_ = slave_.upperLimits();
   target_ = Eigen::VectorXd::Zero(slave_.nq()).cwiseMax(lower_).cwiseMin(upper_);
+  last_command_ = target_;
   master_draw_ = human::drawLinkIndices(master_);
   palm_link_ = master_draw_.back();
   tool_link_ = slave_.numLinks() - 1;
@@ -84,7 +85,8 @@ void TeleopPipeline::engage(const Eigen::VectorXd& q_slave) {
   if (filter_) filter_->reset(q_slave);
   if (mapper_) mapper_->engage(q_slave);
   if (baseline_) baseline_->reset(q_slave);
-  kinematics::forwardKinematics(slave_, slave_data_, q_slave);
+  last_command_ = q_slave;
+  slave_fk_current_ = false;
 }
 
 void TeleopPipeline::setClutch(bool on) {
@@ -122,9 +124,9 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
     }
   }
   if (filter_) {
-    // The sensors read at the pose the slave is in: the previous command (slave_data_ holds it).
+    // The sensors read at the pose the slave is in: the previous command.
     if (proximity_) {
-      proximity_->readFromPoses(slave_data_, *scene_, t, readings_);
+      proximity_->readFromPoses(slaveData(), *scene_, t, readings_);
     }
     const safety::SafetyResult& sr = filter_->update(q_command, target_, readings_, dt);
     safety_result_ = &sr;
@@ -154,7 +156,8 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
   } else {
     q_command = target_;
   }
-  kinematics::forwardKinematics(slave_, slave_data_, q_command);
+  last_command_ = q_command;
+  slave_fk_current_ = false;
   return status;
 }
 
@@ -189,8 +192,16 @@ const Eigen::Vector3d& TeleopPipeline::handPoint() const {
   return masterData().link_pose[static_cast<size_t>(palm_link_)].p;
 }
 
+const kinematics::Data& TeleopPipeline::slaveData() const {
+  if (!slave_fk_current_) {
+    kinematics::forwardKinematics(slave_, slave_data_, last_command_);
+    slave_fk_current_ = true;
+  }
+  return slave_data_;
+}
+
 const Eigen::Vector3d& TeleopPipeline::endEffector() const {
-  return slave_data_.link_pose[static_cast<size_t>(tool_link_)].p;
+  return slaveData().link_pose[static_cast<size_t>(tool_link_)].p;
 }
 
 long TeleopPipeline::ikFailures() const { return baseline_ ? baseline_->failures() : 0; }
