@@ -1,7 +1,7 @@
 // Property tests of the safety layer over random scenes of walls and boxes with random master
 // motions (fixed seed; `--count N` scales them):
 //  1. the slave's link capsules never enter an obstacle the rig sees from the link that would hit
-//     it; contacts with obstacles the rig does not see are counted and explained;
+//     it; contacts with obstacles the rig does not see are counted and explained (10,000 cases);
 //  2. motion directly away from every obstacle the rig sees is never scaled;
 //  3. against one factor for all joints (the MoveIt Servo way) on the same cases: equally safe,
 //     and more of the operator's motion kept.
@@ -45,6 +45,7 @@ std::string explainUnseen(const tk::Model& m, tk::Data& d, const ts::SensorRig& 
   for (const auto& s : rig.sensors)
     if (s.link == link && !s.axial) ring_gap = std::min(ring_gap, std::abs(s.axial_fraction - f) * L);
   std::string kind = std::string(tsim::toString(ob.type));
+  if (f <= 0.0 || f >= 1.0) return kind + ": contact at the capsule's rounded end, beyond the end ring";
   if (ring_gap > 0.03) return kind + ": contact between rings (>3 cm from the nearest ring)";
   return kind + ": contact at a ring, between its sensors' cones";
 }
@@ -76,13 +77,18 @@ TEST(SafetyProperties, RandomScenesNoEntryIntoSeenObstaclesAndEq2KeepsMoreThanUn
   std::vector<ts::Reading> readings(static_cast<size_t>(rig.numSensors()));
   std::vector<int> hits(readings.size());
   std::mt19937_64 rng(teleomap::test::testSeed(20261214));
-  const int n = teleomap::test::testCount(3000);
+  const int n = teleomap::test::testCount(10000);
   Totals te, tu, ta;
   int worse_cases = 0, compared = 0;
   for (int i = 0; i < n; ++i) {
     const teleomap::test::RandomCase c = teleomap::test::makeRandomCase(m, d, rng);
+    // The same sensor noise and drop-outs for the three methods.
+    const std::uint64_t noise_seed = rng();
+    prox.reseed(noise_seed);
     const auto se = teleomap::test::runCase(c, m, eq2, prox, d, readings, hits);
+    prox.reseed(noise_seed);
     const auto su = teleomap::test::runCase(c, m, uni, prox, d, readings, hits);
+    prox.reseed(noise_seed);
     const auto sa = teleomap::test::runCase(c, m, una, prox, d, readings, hits);
     for (auto [st, tot] : {std::pair{&se, &te}, std::pair{&su, &tu}, std::pair{&sa, &ta}}) {
       ++tot->cases;
@@ -141,27 +147,22 @@ TEST(SafetyProperties, RandomScenesNoEntryIntoSeenObstaclesAndEq2KeepsMoreThanUn
   report("uniform when approaching", ta);
   std::printf("Eq. 2 has a larger tool tracking error than uniform-when-approaching in %d of %d cases where either slowed (partial joint motion bends the tool path)\n",
               worse_cases, compared);
-  // Known residue (docs/safety.md): with the default seed one Eq. 2 case in 3000 (case 2355,
-  // the 8 cm wrist link against a box edge) counts as seen by this rule and still touches, so
-  // the bound is one per thousand cases rather than zero.
-  const int allowed = n / 1000;
-  EXPECT_LE(te.entered_seen, allowed);
-  EXPECT_LE(tu.entered_seen, allowed);
-  EXPECT_LE(ta.entered_seen, allowed);
-  // Equally safe where safety is decidable: none of the three lets a link enter an obstacle that
-  // its sensors saw accurately (above). Blind-spot contacts are reported, not equal: Eq. 2 keeps
-  // the joints that do not move a sensing point towards what it sees, and so moves more near
-  // obstacles whose nearest part no sensor sees; a uniform scale slows everything once anything
-  // is seen. Guard that the difference stays of the observed size (docs/safety.md).
-  EXPECT_LE(te.entered, 3 * ta.entered / 2 + 5);
-  EXPECT_LE(te.entered, 3 * tu.entered / 2 + 5);
+  // No method lets a link enter an obstacle that its sensors saw accurately.
+  EXPECT_EQ(te.entered_seen, 0);
+  EXPECT_EQ(tu.entered_seen, 0);
+  EXPECT_EQ(ta.entered_seen, 0);
+  // Equally safe: blind-spot contacts (box edges and corners no cone covers) are a property of
+  // the rig; Eq. 2 must not have more of them than one factor for all joints. With the default
+  // seed it has fewer (docs/safety.md); the margin of 5 % + 2 absorbs other seeds and counts.
+  EXPECT_LE(te.entered, (105 * std::min(tu.entered, ta.entered)) / 100 + 2);
   // More of the operator's motion kept. The measure: the mean joint-space distance between the
   // command and the mapped target (the mapping is in joint space), over all cases and over the
   // cases whose unconstrained path is free; and the mean tool-position tracking error.
   for (const Totals* base : {&tu, &ta}) {
-    EXPECT_LT(te.joint, 0.97 * base->joint);
-    EXPECT_LT(te.joint_beside, 0.97 * base->joint_beside);
+    EXPECT_LT(te.joint, 0.9 * base->joint);
+    EXPECT_LT(te.joint_beside, 0.9 * base->joint_beside);
     EXPECT_LT(te.tracking, base->tracking);
+    EXPECT_GT(te.kept_path, base->kept_path);
   }
 }
 
@@ -194,10 +195,16 @@ TEST(SafetyProperties, MotionDirectlyAwayFromEveryObstacleIsNeverScaled) {
       const auto& T = d.link_pose[static_cast<size_t>(sensor.link)];
       tk::pointLinearJacobian(m, d, sensor.link, T * sensor.position, J);
       active.emplace_back(T.R * sensor.direction, J);
+      // Away from what it sees also for the rounded link end the sensor stands for.
+      if (sensor.covers_end) {
+        tk::pointLinearJacobian(m, d, sensor.link, T * sensor.end_position, J);
+        active.emplace_back(T.R * sensor.end_direction, J);
+      }
     }
     if (active.empty()) continue;
     ++with_obstacle;
-    // Look for an increment that moves every sensing point that sees something away from it.
+    // Look for an increment that moves every sensing point that sees something away from it
+    // (along its axis; and the rounded end it stands for, along that end's normal).
     Eigen::VectorXd g = Eigen::VectorXd::Zero(m.nq());
     for (const auto& [nrm, Js] : active) g -= Js.transpose() * nrm;
     Eigen::VectorXd dq(m.nq());

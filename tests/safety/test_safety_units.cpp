@@ -46,7 +46,21 @@ TEST(SensorRig, DefaultLayoutFollowsTheLinkGeometry) {
       EXPECT_NEAR(dir.z(), 0.0, 1e-12) << s.name;  // perpendicular to the axis
       EXPECT_NEAR(Vector3d(local.x(), local.y(), 0).normalized().dot(dir), 1.0, 1e-12) << s.name;  // outward
       EXPECT_TRUE(std::abs(std::abs(local.z()) - 0.5 * g.length) < 1e-12 || std::abs(local.z()) < 1e-12) << s.name;
+      // End rings stand for the capsule's rounded end beyond them, 45 degrees round it; the
+      // middle ring for nothing more.
+      EXPECT_EQ(s.covers_end, std::abs(local.z()) > 1e-12) << s.name;
     } else {
+      EXPECT_EQ(s.covers_end, local.head<2>().norm() > 1e-12) << s.name;  // the off-axis end-face sensors
+    }
+    if (s.covers_end) {
+      const Vector3d e = g.origin.inverse() * s.end_position, n = g.origin.R.transpose() * s.end_direction;
+      const Vector3d cap(0, 0, std::copysign(0.5 * g.length, e.z()));  // centre of the rounded end
+      EXPECT_NEAR((e - cap).norm(), g.radius, 1e-12) << s.name;          // on the capsule surface
+      EXPECT_NEAR(n.dot((e - cap).normalized()), 1.0, 1e-12) << s.name;  // outward
+      EXPECT_NEAR(std::abs(n.z()), std::sqrt(0.5), 1e-12) << s.name;     // 45 degrees round the end
+      EXPECT_GT(n.dot(dir), 0.5) << s.name;                              // next to the sensor's view
+    }
+    if (s.axial) {
       EXPECT_EQ(m.link(s.link).name, "gripper_link");
       EXPECT_NEAR(std::abs(local.z()), 0.5 * g.length, 1e-12);
       EXPECT_NEAR(std::abs(dir.z()), 1.0, 1e-12);
@@ -344,6 +358,53 @@ TEST(SafetyFilter, CautionSlowsOnlyTheApproachingJointsAndStopHoldsThem) {
   readings[static_cast<size_t>(sensor)].distance = 0.10;
   u.reset(q);
   EXPECT_EQ(u.update(q, q - dq, readings, 0.01).scale, Eigen::VectorXd::Constant(m.nq(), 0.25));
+}
+
+TEST(SafetyFilter, AReadingAlsoHoldsBackTheRoundedEndItStandsFor) {
+  // A gripper end-ring sensor sees something at 3 cm (stop zone). Increments that keep its own
+  // point from approaching along its axis but drive the rounded end next to it (Sensor::
+  // end_position) towards the obstacle: with cover_end that end does not approach; without (the
+  // paper's sensor points only) they pass unscaled.
+  const tk::Model& m = lingxi();
+  const ts::SensorRig rig = ts::makeSensorRig(m);
+  std::mt19937_64 rng(teleomap::test::testSeed(5));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  tk::Data d(m);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Jp(3, m.nq()), Je(3, m.nq());
+  int tested = 0;
+  for (int trial = 0; trial < teleomap::test::testCount(2000); ++trial) {
+    const int sensor = static_cast<int>(rng() % static_cast<std::uint64_t>(rig.numSensors()));
+    const auto& se = rig.sensors[static_cast<size_t>(sensor)];
+    if (!se.covers_end) continue;
+    const Eigen::VectorXd q = 0.8 * teleomap::test::randomConfiguration(m, rng);
+    Eigen::VectorXd dq(m.nq());
+    for (int j = 0; j < m.nq(); ++j) dq[j] = 0.004 * u(rng);
+    tk::forwardKinematics(m, d, q);
+    const auto& T = d.link_pose[static_cast<size_t>(se.link)];
+    tk::pointLinearJacobian(m, d, se.link, T * se.position, Jp);
+    tk::pointLinearJacobian(m, d, se.link, T * se.end_position, Je);
+    const Vector3d np = T.R * se.direction, ne = T.R * se.end_direction;
+    if (!(np.dot(Jp * dq) < 0.0) || !(ne.dot(Je * dq) > 1e-5)) continue;
+    if (((q + dq).array() < m.lowerLimits().array()).any() || ((q + dq).array() > m.upperLimits().array()).any()) continue;
+    ++tested;
+    auto readings = nothing(rig);
+    readings[static_cast<size_t>(sensor)].distance = 0.03;
+    for (bool cover : {true, false}) {
+      ts::SafetyConfig cfg;
+      cfg.cover_end = cover;
+      ts::SafetyFilter f(m, rig, cfg);
+      f.reset(q);
+      const ts::SafetyResult& r = f.update(q, q + dq, readings, 0.01);
+      ASSERT_EQ(r.status, ts::SafetyStatus::Stop);
+      if (cover) {
+        ASSERT_LE(ne.dot(Je * (r.command - q)), 1e-12) << "trial " << trial << ": the end still approaches";
+        ASSERT_LE(np.dot(Jp * (r.command - q)), 1e-12) << "trial " << trial;
+      } else {
+        ASSERT_LT((r.command - (q + dq)).cwiseAbs().maxCoeff(), 1e-15) << "trial " << trial;
+      }
+    }
+  }
+  EXPECT_GT(tested, 20);
 }
 
 TEST(SafetyFilter, LagsNearAnObstacleThenConvergesBackAtBoundedSpeed) {

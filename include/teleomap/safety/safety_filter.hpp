@@ -44,6 +44,9 @@ struct SafetyConfig {
   double anticipation_time = 0.0;   // [s] a sensor's distance is reduced by approach speed x this
                                     //     (obstacles coming closer count earlier); 0 = off
   int dropout_hold_cycles = 5;      // an invalid reading repeats the last valid one this many cycles
+  bool cover_end = true;            // Eq. 2 also at the rounded end of the last link, with the
+                                    //     readings of the sensors next to it (Sensor::covers_end);
+                                    //     false = at the sensor points only (the paper)
   int max_events = 0;               // event buffer per cycle; 0 = 2 x number of sensors
 };
 
@@ -107,8 +110,9 @@ class SafetyFilter {
   std::vector<double> distance_;       // effective distance per sensor this cycle
   std::vector<double> held_distance_;  // last valid distance per sensor
   std::vector<int> invalid_run_;
-  std::vector<int> active_;            // sensors inside the caution distance this cycle
-  Eigen::MatrixXd active_contrib_;     // nq x sensors: Eq. 2 terms of the active sensors (u)
+  std::vector<int> active_;            // per Eq. 2 constraint: its sensor (inside the caution distance)
+  Eigen::MatrixXd active_contrib_;     // nq x constraints: Eq. 2 terms at the active sensors'
+                                       // points (and the rounded end they cover) for u
   Eigen::MatrixXd active_contrib_c_;   // the same for the catch-up c
   std::vector<double> active_factor_;
   std::vector<ApproachState> approach_;

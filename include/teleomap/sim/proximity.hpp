@@ -45,6 +45,9 @@ class ProximitySimulator {
 
   const kinematics::Data& data() const { return data_; }
 
+  /// Restart the noise and drop-out sequence (comparisons give each run the same realisation).
+  void reseed(std::uint64_t seed) { rng_.seed(seed); noise_.reset(); }
+
  private:
   const kinematics::Model& model_;
   const safety::SensorRig& rig_;

@@ -66,10 +66,12 @@ SafetyFilter::SafetyFilter(const kinematics::Model& model, SensorRig rig, const 
   distance_.assign(static_cast<size_t>(ns), Reading::kNothing);
   held_distance_.assign(static_cast<size_t>(ns), Reading::kNothing);
   invalid_run_.assign(static_cast<size_t>(ns), 0);
-  active_.assign(static_cast<size_t>(ns), 0);
-  active_contrib_ = Eigen::MatrixXd::Zero(nq, std::max(ns, 1));
-  active_contrib_c_ = Eigen::MatrixXd::Zero(nq, std::max(ns, 1));
-  active_factor_.assign(static_cast<size_t>(ns), 1.0);
+  int constraints = 0;  // Eq. 2 constraints when every sensor is active: its point (and the end)
+  for (const auto& s : rig_.sensors) constraints += 1 + (config_.cover_end && s.covers_end ? 1 : 0);
+  active_.assign(static_cast<size_t>(constraints), 0);
+  active_contrib_ = Eigen::MatrixXd::Zero(nq, std::max(constraints, 1));
+  active_contrib_c_ = Eigen::MatrixXd::Zero(nq, std::max(constraints, 1));
+  active_factor_.assign(static_cast<size_t>(constraints), 1.0);
   approach_.assign(static_cast<size_t>(ns), ApproachState{});
   level_.assign(static_cast<size_t>(ns), Zone::Free);
   events_.resize(static_cast<size_t>(config_.max_events > 0 ? config_.max_events : 2 * ns + 1));
@@ -233,14 +235,18 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
     if (zone == Zone::Free) continue;
     const Sensor& sensor = rig_.sensors[si];
     const kinematics::Pose& T = data_.link_pose[static_cast<size_t>(sensor.link)];
-    const Eigen::Vector3d p = T * sensor.position;
-    const Eigen::Vector3d n = T.R * sensor.direction;
-    kinematics::pointLinearJacobian(model_, data_, sensor.link, p, jac_);
-    approachContributions(jac_, n, increment_, active_contrib_.col(n_active));
-    approachContributions(jac_, n, catchup_, active_contrib_c_.col(n_active));
-    active_factor_[static_cast<size_t>(n_active)] = zoneScale(d, config_.zones);
-    active_[static_cast<size_t>(n_active)] = s;
-    ++n_active;
+    const double factor = zoneScale(d, config_.zones);
+    const int points = 1 + (config_.cover_end && sensor.covers_end ? 1 : 0);
+    for (int k = 0; k < points; ++k) {
+      const Eigen::Vector3d p = T * (k == 0 ? sensor.position : sensor.end_position);
+      const Eigen::Vector3d n = T.R * (k == 0 ? sensor.direction : sensor.end_direction);
+      kinematics::pointLinearJacobian(model_, data_, sensor.link, p, jac_);
+      approachContributions(jac_, n, increment_, active_contrib_.col(n_active));
+      approachContributions(jac_, n, catchup_, active_contrib_c_.col(n_active));
+      active_factor_[static_cast<size_t>(n_active)] = factor;
+      active_[static_cast<size_t>(n_active)] = s;
+      ++n_active;
+    }
   }
   r.events = std::span<const AlarmEvent>(events_.data(), n_events);
 

@@ -132,6 +132,10 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
   };
 
   const double two_pi = 2.0 * std::numbers::pi;
+  // +1 / -1 for a ring at the distal / proximal end of a link, else 0.
+  auto k_end = [](double s, double inset, double L) {
+    return s >= L - inset - 1e-12 ? 1.0 : (s <= inset + 1e-12 ? -1.0 : 0.0);
+  };
   for (size_t i = 0; i < links.size(); ++i) {
     const int l = links[i];
     const auto& g = model.link(l).geometry;
@@ -168,6 +172,13 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
         s.axial_fraction = L > 0.0 ? ring.s / L : 0.5;
         s.angle = th;
         s.place = {segmentOf(model, l, config), positionAlong(i, ring.s), sideOf(u)};
+        if (L > 0.0 && nr > 1 && (k_end(ring.s, inset, L) != 0)) {
+          const double side = k_end(ring.s, inset, L);
+          const Vector3d w = std::sqrt(0.5) * (u + side * axis);
+          s.covers_end = true;
+          s.end_position = (side > 0 ? e1 : e0) + r * w;
+          s.end_direction = w;
+        }
         rig.sensors.push_back(s);
       }
     }
@@ -187,6 +198,12 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
         s.axial_fraction = 1.0;
         s.angle = th;
         s.place = {segmentOf(model, l, config), SegmentPosition::Distal, sideOf(axis)};
+        if (k > 0) {
+          const Vector3d w = std::sqrt(0.5) * (std::cos(th) * ux + std::sin(th) * uy + axis);
+          s.covers_end = true;
+          s.end_position = e1 + r * w;
+          s.end_direction = w;
+        }
         rig.sensors.push_back(s);
       }
     }
