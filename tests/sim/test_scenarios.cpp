@@ -50,6 +50,15 @@ TEST(Scenarios, BadFilesFailBeforeRunningNamingFileAndKey) {
   EXPECT_NE(errorOf("rate: 100\n").find("motion: missing"), std::string::npos);
 }
 
+TEST(Scenarios, SafetyFlagsAreReadAndValidated) {
+  const auto s = teleomap::runtime::parseSafetySettings("cover_end: false\nenabled: true\n", "s.yaml");
+  EXPECT_FALSE(s.filter.cover_end);
+  EXPECT_TRUE(s.enabled);
+  EXPECT_TRUE(teleomap::runtime::parseSafetySettings("kappa: 4\n", "s.yaml").filter.cover_end);
+  EXPECT_NE(errorOf("motion: kite\nsafety: {cover_end: maybe}\n").find("bad.yaml: safety.cover_end: expected true or false"),
+            std::string::npos);
+}
+
 TEST(Scenarios, DocsListEverySafetyParameter) {
   const std::string doc = teleomap::test::readFile(std::string(TELEOMAP_TEST_DATA_DIR) + "/../docs/scenarios.md");
   for (const auto& p : teleomap::runtime::safetyParameters()) {

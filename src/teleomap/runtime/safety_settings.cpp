@@ -89,22 +89,27 @@ Param choice(std::string key, std::string def, std::vector<std::string> choices,
   return p;
 }
 
+Param flag(std::string key, bool def, std::string meaning, std::function<void(SafetySettings&, bool)> set) {
+  Param p;
+  p.info = {std::move(key), "bool", def ? "true" : "false", "", "true | false", std::move(meaning)};
+  p.apply = [set = std::move(set)](SafetySettings& s, const YAML::Node& n, const std::string& where) {
+    bool v = false;
+    try {
+      v = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw InputError(where + ": expected true or false");
+    }
+    set(s, v);
+  };
+  return p;
+}
+
 const std::vector<Param>& params() {
   static const std::vector<Param> table = [] {
     const SafetySettings d;
     std::vector<Param> t;
-    {
-      Param p;
-      p.info = {"enabled", "bool", "true", "", "true | false", "run the safety layer at all"};
-      p.apply = [](SafetySettings& s, const YAML::Node& n, const std::string& where) {
-        try {
-          s.enabled = n.as<bool>();
-        } catch (const YAML::Exception&) {
-          throw InputError(where + ": expected true or false");
-        }
-      };
-      t.push_back(p);
-    }
+    t.push_back(flag("enabled", true, "run the safety layer at all",
+                     [](SafetySettings& s, bool v) { s.enabled = v; }));
     t.push_back(choice("selection", "jacobian", {"jacobian", "uniform", "uniform_approaching"},
                        "which joints a sensor slows: the paper's Eq. 2 (jacobian), or one factor for all (MoveIt Servo way)",
                        [](SafetySettings& s, const std::string& v) {
@@ -117,6 +122,9 @@ const std::vector<Param>& params() {
                        [](SafetySettings& s, const std::string& v) {
                          s.filter.zones.law = v == "step" ? safety::ScalingLaw::Step : safety::ScalingLaw::Ramp;
                        }));
+    t.push_back(flag("cover_end", d.filter.cover_end,
+                     "end-ring sensors also hold back the rounded link end beyond them (false = the paper's sensor points only)",
+                     [](SafetySettings& s, bool v) { s.filter.cover_end = v; }));
     t.push_back(num("caution_distance", d.filter.zones.caution_distance, "m", 0.001, 5.0,
                     "C: beyond it increments pass with factor 1",
                     [](SafetySettings& s, double v) { s.filter.zones.caution_distance = v; }));
