@@ -49,19 +49,29 @@ class ProximitySimulator {
   void reseed(std::uint64_t seed) { rng_.seed(seed); noise_.reset(); }
 
  private:
+  // The narrow phase of one obstacle (in the link frame) for the sensors of one link.
+  void castPlane(int s_begin, int s_end, const Obstacle& plane, int obstacle);
+  void castBox(int s_begin, int s_end, const Obstacle& box, int obstacle);
+  void castRound(int s_begin, int s_end, const Obstacle& sphere_or_capsule, int obstacle);
+
   const kinematics::Model& model_;
   const safety::SensorRig& rig_;
   ProximityConfig config_;
   kinematics::Data data_;
   std::vector<Eigen::Vector3d> ray_dirs_;  // link frame, rays of sensor s at ray_begin_[s]...
+  std::vector<Eigen::Vector3d> sensor_pos_, sensor_axis_;  // link frame, per sensor
+  std::vector<double> sensor_range_;
+  std::vector<Eigen::Vector3d> cone_centre_;  // link frame, per sensor: bounding sphere of what it
+  std::vector<double> cone_radius_;           // can see (the cone out to its range)
+  std::vector<int> link_sensors_, link_sensor_begin_;  // sensors of links_[i] at [begin[i], begin[i+1])
+  std::vector<double> best_;                // per sensor this cycle: nearest hit so far [m] ...
+  std::vector<int> best_obstacle_;          // ... and its obstacle
+  Obstacle local_;                          // the obstacle being cast against, in the link frame
   std::vector<int> ray_begin_;
   std::vector<double> cone_cos_, cone_sin_;  // of each sensor's half angle
   std::vector<int> links_;                 // links that carry sensors
   std::vector<Eigen::Vector3d> link_a_, link_b_;  // per link: axis segment (link frame) ...
   std::vector<double> link_reach_;         // ... and the capsule radius holding every sensor's reach
-  std::vector<Eigen::Vector3d> obstacle_centre_;  // per obstacle this cycle: bounding sphere
-  std::vector<double> obstacle_radius_;
-  std::vector<unsigned char> near_;        // per (link, obstacle) this cycle: worth ray casting
   std::mt19937_64 rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};

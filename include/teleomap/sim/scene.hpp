@@ -5,6 +5,7 @@
 // ray casting (what a proximity sensor sees) and signed distances (what the tests check).
 #include <Eigen/Core>
 #include <filesystem>
+#include <utility>
 #include <limits>
 #include <string>
 #include <vector>
@@ -65,8 +66,25 @@ double rayCastFromOutside(const Obstacle& obstacle, const Eigen::Vector3d& origi
 /// Slab test of a ray given in a box's own frame (origin outside, direction unit), against the
 /// half extents: the simulator transforms a sensor's origin into the box frame once for all its
 /// rays. kNoHit when missed or beyond max_range.
-double rayCastBoxLocal(const Eigen::Vector3d& half_extents, const Eigen::Vector3d& origin_local,
-                       const Eigen::Vector3d& direction_local, double max_range);
+/// Inline: it is the simulator's innermost loop.
+inline double rayCastBoxLocal(const Eigen::Vector3d& half_extents, const Eigen::Vector3d& origin_local,
+                              const Eigen::Vector3d& direction_local, double max_range) {
+  double tmin = 0.0, tmax = max_range;
+  for (int i = 0; i < 3; ++i) {
+    const double h = half_extents[i], o = origin_local[i], d = direction_local[i];
+    if (d > -1e-300 && d < 1e-300) {  // parallel to the slab
+      if (o > h || o < -h) return kNoHit;
+      continue;
+    }
+    const double inv = 1.0 / d;
+    double t1 = (-h - o) * inv, t2 = (h - o) * inv;
+    if (t1 > t2) std::swap(t1, t2);
+    tmin = t1 > tmin ? t1 : tmin;
+    tmax = t2 < tmax ? t2 : tmax;
+    if (tmin > tmax) return kNoHit;
+  }
+  return tmin;
+}
 
 /// Signed distance from a point to the solid [m]: negative inside. Exact.
 double signedDistance(const Obstacle& obstacle, const Eigen::Vector3d& point, double time = 0.0);

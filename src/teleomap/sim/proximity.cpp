@@ -35,6 +35,13 @@ ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const saf
     cone_cos_.push_back(std::cos(s.cone_half_angle));
     cone_sin_.push_back(std::sin(s.cone_half_angle));
     const Vector3d a = s.direction.normalized();
+    // The smallest sphere on the axis holding the sensed volume (rays of length range within the
+    // half angle): centred range / (2 cos h) ahead, through the apex and the rim. Wide cones
+    // (h >= 60 degrees): the sphere of radius range around the sensor.
+    const double ch0 = std::cos(s.cone_half_angle);
+    const double t_c = ch0 > 0.5 ? s.range / (2.0 * ch0) : 0.0;
+    cone_centre_.push_back(s.position + t_c * a);
+    cone_radius_.push_back(ch0 > 0.5 ? t_c : s.range);
     ray_dirs_.push_back(a);
     const Vector3d u = (s.cone_u - s.cone_u.dot(a) * a).normalized();
     const Vector3d v = a.cross(u);
@@ -46,6 +53,21 @@ ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const saf
     if (std::find(links_.begin(), links_.end(), s.link) == links_.end()) links_.push_back(s.link);
   }
   ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
+  for (const auto& s : rig.sensors) {
+    sensor_pos_.push_back(s.position);
+    sensor_axis_.push_back(s.direction.normalized());
+    sensor_range_.push_back(s.range);
+  }
+  // The sensors of each link, in rig order (the per-link loop visits obstacles in scene order for
+  // every sensor, as a per-sensor loop would: ties resolve the same way).
+  for (int l : links_) {
+    link_sensor_begin_.push_back(static_cast<int>(link_sensors_.size()));
+    for (size_t s = 0; s < rig.sensors.size(); ++s)
+      if (rig.sensors[s].link == l) link_sensors_.push_back(static_cast<int>(s));
+  }
+  link_sensor_begin_.push_back(static_cast<int>(link_sensors_.size()));
+  best_.assign(rig.sensors.size(), kNoHit);
+  best_obstacle_.assign(rig.sensors.size(), -1);
   // Per link, a capsule around all its sensors' reach: the cylinder axis (or the sensors'
   // centroid) and the largest sensor distance from it plus the range.
   for (int l : links_) {
@@ -83,123 +105,206 @@ void ProximitySimulator::read(const Eigen::Ref<const Eigen::VectorXd>& q, const 
   readFromPoses(data_, scene, time, out, hit);
 }
 
+namespace {
+
+// The obstacle at `time`, moved into a link's frame (T: link pose in the base frame), so that the
+// link's sensors and rays need no transform. Fields are assigned one by one: no allocation.
+void toLinkFrame(const Obstacle& ob, double time, const kinematics::Pose& T, Obstacle& out) {
+  const Eigen::Matrix3d Rt = T.R.transpose();
+  out.type = ob.type;
+  out.position = Rt * (ob.position + time * ob.velocity - T.p);
+  out.velocity.setZero();
+  switch (ob.type) {
+    case ShapeType::Plane: out.normal = Rt * ob.normal; break;
+    case ShapeType::Box:
+      out.rotation = Rt * ob.rotation;
+      out.half_extents = ob.half_extents;
+      break;
+    case ShapeType::Capsule:
+      out.end = Rt * (ob.end + time * ob.velocity - T.p);
+      out.radius = ob.radius;
+      break;
+    case ShapeType::Sphere: out.radius = ob.radius; break;
+  }
+}
+
+}  // namespace
+
 void ProximitySimulator::readFromPoses(const kinematics::Data& data, const Scene& scene, double time,
                                        std::span<safety::Reading> out, std::span<int> hit) {
   const size_t no = scene.obstacles.size();
   const size_t nl = links_.size();
-  if (near_.size() < nl * no) near_.resize(nl * no);  // grows only when the scene grows
-  if (obstacle_centre_.size() < no) {
-    obstacle_centre_.resize(no);
-    obstacle_radius_.resize(no);
-  }
-  for (size_t o = 0; o < no; ++o) boundingSphere(scene.obstacles[o], time, obstacle_centre_[o], obstacle_radius_[o]);
-  // Broad phase: which obstacles can a link's sensors reach at all (capsule around the link).
+  const size_t ns = rig_.sensors.size();
+  std::fill(best_.begin(), best_.end(), kNoHit);
+  std::fill(best_obstacle_.begin(), best_obstacle_.end(), -1);
   for (size_t li = 0; li < nl; ++li) {
     const kinematics::Pose& T = data.link_pose[static_cast<size_t>(links_[li])];
+    // Broad phase: which obstacles can this link's sensors reach at all (capsule around the link).
     const Vector3d a = T * link_a_[li], b = T * link_b_[li];
     const Vector3d ab = b - a;
     const double len2 = ab.squaredNorm();
+    const int s_begin = link_sensor_begin_[li], s_end = link_sensor_begin_[li + 1];
     for (size_t o = 0; o < no; ++o) {
       const Obstacle& ob = scene.obstacles[o];
-      bool near = true;
-      if (ob.type == ShapeType::Plane) {
-        near = std::min(signedDistance(ob, a, time), signedDistance(ob, b, time)) <= link_reach_[li];
-      } else {
-        const Vector3d& c = obstacle_centre_[o];
-        const double t = len2 > 0.0 ? std::clamp((c - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-        const double reach = link_reach_[li] + obstacle_radius_[o];
-        near = (a + t * ab - c).squaredNorm() <= reach * reach;
-      }
-      near_[li * no + o] = near ? 1 : 0;
-    }
-  }
-  const size_t ns = rig_.sensors.size();
-  const size_t n = std::min(ns, out.size());
-  size_t li = 0;
-  for (size_t s = 0; s < n; ++s) {
-    const safety::Sensor& sensor = rig_.sensors[s];
-    if (links_[li] != sensor.link) {
-      li = static_cast<size_t>(std::find(links_.begin(), links_.end(), sensor.link) - links_.begin());
-    }
-    const kinematics::Pose& T = data.link_pose[static_cast<size_t>(sensor.link)];
-    const Vector3d origin = T * sensor.position;
-    const Vector3d axis = T.R * sensor.direction;
-    const int r0 = ray_begin_[s], nr = ray_begin_[s + 1] - r0;
-    Vector3d dirs[kMaxRays];
-    bool have_dirs = false;  // the rays in the base frame, computed for the first candidate
-    const double cos_h = cone_cos_[s], sin_h = cone_sin_[s];
-    double best = kNoHit;
-    int best_o = -1;
-    for (size_t o = 0; o < no; ++o) {
-      if (!near_[li * no + o]) continue;
-      const Obstacle& ob = scene.obstacles[o];
-      // Narrow phase per sensor, all exact: farther than the range (or than the best hit so
-      // far) cannot be seen; inside is 0; a plane whose normal the whole cone faces away from,
-      // or a bounding sphere outside the cone (angle to the axis larger than the half angle
-      // plus the sphere's angular radius), cannot be hit.
-      const double reach = std::min(best, sensor.range);
-      if (ob.type != ShapeType::Plane) {
-        const double lim = reach + obstacle_radius_[o];
-        if ((obstacle_centre_[o] - origin).squaredNorm() > lim * lim) continue;  // cheap first
-      }
-      const double sd = signedDistance(ob, origin, time);
-      if (sd > reach) continue;
-      if (sd <= 0.0) {
-        best = 0.0;
-        best_o = static_cast<int>(o);
-        break;
-      }
-      if (ob.type == ShapeType::Plane) {
-        if (axis.dot(ob.normal) >= sin_h) continue;
-      } else {
-        const double orad = obstacle_radius_[o];
-        const Vector3d v = obstacle_centre_[o] - origin;
-        const double dist2 = v.squaredNorm();
-        if (dist2 > orad * orad) {
-          const double dist = std::sqrt(dist2);
-          const double sin_b = orad / dist, cos_b = std::sqrt(std::max(0.0, 1.0 - sin_b * sin_b));
-          // cos(h + b) = cos h cos b - sin h sin b; h + b < pi here or the test is moot.
-          const double cos_hb = cos_h * cos_b - sin_h * sin_b;
-          if (cos_hb > -1.0 && v.dot(axis) < cos_hb * dist) continue;
-        }
-      }
-      if (!have_dirs) {
-        for (int k = 0; k < nr; ++k) dirs[k].noalias() = T.R * ray_dirs_[static_cast<size_t>(r0 + k)];
-        have_dirs = true;
-      }
       if (ob.type == ShapeType::Box) {
-        // The origin into the box frame once for all rays.
-        const Eigen::Matrix3d Rt = ob.rotation.transpose();
-        const Vector3d lo = Rt * (origin - time * ob.velocity - ob.position);
-        for (int k = 0; k < nr; ++k) {
-          const double h = rayCastBoxLocal(ob.half_extents, lo, Rt * dirs[k], std::min(best, sensor.range));
-          if (h < best) {
-            best = h;
-            best_o = static_cast<int>(o);
-          }
-        }
+        Vector3d c;
+        double radius = 0.0;
+        boundingSphere(ob, time, c, radius);
+        const double t = len2 > 0.0 ? std::clamp((c - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+        const double reach = link_reach_[li] + radius;
+        if ((a + t * ab - c).squaredNorm() > reach * reach) continue;
+      } else if (segmentSignedDistance(ob, a, b, time) > link_reach_[li]) {  // exact, closed form
         continue;
       }
-      for (int k = 0; k < nr; ++k) {
-        const double h = rayCastFromOutside(ob, origin, dirs[k], std::min(best, sensor.range), time);
-        if (h < best) {
-          best = h;
-          best_o = static_cast<int>(o);
-        }
+      // Narrow phase per sensor, in the link frame (no per-sensor or per-ray transform).
+      toLinkFrame(ob, time, T, local_);
+      const int oi = static_cast<int>(o);
+      switch (ob.type) {
+        case ShapeType::Plane: castPlane(s_begin, s_end, local_, oi); break;
+        case ShapeType::Box: castBox(s_begin, s_end, local_, oi); break;
+        case ShapeType::Sphere:
+        case ShapeType::Capsule: castRound(s_begin, s_end, local_, oi); break;
       }
     }
+  }
+  const size_t n = std::min(ns, out.size());
+  for (size_t s = 0; s < n; ++s) {
+    const safety::Sensor& sensor = rig_.sensors[s];
+    int best_o = best_obstacle_[s];
     safety::Reading rd;
     if (config_.dropout_probability > 0.0 && uniform_(rng_) < config_.dropout_probability) {
       rd.valid = false;
       rd.distance = safety::Reading::kNothing;
-    } else if (best < kNoHit) {
-      double d = best;
+    } else if (best_[s] < kNoHit) {
+      double d = best_[s];
       if (config_.noise_stddev > 0.0) d = std::max(0.0, d + config_.noise_stddev * noise_(rng_));
       rd.distance = d <= sensor.range ? d : safety::Reading::kNothing;
       if (rd.distance == safety::Reading::kNothing) best_o = -1;
     }
     out[s] = rd;
     if (s < hit.size()) hit[s] = rd.valid ? best_o : -1;
+  }
+}
+
+// Narrow phases: every test exact, cheapest first. What a sensor can hit lies in the bounding
+// sphere of its sensed volume (cone_centre_, cone_radius_), which follows its direction; then
+// farther than the range or the best hit so far cannot be seen; an origin inside is 0.
+
+void ProximitySimulator::castPlane(int s_begin, int s_end, const Obstacle& p, int oi) {
+  for (int si = s_begin; si < s_end; ++si) {
+    const size_t s = static_cast<size_t>(link_sensors_[static_cast<size_t>(si)]);
+    double& best = best_[s];
+    if (p.normal.dot(cone_centre_[s] - p.position) > cone_radius_[s]) continue;
+    const double h = p.normal.dot(sensor_pos_[s] - p.position);
+    if (!(h <= std::min(best, sensor_range_[s]))) continue;
+    if (h <= 0.0) {
+      if (best > 0.0) {
+        best = 0.0;
+        best_obstacle_[s] = oi;
+      }
+      continue;
+    }
+    if (sensor_axis_[s].dot(p.normal) >= cone_sin_[s]) continue;  // the whole cone faces away
+    const Vector3d* dirs = ray_dirs_.data() + ray_begin_[s];
+    const int nr = ray_begin_[s + 1] - ray_begin_[s];
+    for (int k = 0; k < nr; ++k) {
+      const double dn = p.normal.dot(dirs[k]);
+      if (dn >= 0.0) continue;
+      const double t = -h / dn;
+      if (t < best && t <= sensor_range_[s]) {
+        best = t;
+        best_obstacle_[s] = oi;
+      }
+    }
+  }
+}
+
+void ProximitySimulator::castBox(int s_begin, int s_end, const Obstacle& box, int oi) {
+  const Eigen::Matrix3d Ut = box.rotation.transpose();  // link frame -> box frame
+  const Vector3d& h = box.half_extents;
+  for (int si = s_begin; si < s_end; ++si) {
+    const size_t s = static_cast<size_t>(link_sensors_[static_cast<size_t>(si)]);
+    double& best = best_[s];
+    const double reach = std::min(best, sensor_range_[s]);
+    if (!(reach > 0.0)) continue;
+    const double cr = cone_radius_[s];
+    if (((Ut * (cone_centre_[s] - box.position)).cwiseAbs() - h).cwiseMax(0.0).squaredNorm() > cr * cr) continue;
+    const Vector3d ol = Ut * (sensor_pos_[s] - box.position);
+    const Vector3d q = ol.cwiseAbs() - h;
+    if ((q.array() <= 0.0).all()) {
+      best = 0.0;
+      best_obstacle_[s] = oi;
+      continue;
+    }
+    if (q.cwiseMax(0.0).squaredNorm() > reach * reach) continue;
+    // A ray from outside enters through a face turned towards the origin, so along every axis on
+    // which the origin is outside the slab it must move towards the box; if the whole cone moves
+    // away (or parallel) along one such axis, nothing can be hit: the plane test per face.
+    const Vector3d al = Ut * sensor_axis_[s];
+    bool cone_misses = false;
+    for (int i = 0; i < 3 && !cone_misses; ++i) {
+      if (q[i] <= 0.0) continue;
+      const double towards = ol[i] > 0.0 ? -al[i] : al[i];  // cos of the axis to the inward face normal
+      cone_misses = towards <= -cone_sin_[s];
+    }
+    if (cone_misses) continue;
+    const Vector3d* dirs = ray_dirs_.data() + ray_begin_[s];
+    const int nr = ray_begin_[s + 1] - ray_begin_[s];
+    for (int k = 0; k < nr; ++k) {
+      const double t = rayCastBoxLocal(h, ol, Ut * dirs[k], std::min(best, sensor_range_[s]));
+      if (t < best) {
+        best = t;
+        best_obstacle_[s] = oi;
+      }
+    }
+  }
+}
+
+void ProximitySimulator::castRound(int s_begin, int s_end, const Obstacle& ob, int oi) {
+  // Sphere: the segment [position, position]; capsule: [position, end].
+  const Vector3d a = ob.position, ab = ob.type == ShapeType::Capsule ? Vector3d(ob.end - ob.position) : Vector3d::Zero();
+  const double len2 = ab.squaredNorm(), inv_len2 = len2 > 0.0 ? 1.0 / len2 : 0.0;
+  auto axisDistance2 = [&](const Vector3d& x) {
+    const double t = std::clamp((x - a).dot(ab) * inv_len2, 0.0, 1.0);
+    return (a + t * ab - x).squaredNorm();
+  };
+  const Vector3d centre = a + 0.5 * ab;
+  const double orad = std::sqrt(0.25 * len2) + ob.radius;  // bounding sphere
+  for (int si = s_begin; si < s_end; ++si) {
+    const size_t s = static_cast<size_t>(link_sensors_[static_cast<size_t>(si)]);
+    double& best = best_[s];
+    const double reach = std::min(best, sensor_range_[s]);
+    if (!(reach > 0.0)) continue;
+    const double lim = cone_radius_[s] + ob.radius;
+    if (axisDistance2(cone_centre_[s]) > lim * lim) continue;
+    const Vector3d& origin = sensor_pos_[s];
+    const double sd = std::sqrt(axisDistance2(origin)) - ob.radius;
+    if (sd > reach) continue;
+    if (sd <= 0.0) {
+      best = 0.0;
+      best_obstacle_[s] = oi;
+      continue;
+    }
+    // The bounding sphere outside the cone: its angle to the axis exceeds the half angle plus
+    // the sphere's angular radius.
+    const Vector3d v = centre - origin;
+    const double dist2 = v.squaredNorm();
+    if (dist2 > orad * orad) {
+      const double dist = std::sqrt(dist2);
+      const double sin_b = orad / dist, cos_b = std::sqrt(std::max(0.0, 1.0 - sin_b * sin_b));
+      // cos(h + b) = cos h cos b - sin h sin b; h + b < pi here or the test is moot.
+      const double cos_hb = cone_cos_[s] * cos_b - cone_sin_[s] * sin_b;
+      if (cos_hb > -1.0 && v.dot(sensor_axis_[s]) < cos_hb * dist) continue;
+    }
+    const Vector3d* dirs = ray_dirs_.data() + ray_begin_[s];
+    const int nr = ray_begin_[s + 1] - ray_begin_[s];
+    for (int k = 0; k < nr; ++k) {
+      const double t = rayCastFromOutside(ob, origin, dirs[k], std::min(best, sensor_range_[s]), 0.0);
+      if (t < best) {
+        best = t;
+        best_obstacle_[s] = oi;
+      }
+    }
   }
 }
 

@@ -86,20 +86,7 @@ double rayCapsule(const Vector3d& o, const Vector3d& d, const Vector3d& a, const
 }
 
 double slab(const Vector3d& h, const Vector3d& lo, const Vector3d& ld) {
-  double tmin = 0.0, tmax = kNoHit;
-  for (int i = 0; i < 3; ++i) {
-    if (std::abs(ld[i]) < 1e-300) {
-      if (std::abs(lo[i]) > h[i]) return kNoHit;
-      continue;
-    }
-    const double inv = 1.0 / ld[i];
-    double t1 = (-h[i] - lo[i]) * inv, t2 = (h[i] - lo[i]) * inv;
-    if (t1 > t2) std::swap(t1, t2);
-    tmin = std::max(tmin, t1);
-    tmax = std::min(tmax, t2);
-    if (tmin > tmax) return kNoHit;
-  }
-  return tmin;
+  return rayCastBoxLocal(h, lo, ld, kNoHit);
 }
 
 double rayBox(const Obstacle& box, const Vector3d& o, const Vector3d& d) {
@@ -207,12 +194,6 @@ double rayCastFromOutside(const Obstacle& ob, const Vector3d& origin, const Vect
       s = slab(ob.half_extents, ob.rotation.transpose() * (o - ob.position), ob.rotation.transpose() * direction);
       break;
   }
-  return s <= max_range ? s : kNoHit;
-}
-
-double rayCastBoxLocal(const Vector3d& half_extents, const Vector3d& origin_local,
-                       const Vector3d& direction_local, double max_range) {
-  const double s = slab(half_extents, origin_local, direction_local);
   return s <= max_range ? s : kNoHit;
 }
 
