@@ -10,6 +10,10 @@
 
 namespace teleomap::safety {
 
+/// [m] per cycle: a sensing point approaches when its Eq. 2 sum exceeds this; below it, the
+/// rounding noise of a tangential or resting motion must not slow anything.
+inline constexpr double kApproachEpsilon = 1e-12;
+
 enum class Zone : unsigned char { Free = 0, Caution = 1, Stop = 2 };
 const char* toString(Zone zone);
 

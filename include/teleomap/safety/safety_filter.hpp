@@ -103,18 +103,18 @@ class SafetyFilter {
   SafetyConfig config_;
   kinematics::Data data_;
   Eigen::VectorXd lower_, upper_, vmax_;
-  void limitScales(int n_active, const Eigen::MatrixXd& contrib, Eigen::VectorXd& scale) const;
+  void limitScales(int n_active, const Eigen::MatrixXd& contrib, const std::vector<double>& factors,
+                   Eigen::VectorXd& scale) const;
 
   Eigen::VectorXd prev_target_, increment_, catchup_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> jac_;
   std::vector<double> distance_;       // effective distance per sensor this cycle
   std::vector<double> held_distance_;  // last valid distance per sensor
   std::vector<int> invalid_run_;
-  std::vector<int> active_;            // per Eq. 2 constraint: its sensor (inside the caution distance)
   Eigen::MatrixXd active_contrib_;     // nq x constraints: Eq. 2 terms at the active sensors'
                                        // points (and the rounded end they cover) for u
   Eigen::MatrixXd active_contrib_c_;   // the same for the catch-up c
-  std::vector<double> active_factor_;
+  std::vector<double> active_factor_, active_factor_c_;  // Eq. 3 factor of each constraint
   std::vector<ApproachState> approach_;
   std::vector<Zone> level_;
   std::vector<AlarmEvent> events_;

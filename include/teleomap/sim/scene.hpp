@@ -5,7 +5,6 @@
 // ray casting (what a proximity sensor sees) and signed distances (what the tests check).
 #include <Eigen/Core>
 #include <filesystem>
-#include <utility>
 #include <limits>
 #include <string>
 #include <vector>
@@ -66,24 +65,41 @@ double rayCastFromOutside(const Obstacle& obstacle, const Eigen::Vector3d& origi
 /// Slab test of a ray given in a box's own frame (origin outside, direction unit), against the
 /// half extents: the simulator transforms a sensor's origin into the box frame once for all its
 /// rays. kNoHit when missed or beyond max_range.
-/// Inline: it is the simulator's innermost loop.
+/// Inline: it is the simulator's innermost loop. The ray enters through the face of largest
+/// entry distance among those turned towards the origin (it must move towards each of them), and
+/// hits iff that entry point lies within the other slabs: the slab test with one division.
 inline double rayCastBoxLocal(const Eigen::Vector3d& half_extents, const Eigen::Vector3d& origin_local,
                               const Eigen::Vector3d& direction_local, double max_range) {
-  double tmin = 0.0, tmax = max_range;
+  double num = 0.0, den = 1.0;  // entry distance num / den so far (0: the origin is inside)
+  int entry_axis = -1;
   for (int i = 0; i < 3; ++i) {
     const double h = half_extents[i], o = origin_local[i], d = direction_local[i];
-    if (d > -1e-300 && d < 1e-300) {  // parallel to the slab
-      if (o > h || o < -h) return kNoHit;
+    double n = 0.0, v = 0.0;  // distance to the face, speed towards it
+    if (o > h) {
+      n = o - h;
+      v = -d;
+    } else if (o < -h) {
+      n = -h - o;
+      v = d;
+    } else {
       continue;
     }
-    const double inv = 1.0 / d;
-    double t1 = (-h - o) * inv, t2 = (h - o) * inv;
-    if (t1 > t2) std::swap(t1, t2);
-    tmin = t1 > tmin ? t1 : tmin;
-    tmax = t2 < tmax ? t2 : tmax;
-    if (tmin > tmax) return kNoHit;
+    if (!(v > 0.0)) return kNoHit;  // moving away from (or along) a face it is outside of
+    if (n * den > num * v) {        // n / v > num / den, both denominators positive
+      num = n;
+      den = v;
+      entry_axis = i;
+    }
   }
-  return tmin;
+  if (entry_axis < 0) return 0.0;  // inside
+  const double t = num / den;
+  if (!(t <= max_range)) return kNoHit;
+  for (int j = 0; j < 3; ++j) {
+    if (j == entry_axis) continue;
+    const double p = origin_local[j] + t * direction_local[j];
+    if (p > half_extents[j] || p < -half_extents[j]) return kNoHit;
+  }
+  return t;
 }
 
 /// Signed distance from a point to the solid [m]: negative inside. Exact.

@@ -10,12 +10,6 @@
 
 namespace teleomap::safety {
 
-namespace {
-// Below this per-cycle displacement [m] a point counts as not approaching (rounding noise of a
-// tangential or resting motion must not slow anything).
-constexpr double kApproachEpsilon = 1e-12;
-}  // namespace
-
 const char* toString(Zone zone) {
   switch (zone) {
     case Zone::Free: return "free";

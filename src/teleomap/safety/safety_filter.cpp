@@ -68,10 +68,10 @@ SafetyFilter::SafetyFilter(const kinematics::Model& model, SensorRig rig, const 
   invalid_run_.assign(static_cast<size_t>(ns), 0);
   int constraints = 0;  // Eq. 2 constraints when every sensor is active: its point (and the end)
   for (const auto& s : rig_.sensors) constraints += 1 + (config_.cover_end && s.covers_end ? 1 : 0);
-  active_.assign(static_cast<size_t>(constraints), 0);
   active_contrib_ = Eigen::MatrixXd::Zero(nq, std::max(constraints, 1));
   active_contrib_c_ = Eigen::MatrixXd::Zero(nq, std::max(constraints, 1));
   active_factor_.assign(static_cast<size_t>(constraints), 1.0);
+  active_factor_c_.assign(static_cast<size_t>(constraints), 1.0);
   approach_.assign(static_cast<size_t>(ns), ApproachState{});
   level_.assign(static_cast<size_t>(ns), Zone::Free);
   events_.resize(static_cast<size_t>(config_.max_events > 0 ? config_.max_events : 2 * ns + 1));
@@ -94,7 +94,8 @@ void SafetyFilter::reset(const Eigen::Ref<const Eigen::VectorXd>& q) {
   std::fill(held_distance_.begin(), held_distance_.end(), Reading::kNothing);
 }
 
-void SafetyFilter::limitScales(int n_active, const Eigen::MatrixXd& contrib, Eigen::VectorXd& scale) const {
+void SafetyFilter::limitScales(int n_active, const Eigen::MatrixXd& contrib, const std::vector<double>& factors,
+                               Eigen::VectorXd& scale) const {
   // Lower the scales until no active sensor's point approaches faster than its zone allows. A
   // limit can make another sensor's point approach (its receding joints got slowed), so repeat;
   // scales only decrease, so this ends.
@@ -103,7 +104,7 @@ void SafetyFilter::limitScales(int n_active, const Eigen::MatrixXd& contrib, Eig
   for (int pass = 0; pass < max_passes; ++pass) {
     bool changed = false;
     for (int k = 0; k < n_active; ++k) {
-      const double f = active_factor_[static_cast<size_t>(k)];
+      const double f = factors[static_cast<size_t>(k)];
       switch (config_.selection) {
         case JointSelection::Jacobian:
           changed |= limitApproachingJoints(contrib.col(k), f, scale);
@@ -191,7 +192,8 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
   // 2. Readings -> distances, approach speeds, alarms; the sensors inside the caution distance
   //    get their Eq. 2 terms at the slave's current pose.
   kinematics::forwardKinematics(model_, data_, prev);
-  int n_active = 0;
+  int n_active = 0, n_active_c = 0;  // Eq. 2 constraints on u and on c
+  const bool keep_all = config_.selection == JointSelection::Uniform;
   Zone worst = Zone::Free;
   size_t n_events = 0;
   for (int s = 0; s < ns; ++s) {
@@ -199,6 +201,13 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
     const Reading& rd = readings[si];
     double d = Reading::kNothing;
     const bool valid = rd.valid && !std::isnan(rd.distance);
+    if (valid && rd.distance == Reading::kNothing && !approach_[si].has_last && level_[si] == Zone::Free) {
+      // Nothing seen, and nothing before: the steady state of most sensors, with no state to
+      // update (the same result as the full path below, cheaper).
+      held_distance_[si] = distance_[si] = Reading::kNothing;
+      invalid_run_[si] = 0;
+      continue;
+    }
     if (valid) {
       d = std::max(0.0, rd.distance);
       held_distance_[si] = d;
@@ -241,11 +250,19 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
       const Eigen::Vector3d p = T * (k == 0 ? sensor.position : sensor.end_position);
       const Eigen::Vector3d n = T.R * (k == 0 ? sensor.direction : sensor.end_direction);
       kinematics::pointLinearJacobian(model_, data_, sensor.link, p, jac_);
+      // A constraint whose joints together cannot drive the point towards its obstacle (scales
+      // are in [0, 1]) never limits a scale, except under the uniform rule, which slows
+      // everything regardless: keep only the others.
       approachContributions(jac_, n, increment_, active_contrib_.col(n_active));
-      approachContributions(jac_, n, catchup_, active_contrib_c_.col(n_active));
-      active_factor_[static_cast<size_t>(n_active)] = factor;
-      active_[static_cast<size_t>(n_active)] = s;
-      ++n_active;
+      if (keep_all || active_contrib_.col(n_active).cwiseMax(0.0).sum() > kApproachEpsilon) {
+        active_factor_[static_cast<size_t>(n_active)] = factor;
+        ++n_active;
+      }
+      approachContributions(jac_, n, catchup_, active_contrib_c_.col(n_active_c));
+      if (keep_all || active_contrib_c_.col(n_active_c).cwiseMax(0.0).sum() > kApproachEpsilon) {
+        active_factor_c_[static_cast<size_t>(n_active_c)] = factor;
+        ++n_active_c;
+      }
     }
   }
   r.events = std::span<const AlarmEvent>(events_.data(), n_events);
@@ -253,8 +270,8 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
   // 3. Eq. 2 / Eq. 3: lower the scales until no active sensor's point approaches faster than its
   //    zone allows. A limit can make another sensor's point approach (its receding joints got
   //    slowed), so repeat; scales only decrease, so this ends.
-  limitScales(n_active, active_contrib_, r.scale);
-  limitScales(n_active, active_contrib_c_, r.catchup_scale);
+  limitScales(n_active, active_contrib_, active_factor_, r.scale);
+  limitScales(n_active_c, active_contrib_c_, active_factor_c_, r.catchup_scale);
 
   for (int j = 0; j < nq; ++j) {
     const double sc = r.scale[j];
