@@ -144,4 +144,13 @@ TEST(Proximity, NoiseAndDropoutHaveTheConfiguredStatistics) {
   EXPECT_NEAR(std::sqrt(sum2 / valid), 0.01, 0.0005);
   EXPECT_NEAR(static_cast<double>(lost) / total, 0.1, 0.005);
   EXPECT_THROW(tsim::validate(tsim::ProximityConfig{0.0, 1.5, 1}), teleomap::InputError);
+  // A hand-made rig with a cone the culling cannot bound is refused up front.
+  ts::SensorRig wide = rig;
+  wide.sensors[3].cone_half_angle = 1.6;
+  try {
+    tsim::ProximitySimulator bad(m, wide);
+    ADD_FAILURE() << "a cone wider than 90 degrees was accepted";
+  } catch (const teleomap::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(wide.sensors[3].name), std::string::npos) << e.what();
+  }
 }

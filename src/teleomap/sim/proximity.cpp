@@ -29,6 +29,8 @@ ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const saf
   for (const auto& s : rig.sensors) {
     if (s.link < 0 || s.link >= model.numLinks())
       throw InputError("proximity simulator: sensor " + s.name + " is on a link the model does not have");
+    if (!(s.cone_half_angle >= 0.0) || !(s.cone_half_angle < std::numbers::pi / 2))
+      throw InputError("proximity simulator: sensor " + s.name + ": cone half angle must be in [0, pi/2) rad");
     if (s.rays > kMaxRays)
       throw InputError("proximity simulator: sensor " + s.name + ": at most " + std::to_string(kMaxRays) + " rays per sensor");
     ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
@@ -278,23 +280,20 @@ void ProximitySimulator::castRound(int s_begin, int s_end, const Obstacle& ob, i
     const double lim = cone_radius_[s] + ob.radius;
     if (axisDistance2(cone_centre_[s]) > lim * lim) continue;
     const Vector3d& origin = sensor_pos_[s];
+    // The bounding sphere outside the cone: its angle to the axis exceeds the half angle h plus
+    // the sphere's angular radius b, i.e. v . axis < |v| cos(h + b) = cos h sqrt(|v|^2 - r^2) -
+    // sin h r (h < pi/2 by validation, b < pi/2). An origin inside the sphere is not tested.
+    const Vector3d v = centre - origin;
+    const double dist2 = v.squaredNorm();
+    if (dist2 > orad * orad &&
+        v.dot(sensor_axis_[s]) < cone_cos_[s] * std::sqrt(dist2 - orad * orad) - cone_sin_[s] * orad)
+      continue;
     const double sd = std::sqrt(axisDistance2(origin)) - ob.radius;
     if (sd > reach) continue;
     if (sd <= 0.0) {
       best = 0.0;
       best_obstacle_[s] = oi;
       continue;
-    }
-    // The bounding sphere outside the cone: its angle to the axis exceeds the half angle plus
-    // the sphere's angular radius.
-    const Vector3d v = centre - origin;
-    const double dist2 = v.squaredNorm();
-    if (dist2 > orad * orad) {
-      const double dist = std::sqrt(dist2);
-      const double sin_b = orad / dist, cos_b = std::sqrt(std::max(0.0, 1.0 - sin_b * sin_b));
-      // cos(h + b) = cos h cos b - sin h sin b; h + b < pi here or the test is moot.
-      const double cos_hb = cone_cos_[s] * cos_b - cone_sin_[s] * sin_b;
-      if (cos_hb > -1.0 && v.dot(sensor_axis_[s]) < cos_hb * dist) continue;
     }
     const Vector3d* dirs = ray_dirs_.data() + ray_begin_[s];
     const int nr = ray_begin_[s + 1] - ray_begin_[s];
