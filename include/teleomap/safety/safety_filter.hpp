@@ -44,8 +44,8 @@ struct SafetyConfig {
   double anticipation_time = 0.0;   // [s] a sensor's distance is reduced by approach speed x this
                                     //     (obstacles coming closer count earlier); 0 = off
   int dropout_hold_cycles = 5;      // an invalid reading repeats the last valid one this many cycles
-  bool cover_end = true;            // Eq. 2 also at the rounded end of the last link, with the
-                                    //     readings of the sensors next to it (Sensor::covers_end);
+  bool cover_end = true;            // Eq. 2 also at the rounded link ends, with the readings of
+                                    //     the end-ring sensors next to them (Sensor::covers_end);
                                     //     false = at the sensor points only (the paper)
   int max_events = 0;               // event buffer per cycle; 0 = 2 x number of sensors
 };

@@ -64,9 +64,10 @@ struct Sensor {
   double axial_fraction = 0.0;  // 0 = proximal end of the link, 1 = distal end
   double angle = 0.0;           // [rad] around the ring, from the link shape's x axis
   HumanPlace place;
-  /// The last link's distal-ring and off-axis end-face sensors also stand for the point of the
-  /// rounded end between them (45 degrees round the end, link frame; on the surface, outward),
-  /// where neither looks: the safety filter applies Eq. 2 there too, with this sensor's reading.
+  /// End-ring sensors (and the last link's off-axis end-face sensors) also stand for the point
+  /// of the link capsule's rounded end next to them (45 degrees round the end, link frame; on the
+  /// surface, outward), where no sensor looks: the safety filter applies Eq. 2 there too, with
+  /// this sensor's reading.
   bool covers_end = false;
   Eigen::Vector3d end_position = Eigen::Vector3d::Zero();
   Eigen::Vector3d end_direction = Eigen::Vector3d::Zero();

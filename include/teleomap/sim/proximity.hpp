@@ -3,6 +3,7 @@
 // it) from the link surface against the scene; its reading is the nearest hit within range, with
 // optional Gaussian noise and random drop-outs. The safety layer sees only the readings.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <span>
@@ -53,6 +54,20 @@ class ProximitySimulator {
   void castPlane(int s_begin, int s_end, const Obstacle& plane, int obstacle);
   void castBox(int s_begin, int s_end, const Obstacle& box, int obstacle);
   void castRound(int s_begin, int s_end, const Obstacle& sphere_or_capsule, int obstacle);
+  // Sensor s's rays (link frame) through hit(direction, reach) -> distance or kNoHit, where reach
+  // is the nearer of the range and the best hit so far; keeps the nearest with its obstacle.
+  template <class Hit>
+  void castRays(size_t s, int obstacle, const Hit& hit) {
+    const int end = ray_begin_[s + 1];
+    for (int k = ray_begin_[s]; k < end; ++k) {
+      const double reach = std::min(best_[s], sensor_range_[s]);
+      const double t = hit(ray_dirs_[static_cast<size_t>(k)], reach);
+      if (t < best_[s] && t <= reach) {
+        best_[s] = t;
+        best_obstacle_[s] = obstacle;
+      }
+    }
+  }
 
   const kinematics::Model& model_;
   const safety::SensorRig& rig_;

@@ -62,12 +62,12 @@ double rayCast(const Obstacle& obstacle, const Eigen::Vector3d& origin,
 double rayCastFromOutside(const Obstacle& obstacle, const Eigen::Vector3d& origin,
                           const Eigen::Vector3d& direction, double max_range, double time = 0.0);
 
-/// Slab test of a ray given in a box's own frame (origin outside, direction unit), against the
-/// half extents: the simulator transforms a sensor's origin into the box frame once for all its
-/// rays. kNoHit when missed or beyond max_range.
-/// Inline: it is the simulator's innermost loop. The ray enters through the face of largest
-/// entry distance among those turned towards the origin (it must move towards each of them), and
-/// hits iff that entry point lies within the other slabs: the slab test with one division.
+/// Ray cast against a box given in its own frame (direction unit), against the half extents: the
+/// simulator transforms a sensor's origin into the box frame once for all its rays. 0 when the
+/// origin is inside, kNoHit when missed or beyond max_range. The ray enters through the face of
+/// largest entry distance among those turned towards the origin (it must move towards each of
+/// them), and hits iff that entry point lies within the other slabs: the slab test with one
+/// division. Inline: it is the simulator's innermost loop.
 inline double rayCastBoxLocal(const Eigen::Vector3d& half_extents, const Eigen::Vector3d& origin_local,
                               const Eigen::Vector3d& direction_local, double max_range) {
   double num = 0.0, den = 1.0;  // entry distance num / den so far (0: the origin is inside)

@@ -253,16 +253,15 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
       // A constraint whose joints together cannot drive the point towards its obstacle (scales
       // are in [0, 1]) never limits a scale, except under the uniform rule, which slows
       // everything regardless: keep only the others.
-      approachContributions(jac_, n, increment_, active_contrib_.col(n_active));
-      if (keep_all || active_contrib_.col(n_active).cwiseMax(0.0).sum() > kApproachEpsilon) {
-        active_factor_[static_cast<size_t>(n_active)] = factor;
-        ++n_active;
-      }
-      approachContributions(jac_, n, catchup_, active_contrib_c_.col(n_active_c));
-      if (keep_all || active_contrib_c_.col(n_active_c).cwiseMax(0.0).sum() > kApproachEpsilon) {
-        active_factor_c_[static_cast<size_t>(n_active_c)] = factor;
-        ++n_active_c;
-      }
+      auto addConstraint = [&](const Eigen::VectorXd& dq, Eigen::MatrixXd& contrib, std::vector<double>& factors, int& count) {
+        approachContributions(jac_, n, dq, contrib.col(count));
+        if (keep_all || contrib.col(count).cwiseMax(0.0).sum() > kApproachEpsilon) {
+          factors[static_cast<size_t>(count)] = factor;
+          ++count;
+        }
+      };
+      addConstraint(increment_, active_contrib_, active_factor_, n_active);
+      addConstraint(catchup_, active_contrib_c_, active_factor_c_, n_active_c);
     }
   }
   r.events = std::span<const AlarmEvent>(events_.data(), n_events);

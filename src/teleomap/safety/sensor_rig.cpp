@@ -132,9 +132,13 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
   };
 
   const double two_pi = 2.0 * std::numbers::pi;
-  // +1 / -1 for a ring at the distal / proximal end of a link, else 0.
-  auto k_end = [](double s, double inset, double L) {
-    return s >= L - inset - 1e-12 ? 1.0 : (s <= inset + 1e-12 ? -1.0 : 0.0);
+  // The point 45 degrees round a rounded end (centre, cylinder radius r) between the outward
+  // direction u and the link axis direction along (towards the end).
+  auto coverEnd = [](Sensor& s, const Vector3d& centre, double r, const Vector3d& u, const Vector3d& along) {
+    const Vector3d w = std::sqrt(0.5) * (u + along);
+    s.covers_end = true;
+    s.end_position = centre + r * w;
+    s.end_direction = w;
   };
   for (size_t i = 0; i < links.size(); ++i) {
     const int l = links[i];
@@ -172,12 +176,9 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
         s.axial_fraction = L > 0.0 ? ring.s / L : 0.5;
         s.angle = th;
         s.place = {segmentOf(model, l, config), positionAlong(i, ring.s), sideOf(u)};
-        if (L > 0.0 && nr > 1 && (k_end(ring.s, inset, L) != 0)) {
-          const double side = k_end(ring.s, inset, L);
-          const Vector3d w = std::sqrt(0.5) * (u + side * axis);
-          s.covers_end = true;
-          s.end_position = (side > 0 ? e1 : e0) + r * w;
-          s.end_direction = w;
+        if (L > 0.0 && nr > 1) {  // an end ring
+          if (ring.s >= L - inset - 1e-12) coverEnd(s, e1, r, u, axis);
+          else if (ring.s <= inset + 1e-12) coverEnd(s, e0, r, u, -axis);
         }
         rig.sensors.push_back(s);
       }
@@ -198,12 +199,7 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
         s.axial_fraction = 1.0;
         s.angle = th;
         s.place = {segmentOf(model, l, config), SegmentPosition::Distal, sideOf(axis)};
-        if (k > 0) {
-          const Vector3d w = std::sqrt(0.5) * (std::cos(th) * ux + std::sin(th) * uy + axis);
-          s.covers_end = true;
-          s.end_position = e1 + r * w;
-          s.end_direction = w;
-        }
+        if (k > 0) coverEnd(s, e1, r, std::cos(th) * ux + std::sin(th) * uy, axis);
         rig.sensors.push_back(s);
       }
     }

@@ -33,21 +33,23 @@ ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const saf
       throw InputError("proximity simulator: sensor " + s.name + ": cone half angle must be in [0, pi/2) rad");
     if (s.rays > kMaxRays)
       throw InputError("proximity simulator: sensor " + s.name + ": at most " + std::to_string(kMaxRays) + " rays per sensor");
-    ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
-    cone_cos_.push_back(std::cos(s.cone_half_angle));
-    cone_sin_.push_back(std::sin(s.cone_half_angle));
+    const double ch = std::cos(s.cone_half_angle), sh = std::sin(s.cone_half_angle);
     const Vector3d a = s.direction.normalized();
+    cone_cos_.push_back(ch);
+    cone_sin_.push_back(sh);
+    sensor_pos_.push_back(s.position);
+    sensor_axis_.push_back(a);
+    sensor_range_.push_back(s.range);
     // The smallest sphere on the axis holding the sensed volume (rays of length range within the
     // half angle): centred range / (2 cos h) ahead, through the apex and the rim. Wide cones
     // (h >= 60 degrees): the sphere of radius range around the sensor.
-    const double ch0 = std::cos(s.cone_half_angle);
-    const double t_c = ch0 > 0.5 ? s.range / (2.0 * ch0) : 0.0;
+    const double t_c = ch > 0.5 ? s.range / (2.0 * ch) : 0.0;
     cone_centre_.push_back(s.position + t_c * a);
-    cone_radius_.push_back(ch0 > 0.5 ? t_c : s.range);
+    cone_radius_.push_back(ch > 0.5 ? t_c : s.range);
+    ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
     ray_dirs_.push_back(a);
     const Vector3d u = (s.cone_u - s.cone_u.dot(a) * a).normalized();
     const Vector3d v = a.cross(u);
-    const double ch = std::cos(s.cone_half_angle), sh = std::sin(s.cone_half_angle);
     for (int k = 0; k + 1 < s.rays; ++k) {
       const double phi = 2.0 * std::numbers::pi * k / (s.rays - 1);
       ray_dirs_.push_back((ch * a + sh * (std::cos(phi) * u + std::sin(phi) * v)).normalized());
@@ -55,11 +57,6 @@ ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const saf
     if (std::find(links_.begin(), links_.end(), s.link) == links_.end()) links_.push_back(s.link);
   }
   ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
-  for (const auto& s : rig.sensors) {
-    sensor_pos_.push_back(s.position);
-    sensor_axis_.push_back(s.direction.normalized());
-    sensor_range_.push_back(s.range);
-  }
   // The sensors of each link, in rig order (the per-link loop visits obstacles in scene order for
   // every sensor, as a per-sensor loop would: ties resolve the same way).
   for (int l : links_) {
@@ -207,17 +204,10 @@ void ProximitySimulator::castPlane(int s_begin, int s_end, const Obstacle& p, in
       continue;
     }
     if (sensor_axis_[s].dot(p.normal) >= cone_sin_[s]) continue;  // the whole cone faces away
-    const Vector3d* dirs = ray_dirs_.data() + ray_begin_[s];
-    const int nr = ray_begin_[s + 1] - ray_begin_[s];
-    for (int k = 0; k < nr; ++k) {
-      const double dn = p.normal.dot(dirs[k]);
-      if (dn >= 0.0) continue;
-      const double t = -h / dn;
-      if (t < best && t <= sensor_range_[s]) {
-        best = t;
-        best_obstacle_[s] = oi;
-      }
-    }
+    castRays(s, oi, [&](const Vector3d& d, double) {
+      const double dn = p.normal.dot(d);
+      return dn < 0.0 ? -h / dn : kNoHit;
+    });
   }
 }
 
@@ -250,15 +240,7 @@ void ProximitySimulator::castBox(int s_begin, int s_end, const Obstacle& box, in
       cone_misses = towards <= -cone_sin_[s];
     }
     if (cone_misses) continue;
-    const Vector3d* dirs = ray_dirs_.data() + ray_begin_[s];
-    const int nr = ray_begin_[s + 1] - ray_begin_[s];
-    for (int k = 0; k < nr; ++k) {
-      const double t = rayCastBoxLocal(h, ol, Ut * dirs[k], std::min(best, sensor_range_[s]));
-      if (t < best) {
-        best = t;
-        best_obstacle_[s] = oi;
-      }
-    }
+    castRays(s, oi, [&](const Vector3d& d, double reach_now) { return rayCastBoxLocal(h, ol, Ut * d, reach_now); });
   }
 }
 
@@ -270,8 +252,9 @@ void ProximitySimulator::castRound(int s_begin, int s_end, const Obstacle& ob, i
     const double t = std::clamp((x - a).dot(ab) * inv_len2, 0.0, 1.0);
     return (a + t * ab - x).squaredNorm();
   };
-  const Vector3d centre = a + 0.5 * ab;
-  const double orad = std::sqrt(0.25 * len2) + ob.radius;  // bounding sphere
+  Vector3d centre;
+  double orad = 0.0;
+  boundingSphere(ob, 0.0, centre, orad);
   for (int si = s_begin; si < s_end; ++si) {
     const size_t s = static_cast<size_t>(link_sensors_[static_cast<size_t>(si)]);
     double& best = best_[s];
@@ -295,15 +278,9 @@ void ProximitySimulator::castRound(int s_begin, int s_end, const Obstacle& ob, i
       best_obstacle_[s] = oi;
       continue;
     }
-    const Vector3d* dirs = ray_dirs_.data() + ray_begin_[s];
-    const int nr = ray_begin_[s + 1] - ray_begin_[s];
-    for (int k = 0; k < nr; ++k) {
-      const double t = rayCastFromOutside(ob, origin, dirs[k], std::min(best, sensor_range_[s]), 0.0);
-      if (t < best) {
-        best = t;
-        best_obstacle_[s] = oi;
-      }
-    }
+    castRays(s, oi, [&](const Vector3d& d, double reach_now) {
+      return rayCastFromOutside(ob, origin, d, reach_now, 0.0);
+    });
   }
 }
 

@@ -85,15 +85,11 @@ double rayCapsule(const Vector3d& o, const Vector3d& d, const Vector3d& a, const
   return best;
 }
 
-double slab(const Vector3d& h, const Vector3d& lo, const Vector3d& ld) {
-  return rayCastBoxLocal(h, lo, ld, kNoHit);
-}
-
 double rayBox(const Obstacle& box, const Vector3d& o, const Vector3d& d) {
   const Vector3d lo = box.rotation.transpose() * (o - box.position);
   const Vector3d ld = box.rotation.transpose() * d;
   if ((lo.array().abs() <= box.half_extents.array()).all()) return 0.0;
-  return slab(box.half_extents, lo, ld);
+  return rayCastBoxLocal(box.half_extents, lo, ld, kNoHit);
 }
 
 double boxSignedDistance(const Obstacle& box, const Vector3d& x) {
@@ -191,7 +187,7 @@ double rayCastFromOutside(const Obstacle& ob, const Vector3d& origin, const Vect
     case ShapeType::Sphere: s = raySphere(o, direction, ob.position, ob.radius); break;
     case ShapeType::Capsule: s = rayCapsule(o, direction, ob.position, ob.end, ob.radius, true); break;
     case ShapeType::Box:
-      s = slab(ob.half_extents, ob.rotation.transpose() * (o - ob.position), ob.rotation.transpose() * direction);
+      s = rayCastBoxLocal(ob.half_extents, ob.rotation.transpose() * (o - ob.position), ob.rotation.transpose() * direction, kNoHit);
       break;
   }
   return s <= max_range ? s : kNoHit;
