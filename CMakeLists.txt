@@ -24,8 +24,6 @@ include(cmake/TeleomapTargets.cmake)
 # Where the built-in models, tables, motions and scenarios live (data/); overridable at run time
 # with the TELEOMAP_DATA_DIR environment variable.
 set(TELEOMAP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
-# The read-only shared folder beside the checkout (real recordings); optional.
-get_filename_component(TELEOMAP_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)
 
 add_subdirectory(src)
 add_subdirectory(apps)

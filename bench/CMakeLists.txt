@@ -12,6 +12,5 @@ foreach(src ${bench_sources})
   teleomap_target_defaults(${name})
   target_link_libraries(${name} PRIVATE teleomap::teleomap teleomap_bench_main teleomap_deps::kdl_parser
     teleomap_deps::kdl)
-  target_compile_definitions(${name} PRIVATE TELEOMAP_BENCH_DATA_DIR="${TELEOMAP_DATA_DIR}"
-    TELEOMAP_SHARED_DIR="${TELEOMAP_SHARED_DIR}")
+  target_compile_definitions(${name} PRIVATE TELEOMAP_BENCH_DATA_DIR="${TELEOMAP_DATA_DIR}")
 endforeach()

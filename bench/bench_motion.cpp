@@ -8,7 +8,7 @@
 #include "teleomap/io/skeleton_animation.hpp"
 
 namespace {
-const std::string kClip = std::string(TELEOMAP_SHARED_DIR) + "/mocap/cmu_13_26_direct_traffic_wave.bvh";
+const std::string kClip = std::string(TELEOMAP_BENCH_DATA_DIR) + "/mocap/cmu_13_26_direct_traffic_wave.bvh";
 
 void importAndExtract(benchmark::State& state) {
   if (!std::filesystem::exists(kClip)) {

@@ -14,8 +14,6 @@ function(teleomap_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   teleomap_target_defaults(${name})
   target_link_libraries(${name} PRIVATE teleomap::teleomap GTest::gtest ${ARG_LIBS})
-  target_compile_definitions(${name} PRIVATE
-    TELEOMAP_TEST_DATA_DIR="${TELEOMAP_DATA_DIR}" TELEOMAP_SHARED_DIR="${TELEOMAP_SHARED_DIR}")
   set(serial FALSE)
   if(ARG_SERIAL)
     set(serial TRUE)

@@ -6,7 +6,9 @@ add_library(teleomap::teleomap ALIAS teleomap)
 teleomap_target_defaults(teleomap)
 target_include_directories(teleomap PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_compile_definitions(teleomap PRIVATE TELEOMAP_DEFAULT_DATA_DIR="${TELEOMAP_DATA_DIR}")
+# The compiled-in data folder, on the one source that reads it (the others stay path-independent).
+set_source_files_properties(teleomap/core/data_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TELEOMAP_DEFAULT_DATA_DIR=\"${TELEOMAP_DATA_DIR}\"")
 target_link_libraries(teleomap
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model fmt::fmt yaml-cpp nlohmann_json::nlohmann_json assimp::assimp

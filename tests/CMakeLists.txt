@@ -2,11 +2,14 @@ include(GoogleTest)
 find_package(GTest REQUIRED)
 
 # Test helpers shared by all test programs (KDL oracle, allocation counter, random configurations).
-add_library(teleomap_test_support STATIC support/kdl_oracle.cpp support/alloc_counter.cpp support/test_main.cpp)
+add_library(teleomap_test_support STATIC support/kdl_oracle.cpp support/alloc_counter.cpp support/test_main.cpp
+  support/paths.cpp)
 teleomap_target_defaults(teleomap_test_support)
 target_include_directories(teleomap_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teleomap_test_support PUBLIC teleomap::teleomap teleomap_deps::kdl_parser GTest::gtest)
-target_compile_definitions(teleomap_test_support PRIVATE TELEOMAP_TEST_DATA_DIR="${TELEOMAP_DATA_DIR}")
+# The only absolute paths compiled into the tests (support/paths.cpp).
+set_source_files_properties(support/paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TELEOMAP_TEST_DATA_DIR=\"${TELEOMAP_DATA_DIR}\";TELEOMAP_CLI_PATH=\"$<TARGET_FILE:teleomap_cli>\"")
 
 # One test program per pipeline stage folder: tests/<stage>/*.cpp.
 # e2e: processes talking over loopback at real time; its tests run alone.
@@ -18,7 +21,6 @@ foreach(stage core kinematics human mapping safety sim io runtime cli e2e)
       set(serial SERIAL)
     endif()
     teleomap_add_test(test_${stage} SOURCES ${stage_sources} LIBS teleomap_test_support ${serial})
-    target_compile_definitions(test_${stage} PRIVATE TELEOMAP_CLI_PATH="$<TARGET_FILE:teleomap_cli>")
     add_dependencies(test_${stage} teleomap_cli 01_stream_recording)
   endif()
 endforeach()

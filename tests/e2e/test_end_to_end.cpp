@@ -2,6 +2,7 @@
 // clip at real time, and the commands that come back compared with `teleomap sim` (the same
 // pipeline run offline on the same clip).
 #include <gtest/gtest.h>
+#include "support/paths.hpp"
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -64,7 +65,7 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
 }
 
 TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
-  const fs::path clip_path = fs::path(TELEOMAP_TEST_DATA_DIR) / "mocap" / "cmu_141_16_wave_hello.bvh";
+  const fs::path clip_path = fs::path(teleomap::test::testDataDir()) / "mocap" / "cmu_141_16_wave_hello.bvh";
   teleomap::human::MotionLoadOptions mo;
   mo.frame_rate_override = 60;
   teleomap::human::MotionClip clip;
@@ -84,7 +85,7 @@ TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
     initial += (k ? "," : "") + std::to_string(sim.command.front()[k]);
   }
   const std::uint16_t in_port = freePort(), out_port = freePort();
-  const std::string cli = TELEOMAP_CLI_PATH;
+  const std::string cli = teleomap::test::cliPath();
   const std::string client = (fs::path(cli).parent_path().parent_path() / "examples" / "01_stream_recording").string();
   const pid_t server = spawn({cli, "serve", "udp", "--listen", "127.0.0.1:" + std::to_string(in_port), "--send",
                               "127.0.0.1:" + std::to_string(out_port), "--rate", "500", "--initial-slave", initial, "--log",

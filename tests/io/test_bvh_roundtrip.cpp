@@ -1,6 +1,7 @@
 // (1) angles -> BVH written by us -> our importer -> the same angles; (2) on the real CMU clips,
 // the human model's FK of the extracted angles points where the clip's own skeleton points.
 #include <gtest/gtest.h>
+#include "support/paths.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -26,7 +27,7 @@ std::string tempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("teleomap_test_" + std::to_string(::getpid()) + "_" + name)).string();
 }
 
-std::string mocapDir() { return std::string(TELEOMAP_SHARED_DIR) + "/mocap"; }
+std::string mocapDir() { return teleomap::test::testDataDir() + "/mocap"; }
 }  // namespace
 
 TEST(BvhRoundTrip, RandomPosesInsideLimitsComeBackWithin1e6Rad) {
@@ -138,7 +139,7 @@ TEST(BvhRoundTrip, LeftArmIsMirrored) {
 }
 
 TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
-  if (!std::filesystem::exists(mocapDir())) GTEST_SKIP() << "no " << mocapDir();
+  ASSERT_TRUE(std::filesystem::exists(mocapDir())) << "no " << mocapDir();
   const tk::Model model = th::loadHumanArm();
   tk::Data data(model);
   const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
@@ -212,7 +213,7 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
 }
 
 TEST(RealClips, OurBvhParserAgreesWithAssimp) {
-  if (!std::filesystem::exists(mocapDir())) GTEST_SKIP() << "no " << mocapDir();
+  ASSERT_TRUE(std::filesystem::exists(mocapDir())) << "no " << mocapDir();
   const std::string path = mocapDir() + "/cmu_141_16_wave_hello.bvh";
   const ti::SkeletonAnimation ours = ti::readBvhFile(path);
   const ti::SkeletonAnimation theirs = ti::readWithAssimp(path);
@@ -233,7 +234,7 @@ TEST(RealClips, OurBvhParserAgreesWithAssimp) {
 }
 
 TEST(RealClips, FrameRateOverride) {
-  if (!std::filesystem::exists(mocapDir())) GTEST_SKIP() << "no " << mocapDir();
+  ASSERT_TRUE(std::filesystem::exists(mocapDir())) << "no " << mocapDir();
   th::MotionLoadOptions o;
   o.frame_rate_override = 60;
   const th::MotionClip c = th::loadMotion(mocapDir() + "/cmu_141_16_wave_hello.bvh", o);

@@ -1,5 +1,6 @@
 // The CSV format, and bad input of every kind: an InputError with file and line/frame, no crash.
 #include <gtest/gtest.h>
+#include "support/paths.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -167,7 +168,7 @@ TEST(MotionSource, FilesThroughLoadMotionAndBadPaths) {
 }
 
 TEST(Cli, MotionAndConvertVerbs) {
-  const std::string cli = TELEOMAP_CLI_PATH;
+  const std::string cli = teleomap::test::cliPath();
   const std::string dir = std::filesystem::temp_directory_path().string();
   const std::string out = dir + "/teleomap_cli_" + std::to_string(::getpid());
   EXPECT_EQ(std::system((cli + " motion > " + out + ".txt").c_str()), 0);

@@ -1,6 +1,7 @@
 // Scenario files: every shipped one loads; bad ones fail before running, naming file and key;
 // a sim run writes a complete report or nothing that looks complete.
 #include <gtest/gtest.h>
+#include "support/paths.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -20,7 +21,7 @@ namespace {
 
 std::string errorOf(const std::string& yaml) {
   try {
-    ts::loadScenarioFromString(yaml, "bad.yaml", fs::path(TELEOMAP_TEST_DATA_DIR) / "scenarios");
+    ts::loadScenarioFromString(yaml, "bad.yaml", fs::path(teleomap::test::testDataDir()) / "scenarios");
   } catch (const teleomap::InputError& e) {
     return e.what();
   }
@@ -60,7 +61,7 @@ TEST(Scenarios, SafetyFlagsAreReadAndValidated) {
 }
 
 TEST(Scenarios, DocsListEverySafetyParameter) {
-  const std::string doc = teleomap::test::readFile(std::string(TELEOMAP_TEST_DATA_DIR) + "/../docs/scenarios.md");
+  const std::string doc = teleomap::test::readFile(teleomap::test::testDataDir() + "/../docs/scenarios.md");
   for (const auto& p : teleomap::runtime::safetyParameters()) {
     EXPECT_NE(doc.find("| " + p.key + " |"), std::string::npos) << p.key << " is not documented";
   }

@@ -1,7 +1,8 @@
 #pragma once
 // Run the teleomap command line as a user does and capture its exit code and output (stdout and
-// stderr together). TELEOMAP_CLI_PATH is defined for every test program.
+// stderr together). The program is the one built with the tests (support/paths.hpp).
 #include <sys/wait.h>
+#include "support/paths.hpp"
 
 #include <array>
 #include <cstdio>
@@ -15,7 +16,7 @@ struct CliResult {
 };
 
 inline CliResult runCli(const std::string& args) {
-  const std::string cmd = std::string(TELEOMAP_CLI_PATH) + " " + args + " 2>&1";
+  const std::string cmd = teleomap::test::cliPath() + " " + args + " 2>&1";
   CliResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;

@@ -1,4 +1,5 @@
 #include "support/kdl_oracle.hpp"
+#include "support/paths.hpp"
 
 #include <gtest/gtest.h>
 
@@ -59,7 +60,7 @@ unsigned long long testSeed(unsigned long long fallback) {
 }
 
 std::string dataPath(const std::string& relative) {
-  return std::string(TELEOMAP_TEST_DATA_DIR) + "/" + relative;
+  return teleomap::test::testDataDir() + "/" + relative;
 }
 
 }  // namespace teleomap::test

@@ -1,0 +1,8 @@
+#include "support/paths.hpp"
+
+namespace teleomap::test {
+
+std::string testDataDir() { return TELEOMAP_TEST_DATA_DIR; }
+std::string cliPath() { return TELEOMAP_CLI_PATH; }
+
+}  // namespace teleomap::test

@@ -1,0 +1,14 @@
+#pragma once
+// Where the test programs find the project's files. The absolute paths are compiled into
+// paths.cpp alone, so that the other test sources do not depend on where the checkout lives
+// (and compile once for every checkout with ccache).
+#include <string>
+
+namespace teleomap::test {
+
+/// The source tree's data/ folder.
+std::string testDataDir();
+/// The `teleomap` command line built with the tests.
+std::string cliPath();
+
+}  // namespace teleomap::test
