@@ -8,6 +8,7 @@ find_package(CLI11 QUIET CONFIG)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(assimp REQUIRED)
+find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)
 
 # Orocos KDL ships variables, not a target: wrap them once.

@@ -12,5 +12,5 @@ set_source_files_properties(teleomap/core/data_paths.cpp PROPERTIES COMPILE_DEFI
 target_link_libraries(teleomap
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model fmt::fmt yaml-cpp nlohmann_json::nlohmann_json assimp::assimp
-          teleomap_deps::kdl Threads::Threads PkgConfig::SODIUM)
+          teleomap_deps::kdl Threads::Threads PkgConfig::SODIUM NLopt::nlopt)
 set_target_properties(teleomap PROPERTIES POSITION_INDEPENDENT_CODE ON)

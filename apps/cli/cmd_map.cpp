@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "teleomap/human/motion_source.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/clip_runner.hpp"
+#include "teleomap/metrics/metrics_json.hpp"
 
 namespace teleomap::cli {
 
@@ -25,12 +27,12 @@ struct MapOptions {
   std::string input;
   std::string out;
   std::string mapping = "table";
-  std::string table = "lingxi5_table1";
+  std::string table;  // "": the robot profile's default
   std::string robot = "lingxi5";
-  std::string habitual = "lingxi5_habitual";
+  std::string habitual;  // "": the robot profile's default
   std::string ik = "nrjl";
   std::string start = "mapped";
-  std::string tip = "tool_link";
+  std::string tip;  // "": the robot profile's tool link
   double stature = human::kDefaultStature;
   double scale = 0.0;
   int repeat = 20;
@@ -48,11 +50,12 @@ int runMap(const MapOptions& o) {
   const kinematics::Model master = human::loadHumanArm(o.stature);
   const auto slave_path = kinematics::resolveRobot(o.robot);
   const kinematics::Model slave = kinematics::loadUrdfModel(slave_path);
-  if (slave.linkIndex(o.tip) < 0) {
+  if (!o.tip.empty() && slave.linkIndex(o.tip) < 0) {
     throw InputError(fmt::format("map: {} has no link '{}' (--tip)", slave_path.string(), o.tip));
   }
 
   mapping::ClipRunOptions ro;
+  ro.robot = o.robot;
   ro.baseline = o.mapping == "baseline";
   ro.table = (o.mapping == "table" || ro.baseline) ? o.table : o.mapping;
   ro.habitual = o.habitual;
@@ -102,6 +105,7 @@ int runMap(const MapOptions& o) {
   j["mapping"] = run.method;
   j["robot"] = slave_path.string();
   j["config"] = config;
+  j["metrics"] = metrics::toJson(run.metrics);
   j["similarity"] = {{"shape_distance", orNull(sim.shape_distance)},
                      {"intuitive_distance", orNull(sim.intuitive_distance)},
                      {"valid", sim.valid},
@@ -110,7 +114,7 @@ int runMap(const MapOptions& o) {
                      {"procrustes_rotation_rad", sim.rotation_angle},
                      {"hand_rms_size_m", sim.hand_rms_size},
                      {"robot_rms_size_m", sim.robot_rms_size},
-                     {"definition", "dimensionless in [0,1]; see include/teleomap/sim/metrics.hpp"}};
+                     {"definition", "dimensionless in [0,1]; see include/teleomap/metrics/path_metrics.hpp"}};
   j["similarity_goal"] = {{"shape_distance", orNull(sim_goal.shape_distance)},
                           {"intuitive_distance", orNull(sim_goal.intuitive_distance)},
                           {"valid", sim_goal.valid},
@@ -133,6 +137,25 @@ int runMap(const MapOptions& o) {
     for (const auto& w : run.warnings) fmt::print(stderr, "teleomap: warning: {}\n", w);
     fmt::print("{} -> {} via {}\n", clip.name, slave.name(), run.method);
     fmt::print("  frames {} over {:.2f} s ({:.0f} Hz)\n", n, clip.duration(), clip.rate);
+    const auto& mm = run.metrics;
+    const auto intuitive = [](const metrics::PathFeel& f) {
+      return f.similarity.valid ? fmt::format("{:.3f}", f.similarity.intuitive_distance) : std::string("n/a");
+    };
+    fmt::print("  what the operator feels      mapped target   command\n");
+    fmt::print("  direction cosine             {:>13}   {:>7}   (palm vs tool over 5-sample windows; 1 = same way)\n",
+               metrics::formatMaybe(mm.mapped.direction.mean_cosine), metrics::formatMaybe(mm.commanded.direction.mean_cosine));
+    fmt::print("  reversed windows [%]         {:>13}   {:>7}\n", metrics::formatMaybe(mm.mapped.direction.reversed_share, 1, 100),
+               metrics::formatMaybe(mm.commanded.direction.reversed_share, 1, 100));
+    fmt::print("  intuitive distance           {:>13}   {:>7}   (scale and translation only; 0 = same path)\n",
+               intuitive(mm.mapped), intuitive(mm.commanded));
+    fmt::print("  upper arm / forearm [deg]    {:>6} / {:<6}   {:>3} / {:<3}   (angle to the slave's counterparts)\n",
+               metrics::formatMaybe(mm.mapped.posture.upper_arm.mean, 1, 180 / M_PI),
+               metrics::formatMaybe(mm.mapped.posture.forearm.mean, 1, 180 / M_PI),
+               metrics::formatMaybe(mm.commanded.posture.upper_arm.mean, 0, 180 / M_PI),
+               metrics::formatMaybe(mm.commanded.posture.forearm.mean, 0, 180 / M_PI));
+    fmt::print("  longest freeze [s], lag [s]  {:>6} / {:<6}   {:>3} / {:<3}\n", metrics::formatMaybe(mm.mapped.longest_freeze, 2),
+               metrics::formatMaybe(mm.mapped.lag, 2), metrics::formatMaybe(mm.commanded.longest_freeze, 2),
+               metrics::formatMaybe(mm.commanded.lag, 2));
     fmt::print("  shape distance      {:.4f}   (Procrustes: rotation {:.1f} deg, scale {:.3f}; 0 = same shape)\n",
                sim.shape_distance, sim.rotation_angle * 180 / M_PI, sim.shape_scale);
     fmt::print("  intuitive distance  {:.4f}   (scale and translation only)\n", sim.intuitive_distance);
@@ -162,14 +185,14 @@ void registerMapCommand(CLI::App& app, Runner& runner) {
   sub->add_option("INPUT", o->input, "Motion: built-in name (wrist_wrestling, lucky_cat, kite, ...), "
                                      ".bvh/.fbx recording or .csv angle table")->required();
   sub->add_option("--out", o->out, "Output directory (default: ./map_<motion>[_baseline])");
-  sub->add_option("--mapping", o->mapping, "table (the --table), baseline, or a table FILE.yaml")
-      ->capture_default_str();
-  sub->add_option("--table", o->table, "Mapping table for --mapping table: file or built-in name")
-      ->capture_default_str();
+  sub->add_option("--mapping", o->mapping, "table (the --table, default the robot's own), baseline, or a "
+                                         "table FILE.yaml or built-in table name")->capture_default_str();
+  sub->add_option("--table", o->table, "Mapping table for --mapping table: file or built-in name "
+                                       "(default: the robot's own, from its profile)");
   sub->add_option("--robot", o->robot, "Slave robot: URDF file or built-in name")->capture_default_str();
-  sub->add_option("--tip", o->tip, "End-effector link of the slave")->capture_default_str();
-  sub->add_option("--habitual", o->habitual, "Habitual workspace file or built-in name; 'none' to "
-                                             "clamp only to the table's ranges")->capture_default_str();
+  sub->add_option("--tip", o->tip, "End-effector link of the slave (default: the robot profile's)");
+  sub->add_option("--habitual", o->habitual, "Habitual workspace file or built-in name (default: the robot's "
+                                             "own); 'none' to clamp only to the table's ranges");
   sub->add_option("--stature", o->stature, "Operator stature [m] (segment lengths)")->capture_default_str();
   sub->add_option("--ik", o->ik, "Baseline IK solver: nrjl (KDL NR_JL) or lma (KDL LMA)")->capture_default_str();
   sub->add_option("--scale", o->scale, "Baseline: slave metres per hand metre (0 = 0.9 x reach ratio)")
@@ -182,6 +205,10 @@ void registerMapCommand(CLI::App& app, Runner& runner) {
     runner = [o] {
       if (o->start != "mapped" && o->start != "zero") throw InputError("map: --start must be mapped or zero");
       if (o->repeat < 1) throw InputError("map: --repeat must be >= 1");
+      if (!std::isfinite(o->scale) || o->scale < 0) {
+        throw InputError(fmt::format("map: --scale {} must be a finite number >= 0 (0 = automatic)", o->scale));
+      }
+      if (!std::isfinite(o->stature)) throw InputError("map: --stature must be a finite number [m]");
       return runMap(*o);
     };
   });

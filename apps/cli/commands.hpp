@@ -18,5 +18,6 @@ void registerMapCommand(CLI::App& app, Runner& runner);
 void registerCalibrateCommand(CLI::App& app, Runner& runner);
 void registerMotionCommand(CLI::App& app, Runner& runner);
 void registerConvertCommand(CLI::App& app, Runner& runner);
+void registerSynthesizeCommand(CLI::App& app, Runner& runner);
 
 }  // namespace teleomap::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   teleomap::cli::registerCalibrateCommand(app, runner);
   teleomap::cli::registerMotionCommand(app, runner);
   teleomap::cli::registerConvertCommand(app, runner);
+  teleomap::cli::registerSynthesizeCommand(app, runner);
 
   try {
     app.parse(argc, argv);

@@ -16,11 +16,11 @@
 #include "teleomap/human/synthetic_motion.hpp"
 #include "teleomap/mapping/cartesian_baseline.hpp"
 #include "teleomap/mapping/clip_runner.hpp"
-#include "teleomap/sim/metrics.hpp"
+#include "teleomap/metrics/path_metrics.hpp"
 
 namespace tmap = teleomap::mapping;
 namespace tk = teleomap::kinematics;
-namespace ts = teleomap::sim;
+namespace ts = teleomap::metrics;
 
 namespace {
 const tk::Model& slave() { return teleomap::test::builtinSlave(); }

@@ -17,7 +17,7 @@
 #include "teleomap/mapping/joint_group_mapper.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
 #include "teleomap/safety/safety_filter.hpp"
-#include "teleomap/sim/metrics.hpp"
+#include "teleomap/metrics/path_metrics.hpp"
 #include "teleomap/sim/proximity.hpp"
 #include "teleomap/sim/scene.hpp"
 
@@ -159,9 +159,9 @@ TEST(Fig8b, KiteAlongAWallNoPenetrationAlarmsAndTheKiteKeepsItsShape) {
   // against the unconstrained slave path itself.
   const size_t n = run.hand.size();
   const std::vector<Eigen::Vector3d> filtered(tool.begin(), tool.begin() + static_cast<long>(n));
-  const tsim::PathSimilarity free_sim = tsim::pathSimilarity(run.hand, run.tool_target);
-  const tsim::PathSimilarity wall_sim = tsim::pathSimilarity(run.hand, filtered);
-  const tsim::PathSimilarity to_free = tsim::pathSimilarity(run.tool_target, filtered);
+  const tmetrics::PathSimilarity free_sim = tmetrics::pathSimilarity(run.hand, run.tool_target);
+  const tmetrics::PathSimilarity wall_sim = tmetrics::pathSimilarity(run.hand, filtered);
+  const tmetrics::PathSimilarity to_free = tmetrics::pathSimilarity(run.tool_target, filtered);
   ASSERT_TRUE(free_sim.valid && wall_sim.valid && to_free.valid);
   std::printf("shape distance to the hand path: unconstrained slave %.4f, along the wall %.4f; "
               "filtered to unconstrained slave path %.4f\n",
@@ -183,7 +183,7 @@ TEST(Fig8b, KiteAlongAWallNoPenetrationAlarmsAndTheKiteKeepsItsShape) {
       ++settled;
     }
   }
-  const tsim::PathSimilarity away = tsim::pathSimilarity(away_free, away_wall);
+  const tmetrics::PathSimilarity away = tmetrics::pathSimilarity(away_free, away_wall);
   std::printf("away from the wall (%zu of %zu frames): shape distance to the unconstrained path %.4f; "
               "deviation on the %d frames free for 1 s: %.4f m\n",
               away_free.size(), n, away.shape_distance, settled, max_dev);

@@ -11,20 +11,22 @@
 #include "teleomap/kinematics/model.hpp"
 #include "teleomap/mapping/cartesian_baseline.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
-#include "teleomap/sim/metrics.hpp"
+#include "teleomap/mapping/robot_profile.hpp"
+#include "teleomap/metrics/operator_metrics.hpp"
 
 namespace teleomap::mapping {
 
 struct ClipRunOptions {
   bool baseline = false;                      // false: the joint-group table
-  std::string table = "lingxi5_table1";       // table file or built-in name
-  std::string habitual = "lingxi5_habitual";  // habitual workspace; "" or "none": table ranges only
+  std::string robot;                          // the slave's name or URDF, for its profile's defaults
+  std::string table;                          // table file or built-in name; "": the profile's
+  std::string habitual;                       // habitual workspace; "": the profile's; "none": table ranges only
   MapperOptions mapper;
   BaselineOptions baseline_options;
   bool start_at_mapped = true;  // engage at the first frame's target (else ramp from zero)
   int timing_repeat = 20;       // passes over the clip for the mean cycle time
   std::string hand_link = "palm";    // master link compared with ...
-  std::string tip_link = "tool_link";  // ... the slave's end effector
+  std::string tip_link;              // ... the slave's end effector; "": the profile's
 };
 
 struct ClipRunCounts {
@@ -47,10 +49,12 @@ struct ClipRun {
   std::vector<double> frame_time;            // [s] per update call, including the clock reads
   double mean_cycle = 0.0;                   // [s] per frame, repeated passes without clock reads
   ClipRunCounts counts;
-  sim::PathSimilarity similarity;            // hand vs ee
-  sim::PathSimilarity similarity_goal;       // hand vs ee_goal
-  sim::JointSmoothness smoothness;           // of target
-  sim::TimingStats timing;                   // of frame_time
+  metrics::PathSimilarity similarity;            // hand vs ee
+  metrics::PathSimilarity similarity_goal;       // hand vs ee_goal
+  metrics::JointSmoothness smoothness;           // of target
+  metrics::TimingStats timing;                   // of frame_time
+  metrics::RunMetrics metrics;                   // operator-felt: mapped = goal, commanded = target
+  RobotProfile profile;                          // the slave's, as used
   std::vector<std::string> warnings;         // table warnings, first-frame IK failure
   std::string table_source, habitual_source;
   double max_discontinuity = 0.0;            // [rad] of the table

@@ -28,6 +28,8 @@ struct PipelineStatus {
   bool engaging = false;        // still ramping from the slave's pose to the mapped pose
   bool clamped = false;         // master outside its habitual workspace, mapping clamped
   bool limited = false;         // a slave position or velocity limit was active
+  bool position_limited = false;  // ... a position limit (the mapped pose was clamped)
+  bool velocity_limited = false;  // ... a velocity limit (the step was bounded)
   SafetyLevel safety = SafetyLevel::Free;
   double min_distance = -1.0;   // [m] nearest sensed obstacle, < 0 when nothing is sensed
   std::span<const AlarmNotice> alarms;  // raised or cleared this cycle; valid until next step()

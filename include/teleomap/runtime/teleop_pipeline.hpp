@@ -14,6 +14,7 @@
 #include "teleomap/kinematics/model.hpp"
 #include "teleomap/mapping/cartesian_baseline.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
+#include "teleomap/mapping/robot_profile.hpp"
 #include "teleomap/runtime/pipeline.hpp"
 #include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/safety/safety_filter.hpp"
@@ -27,8 +28,8 @@ enum class MappingKind { Table, Baseline };
 struct TeleopConfig {
   std::string robot = "lingxi5";      // slave URDF or built-in name
   MappingKind mapping = MappingKind::Table;
-  std::string table;                  // table file or name; empty = <robot>_table1
-  std::string habitual;               // habitual workspace; empty = <robot>_habitual if present
+  std::string table;                  // table file or name; empty = the robot profile's default
+  std::string habitual;               // habitual workspace; empty = the profile's; "none" = none
   double stature = 1.70;              // [m] operator
   mapping::MapperOptions mapper;
   mapping::BaselineOptions baseline;
@@ -71,6 +72,12 @@ class TeleopPipeline : public CyclePipeline {
   MappingKind mappingKind() const { return kind_; }
   long ikFailures() const;
   const std::string& tableSource() const { return table_source_; }
+  /// The slave's profile: tool link, defaults, upper-arm and forearm counterparts.
+  const mapping::RobotProfile& profile() const { return profile_; }
+  int toolLink() const { return tool_link_; }
+  /// The last mapped pose before velocity limits and safety (Eq. 1 clamped into the position
+  /// limits; the baseline's IK solution), for the "mapped target" metrics.
+  const Eigen::VectorXd& mapped() const { return mapped_; }
   /// The safety layer's last result (nullptr when safety is disabled), the simulated scene
   /// (nullptr without one), the rig, and the readings the last step used.
   const safety::SafetyResult* safetyResult() const { return safety_result_; }
@@ -95,6 +102,8 @@ class TeleopPipeline : public CyclePipeline {
   int palm_link_ = -1, tool_link_ = -1;
   bool clutched_ = false;
   std::string table_source_;
+  mapping::RobotProfile profile_;
+  Eigen::VectorXd mapped_;
   std::optional<sim::Scene> scene_;
   std::optional<safety::SafetyFilter> filter_;
   std::optional<sim::ProximitySimulator> proximity_;

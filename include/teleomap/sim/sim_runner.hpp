@@ -11,8 +11,9 @@
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/human/motion_clip.hpp"
 #include "teleomap/kinematics/data.hpp"
+#include "teleomap/mapping/robot_profile.hpp"
 #include "teleomap/runtime/pipeline.hpp"
-#include "teleomap/sim/metrics.hpp"
+#include "teleomap/metrics/operator_metrics.hpp"
 #include "teleomap/sim/scenario.hpp"
 
 namespace teleomap::sim {
@@ -28,10 +29,9 @@ struct AlarmRecord {
 };
 
 struct SimMetrics {
-  PathSimilarity similarity;        // hand path vs end-effector path
-  JointSmoothness smoothness;       // of the slave command
+  metrics::RunMetrics run;          // what the operator feels: mapped target and command paths,
+                                    // posture, freeze, lag, shares of limited frames, cycle time
   long ik_failures = 0;             // baseline only
-  TimingStats cycle_time;           // [s] wall time of one pipeline cycle
   double min_obstacle_distance = -1;  // [m] smallest link-surface-to-obstacle distance; < 0: no scene
   int alarms = 0;                   // raise events
   int frames = 0;
@@ -41,12 +41,15 @@ struct SimMetrics {
 struct SimResult {
   Scenario scenario;
   std::string motion_source;
+  std::string method;                                // "baseline" or the table's name (file stem)
   std::vector<double> time;                          // [s]
   std::vector<human::ArmAngles> human;               // [rad]
   std::vector<std::array<Eigen::Vector3d, human::kDrawPoints>> human_points;  // human::kDrawLinks [m]
   std::vector<std::vector<Eigen::Vector3d>> slave_points;    // every slave link origin [m]
-  std::vector<Eigen::Vector3d> hand, ee;             // [m]
-  std::vector<Eigen::VectorXd> target, command;      // [rad]
+  std::vector<Eigen::Vector3d> hand, ee;             // [m] palm; tool at the command
+  std::vector<Eigen::Vector3d> ee_target;            // [m] tool at the mapped target (before safety)
+  std::vector<Eigen::VectorXd> target, command;      // [rad] mapper output (velocity-limited), command
+  std::vector<Eigen::VectorXd> mapped;               // [rad] mapped pose before velocity limits and safety
   std::vector<runtime::PipelineStatus> status;       // alarms span cleared
   std::vector<Eigen::VectorXd> scale;                // per joint increment factor (safety on)
   std::vector<std::vector<int>> fired;               // sensors seeing something, per frame
@@ -62,10 +65,16 @@ struct SimResult {
 };
 
 /// Append one frame's arm poses to `r`: the master's drawn points (`draw`, human::kDrawLinks;
-/// the last is the palm, the hand point), every slave link origin, and the slave's tip link as
+/// the last is the palm, the hand point), every slave link origin, and the slave's `tool` link as
 /// the end effector. Shared by the sim runner and the serve-log reader.
 void recordArmPoses(SimResult& r, const kinematics::Data& master,
-                    const std::array<int, human::kDrawPoints>& draw, const kinematics::Data& slave);
+                    const std::array<int, human::kDrawPoints>& draw, const kinematics::Data& slave, int tool);
+
+/// The run metrics of a filled result: palm vs the tool at the target (mapped) and at the
+/// command, posture against the profile's counterparts, shares of limited frames. `slave` is the
+/// slave model, `profile` its profile; `cycle_seconds` may be empty (no timing).
+void computeRunMetrics(SimResult& r, const kinematics::Model& slave, const mapping::RobotProfile& profile,
+                       const std::vector<double>& cycle_seconds);
 
 /// Run a scenario. Throws InputError for anything its files contain that is unusable.
 SimResult runScenario(const Scenario& scenario);

@@ -19,7 +19,18 @@ double nowSeconds() {
 }  // namespace
 
 ClipRun runClip(const human::MotionClip& clip, const kinematics::Model& master,
-                const kinematics::Model& slave, const ClipRunOptions& o) {
+                const kinematics::Model& slave, const ClipRunOptions& options) {
+  ClipRunOptions o = options;
+  const RobotProfile profile = o.robot.empty() ? deriveRobotProfile(slave, o.tip_link) : loadRobotProfile(o.robot, slave);
+  if (o.tip_link.empty()) o.tip_link = profile.tip_link;
+  if (o.habitual.empty()) o.habitual = profile.habitual;
+  if (o.table.empty() && !o.baseline) {
+    if (profile.table.empty()) {
+      throw InputError(fmt::format("{}: no default mapping table; write one with `teleomap synthesize {}`", slave.name(),
+                                   o.robot.empty() ? slave.name() : o.robot));
+    }
+    o.table = profile.table;
+  }
   const size_t n = clip.size();
   if (n < 2 || clip.time.size() != n) {
     throw InputError(fmt::format("{}: {} frame(s); need at least 2", clip.source, n));
@@ -131,10 +142,37 @@ ClipRun runClip(const human::MotionClip& clip, const kinematics::Model& master,
     kinematics::forwardKinematics(slave, sd, run.goal[i]);
     run.ee_goal[i] = sd.link_pose[static_cast<size_t>(tip)].p;
   }
-  run.similarity = sim::pathSimilarity(run.hand, run.ee);
-  run.similarity_goal = sim::pathSimilarity(run.hand, run.ee_goal);
-  run.smoothness = sim::jointSmoothness(run.target, clip.time);
-  run.timing = sim::timingStats(run.frame_time);
+  run.profile = profile;
+  {
+    // Operator-felt metrics on the goal (mapped) and the command (target).
+    const metrics::Counterparts cs{slave.linkIndex(profile.upper_arm_from), slave.linkIndex(profile.upper_arm_to),
+                                   slave.linkIndex(profile.forearm_from), slave.linkIndex(profile.forearm_to)};
+    const metrics::Counterparts ch{master.linkIndex("shoulder"), master.linkIndex("elbow_link"),
+                                   master.linkIndex("elbow_link"), master.linkIndex("wrist_link")};
+    std::vector<std::vector<Eigen::Vector3d>> hp(n), tp(n), gp(n);
+    for (size_t i = 0; i < n; ++i) {
+      kinematics::forwardKinematics(master, md, clip.q[i]);
+      for (const auto& pose : md.link_pose) hp[i].push_back(pose.p);
+      kinematics::forwardKinematics(slave, sd, run.target[i]);
+      for (const auto& pose : sd.link_pose) tp[i].push_back(pose.p);
+      kinematics::forwardKinematics(slave, sd, run.goal[i]);
+      for (const auto& pose : sd.link_pose) gp[i].push_back(pose.p);
+    }
+    const metrics::ArmDirections human = metrics::armDirections(hp, ch);
+    metrics::RunMetrics& m = run.metrics;
+    m.frames = static_cast<int>(n);
+    m.mapped = metrics::pathFeel(run.hand, run.ee_goal, clip.time, human, metrics::armDirections(gp, cs));
+    m.commanded = metrics::pathFeel(run.hand, run.ee, clip.time, human, metrics::armDirections(tp, cs));
+    m.clamped_share = metrics::share(c.outside_habitual, m.frames);
+    m.position_limited_share = metrics::share(c.at_position_limit, m.frames);
+    m.velocity_limited_share = metrics::share(c.velocity_limited, m.frames);
+    m.smoothness = metrics::jointSmoothness(run.target, clip.time);
+    m.timing = metrics::timingStats(run.frame_time);
+  }
+  run.similarity = metrics::pathSimilarity(run.hand, run.ee);
+  run.similarity_goal = metrics::pathSimilarity(run.hand, run.ee_goal);
+  run.smoothness = metrics::jointSmoothness(run.target, clip.time);
+  run.timing = metrics::timingStats(run.frame_time);
   return run;
 }
 

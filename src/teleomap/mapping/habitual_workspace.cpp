@@ -68,7 +68,15 @@ HabitualWorkspace loadHabitualWorkspace(const std::string& name_or_path, const k
   h.source = path.string();
   try {
     h.name = root["name"] ? root["name"].as<std::string>() : path.stem().string();
-    h.master = readSide(root["master"], h.source, "master", master);
+    // `master: NAME` takes the operator's ranges from another habitual file (one list of the
+    // operator's ranges shared by every robot's file).
+    if (root["master"] && root["master"].IsScalar()) {
+      const std::string ref = root["master"].Scalar();
+      if (ref == path.stem().string()) throw InputError(fmt::format("{}: 'master: {}' refers to itself", h.source, ref));
+      h.master = loadHabitualWorkspace(ref, master, nullptr).master;
+    } else {
+      h.master = readSide(root["master"], h.source, "master", master);
+    }
     h.slave = readSide(root["slave"], h.source, "slave", slave);
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}: {}", h.source, e.mark.line + 1, e.msg));

@@ -179,6 +179,10 @@ bool compatible(Condition row, Condition state) {
 // Segments of one master joint must tile its covered range: no overlaps, no gaps.
 void validateSegments(MappingTable& t) {
   constexpr double kTol = 1e-12;
+  // Where two segments meet: a jump above 1e-6 rad (a table printed with fewer digits) is a
+  // warning with its size, above 0.01 rad (0.57 deg, a visible jerk of the slave) an error.
+  constexpr double kWarnSegmentJump = 1e-6;
+  constexpr double kMaxSegmentJump = 0.01;
   for (int j = 0; j < t.masterNq(); ++j) {
     std::vector<const MappingRow*> ranged;
     const MappingRow* unranged = nullptr;
@@ -242,7 +246,15 @@ void validateSegments(MappingTable& t) {
             }
           }
           const double jump = std::abs(right - left);
-          if (jump > 1e-9) {
+          if (jump > kMaxSegmentJump) {
+            throw InputError(fmt::format(
+                "{}: jump of {:.3g} rad on slave joint {} ({}) where segments of master joint {} ({}) meet at "
+                "{:.6g} rad{}; at most {} rad is accepted (a warning), make the segments meet",
+                t.source, jump, i + 1, t.slave_joints[static_cast<size_t>(i)], j + 1,
+                t.master_joints[static_cast<size_t>(j)], at,
+                state == Condition::None ? "" : fmt::format(", with {}", toString(state)), kMaxSegmentJump));
+          }
+          if (jump > kWarnSegmentJump) {
             t.discontinuities.push_back({j, i, at, jump, state});
             std::string rows_text;
             for (int rr : rows_involved) rows_text += fmt::format("{}{}", rows_text.empty() ? "" : ", ", rr);
@@ -274,6 +286,16 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
   if (!root.IsMap()) throw InputError(source_name + ": a mapping table must be a YAML map with 'rows'");
   MappingTable t;
   t.source = source_name;
+  // Unknown keys are errors: a typo such as `slave_ofset:` must not silently drop an offset.
+  for (const auto& kv : root) {
+    static const char* known[] = {"name", "description", "master_model", "slave_model", "condition",
+                                  "slave_offset", "rows", "synthesis"};
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(not a name)");
+    if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; })) {
+      throw InputError(fmt::format("{}: unknown key '{}' (known: name, description, master_model, slave_model, "
+                                   "condition, slave_offset, rows, synthesis)", ctx.where(kv.first), key));
+    }
+  }
   try {
     t.name = root["name"] ? root["name"].as<std::string>() : std::string();
     if (root["master_model"]) t.master_model = root["master_model"].as<std::string>();
@@ -282,6 +304,14 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
                                        root["slave_model"].as<std::string>(), slave.name()));
     }
     if (const YAML::Node c = root["condition"]) {
+      if (!c.IsMap()) throw InputError(fmt::format("{}: condition must be a map {{elbow_link, shoulder_link, hysteresis}}", ctx.where(c)));
+      for (const auto& kv : c) {
+        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(not a name)");
+        if (key != "elbow_link" && key != "shoulder_link" && key != "hysteresis") {
+          throw InputError(fmt::format("{}: unknown key 'condition.{}' (known: elbow_link, shoulder_link, hysteresis)",
+                                       ctx.where(kv.first), key));
+        }
+      }
       if (c["elbow_link"]) t.condition.elbow_link = c["elbow_link"].as<std::string>();
       if (c["shoulder_link"]) t.condition.shoulder_link = c["shoulder_link"].as<std::string>();
       if (c["hysteresis"]) {

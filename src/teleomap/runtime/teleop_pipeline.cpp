@@ -19,15 +19,6 @@ kinematics::Model loadSlave(const std::string& robot) {
   return kinematics::loadUrdfModel(kinematics::resolveRobot(robot));
 }
 
-std::string robotStem(const std::string& robot) {
-  return std::filesystem::path(robot).stem().string();
-}
-
-bool builtinExists(const std::string& name, const char* category) {
-  std::error_code ec;
-  return std::filesystem::is_regular_file(dataDir() / category / (name + ".yaml"), ec);
-}
-
 }  // namespace
 
 TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
@@ -39,30 +30,29 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
   lower_ = slave_.lowerLimits();
   upper_ = slave_.upperLimits();
   target_ = Eigen::VectorXd::Zero(slave_.nq()).cwiseMax(lower_).cwiseMin(upper_);
+  mapped_ = target_;
   last_command_ = target_;
   master_draw_ = human::drawLinkIndices(master_);
   palm_link_ = master_draw_.back();
-  tool_link_ = slave_.numLinks() - 1;
+  profile_ = mapping::loadRobotProfile(config.robot, slave_);
+  tool_link_ = slave_.linkIndex(profile_.tip_link);
   if (kind_ == MappingKind::Table) {
-    std::string table = config.table;
+    // The robot's own defaults (its profile), never another robot's.
+    const std::string table = config.table.empty() ? profile_.table : config.table;
     if (table.empty()) {
-      table = robotStem(config.robot) + "_table1";
-      if (!builtinExists(table, "tables")) {
-        throw InputError("no default mapping table for robot '" + config.robot +
-                         "': give one (data/tables/<robot>_table1.yaml is looked for)");
-      }
+      throw InputError("no default mapping table for robot '" + config.robot + "': write one with `teleomap synthesize " +
+                       config.robot + " --out TABLE.yaml` and give it as the table");
     }
     mapping::MappingTable t = mapping::loadMappingTable(table, slave_);
     table_source_ = t.source;
     std::optional<mapping::HabitualWorkspace> habitual;
-    std::string hab = config.habitual;
-    if (hab.empty() && builtinExists(robotStem(config.robot) + "_habitual", "tables")) {
-      hab = robotStem(config.robot) + "_habitual";
-    }
-    if (!hab.empty()) habitual = mapping::loadHabitualWorkspace(hab, &master_, &slave_);
+    const std::string hab = config.habitual.empty() ? profile_.habitual : config.habitual;
+    if (!hab.empty() && hab != "none") habitual = mapping::loadHabitualWorkspace(hab, &master_, &slave_);
     mapper_.emplace(std::move(t), master_, slave_, habitual ? &*habitual : nullptr, config.mapper);
   } else {
-    baseline_.emplace(master_, slave_, config.baseline);
+    mapping::BaselineOptions bo = config.baseline;
+    bo.slave_tip = profile_.tip_link;  // the same end effector as the table's metrics
+    baseline_.emplace(master_, slave_, bo);
   }
   if (!config.scene.empty()) scene_ = sim::loadScene(config.scene);
   if (config.safety.enabled) {
@@ -111,13 +101,18 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
     target_ = r.target;
     status.engaging = r.status.has(mapping::kEngaging);
     status.clamped = r.status.has(mapping::kOutsideHabitual);
-    status.limited = r.status.has(mapping::kAtPositionLimit) || r.status.has(mapping::kVelocityLimited);
+    status.position_limited = r.status.has(mapping::kAtPositionLimit);
+    status.velocity_limited = r.status.has(mapping::kVelocityLimited);
+    status.limited = status.position_limited || status.velocity_limited;
+    mapped_ = r.mapped;
   } else if (baseline_ && !clutched_) {
     try {
       const mapping::BaselineResult r = baseline_->update(q_human, dt);
       target_ = r.target;
-      status.limited = (r.flags & mapping::kBaselineVelocityLimited) != 0;
+      status.velocity_limited = (r.flags & mapping::kBaselineVelocityLimited) != 0;
+      status.limited = status.velocity_limited;
       status.clamped = (r.flags & mapping::kIkFailed) != 0;
+      mapped_ = r.solution;
     } catch (...) {
       // The baseline is a comparison path built on KDL; a failure holds the last target.
       status.clamped = true;
@@ -137,6 +132,8 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
       default: status.safety = SafetyLevel::Stop; break;  // Stop, or Fault (command held)
     }
     status.min_distance = std::isfinite(sr.min_distance) ? sr.min_distance : -1.0;
+    status.position_limited = status.position_limited || sr.position_limited;
+    status.velocity_limited = status.velocity_limited || sr.velocity_limited;
     status.limited = status.limited || sr.velocity_limited || sr.position_limited;
     std::size_t n = 0;
     for (const safety::AlarmEvent& e : sr.events) {

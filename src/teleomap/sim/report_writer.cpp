@@ -8,6 +8,7 @@
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/metrics/metrics_json.hpp"
 #include "teleomap/sim/scene.hpp"
 #include <Eigen/Geometry>
 
@@ -23,6 +24,10 @@ double r4(double x) { return std::round(x * 1e4) / 1e4; }
 json vec3(const Eigen::Vector3d& v) { return json::array({r4(v.x()), r4(v.y()), r4(v.z())}); }
 json vecX(const Eigen::VectorXd& v) { return json(std::vector<double>(v.data(), v.data() + v.size())); }
 json nullable(double v) { return v >= 0 ? json(v) : json(); }
+json intuitive(const metrics::PathFeel& f) {
+  return f.similarity.valid ? json(f.similarity.intuitive_distance) : json();
+}
+json shape(const metrics::PathFeel& f) { return f.similarity.valid ? json(f.similarity.shape_distance) : json(); }
 
 json sceneJsonOf(const std::string& name) {
   json out = json::array();
@@ -91,6 +96,7 @@ json scenarioJson(const SimResult& r, int max_frames) {
       {"name", r.scenario.name},
       {"description", r.scenario.description},
       {"mapping", r.scenario.teleop.mapping == runtime::MappingKind::Table ? "table" : "baseline"},
+      {"method", r.method},
       {"rate", r.scenario.rate},
       {"time", time},
       {"human", {{"points", {"shoulder", "elbow", "wrist", "palm"}}, {"frames", hf}}},
@@ -100,11 +106,19 @@ json scenarioJson(const SimResult& r, int max_frames) {
       {"joints", {{"human_names", {"q1", "q2", "q3", "q4", "q5", "q6", "q7"}}, {"human", jh},
                   {"slave_names", r.slave_joint_names}, {"slave_target", jt}, {"slave_command", jc}}},
       {"alarms", json::array()},
-      {"metrics", {{"shape_distance", m.similarity.shape_distance},
-                   {"intuitive_distance", m.similarity.intuitive_distance},
-                   {"peak_joint_speed", m.smoothness.peak_speed},
+      {"metrics", {{"direction_cosine", metrics::toJson(m.run.mapped.direction.mean_cosine)},
+                   {"reversed_share", metrics::toJson(m.run.mapped.direction.reversed_share)},
+                   {"intuitive_distance", intuitive(m.run.mapped)},
+                   {"direction_cosine_command", metrics::toJson(m.run.commanded.direction.mean_cosine)},
+                   {"intuitive_distance_command", intuitive(m.run.commanded)},
+                   {"shape_distance", shape(m.run.commanded)},
+                   {"upper_arm_error_deg", metrics::toJson(m.run.mapped.posture.upper_arm.mean, 180 / M_PI)},
+                   {"forearm_error_deg", metrics::toJson(m.run.mapped.posture.forearm.mean, 180 / M_PI)},
+                   {"longest_freeze_s", metrics::toJson(m.run.commanded.longest_freeze)},
+                   {"lag_s", metrics::toJson(m.run.commanded.lag)},
+                   {"peak_joint_speed", m.run.smoothness.peak_speed},
                    {"ik_failures", m.ik_failures},
-                   {"time_per_frame_us", m.cycle_time.mean * 1e6},
+                   {"time_per_frame_us", metrics::toJson(m.run.timing.samples > 0 ? metrics::Maybe(m.run.timing.mean) : std::nullopt, 1e6)},
                    {"min_obstacle_distance", nullable(m.min_obstacle_distance)},
                    {"alarms", m.alarms}}}};
   if (has_safety) {
@@ -131,12 +145,15 @@ json summaryJson(const std::vector<SimResult>& results) {
   json rows = json::array();
   for (const auto& r : results) {
     const SimMetrics& m = r.metrics;
-    rows.push_back({r.scenario.name,
-                    r.scenario.teleop.mapping == runtime::MappingKind::Table ? "table" : "baseline",
-                    m.similarity.shape_distance, m.similarity.intuitive_distance,
-                    nullable(m.min_obstacle_distance), m.alarms, m.ik_failures, m.cycle_time.mean * 1e6});
+    rows.push_back({r.scenario.name, r.method.empty() ? "table" : r.method,
+                    metrics::toJson(m.run.mapped.direction.mean_cosine), metrics::toJson(m.run.mapped.direction.reversed_share),
+                    intuitive(m.run.mapped), metrics::toJson(m.run.commanded.direction.mean_cosine),
+                    intuitive(m.run.commanded), shape(m.run.commanded),
+                    nullable(m.min_obstacle_distance), m.alarms, m.ik_failures,
+                    metrics::toJson(m.run.timing.samples > 0 ? metrics::Maybe(m.run.timing.mean) : std::nullopt, 1e6)});
   }
-  return {{"columns", {"scenario", "mapping", "shape distance", "intuitive distance",
+  return {{"columns", {"scenario", "mapping", "direction cosine", "reversed windows", "intuitive distance",
+                       "direction cosine (command)", "intuitive distance (command)", "shape distance (command)",
                        "min obstacle distance [m]", "alarms", "IK failures", "time per frame [us]"}},
           {"rows", rows}};
 }

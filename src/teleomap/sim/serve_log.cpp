@@ -46,12 +46,15 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
   const kinematics::Model master = human::loadHumanArm(stature);
   const kinematics::Model slave = kinematics::loadUrdfModel(kinematics::resolveRobot(robot));
   kinematics::Data md(master), sd(slave);
+  const mapping::RobotProfile profile = mapping::loadRobotProfile(robot, slave);
+  const int tool = slave.linkIndex(profile.tip_link);
   const int nq = slave.nq();
   SimResult r;
   r.scenario.name = log.stem().string();
   r.scenario.description = "teleomap serve log " + log.string();
   r.scenario.source = log.string();
   r.motion_source = log.string();
+  r.method = "serve log";
   for (const auto& l : slave.links()) r.slave_link_names.push_back(l.name);
   for (int k = 0; k < nq; ++k) r.slave_joint_names.push_back(slave.coordinateName(k));
   std::string line;
@@ -93,7 +96,7 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
     kinematics::forwardKinematics(slave, sd, cmd);
     r.time.push_back(t);
     r.human.push_back(qh);
-    recordArmPoses(r, md, draw, sd);
+    recordArmPoses(r, md, draw, sd, tool);
     r.target.push_back(cmd);
     r.command.push_back(cmd);
     r.status.push_back(st);
@@ -102,8 +105,12 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
   if (r.time.empty()) throw InputError(log.string() + ": the log has a header but no cycles");
   r.scenario.rate = r.time.size() > 1 ? (static_cast<double>(r.time.size()) - 1) / (r.time.back() - r.time.front()) : 0.0;
   r.metrics.frames = static_cast<int>(r.time.size());
-  r.metrics.similarity = pathSimilarity(r.hand, r.ee);
-  r.metrics.smoothness = jointSmoothness(r.command, r.time);
+  for (const auto& st : r.status) r.metrics.clamped_frames += st.clamped;
+  // The log holds commands only: the mapped path is the commanded one (mapped == command).
+  computeRunMetrics(r, slave, profile, {});
+  // The log says "limited" without telling position from velocity: those shares are unknown.
+  r.metrics.run.position_limited_share.reset();
+  r.metrics.run.velocity_limited_share.reset();
   return r;
 }
 

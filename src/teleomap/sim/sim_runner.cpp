@@ -7,13 +7,15 @@
 
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/motion_source.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+#include "teleomap/metrics/metrics_json.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/sim/proximity.hpp"
 
 namespace teleomap::sim {
 
 void recordArmPoses(SimResult& r, const kinematics::Data& master,
-                    const std::array<int, human::kDrawPoints>& draw, const kinematics::Data& slave) {
+                    const std::array<int, human::kDrawPoints>& draw, const kinematics::Data& slave, int tool) {
   std::array<Eigen::Vector3d, human::kDrawPoints> hp;
   for (size_t k = 0; k < hp.size(); ++k) hp[k] = master.link_pose[static_cast<size_t>(draw[k])].p;
   std::vector<Eigen::Vector3d> sp;
@@ -22,7 +24,42 @@ void recordArmPoses(SimResult& r, const kinematics::Data& master,
   r.human_points.push_back(hp);
   r.slave_points.push_back(std::move(sp));
   r.hand.push_back(hp.back());
-  r.ee.push_back(slave.link_pose.back().p);
+  r.ee.push_back(slave.link_pose[static_cast<size_t>(tool)].p);
+}
+
+void computeRunMetrics(SimResult& r, const kinematics::Model& slave, const mapping::RobotProfile& profile,
+                       const std::vector<double>& cycle_seconds) {
+  const int tool = slave.linkIndex(profile.tip_link);
+  metrics::Counterparts c{slave.linkIndex(profile.upper_arm_from), slave.linkIndex(profile.upper_arm_to),
+                          slave.linkIndex(profile.forearm_from), slave.linkIndex(profile.forearm_to)};
+  // The operator's segments from the drawn points (shoulder, elbow, wrist, palm).
+  metrics::ArmDirections human;
+  for (const auto& p : r.human_points) {
+    human.upper_arm.push_back(p[1] - p[0]);
+    human.forearm.push_back(p[2] - p[1]);
+  }
+  kinematics::Data d(slave);
+  std::vector<std::vector<Eigen::Vector3d>> mapped_points;
+  r.ee_target.clear();
+  const std::vector<Eigen::VectorXd>& mapped = r.mapped.size() == r.time.size() ? r.mapped : r.command;
+  for (const auto& q : mapped) {
+    kinematics::forwardKinematics(slave, d, q);
+    std::vector<Eigen::Vector3d> pts;
+    for (const auto& pose : d.link_pose) pts.push_back(pose.p);
+    mapped_points.push_back(std::move(pts));
+    r.ee_target.push_back(d.link_pose[static_cast<size_t>(tool)].p);
+  }
+  metrics::RunMetrics& m = r.metrics.run;
+  m.frames = static_cast<int>(r.time.size());
+  m.mapped = metrics::pathFeel(r.hand, r.ee_target, r.time, human, metrics::armDirections(mapped_points, c));
+  m.commanded = metrics::pathFeel(r.hand, r.ee, r.time, human, metrics::armDirections(r.slave_points, c));
+  long clamped = 0, pos = 0, vel = 0;
+  for (const auto& st : r.status) clamped += st.clamped, pos += st.position_limited, vel += st.velocity_limited;
+  m.clamped_share = metrics::share(clamped, m.frames);
+  m.position_limited_share = metrics::share(pos, m.frames);
+  m.velocity_limited_share = metrics::share(vel, m.frames);
+  m.smoothness = metrics::jointSmoothness(r.command, r.time);
+  if (!cycle_seconds.empty()) m.timing = metrics::timingStats(cycle_seconds);
 }
 
 SimResult runScenario(const Scenario& scenario) {
@@ -31,6 +68,9 @@ SimResult runScenario(const Scenario& scenario) {
   const human::MotionClip clip = human::loadMotion(scenario.motion, scenario.motion_options);
   r.motion_source = clip.source;
   runtime::TeleopPipeline pipeline(scenario.teleop);
+  r.method = scenario.teleop.mapping == runtime::MappingKind::Table
+                 ? std::filesystem::path(pipeline.tableSource()).stem().string()
+                 : "baseline";
   const kinematics::Model& slave = pipeline.slave();
   for (const auto& l : slave.links()) r.slave_link_names.push_back(l.name);
   for (int k = 0; k < slave.nq(); ++k) r.slave_joint_names.push_back(slave.coordinateName(k));
@@ -78,8 +118,9 @@ SimResult runScenario(const Scenario& scenario) {
     st.alarms = {};
     r.time.push_back(t);
     r.human.push_back(clip.q[index]);
-    recordArmPoses(r, pipeline.masterData(), pipeline.masterDrawLinks(), pipeline.slaveData());
+    recordArmPoses(r, pipeline.masterData(), pipeline.masterDrawLinks(), pipeline.slaveData(), pipeline.toolLink());
     r.target.push_back(pipeline.target());
+    r.mapped.push_back(pipeline.mapped());
     r.command.push_back(command);
     r.status.push_back(st);
     if (st.clamped) ++r.metrics.clamped_frames;
@@ -112,10 +153,8 @@ SimResult runScenario(const Scenario& scenario) {
   r.caution_distance = scenario.teleop.safety.filter.zones.caution_distance;
   r.stop_distance = scenario.teleop.safety.filter.zones.stop_distance;
   r.kappa = scenario.teleop.safety.filter.zones.kappa;
-  r.metrics.similarity = pathSimilarity(r.hand, r.ee);
-  r.metrics.smoothness = jointSmoothness(r.command, r.time);
   r.metrics.ik_failures = pipeline.ikFailures();
-  r.metrics.cycle_time = timingStats(cycle_seconds);
+  computeRunMetrics(r, slave, pipeline.profile(), cycle_seconds);
   return r;
 }
 
@@ -166,22 +205,14 @@ void writeSimOutputs(const SimResult& r, const std::filesystem::path& dir) {
       {"scenario", r.scenario.name},
       {"motion", r.motion_source},
       {"mapping", r.scenario.teleop.mapping == runtime::MappingKind::Table ? "table" : "baseline"},
+      {"method", r.method},
       {"rate_hz", r.scenario.rate},
       {"frames", m.frames},
-      {"shape_distance", m.similarity.shape_distance},
-      {"intuitive_distance", m.similarity.intuitive_distance},
-      {"similarity_valid", m.similarity.valid},
-      {"hand_rms_size_m", m.similarity.hand_rms_size},
-      {"robot_rms_size_m", m.similarity.robot_rms_size},
-      {"peak_joint_speed_rad_s", m.smoothness.peak_speed},
-      {"peak_joint_jerk_rad_s3", m.smoothness.peak_jerk},
-      {"rms_joint_jerk_rad_s3", m.smoothness.rms_jerk},
       {"ik_failures", m.ik_failures},
-      {"time_per_frame_us", {{"mean", m.cycle_time.mean * 1e6}, {"p50", m.cycle_time.p50 * 1e6},
-                             {"p99", m.cycle_time.p99 * 1e6}, {"max", m.cycle_time.max * 1e6}}},
       {"min_obstacle_distance_m", m.min_obstacle_distance >= 0 ? nlohmann::json(m.min_obstacle_distance) : nlohmann::json()},
       {"alarms", m.alarms},
       {"clamped_frames", m.clamped_frames}};
+  j.update(metrics::toJson(m.run));
   std::ofstream(dir / "metrics.json") << j.dump(2) << '\n';
 }
 

@@ -1,10 +1,10 @@
-#include "teleomap/sim/metrics.hpp"
+#include "teleomap/metrics/path_metrics.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
-namespace teleomap::sim {
+namespace teleomap::metrics {
 
 PathSimilarity pathSimilarity(const std::vector<Eigen::Vector3d>& hand,
                               const std::vector<Eigen::Vector3d>& robot) {
@@ -95,4 +95,4 @@ TimingStats timingStats(std::vector<double> s) {
   return out;
 }
 
-}  // namespace teleomap::sim
+}  // namespace teleomap::metrics

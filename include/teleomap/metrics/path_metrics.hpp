@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace teleomap::sim {
+namespace teleomap::metrics {
 
 struct PathSimilarity {
   double shape_distance = 0.0;      // [-] Procrustes (rotation, scale, translation)
@@ -53,4 +53,4 @@ struct TimingStats {
 };
 TimingStats timingStats(std::vector<double> seconds);
 
-}  // namespace teleomap::sim
+}  // namespace teleomap::metrics

@@ -1,0 +1,144 @@
+// teleomap synthesize ROBOT [--tip LINK] [--habitual FILE] [--out TABLE.yaml] [options]
+// Writes a joint-group mapping table (Eq. 1 rows, piecewise segments) for any serial arm given by
+// its URDF, fitted over the operator's habitual workspace so that the slave follows the operator
+// (docs/mapping.md, "Table synthesis"). Prints the fit residual per slave joint, then the
+// operator-felt metrics of the new table on the shipped motions, none of which is used in the fit.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "commands.hpp"
+#include "teleomap/core/data_paths.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/human_arm.hpp"
+#include "teleomap/human/motion_source.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/mapping/clip_runner.hpp"
+#include "teleomap/mapping/mapping_table.hpp"
+#include "teleomap/mapping/robot_profile.hpp"
+#include "teleomap/mapping/table_synthesis.hpp"
+
+namespace teleomap::cli {
+
+namespace {
+
+struct SynthesizeCliOptions {
+  std::string robot;
+  std::string tip;
+  std::string habitual;
+  std::string out;
+  mapping::SynthesisOptions synth;
+  long long seed = 1;
+  bool evaluate = true;
+};
+
+// The shipped motions the table is judged on (never used in the fit).
+const char* const kJudgedMotions[] = {"wrist_wrestling", "lucky_cat", "kite"};
+
+int runSynthesize(const SynthesizeCliOptions& o) {
+  if (o.seed < 0) throw InputError(fmt::format("synthesize: --seed {} must be >= 0", o.seed));
+  const auto urdf = kinematics::resolveRobot(o.robot);
+  kinematics::ChainSelection sel;
+  sel.tip_link = o.tip;
+  const kinematics::Model slave = kinematics::loadUrdfModel(urdf, sel);
+  mapping::RobotProfile profile = mapping::loadRobotProfile(o.robot, slave);
+  if (!o.tip.empty()) {
+    if (profile.tip_link != o.tip) profile = mapping::deriveRobotProfile(slave, o.tip);
+  }
+  const kinematics::Model master = human::loadHumanArm();
+  const std::string hab_name = !o.habitual.empty() ? o.habitual : (!profile.habitual.empty() ? profile.habitual : "operator_habitual");
+  const mapping::HabitualWorkspace habitual = mapping::loadHabitualWorkspace(hab_name, &master, &slave);
+  if (profile.derived_counterparts) {
+    fmt::print(stderr, "teleomap: {}: upper arm {} -> {}, forearm {} -> {}, tip {} (derived from the URDF; declare "
+                       "them in {} to choose)\n", slave.name(), profile.upper_arm_from, profile.upper_arm_to,
+               profile.forearm_from, profile.forearm_to, profile.tip_link,
+               std::filesystem::path(urdf).replace_extension(".profile.yaml").string());
+  }
+  mapping::SynthesisOptions so = o.synth;
+  so.seed = static_cast<std::uint64_t>(o.seed);
+  const auto t0 = std::chrono::steady_clock::now();
+  so.progress = [t0](const std::string& stage, int done, int total) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fmt::print(stderr, "\rteleomap: synthesize: {} {}/{} ({:.1f} s)   ", stage, done, total, s);
+    if (done == total) fmt::print(stderr, "\n");
+  };
+  const mapping::SynthesisResult res = mapping::synthesizeTable(master, slave, profile, habitual, so);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The table must load back exactly as the mapper reads it.
+  const std::filesystem::path out = o.out.empty() ? std::filesystem::path(slave.name() + "_synth.yaml") : std::filesystem::path(o.out);
+  const mapping::MappingTable table = mapping::loadMappingTableFromString(res.yaml, out.string(), slave, &master);
+  if (out.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(out.parent_path(), ec);
+  }
+  {
+    std::ofstream f(out);
+    if (!f) throw InputError(out.string() + ": cannot write");
+    f << res.yaml;
+    if (!f) throw InputError(out.string() + ": write failed");
+  }
+  fmt::print("{}: {} rows, {} samples, scale {:.3f}, {:.1f} s; wrote {}\n", slave.name(), res.rows, res.samples,
+             res.scale, secs, out.string());
+  fmt::print("  fit residual on {} held-out samples (table vs posture-consistent target):\n", o.synth.test_samples);
+  for (size_t i = 0; i < res.slave_joints.size(); ++i) {
+    fmt::print("    {:<20} rms {:.4f} rad, max {:.4f} rad\n", res.slave_joints[i], res.residual_rms[i], res.residual_max[i]);
+  }
+  fmt::print("  tool: table vs target rms {:.3f} m; target vs scaled palm rms {:.3f} m\n", res.tool_error_rms,
+             res.target_tool_error_rms);
+  for (const auto& w : table.warnings) fmt::print(stderr, "teleomap: warning: {}\n", w);
+  if (!o.evaluate) return 0;
+  fmt::print("  on the shipped motions (mapped target / command):\n");
+  fmt::print("    {:<34} {:>9} {:>9} {:>9} {:>9}\n", "motion", "dir. cos", "rev. [%]", "intuit.", "cmd cos");
+  std::vector<std::string> motions(std::begin(kJudgedMotions), std::end(kJudgedMotions));
+  for (const auto& n : builtinNames("mocap", {".bvh"})) motions.push_back((dataDir() / "mocap" / (n + ".bvh")).string());
+  for (const auto& name : motions) {
+    const human::MotionClip clip = human::loadMotion(name);
+    mapping::ClipRunOptions ro;
+    ro.robot = o.robot;
+    ro.table = out.string();
+    ro.habitual = hab_name;
+    ro.tip_link = profile.tip_link;
+    ro.timing_repeat = 1;
+    const mapping::ClipRun run = mapping::runClip(clip, master, slave, ro);
+    const auto& m = run.metrics;
+    fmt::print("    {:<34} {:>9} {:>9} {:>9} {:>9}\n", clip.name, metrics::formatMaybe(m.mapped.direction.mean_cosine),
+               metrics::formatMaybe(m.mapped.direction.reversed_share, 1, 100),
+               m.mapped.similarity.valid ? fmt::format("{:.3f}", m.mapped.similarity.intuitive_distance) : "n/a",
+               metrics::formatMaybe(m.commanded.direction.mean_cosine));
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerSynthesizeCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<SynthesizeCliOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "synthesize", "Write a mapping table (Eq. 1 rows, piecewise segments) for any serial arm from its URDF, "
+                    "fitted over the operator's habitual workspace so that the slave follows the operator; "
+                    "prints the fit residual per joint and the metrics on the shipped motions.");
+  sub->add_option("ROBOT", o->robot, "Slave robot: URDF file or built-in name")->required();
+  sub->add_option("--tip", o->tip, "End-effector link (default: the robot profile's, else the chain's last link)");
+  sub->add_option("--habitual", o->habitual, "Habitual workspace (operator ranges, optional slave ranges); default: "
+                                             "the robot's own, else operator_habitual");
+  sub->add_option("--out", o->out, "Table file to write (default: ./<robot>_synth.yaml)");
+  sub->add_option("--samples", o->synth.samples, "Fit samples of the habitual workspace")
+      ->capture_default_str()->check(CLI::Range(50, 200000));
+  sub->add_option("--segments", o->synth.segments, "Piecewise segments per master joint")
+      ->capture_default_str()->check(CLI::Range(1, 8));
+  sub->add_option("--seed", o->seed, "Sampling seed (the result is deterministic for a seed)")->capture_default_str();
+  sub->add_option("--scale", o->synth.scale, "Palm -> tool scale (0 = 0.85 x slave reach / operator reach)")
+      ->capture_default_str();
+  sub->add_option("--margin", o->synth.limit_margin, "Targets kept this far inside the position limits [rad]")
+      ->capture_default_str();
+  sub->add_option("--min-contribution", o->synth.min_contribution,
+                  "Drop a master joint's effect on a slave joint smaller than this [rad]")->capture_default_str();
+  sub->add_flag("!--no-evaluate", o->evaluate, "Skip the metrics on the shipped motions");
+  sub->callback([o, &runner] { runner = [o] { return runSynthesize(*o); }; });
+}
+
+}  // namespace teleomap::cli

@@ -1,0 +1,65 @@
+#pragma once
+// Mapping tables synthesised for any serial arm (SPEC 6): Eq. 1 rows that make the slave follow
+// the operator, written in the same YAML the mapper reads.
+//
+// 1. Sample the operator's habitual workspace (uniform over the habitual ranges, seeded).
+// 2. For each sample, a posture-consistent slave target (NLopt, inside the slave's limits minus a
+//    margin): the tool at the shoulder-relative palm position scaled to the slave's reach, the
+//    slave's upper arm and forearm counterparts along the operator's, the tool frame turned as
+//    the hand is turned from the operator's reference pose.
+// 3. Fit, per master joint, one continuous piecewise-linear function on each slave joint (knots
+//    spread over the habitual range): linear least squares (Eigen) on the tool-position error
+//    (the Jacobian at the target weights the joint errors) plus a small joint-space term and a
+//    smoothness term across segments. Continuity across segments holds by construction (hat
+//    basis); the table uses no condition, so there is nothing to join across conditions.
+// 4. Drop master -> slave pairs whose effect stays below min_contribution and refit: few rows.
+// Deterministic for a seed. Nothing but the URDFs (and the profile, when there is one) is used.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "teleomap/kinematics/model.hpp"
+#include "teleomap/mapping/habitual_workspace.hpp"
+#include "teleomap/mapping/robot_profile.hpp"
+
+namespace teleomap::mapping {
+
+struct SynthesisOptions {
+  int samples = 2500;              // [-] fit samples of the operator's habitual workspace
+  int test_samples = 500;          // [-] held-out samples for the reported residuals
+  std::uint64_t seed = 1;          // [-] sampling seed
+  int segments = 3;                // [-] piecewise segments per master joint (1..8)
+  double limit_margin = 0.05;      // [rad] targets kept this far inside the slave's position limits
+  double scale = 0.0;              // [-] palm -> tool scale; 0: auto_scale x the ratio of the spreads of the
+                                   //     slave's tool (over its habitual ranges) and the operator's palm
+  double auto_scale = 0.8;         // [-] share of the slave's spread used by the automatic scale
+  double min_contribution = 0.03;  // [rad] smaller effects of a master joint on a slave joint are dropped
+  double posture_weight = 0.05;    // [-] upper arm and forearm alignment in the target (per segment)
+  double orientation_weight = 0.05; // [-] tool orientation following the hand's in the target
+  double joint_weight = 0.05;      // [-] joint-space share of the fit (the rest is tool position)
+  double derivative_weight = 1.0;  // [-] the tool's response to each operator joint (direction of motion)
+  double smoothness = 1e-3;        // [-] penalty on slope changes between segments
+  std::function<void(const std::string& stage, int done, int total)> progress;  // optional
+};
+
+struct SynthesisResult {
+  std::string yaml;                      // the table, ready for loadMappingTableFromString()
+  std::vector<std::string> slave_joints;
+  std::vector<double> residual_rms;      // [rad] per slave joint: table vs target, held-out samples
+  std::vector<double> residual_max;      // [rad]
+  double tool_error_rms = 0.0;           // [m] tool of the table's output vs the target's tool, held out
+  double target_tool_error_rms = 0.0;    // [m] target tool vs scaled palm (how well the slave can copy)
+  double scale = 0.0;                    // [-] the palm -> tool scale used
+  int rows = 0;
+  int samples = 0;
+};
+
+/// Throws InputError for a slave that cannot take a table: fewer than 2 movable joints before
+/// the tip, a joint without position limits (URDF "continuous") not bounded by the habitual
+/// workspace's slave ranges, an unknown tip link, bad options.
+SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematics::Model& slave,
+                                const RobotProfile& profile, const HabitualWorkspace& habitual,
+                                const SynthesisOptions& options = {});
+
+}  // namespace teleomap::mapping

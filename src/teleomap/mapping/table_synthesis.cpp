@@ -1,0 +1,574 @@
+#include "teleomap/mapping/table_synthesis.hpp"
+
+#include <fmt/core.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <nlopt.hpp>
+#include <random>
+#include <cstdlib>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/motion_source.hpp"
+#include "teleomap/metrics/operator_metrics.hpp"
+#include "teleomap/kinematics/data.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+
+namespace teleomap::mapping {
+
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::MatrixXd;
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+
+int needLink(const kinematics::Model& m, const std::string& name, const char* what) {
+  const int i = m.linkIndex(name);
+  if (i < 0) throw InputError(fmt::format("{}: no link '{}' ({})", m.name(), name, what));
+  return i;
+}
+
+// What the slave is asked to copy from one operator pose, in the operator's shoulder frame.
+struct HumanPose {
+  Vector3d palm;
+  Vector3d upper_dir, fore_dir;  // unit
+  Matrix3d hand;                 // hand frame
+};
+
+class HumanFeatures {
+ public:
+  explicit HumanFeatures(const kinematics::Model& master)
+      : m_(master), d_(master),
+        shoulder_(needLink(master, "shoulder", "operator's shoulder")),
+        elbow_(needLink(master, "elbow_link", "operator's elbow")),
+        wrist_(needLink(master, "wrist_link", "operator's wrist")),
+        palm_(needLink(master, "palm", "operator's palm")),
+        hand_(needLink(master, "hand", "operator's hand frame")) {}
+
+  HumanPose pose(const VectorXd& q) {
+    kinematics::forwardKinematics(m_, d_, q);
+    const Vector3d s = p(shoulder_), e = p(elbow_), w = p(wrist_);
+    return {p(palm_) - s, (e - s).normalized(), (w - e).normalized(), d_.link_pose[static_cast<size_t>(hand_)].R};
+  }
+  double reach() {
+    kinematics::forwardKinematics(m_, d_, VectorXd::Zero(m_.nq()));
+    return (p(elbow_) - p(shoulder_)).norm() + (p(wrist_) - p(elbow_)).norm() + (p(palm_) - p(wrist_)).norm();
+  }
+
+ private:
+  Vector3d p(int link) const { return d_.link_pose[static_cast<size_t>(link)].p; }
+  const kinematics::Model& m_;
+  kinematics::Data d_;
+  int shoulder_, elbow_, wrist_, palm_, hand_;
+};
+
+// The posture-consistent target of one operator pose: NLopt (L-BFGS with bounds) on
+//   |tool - (shoulder + s palm)|^2 / (s reach)^2 + w_p (2 - u.u_h - f.f_h) + w_o |R R_off - R_h|^2 / 8
+//   + 1e-4 |q - q_warm|^2
+// with forward-difference gradients (nq <= 7 and FK is tens of nanoseconds).
+class TargetSolver {
+ public:
+  TargetSolver(const kinematics::Model& slave, const RobotProfile& prof, VectorXd lower, VectorXd upper,
+               double scale, double human_reach, const SynthesisOptions& o)
+      : m_(slave), d_(slave), lower_(std::move(lower)), upper_(std::move(upper)), scale_(scale),
+        length_(scale * human_reach), human_reach_(human_reach), o_(o),
+        ua_(needLink(slave, prof.upper_arm_from, "upper_arm from")),
+        ub_(needLink(slave, prof.upper_arm_to, "upper_arm to")),
+        fa_(needLink(slave, prof.forearm_from, "forearm from")),
+        fb_(needLink(slave, prof.forearm_to, "forearm to")),
+        tip_(needLink(slave, prof.tip_link, "tip")) {
+    const VectorXd mid = neutral();
+    kinematics::forwardKinematics(m_, d_, mid);
+    shoulder_ = p(ua_);
+  }
+
+  VectorXd neutral() const { return (0.5 * (lower_ + upper_)).cwiseMax(lower_).cwiseMin(upper_); }
+  Vector3d shoulder() const { return shoulder_; }
+  // The tool goal of a palm position: the workspaces' centres matched, then scaled.
+  Vector3d goal(const Vector3d& palm) const { return center_ + scale_ * (palm - human_center_); }
+  void setScale(double s) {
+    scale_ = s;
+    length_ = s * human_reach_;
+  }
+  void setCentres(const Vector3d& human_center, const Vector3d& slave_center) {
+    human_center_ = human_center;
+    center_ = slave_center;
+  }
+
+  double cost(const VectorXd& q, const HumanPose& h, const VectorXd& warm, bool orient) {
+    kinematics::forwardKinematics(m_, d_, q);
+    const Vector3d goal = center_ + scale_ * (h.palm - human_center_);
+    double c = (p(tip_) - goal).squaredNorm() / (length_ * length_);
+    const Vector3d u = p(ub_) - p(ua_), f = p(fb_) - p(fa_);
+    const double nu = u.norm(), nf = f.norm();
+    if (nu > 1e-9) c += o_.posture_weight * (1.0 - u.dot(h.upper_dir) / nu);
+    if (nf > 1e-9) c += o_.posture_weight * (1.0 - f.dot(h.fore_dir) / nf);
+    if (orient) c += o_.orientation_weight * (rot(tip_) * r_off_ - h.hand).squaredNorm() / 8.0;
+    c += 1e-4 * (q - warm).squaredNorm();
+    return c;
+  }
+
+  // Best of a warm start and the neutral start.
+  VectorXd solve(const HumanPose& h, const VectorXd& warm, bool orient, double* best_cost = nullptr) {
+    // The warm start keeps neighbouring targets on one branch; the neutral start is taken only
+    // when it is clearly better (a warm start stuck in a poor local minimum).
+    VectorXd best = warm.cwiseMax(lower_).cwiseMin(upper_);
+    double bc = run(best, h, warm, orient);
+    VectorXd q = neutral_;
+    const double c = run(q, h, warm, orient);
+    if (c < 0.7 * bc) bc = c, best = q;
+    if (best_cost != nullptr) *best_cost = bc;
+    return best;
+  }
+
+  // From `warm` only: the local response of a target to a small change of the operator's pose.
+  VectorXd solveLocal(const HumanPose& h, const VectorXd& warm) {
+    VectorXd q = warm;
+    run(q, h, warm, true);
+    return q;
+  }
+
+  void setReference(const HumanPose& h0) {
+    neutral_ = neutral();
+    const VectorXd q_ref = solve(h0, neutral_, false);
+    kinematics::forwardKinematics(m_, d_, q_ref);
+    r_off_ = rot(tip_).transpose() * h0.hand;
+    neutral_ = q_ref;
+  }
+
+  Vector3d tool(const VectorXd& q) {
+    kinematics::forwardKinematics(m_, d_, q);
+    return p(tip_);
+  }
+  // Tool-position Jacobian (3 x nq) at q.
+  Eigen::Matrix<double, 3, Eigen::Dynamic> toolJacobian(const VectorXd& q) {
+    kinematics::forwardKinematics(m_, d_, q);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> j(3, m_.nq());
+    kinematics::pointLinearJacobian(m_, d_, tip_, p(tip_), j);
+    return j;
+  }
+  double length() const { return length_; }
+
+ private:
+  struct Ctx {
+    TargetSolver* self;
+    const HumanPose* h;
+    const VectorXd* warm;
+    bool orient;
+  };
+  static double objective(const std::vector<double>& x, std::vector<double>& grad, void* data) {
+    auto* c = static_cast<Ctx*>(data);
+    const auto n = static_cast<Eigen::Index>(x.size());
+    VectorXd q = Eigen::Map<const VectorXd>(x.data(), n);
+    const double f0 = c->self->cost(q, *c->h, *c->warm, c->orient);
+    if (!grad.empty()) {
+      constexpr double kStep = 1e-6;
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const double keep = q[k];
+        // Step inward at an upper bound so that the cost is never evaluated outside the limits.
+        const double step = keep + kStep > c->self->upper_[k] ? -kStep : kStep;
+        q[k] = keep + step;
+        grad[static_cast<size_t>(k)] = (c->self->cost(q, *c->h, *c->warm, c->orient) - f0) / step;
+        q[k] = keep;
+      }
+    }
+    return f0;
+  }
+  double run(VectorXd& q, const HumanPose& h, const VectorXd& warm, bool orient) {
+    const auto n = static_cast<unsigned>(q.size());
+    nlopt::opt opt(nlopt::LD_LBFGS, n);
+    opt.set_lower_bounds(std::vector<double>(lower_.data(), lower_.data() + n));
+    opt.set_upper_bounds(std::vector<double>(upper_.data(), upper_.data() + n));
+    Ctx ctx{this, &h, &warm, orient};
+    opt.set_min_objective(&TargetSolver::objective, &ctx);
+    opt.set_ftol_abs(1e-12);
+    opt.set_xtol_abs(1e-9);
+    opt.set_maxeval(400);
+    std::vector<double> x(q.data(), q.data() + n);
+    double f = 1e300;
+    try {
+      opt.optimize(x, f);
+    } catch (const std::exception&) {
+      // Round-off limited or out of evaluations: x holds the best point found.
+      f = cost(Eigen::Map<VectorXd>(x.data(), q.size()), h, warm, orient);
+    }
+    q = Eigen::Map<VectorXd>(x.data(), q.size());
+    return f;
+  }
+  Vector3d p(int link) const { return d_.link_pose[static_cast<size_t>(link)].p; }
+  Matrix3d rot(int link) const { return d_.link_pose[static_cast<size_t>(link)].R; }
+
+  const kinematics::Model& m_;
+  kinematics::Data d_;
+  VectorXd lower_, upper_, neutral_;
+  double scale_, length_, human_reach_;
+  const SynthesisOptions& o_;
+  int ua_, ub_, fa_, fb_, tip_;
+  Vector3d shoulder_ = Vector3d::Zero();
+  Vector3d center_ = Vector3d::Zero(), human_center_ = Vector3d::Zero();
+  Matrix3d r_off_ = Matrix3d::Identity();
+};
+
+// Continuous piecewise-linear functions on uniform knots b_0..b_K; the value at b_0 is 0 (the
+// constant goes into the slave offset), so a function is its K knot values v_1..v_K.
+struct Knots {
+  double lo = 0, hi = 0;
+  int segments = 1;
+  double at(int m) const { return lo + (hi - lo) * m / segments; }
+  // The slope of the function at x as weights on knots 1..K (v_0 = 0), added into `row`.
+  template <class Row>
+  void slope(double x, Row&& row, Eigen::Index offset, double factor) const {
+    const double t = std::clamp((x - lo) / (hi - lo), 0.0, 1.0) * segments;
+    const int m = std::min(static_cast<int>(std::floor(t)), segments - 1);
+    const double inv = factor * segments / (hi - lo);
+    if (m >= 1) row[offset + m - 1] -= inv;
+    row[offset + m] += inv;
+  }
+  // Hat weights of x (clamped into [lo, hi]) on knots 1..K, added into `row` at `offset`.
+  template <class Row>
+  void weights(double x, Row&& row, Eigen::Index offset) const {
+    const double t = std::clamp((x - lo) / (hi - lo), 0.0, 1.0) * segments;
+    const int m = std::min(static_cast<int>(std::floor(t)), segments - 1);
+    const double f = t - m;
+    if (m >= 1) row[offset + m - 1] += 1.0 - f;
+    row[offset + m] += f;
+  }
+};
+
+std::string num(double v) {
+  if (std::abs(v) < 5e-10) v = 0.0;
+  return fmt::format("{:.8f}", v);
+}
+
+}  // namespace
+
+SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematics::Model& slave,
+                                const RobotProfile& prof, const HabitualWorkspace& habitual,
+                                const SynthesisOptions& o) {
+  if (o.samples < 50 || o.samples > 200000) throw InputError(fmt::format("samples: {} is outside [50, 200000]", o.samples));
+  if (o.test_samples < 1 || o.test_samples > 200000) throw InputError(fmt::format("test samples: {} is outside [1, 200000]", o.test_samples));
+  if (o.segments < 1 || o.segments > 8) throw InputError(fmt::format("segments: {} is outside [1, 8]", o.segments));
+  for (const auto& [name, v] : {std::pair{"limit margin", o.limit_margin}, {"scale", o.scale},
+                                {"min contribution", o.min_contribution}, {"posture weight", o.posture_weight},
+                                {"orientation weight", o.orientation_weight}, {"smoothness", o.smoothness}}) {
+    if (!std::isfinite(v) || v < 0) throw InputError(fmt::format("{}: {} must be a finite number >= 0", name, v));
+  }
+  if (!std::isfinite(o.joint_weight) || o.joint_weight <= 0 || o.joint_weight >= 1) {
+    throw InputError(fmt::format("joint weight: {} must be in (0, 1)", o.joint_weight));
+  }
+  const int nh = master.nq(), ns = slave.nq();
+  if (ns < 2) throw InputError(fmt::format("{}: {} joint(s); a slave arm needs at least 2", slave.name(), ns));
+  const int tip = needLink(slave, prof.tip_link, "tip");
+  if (slave.coordinatesMovingLink(tip) < 2) {
+    throw InputError(fmt::format("{}: only {} joint(s) move '{}'; a slave arm needs at least 2", slave.name(),
+                                 slave.coordinatesMovingLink(tip), prof.tip_link));
+  }
+
+  // Slave bounds: position limits minus the margin, narrowed by the habitual slave ranges.
+  VectorXd lower(ns), upper(ns);
+  for (int k = 0; k < ns; ++k) {
+    const kinematics::Joint& jt = slave.joint(slave.jointOfCoordinate(k));
+    double lo = jt.limits.has_position_limits ? jt.limits.lower : -INFINITY;
+    double hi = jt.limits.has_position_limits ? jt.limits.upper : INFINITY;
+    if (const JointRange* r = habitual.slaveRange(jt.name)) lo = std::max(lo, r->lower), hi = std::min(hi, r->upper);
+    if (!std::isfinite(lo) || !std::isfinite(hi)) {
+      throw InputError(fmt::format("{}: joint '{}' has no position limits (continuous) and the habitual workspace {} "
+                                   "gives it no range; add slave: {{{}: {{range: [lo, hi]}}}} to a habitual file",
+                                   slave.name(), jt.name, habitual.source.empty() ? "(none)" : habitual.source, jt.name));
+    }
+    lo += o.limit_margin, hi -= o.limit_margin;
+    if (!(lo < hi)) throw InputError(fmt::format("{}: joint '{}': no room inside its limits with a margin of {} rad", slave.name(), jt.name, o.limit_margin));
+    lower[k] = lo, upper[k] = hi;
+  }
+  // Master ranges: habitual ranges inside the model's limits.
+  std::vector<Knots> knots(static_cast<size_t>(nh));
+  for (int j = 0; j < nh; ++j) {
+    const kinematics::Joint& jt = master.joint(master.jointOfCoordinate(j));
+    double lo = jt.limits.has_position_limits ? jt.limits.lower : -M_PI;
+    double hi = jt.limits.has_position_limits ? jt.limits.upper : M_PI;
+    if (const JointRange* r = habitual.masterRange(jt.name)) lo = std::max(lo, r->lower), hi = std::min(hi, r->upper);
+    if (!(lo < hi)) throw InputError(fmt::format("operator joint '{}': empty habitual range", jt.name));
+    knots[static_cast<size_t>(j)] = {lo, hi, o.segments};
+  }
+
+  HumanFeatures human(master);
+  const double human_reach = human.reach();
+  double slave_reach = 0;
+  {
+    kinematics::Data d(slave);
+    kinematics::forwardKinematics(slave, d, VectorXd::Zero(ns));
+    const auto P = [&](const std::string& l) { return d.link_pose[static_cast<size_t>(slave.linkIndex(l))].p; };
+    slave_reach = (P(prof.upper_arm_to) - P(prof.upper_arm_from)).norm() +
+                  (P(prof.forearm_to) - P(prof.forearm_from)).norm() + (P(prof.tip_link) - P(prof.forearm_to)).norm();
+  }
+  double scale = o.scale > 0 ? o.scale : slave_reach / human_reach;  // auto: refined below
+  TargetSolver solver(slave, prof, lower, upper, scale, human_reach, o);
+  {
+    // The paper's habitual workspaces matched: the centre of the operator's (mean palm over the
+    // habitual ranges) goes to the centre of the slave's (its tool at the middle of its ranges).
+    std::mt19937_64 pre(o.seed ^ 0x9e3779b97f4a7c15ULL);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    constexpr int kCentreSamples = 2000;
+    std::vector<Vector3d> palms, tools;
+    VectorXd q(nh), qr(ns);
+    for (int n = 0; n < kCentreSamples; ++n) {
+      for (int j = 0; j < nh; ++j) q[j] = knots[static_cast<size_t>(j)].lo + (knots[static_cast<size_t>(j)].hi - knots[static_cast<size_t>(j)].lo) * u01(pre);
+      palms.push_back(human.pose(q).palm);
+      for (int k = 0; k < ns; ++k) qr[k] = lower[k] + (upper[k] - lower[k]) * u01(pre);
+      tools.push_back(solver.tool(qr));
+    }
+    const auto spread = [](const std::vector<Vector3d>& v, Vector3d& mean) {
+      mean.setZero();
+      for (const auto& x : v) mean += x;
+      mean /= static_cast<double>(v.size());
+      double s2 = 0;
+      for (const auto& x : v) s2 += (x - mean).squaredNorm();
+      return std::sqrt(s2 / static_cast<double>(v.size()));
+    };
+    Vector3d palm_mean, tool_mean;
+    const double palm_spread = spread(palms, palm_mean), tool_spread = spread(tools, tool_mean);
+    if (o.scale <= 0) scale = o.auto_scale * tool_spread / palm_spread;
+    solver.setScale(scale);
+    solver.setCentres(palm_mean, solver.tool(solver.neutral()));
+  }
+  solver.setReference(human.pose(VectorXd::Zero(nh)));
+
+  // Samples and their targets. Each sample is warm-started from the nearest-in-order previous
+  // one: samples come as short random walks, so that neighbouring targets take the same branch.
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const int total = o.samples + o.test_samples;
+  std::vector<VectorXd> qh(static_cast<size_t>(total)), qs(static_cast<size_t>(total));
+  std::vector<MatrixXd> dq(static_cast<size_t>(o.samples));  // d target / d q^H per fit sample
+  VectorXd warm = solver.neutral();
+  VectorXd walk(nh);
+  for (int n = 0; n < total; ++n) {
+    if (n % 25 == 0) {
+      for (int j = 0; j < nh; ++j) {
+        const Knots& kn = knots[static_cast<size_t>(j)];
+        walk[j] = kn.lo + (kn.hi - kn.lo) * uni(rng);
+      }
+    } else {
+      for (int j = 0; j < nh; ++j) {
+        const Knots& kn = knots[static_cast<size_t>(j)];
+        walk[j] = std::clamp(walk[j] + 0.25 * (kn.hi - kn.lo) * (uni(rng) - 0.5), kn.lo, kn.hi);
+      }
+    }
+    qh[static_cast<size_t>(n)] = walk;
+    double dbg_cost = 0;
+    qs[static_cast<size_t>(n)] = solver.solve(human.pose(walk), warm, true, &dbg_cost);
+    if (std::getenv("TM_DEBUG") && n < 10) {
+      const HumanPose hp = human.pose(walk);
+      fmt::print(stderr, "n {} cost {:.4f} qh [{:.2f} {:.2f} {:.2f} {:.2f}] qs [{:.2f} {:.2f} {:.2f} {:.2f} {:.2f}] tool {:.3f} {:.3f} {:.3f} goal {:.3f} {:.3f} {:.3f}\n", n, dbg_cost,
+        walk[0], walk[1], walk[2], walk[3], qs[n][0], qs[n][1], qs[n][2], qs[n][3], qs[n][4],
+        solver.tool(qs[n]).x(), solver.tool(qs[n]).y(), solver.tool(qs[n]).z(),
+        solver.goal(hp.palm).x(), solver.goal(hp.palm).y(), solver.goal(hp.palm).z());
+    }
+    warm = qs[static_cast<size_t>(n)];
+    if (n < o.samples && o.derivative_weight > 0) {
+      // d target / d q^H_j by a finite step of 0.02 rad (inward at an upper bound).
+      MatrixXd D(ns, nh);
+      for (int j = 0; j < nh; ++j) {
+        const Knots& kn = knots[static_cast<size_t>(j)];
+        const double step = walk[j] + 0.02 > kn.hi ? -0.02 : 0.02;
+        VectorXd moved = walk;
+        moved[j] += step;
+        D.col(j) = (solver.solveLocal(human.pose(moved), warm) - warm) / step;
+      }
+      dq[static_cast<size_t>(n)] = D;
+    }
+    if (o.progress && (n % 250 == 0 || n + 1 == total)) o.progress("targets", n + 1, total);
+  }
+
+  if (const char* dbg = std::getenv("TM_EVAL_MOTION")) {
+    const human::MotionClip clip = human::loadMotion(dbg);
+    std::vector<Vector3d> palm, tool;
+    VectorXd w = solver.neutral();
+    long clamped = 0;
+    for (size_t i = 0; i < clip.size(); ++i) {
+      VectorXd q = clip.q[i];
+      VectorXd qc = q;
+      for (int j = 0; j < nh; ++j) qc[j] = std::clamp(q[j], knots[static_cast<size_t>(j)].lo, knots[static_cast<size_t>(j)].hi);
+      clamped += (qc - q).norm() > 1e-9;
+      palm.push_back(human.pose(q).palm);
+      w = i == 0 ? solver.solve(human.pose(qc), w, true) : solver.solveLocal(human.pose(qc), w);
+      tool.push_back(solver.tool(w));
+    }
+    const auto da = metrics::directionAgreement(palm, tool);
+    fmt::print(stderr, "target path of {}: dir cos {:.3f} rev {:.3f}, clamped frames {}\n", dbg, da.mean_cosine.value_or(-9),
+               da.reversed_share.value_or(-9), clamped);
+  }
+  // The fit. Parameters per slave joint i: offset c_i, then K knot values per active master j.
+  std::vector<std::vector<bool>> active(static_cast<size_t>(ns), std::vector<bool>(static_cast<size_t>(nh), true));
+  const int K = o.segments;
+  std::vector<std::vector<Eigen::Index>> offset;  // [i][j] column of v_ij1, -1 when inactive
+  std::vector<Eigen::Index> const_col(static_cast<size_t>(ns));
+  VectorXd theta;
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> jac(static_cast<size_t>(o.samples));
+  for (int n = 0; n < o.samples; ++n) jac[static_cast<size_t>(n)] = solver.toolJacobian(qs[static_cast<size_t>(n)]) / solver.length();
+  const double wt = std::sqrt(1.0 - o.joint_weight), wj = std::sqrt(o.joint_weight);
+
+  const auto evaluate = [&](const VectorXd& q_h, VectorXd& out) {
+    out.resize(ns);
+    for (int i = 0; i < ns; ++i) {
+      Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(theta.size());
+      row[const_col[static_cast<size_t>(i)]] = 1.0;
+      for (int j = 0; j < nh; ++j) {
+        const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
+        if (c >= 0) knots[static_cast<size_t>(j)].weights(q_h[j], row, c);
+      }
+      out[i] = row.dot(theta);
+    }
+  };
+
+  // Each pass that changes anything drops at least one pair, so this ends.
+  for (int pass = 0;; ++pass) {
+    offset.assign(static_cast<size_t>(ns), std::vector<Eigen::Index>(static_cast<size_t>(nh), -1));
+    Eigen::Index cols = 0;
+    for (int i = 0; i < ns; ++i) {
+      const_col[static_cast<size_t>(i)] = cols++;
+      for (int j = 0; j < nh; ++j) {
+        if (active[static_cast<size_t>(i)][static_cast<size_t>(j)]) offset[static_cast<size_t>(i)][static_cast<size_t>(j)] = cols, cols += K;
+      }
+    }
+    MatrixXd normal = MatrixXd::Zero(cols, cols);
+    VectorXd rhs = VectorXd::Zero(cols);
+    MatrixXd A(ns, cols);
+    MatrixXd B(3 + ns, cols), G(ns, cols), Bd(3 + ns, cols);
+    VectorXd y(3 + ns), yd(3 + ns);
+    for (int n = 0; n < o.samples; ++n) {
+      A.setZero();
+      for (int i = 0; i < ns; ++i) {
+        A(i, const_col[static_cast<size_t>(i)]) = 1.0;
+        for (int j = 0; j < nh; ++j) {
+          const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
+          if (c >= 0) knots[static_cast<size_t>(j)].weights(qh[static_cast<size_t>(n)][j], A.row(i), c);
+        }
+      }
+      const auto& J = jac[static_cast<size_t>(n)];
+      B.topRows(3) = wt * J * A;
+      B.bottomRows(ns) = wj * A;
+      y.head(3) = wt * J * qs[static_cast<size_t>(n)];
+      y.tail(ns) = wj * qs[static_cast<size_t>(n)];
+      normal.noalias() += B.transpose() * B;
+      rhs.noalias() += B.transpose() * y;
+      if (o.derivative_weight > 0) {
+        // The tool's response to each operator joint: J (dq^R/dq^H_j) against the target's.
+        // Weighted by the joint's habitual range, so that every joint's full motion counts alike.
+        const MatrixXd& D = dq[static_cast<size_t>(n)];
+        for (int j = 0; j < nh; ++j) {
+          const Knots& kn = knots[static_cast<size_t>(j)];
+          const double w = std::sqrt(o.derivative_weight) * (kn.hi - kn.lo);
+          G.setZero();
+          for (int i = 0; i < ns; ++i) {
+            const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
+            if (c >= 0) kn.slope(qh[static_cast<size_t>(n)][j], G.row(i), c, 1.0);
+          }
+          Bd.topRows(3) = w * wt * J * G;
+          Bd.bottomRows(ns) = w * wj * G;
+          yd.head(3) = w * wt * J * D.col(j);
+          yd.tail(ns) = w * wj * D.col(j);
+          normal.noalias() += Bd.transpose() * Bd;
+          rhs.noalias() += Bd.transpose() * yd;
+        }
+      }
+    }
+    // Smoothness: second differences of the knot values (v_0 = 0), scaled to the sample count.
+    const double lambda = o.smoothness * o.samples;
+    for (int i = 0; i < ns; ++i) {
+      for (int j = 0; j < nh; ++j) {
+        const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
+        if (c < 0) continue;
+        for (int m = 1; m < K; ++m) {  // v_{m+1} - 2 v_m + v_{m-1}
+          Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(cols);
+          r[c + m] += 1.0;
+          r[c + m - 1] -= 2.0;
+          if (m >= 2) r[c + m - 2] += 1.0;
+          normal.noalias() += lambda * r.transpose() * r;
+        }
+      }
+    }
+    normal.diagonal().array() += 1e-9 * o.samples;  // conditioning for joints that barely matter
+    theta = normal.ldlt().solve(rhs);
+    // Drop master -> slave pairs whose effect stays small; stop when nothing changes.
+    bool changed = false;
+    for (int i = 0; i < ns; ++i) {
+      for (int j = 0; j < nh; ++j) {
+        const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
+        if (c < 0) continue;
+        double lo = 0, hi = 0;
+        for (int m = 0; m < K; ++m) lo = std::min(lo, theta[c + m]), hi = std::max(hi, theta[c + m]);
+        if (hi - lo < o.min_contribution) {
+          active[static_cast<size_t>(i)][static_cast<size_t>(j)] = false;
+          changed = true;
+        }
+      }
+    }
+    if (o.progress) o.progress("fit", pass + 1, ns * nh);
+    if (!changed) break;
+  }
+
+  SynthesisResult res;
+  res.scale = scale;
+  res.samples = o.samples;
+  for (int k = 0; k < ns; ++k) res.slave_joints.push_back(slave.coordinateName(k));
+  // Held-out residuals.
+  res.residual_rms.assign(static_cast<size_t>(ns), 0.0);
+  res.residual_max.assign(static_cast<size_t>(ns), 0.0);
+  double tool_sq = 0, target_sq = 0;
+  VectorXd out;
+  for (int n = o.samples; n < total; ++n) {
+    evaluate(qh[static_cast<size_t>(n)], out);
+    const VectorXd& target = qs[static_cast<size_t>(n)];
+    for (int i = 0; i < ns; ++i) {
+      const double e = std::abs(out[i] - target[i]);
+      res.residual_rms[static_cast<size_t>(i)] += e * e;
+      res.residual_max[static_cast<size_t>(i)] = std::max(res.residual_max[static_cast<size_t>(i)], e);
+    }
+    const Vector3d t_target = solver.tool(target);
+    tool_sq += (solver.tool(out.cwiseMax(lower).cwiseMin(upper)) - t_target).squaredNorm();
+    target_sq += (t_target - solver.goal(human.pose(qh[static_cast<size_t>(n)]).palm)).squaredNorm();
+  }
+  for (double& r : res.residual_rms) r = std::sqrt(r / o.test_samples);
+  res.tool_error_rms = std::sqrt(tool_sq / o.test_samples);
+  res.target_tool_error_rms = std::sqrt(target_sq / o.test_samples);
+
+  // The YAML.
+  std::string y;
+  y += fmt::format("# Synthesised by `teleomap synthesize {}` (docs/mapping.md, \"Table synthesis\"): Eq. 1 rows\n", slave.name());
+  y += "# fitted to posture-consistent targets over the operator's habitual workspace. Regenerate\n";
+  y += "# rather than edit by hand. Angles in rad.\n";
+  y += fmt::format("name: {}_synth\nmaster_model: {}\nslave_model: {}\n", slave.name(), "human_right_arm", slave.name());
+  y += fmt::format("synthesis: {{samples: {}, seed: {}, segments: {}, scale: {:.4f}, limit_margin: {}, tip: {}, "
+                   "habitual: \"{}\"}}\n", o.samples, o.seed, K, scale, o.limit_margin, prof.tip_link, habitual.source);
+  y += "slave_offset:\n";
+  for (int i = 0; i < ns; ++i) {
+    y += fmt::format("  {}: {}\n", slave.coordinateName(i), num(theta[const_col[static_cast<size_t>(i)]]));
+  }
+  y += "rows:\n";
+  for (int j = 0; j < nh; ++j) {
+    const Knots& kn = knots[static_cast<size_t>(j)];
+    for (int i = 0; i < ns; ++i) {
+      const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
+      if (c < 0) continue;
+      for (int m = 0; m < K; ++m) {
+        const double v0 = m == 0 ? 0.0 : theta[c + m - 1];
+        const double v1 = theta[c + m];
+        const std::string a = num(kn.at(m)), b = num(kn.at(m + 1));
+        const double k = (v1 - v0) / (std::stod(b) - std::stod(a));
+        y += fmt::format("  - {{motion: \"{} -> {}\", master: {}, slave: {}, k: {}, d: {}, q0: {}, range: [{}, {}]}}\n",
+                         master.coordinateName(j), slave.coordinateName(i), master.coordinateName(j),
+                         slave.coordinateName(i), num(k), num(v0), a, a, b);
+        ++res.rows;
+      }
+    }
+  }
+  if (res.rows == 0) throw InputError(fmt::format("{}: the fit left no rows (min contribution {} rad too large?)", slave.name(), o.min_contribution));
+  res.yaml = y;
+  return res;
+}
+
+}  // namespace teleomap::mapping
