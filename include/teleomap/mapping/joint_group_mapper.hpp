@@ -106,6 +106,7 @@ class JointGroupMapper {
     double k, d, q0, lo, hi;
     bool has_range, top_inclusive;
     Condition condition;
+    int group_end = 0;  // one past the last row of this row's (master joint, segment) group
   };
   MappingTable table_;
   kinematics::Model master_;

@@ -3,16 +3,21 @@
 // the operator, written in the same YAML the mapper reads.
 //
 // 1. Sample the operator's habitual workspace (uniform over the habitual ranges, seeded).
-// 2. For each sample, a posture-consistent slave target (NLopt, inside the slave's limits minus a
-//    margin): the tool at the shoulder-relative palm position scaled to the slave's reach, the
-//    slave's upper arm and forearm counterparts along the operator's, the tool frame turned as
-//    the hand is turned from the operator's reference pose.
+// 2. For each sample, a posture-consistent slave target (NLopt L-BFGS inside the slave's limits
+//    minus a margin): the tool at the palm's position relative to the centre of the operator's
+//    habitual workspace, scaled, from the centre of the slave's (the paper's habitual workspaces
+//    matched); the slave's upper arm and forearm counterparts along the operator's; the tool
+//    pointing and rolling as the hand does. Each target is reached by continuation from the home
+//    pose (the middle of the ranges), so that all targets lie on one branch of the slave.
 // 3. Fit, per master joint, one continuous piecewise-linear function on each slave joint (knots
-//    spread over the habitual range): linear least squares (Eigen) on the tool-position error
-//    (the Jacobian at the target weights the joint errors) plus a small joint-space term and a
-//    smoothness term across segments. Continuity across segments holds by construction (hat
-//    basis); the table uses no condition, so there is nothing to join across conditions.
-// 4. Drop master -> slave pairs whose effect stays below min_contribution and refit: few rows.
+//    spread over the habitual range) by linear least squares (Eigen): the tool-position error
+//    (joint errors weighted by the Jacobian at the target), the tool's response to each operator
+//    joint against the target's (finite differences; this is what makes the tool move the way
+//    the palm moves), a small joint-space share and a smoothness term across segments.
+//    Continuity across segments holds by construction (hat basis). With use_condition, separate
+//    functions for the elbow above / below the shoulder, joined by a continuity term on the
+//    boundary (off by default: it did not improve the metrics).
+// 4. Drop master -> slave pairs whose effect stays below min_contribution and refit: fewer rows.
 // Deterministic for a seed. Nothing but the URDFs (and the profile, when there is one) is used.
 #include <cstdint>
 #include <functional>
@@ -39,7 +44,9 @@ struct SynthesisOptions {
   double orientation_weight = 0.05; // [-] tool orientation following the hand's in the target
   double joint_weight = 0.05;      // [-] joint-space share of the fit (the rest is tool position)
   double derivative_weight = 1.0;  // [-] the tool's response to each operator joint (direction of motion)
-  double smoothness = 1e-3;        // [-] penalty on slope changes between segments
+  double smoothness = 1e-3;
+  bool use_condition = false;      // separate functions with the elbow above / below the shoulder
+  double continuity_weight = 100.0;  // [-] agreement of the two where the elbow passes shoulder height        // [-] penalty on slope changes between segments
   std::function<void(const std::string& stage, int done, int total)> progress;  // optional
 };
 

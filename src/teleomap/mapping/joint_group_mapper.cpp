@@ -64,6 +64,22 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
     row.top_inclusive = r.has_range && r.range_upper >= table_.coverageUpper(r.master);
     rows_.push_back(row);
   }
+  // Rows grouped by master joint and segment, so that a cycle tests each segment once and skips
+  // the rows of inactive segments (a synthesised table has ~100 rows, of which ~30 are active).
+  std::stable_sort(rows_.begin(), rows_.end(), [](const Row& a, const Row& b) {
+    if (a.master != b.master) return a.master < b.master;
+    if (a.has_range != b.has_range) return !a.has_range;
+    return a.has_range && a.lo < b.lo;
+  });
+  for (size_t i = 0; i < rows_.size();) {
+    size_t e = i + 1;
+    while (e < rows_.size() && rows_[e].master == rows_[i].master && rows_[e].has_range == rows_[i].has_range &&
+           (!rows_[i].has_range || (rows_[e].lo == rows_[i].lo && rows_[e].hi == rows_[i].hi))) {
+      ++e;
+    }
+    for (size_t k = i; k < e; ++k) rows_[k].group_end = static_cast<int>(e);
+    i = e;
+  }
   uses_condition_ = table_.usesElbowCondition();
   elbow_link_ = master_.linkIndex(table_.condition.elbow_link);
   shoulder_link_ = master_.linkIndex(table_.condition.shoulder_link);
@@ -164,11 +180,20 @@ void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool
   const double* x_of = q.data();
   for (Eigen::Index i = 0; i < out.size(); ++i) o[i] = slave_offset_[i];
   const Condition state = elbow_above ? Condition::ElbowAboveShoulder : Condition::ElbowBelowShoulder;
-  for (const Row& r : rows_) {
-    if (r.condition != Condition::None && r.condition != state) continue;
-    const double x = x_of[r.master];
-    if (r.has_range && !(x >= r.lo && (x < r.hi || (r.top_inclusive && x <= r.hi)))) continue;
-    o[r.slave] += r.k * (x - r.q0) + r.d;
+  const Row* rows = rows_.data();
+  const int n = static_cast<int>(rows_.size());
+  for (int i = 0; i < n;) {
+    const Row& g = rows[i];
+    const double x = x_of[g.master];
+    if (g.has_range && !(x >= g.lo && (x < g.hi || (g.top_inclusive && x <= g.hi)))) {
+      i = g.group_end;  // the whole segment is inactive
+      continue;
+    }
+    for (; i < g.group_end; ++i) {
+      const Row& r = rows[i];
+      if (r.condition != Condition::None && r.condition != state) continue;
+      o[r.slave] += r.k * (x - r.q0) + r.d;
+    }
   }
 }
 

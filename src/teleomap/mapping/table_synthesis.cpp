@@ -8,11 +8,8 @@
 #include <cmath>
 #include <nlopt.hpp>
 #include <random>
-#include <cstdlib>
 
 #include "teleomap/core/error.hpp"
-#include "teleomap/human/motion_source.hpp"
-#include "teleomap/metrics/operator_metrics.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 
@@ -52,6 +49,11 @@ class HumanFeatures {
     kinematics::forwardKinematics(m_, d_, q);
     const Vector3d s = p(shoulder_), e = p(elbow_), w = p(wrist_);
     return {p(palm_) - s, (e - s).normalized(), (w - e).normalized(), d_.link_pose[static_cast<size_t>(hand_)].R};
+  }
+  // [m] elbow above the shoulder, as the mapper's condition judges it (origins of the links).
+  double elbowHeight(const VectorXd& q) {
+    kinematics::forwardKinematics(m_, d_, q);
+    return p(elbow_).z() - p(shoulder_).z();
   }
   double reach() {
     kinematics::forwardKinematics(m_, d_, VectorXd::Zero(m_.nq()));
@@ -106,7 +108,17 @@ class TargetSolver {
     const double nu = u.norm(), nf = f.norm();
     if (nu > 1e-9) c += o_.posture_weight * (1.0 - u.dot(h.upper_dir) / nu);
     if (nf > 1e-9) c += o_.posture_weight * (1.0 - f.dot(h.fore_dir) / nf);
-    if (orient) c += o_.orientation_weight * (rot(tip_) * r_off_ - h.hand).squaredNorm() / 8.0;
+    if (orient) {
+      // The tool points as the hand points, and rolls as the hand rolls about that direction
+      // (the roll compared in the plane across the tool's direction: smooth for arms that cannot
+      // match the whole orientation, such as a 5-DOF arm).
+      const Matrix3d t = rot(tip_) * r_off_;
+      const Vector3d x_t = t.col(0), y_t = t.col(1), x_h = h.hand.col(0);
+      Vector3d y_h = h.hand.col(1) - h.hand.col(1).dot(x_t) * x_t;
+      const double ny = y_h.norm();
+      c += o_.orientation_weight * (1.0 - x_t.dot(x_h));
+      if (ny > 1e-6) c += o_.orientation_weight * (1.0 - y_t.dot(y_h) / ny);
+    }
     c += 1e-4 * (q - warm).squaredNorm();
     return c;
   }
@@ -336,37 +348,33 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   }
   solver.setReference(human.pose(VectorXd::Zero(nh)));
 
-  // Samples and their targets. Each sample is warm-started from the nearest-in-order previous
-  // one: samples come as short random walks, so that neighbouring targets take the same branch.
+  // Samples and their targets. Every target is reached by continuation from the home pose (the
+  // middle of the operator's habitual ranges and its target), in small steps each warm-started
+  // from the last: the targets are one continuous function of the operator's pose, on the
+  // branch (elbow up or down, wrist flips) the slave takes from home, as it would when teleoperated.
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   const int total = o.samples + o.test_samples;
   std::vector<VectorXd> qh(static_cast<size_t>(total)), qs(static_cast<size_t>(total));
   std::vector<MatrixXd> dq(static_cast<size_t>(o.samples));  // d target / d q^H per fit sample
-  VectorXd warm = solver.neutral();
-  VectorXd walk(nh);
+  VectorXd home_h(nh);
+  for (int j = 0; j < nh; ++j) home_h[j] = 0.5 * (knots[static_cast<size_t>(j)].lo + knots[static_cast<size_t>(j)].hi);
+  const VectorXd home_s = solver.solve(human.pose(home_h), solver.neutral(), true);
+  constexpr int kSteps = 8;
+  VectorXd walk(nh), warm;
   for (int n = 0; n < total; ++n) {
-    if (n % 25 == 0) {
-      for (int j = 0; j < nh; ++j) {
-        const Knots& kn = knots[static_cast<size_t>(j)];
-        walk[j] = kn.lo + (kn.hi - kn.lo) * uni(rng);
-      }
-    } else {
-      for (int j = 0; j < nh; ++j) {
-        const Knots& kn = knots[static_cast<size_t>(j)];
-        walk[j] = std::clamp(walk[j] + 0.25 * (kn.hi - kn.lo) * (uni(rng) - 0.5), kn.lo, kn.hi);
-      }
+    for (int j = 0; j < nh; ++j) {
+      const Knots& kn = knots[static_cast<size_t>(j)];
+      walk[j] = kn.lo + (kn.hi - kn.lo) * uni(rng);
     }
     qh[static_cast<size_t>(n)] = walk;
-    double dbg_cost = 0;
-    qs[static_cast<size_t>(n)] = solver.solve(human.pose(walk), warm, true, &dbg_cost);
-    if (std::getenv("TM_DEBUG") && n < 10) {
-      const HumanPose hp = human.pose(walk);
-      fmt::print(stderr, "n {} cost {:.4f} qh [{:.2f} {:.2f} {:.2f} {:.2f}] qs [{:.2f} {:.2f} {:.2f} {:.2f} {:.2f}] tool {:.3f} {:.3f} {:.3f} goal {:.3f} {:.3f} {:.3f}\n", n, dbg_cost,
-        walk[0], walk[1], walk[2], walk[3], qs[n][0], qs[n][1], qs[n][2], qs[n][3], qs[n][4],
-        solver.tool(qs[n]).x(), solver.tool(qs[n]).y(), solver.tool(qs[n]).z(),
-        solver.goal(hp.palm).x(), solver.goal(hp.palm).y(), solver.goal(hp.palm).z());
+    warm = home_s;
+    for (int k = 1; k <= kSteps; ++k) {
+      const double f = static_cast<double>(k) / kSteps;
+      warm = solver.solveLocal(human.pose(home_h + f * (walk - home_h)), warm);
     }
+    qs[static_cast<size_t>(n)] = warm;
+    if (o.progress && (n % 250 == 0 || n + 1 == total)) o.progress("targets", n + 1, total);
     warm = qs[static_cast<size_t>(n)];
     if (n < o.samples && o.derivative_weight > 0) {
       // d target / d q^H_j by a finite step of 0.02 rad (inward at an upper bound).
@@ -380,74 +388,83 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
       }
       dq[static_cast<size_t>(n)] = D;
     }
-    if (o.progress && (n % 250 == 0 || n + 1 == total)) o.progress("targets", n + 1, total);
   }
 
-  if (const char* dbg = std::getenv("TM_EVAL_MOTION")) {
-    const human::MotionClip clip = human::loadMotion(dbg);
-    std::vector<Vector3d> palm, tool;
-    VectorXd w = solver.neutral();
-    long clamped = 0;
-    for (size_t i = 0; i < clip.size(); ++i) {
-      VectorXd q = clip.q[i];
-      VectorXd qc = q;
-      for (int j = 0; j < nh; ++j) qc[j] = std::clamp(q[j], knots[static_cast<size_t>(j)].lo, knots[static_cast<size_t>(j)].hi);
-      clamped += (qc - q).norm() > 1e-9;
-      palm.push_back(human.pose(q).palm);
-      w = i == 0 ? solver.solve(human.pose(qc), w, true) : solver.solveLocal(human.pose(qc), w);
-      tool.push_back(solver.tool(w));
+  // The fit. With the elbow condition, two sets of functions: one while the operator's elbow is
+  // above the shoulder, one while it is below (state 0 / 1), joined continuously where the elbow
+  // passes shoulder height. Parameters per state and slave joint i: a constant, then K knot
+  // values per active master joint j.
+  const int S = o.use_condition ? 2 : 1;
+  const auto stateOf = [&](const VectorXd& q_h) { return S == 2 && human.elbowHeight(q_h) < 0 ? 1 : 0; };
+  std::vector<int> state(static_cast<size_t>(total));
+  for (int n = 0; n < total; ++n) state[static_cast<size_t>(n)] = stateOf(qh[static_cast<size_t>(n)]);
+  // Points on the boundary (elbow at shoulder height), by bisection between samples on either side.
+  std::vector<VectorXd> boundary;
+  if (S == 2) {
+    for (int n = 0; n + 1 < o.samples && boundary.size() < 400; ++n) {
+      const VectorXd& a0 = qh[static_cast<size_t>(n)];
+      for (int m = n + 1; m < std::min(o.samples, n + 40); ++m) {
+        if (state[static_cast<size_t>(n)] == state[static_cast<size_t>(m)]) continue;
+        VectorXd lo_q = a0, hi_q = qh[static_cast<size_t>(m)];
+        const double h_lo = human.elbowHeight(lo_q);
+        for (int it = 0; it < 50; ++it) {
+          const VectorXd mid = 0.5 * (lo_q + hi_q);
+          ((human.elbowHeight(mid) > 0) == (h_lo > 0) ? lo_q : hi_q) = mid;
+        }
+        boundary.push_back(0.5 * (lo_q + hi_q));
+        break;
+      }
     }
-    const auto da = metrics::directionAgreement(palm, tool);
-    fmt::print(stderr, "target path of {}: dir cos {:.3f} rev {:.3f}, clamped frames {}\n", dbg, da.mean_cosine.value_or(-9),
-               da.reversed_share.value_or(-9), clamped);
   }
-  // The fit. Parameters per slave joint i: offset c_i, then K knot values per active master j.
-  std::vector<std::vector<bool>> active(static_cast<size_t>(ns), std::vector<bool>(static_cast<size_t>(nh), true));
   const int K = o.segments;
-  std::vector<std::vector<Eigen::Index>> offset;  // [i][j] column of v_ij1, -1 when inactive
-  std::vector<Eigen::Index> const_col(static_cast<size_t>(ns));
+  std::vector<std::vector<std::vector<bool>>> active(
+      static_cast<size_t>(S), std::vector<std::vector<bool>>(static_cast<size_t>(ns), std::vector<bool>(static_cast<size_t>(nh), true)));
+  // [state][i][j] column of v_ij1, -1 when inactive; [state][i] column of the constant.
+  std::vector<std::vector<std::vector<Eigen::Index>>> offset;
+  std::vector<std::vector<Eigen::Index>> const_col(static_cast<size_t>(S), std::vector<Eigen::Index>(static_cast<size_t>(ns)));
   VectorXd theta;
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> jac(static_cast<size_t>(o.samples));
   for (int n = 0; n < o.samples; ++n) jac[static_cast<size_t>(n)] = solver.toolJacobian(qs[static_cast<size_t>(n)]) / solver.length();
   const double wt = std::sqrt(1.0 - o.joint_weight), wj = std::sqrt(o.joint_weight);
-
-  const auto evaluate = [&](const VectorXd& q_h, VectorXd& out) {
-    out.resize(ns);
+  const auto fillValue = [&](const VectorXd& q_h, int st, MatrixXd& A) {
+    A.setZero();
     for (int i = 0; i < ns; ++i) {
-      Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(theta.size());
-      row[const_col[static_cast<size_t>(i)]] = 1.0;
+      A(i, const_col[static_cast<size_t>(st)][static_cast<size_t>(i)]) = 1.0;
       for (int j = 0; j < nh; ++j) {
-        const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
-        if (c >= 0) knots[static_cast<size_t>(j)].weights(q_h[j], row, c);
+        const Eigen::Index c = offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)];
+        if (c >= 0) knots[static_cast<size_t>(j)].weights(q_h[j], A.row(i), c);
       }
-      out[i] = row.dot(theta);
     }
+  };
+  const auto evaluate = [&](const VectorXd& q_h, VectorXd& out) {
+    MatrixXd A(ns, theta.size());
+    fillValue(q_h, stateOf(q_h), A);
+    out = A * theta;
   };
 
   // Each pass that changes anything drops at least one pair, so this ends.
   for (int pass = 0;; ++pass) {
-    offset.assign(static_cast<size_t>(ns), std::vector<Eigen::Index>(static_cast<size_t>(nh), -1));
+    offset.assign(static_cast<size_t>(S), std::vector<std::vector<Eigen::Index>>(
+                                              static_cast<size_t>(ns), std::vector<Eigen::Index>(static_cast<size_t>(nh), -1)));
     Eigen::Index cols = 0;
-    for (int i = 0; i < ns; ++i) {
-      const_col[static_cast<size_t>(i)] = cols++;
-      for (int j = 0; j < nh; ++j) {
-        if (active[static_cast<size_t>(i)][static_cast<size_t>(j)]) offset[static_cast<size_t>(i)][static_cast<size_t>(j)] = cols, cols += K;
+    for (int st = 0; st < S; ++st) {
+      for (int i = 0; i < ns; ++i) {
+        const_col[static_cast<size_t>(st)][static_cast<size_t>(i)] = cols++;
+        for (int j = 0; j < nh; ++j) {
+          if (active[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)]) {
+            offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)] = cols;
+            cols += K;
+          }
+        }
       }
     }
     MatrixXd normal = MatrixXd::Zero(cols, cols);
     VectorXd rhs = VectorXd::Zero(cols);
-    MatrixXd A(ns, cols);
-    MatrixXd B(3 + ns, cols), G(ns, cols), Bd(3 + ns, cols);
+    MatrixXd A(ns, cols), B(3 + ns, cols), G(ns, cols), Bd(3 + ns, cols);
     VectorXd y(3 + ns), yd(3 + ns);
     for (int n = 0; n < o.samples; ++n) {
-      A.setZero();
-      for (int i = 0; i < ns; ++i) {
-        A(i, const_col[static_cast<size_t>(i)]) = 1.0;
-        for (int j = 0; j < nh; ++j) {
-          const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
-          if (c >= 0) knots[static_cast<size_t>(j)].weights(qh[static_cast<size_t>(n)][j], A.row(i), c);
-        }
-      }
+      const int st = state[static_cast<size_t>(n)];
+      fillValue(qh[static_cast<size_t>(n)], st, A);
       const auto& J = jac[static_cast<size_t>(n)];
       B.topRows(3) = wt * J * A;
       B.bottomRows(ns) = wj * A;
@@ -464,7 +481,7 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
           const double w = std::sqrt(o.derivative_weight) * (kn.hi - kn.lo);
           G.setZero();
           for (int i = 0; i < ns; ++i) {
-            const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
+            const Eigen::Index c = offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)];
             if (c >= 0) kn.slope(qh[static_cast<size_t>(n)][j], G.row(i), c, 1.0);
           }
           Bd.topRows(3) = w * wt * J * G;
@@ -476,38 +493,53 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
         }
       }
     }
+    // Continuity across the condition: both states give the same slave pose on the boundary.
+    if (S == 2 && !boundary.empty()) {
+      MatrixXd A1(ns, cols);
+      const double wb = o.continuity_weight * static_cast<double>(o.samples) / static_cast<double>(boundary.size());
+      for (const VectorXd& qb : boundary) {
+        fillValue(qb, 0, A);
+        fillValue(qb, 1, A1);
+        const MatrixXd Dd = A - A1;
+        normal.noalias() += wb * Dd.transpose() * Dd;
+      }
+    }
     // Smoothness: second differences of the knot values (v_0 = 0), scaled to the sample count.
     const double lambda = o.smoothness * o.samples;
-    for (int i = 0; i < ns; ++i) {
-      for (int j = 0; j < nh; ++j) {
-        const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
-        if (c < 0) continue;
-        for (int m = 1; m < K; ++m) {  // v_{m+1} - 2 v_m + v_{m-1}
-          Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(cols);
-          r[c + m] += 1.0;
-          r[c + m - 1] -= 2.0;
-          if (m >= 2) r[c + m - 2] += 1.0;
-          normal.noalias() += lambda * r.transpose() * r;
+    for (int st = 0; st < S; ++st) {
+      for (int i = 0; i < ns; ++i) {
+        for (int j = 0; j < nh; ++j) {
+          const Eigen::Index c = offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)];
+          if (c < 0) continue;
+          for (int m = 1; m < K; ++m) {  // v_{m+1} - 2 v_m + v_{m-1}
+            Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(cols);
+            r[c + m] += 1.0;
+            r[c + m - 1] -= 2.0;
+            if (m >= 2) r[c + m - 2] += 1.0;
+            normal.noalias() += lambda * r.transpose() * r;
+          }
         }
       }
     }
-    normal.diagonal().array() += 1e-9 * o.samples;  // conditioning for joints that barely matter
+    normal.diagonal().array() += 1e-6 * o.samples;  // conditioning: knots no sample reaches
     theta = normal.ldlt().solve(rhs);
     // Drop master -> slave pairs whose effect stays small; stop when nothing changes.
     bool changed = false;
-    for (int i = 0; i < ns; ++i) {
-      for (int j = 0; j < nh; ++j) {
-        const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
-        if (c < 0) continue;
-        double lo = 0, hi = 0;
-        for (int m = 0; m < K; ++m) lo = std::min(lo, theta[c + m]), hi = std::max(hi, theta[c + m]);
-        if (hi - lo < o.min_contribution) {
-          active[static_cast<size_t>(i)][static_cast<size_t>(j)] = false;
-          changed = true;
+    for (int st = 0; st < S; ++st) {
+      for (int i = 0; i < ns; ++i) {
+        for (int j = 0; j < nh; ++j) {
+          const Eigen::Index c = offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)];
+          if (c < 0) continue;
+          double lo = 0, hi = 0;
+          for (int m = 0; m < K; ++m) lo = std::min(lo, theta[c + m]), hi = std::max(hi, theta[c + m]);
+          if (hi - lo < o.min_contribution) {
+            active[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)] = false;
+            changed = true;
+          }
         }
       }
     }
-    if (o.progress) o.progress("fit", pass + 1, ns * nh);
+    if (o.progress) o.progress("fit", pass + 1, S * ns * nh);
     if (!changed) break;
   }
 
@@ -546,23 +578,40 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
                    "habitual: \"{}\"}}\n", o.samples, o.seed, K, scale, o.limit_margin, prof.tip_link, habitual.source);
   y += "slave_offset:\n";
   for (int i = 0; i < ns; ++i) {
-    y += fmt::format("  {}: {}\n", slave.coordinateName(i), num(theta[const_col[static_cast<size_t>(i)]]));
+    y += fmt::format("  {}: {}\n", slave.coordinateName(i), num(theta[const_col[0][static_cast<size_t>(i)]]));
   }
+  if (S == 2) y += fmt::format("condition: {{elbow_link: elbow_link, shoulder_link: shoulder, hysteresis: 0.02}}\n");
   y += "rows:\n";
-  for (int j = 0; j < nh; ++j) {
-    const Knots& kn = knots[static_cast<size_t>(j)];
+  for (int st = 0; st < S; ++st) {
+    const char* cond = S == 1 ? "" : (st == 0 ? ", condition: elbow_above_shoulder" : ", condition: elbow_below_shoulder");
     for (int i = 0; i < ns; ++i) {
-      const Eigen::Index c = offset[static_cast<size_t>(i)][static_cast<size_t>(j)];
-      if (c < 0) continue;
-      for (int m = 0; m < K; ++m) {
-        const double v0 = m == 0 ? 0.0 : theta[c + m - 1];
-        const double v1 = theta[c + m];
-        const std::string a = num(kn.at(m)), b = num(kn.at(m + 1));
-        const double k = (v1 - v0) / (std::stod(b) - std::stod(a));
-        y += fmt::format("  - {{motion: \"{} -> {}\", master: {}, slave: {}, k: {}, d: {}, q0: {}, range: [{}, {}]}}\n",
-                         master.coordinateName(j), slave.coordinateName(i), master.coordinateName(j),
-                         slave.coordinateName(i), num(k), num(v0), a, a, b);
-        ++res.rows;
+      // The second state's constant goes into the d of its first active master joint's segments.
+      double shift = st == 0 ? 0.0 : theta[const_col[1][static_cast<size_t>(i)]] - theta[const_col[0][static_cast<size_t>(i)]];
+      for (int j = 0; j < nh; ++j) {
+        const Eigen::Index c = offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)];
+        if (c < 0) continue;
+        const Knots& kn = knots[static_cast<size_t>(j)];
+        for (int m = 0; m < K; ++m) {
+          const double v0 = m == 0 ? 0.0 : theta[c + m - 1];
+          const double v1 = theta[c + m];
+          const std::string a0 = num(kn.at(m)), b0 = num(kn.at(m + 1));
+          const double k = (v1 - v0) / (std::stod(b0) - std::stod(a0));
+          y += fmt::format("  - {{motion: \"{} -> {}\", master: {}, slave: {}, k: {}, d: {}, q0: {}, range: [{}, {}]{}}}\n",
+                           master.coordinateName(j), slave.coordinateName(i), master.coordinateName(j),
+                           slave.coordinateName(i), num(k), num(v0 + shift), a0, a0, b0, cond);
+          ++res.rows;
+        }
+        shift = 0.0;
+      }
+      if (shift != 0.0) {
+        // No active pair in this state: its constant still needs a row (on the first master joint).
+        const Knots& kn = knots[0];
+        for (int m = 0; m < K; ++m) {
+          const std::string a0 = num(kn.at(m)), b0 = num(kn.at(m + 1));
+          y += fmt::format("  - {{motion: \"constant\", master: {}, slave: {}, k: 0, d: {}, q0: {}, range: [{}, {}]{}}}\n",
+                           master.coordinateName(0), slave.coordinateName(i), num(shift), a0, a0, b0, cond);
+          ++res.rows;
+        }
       }
     }
   }
