@@ -14,11 +14,11 @@ namespace teleomap::cli {
 
 Eigen::VectorXd parseNumberList(const std::string& text, const std::string& what) {
   std::vector<double> values;
-  std::stringstream ss(text);
-  std::string item;
-  int index = 0;
-  while (std::getline(ss, item, ',')) {
-    ++index;
+  // Split on every comma ourselves: getline drops a trailing empty item ("0,0,") silently.
+  std::size_t start = 0;
+  for (int index = 1;; ++index) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     size_t used = 0;
     double v = 0.0;
     try {
@@ -26,15 +26,31 @@ Eigen::VectorXd parseNumberList(const std::string& text, const std::string& what
     } catch (const std::exception&) {
       used = 0;
     }
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+    while (used > 0 && used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
     if (used == 0 || used != item.size() || !std::isfinite(v)) {
       throw InputError(fmt::format("{}: item {} ('{}') is not a finite number", what, index, item));
     }
     values.push_back(v);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
   Eigen::VectorXd out(static_cast<Eigen::Index>(values.size()));
   for (size_t i = 0; i < values.size(); ++i) out[static_cast<Eigen::Index>(i)] = values[i];
   return out;
+}
+
+CLI::Validator finiteIn(double lo, double hi, const std::string& unit) {
+  const std::string range = fmt::format("[{:g}, {:g}]{}", lo, hi, unit.empty() ? "" : " " + unit);
+  return CLI::Validator(
+      [lo, hi, range](std::string& input) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(input, v) || !std::isfinite(v)) {
+          return "'" + input + "' is not a finite number (expected one in " + range + ")";
+        }
+        if (v < lo || v > hi) return "'" + input + "' is outside " + range;
+        return {};
+      },
+      "in " + range);
 }
 
 void printChainFrames(const kinematics::Model& model, const std::string& source,

@@ -1,5 +1,6 @@
 #pragma once
 // Small helpers shared by the verbs: parsing number lists, printing chain frames.
+#include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <string>
 
@@ -7,8 +8,14 @@
 
 namespace teleomap::cli {
 
-/// "0.1,0.2,-0.3" -> vector; throws InputError naming `what` and the bad item.
+/// "0.1,0.2,-0.3" -> vector; throws InputError naming `what` and the bad item (an empty item,
+/// e.g. from a trailing comma, is one).
 Eigen::VectorXd parseNumberList(const std::string& text, const std::string& what);
+
+/// A CLI11 check: the value is a finite number in [lo, hi] (`unit` for the message). CLI11's own
+/// Range lets NaN through (every comparison with NaN is false), hence this one. A failed check
+/// is a usage error: the option is named and the exit code is 2.
+CLI::Validator finiteIn(double lo, double hi, const std::string& unit = "");
 
 /// Print every link frame of `model` at `q`: a table, or JSON when `json` is true.
 void printChainFrames(const kinematics::Model& model, const std::string& source,

@@ -5,6 +5,7 @@
 // Figs. 3-4): the master range [a, b] maps linearly onto the slave range [c, e].
 #include <fmt/core.h>
 
+#include <cmath>
 #include <memory>
 
 #include "cli_util.hpp"
@@ -28,12 +29,26 @@ struct CalibrateOptions {
   bool degrees = false;
 };
 
-void rangeOf(const std::string& text, bool deg, double& lo, double& hi, const char* what) {
+// A range given on the command line must lie within the joint's limits in its model: a range
+// beyond them maps angles the joint cannot reach (and a huge one, e.g. -1e308,1e308, gives k = 0).
+void rangeOf(const std::string& text, bool deg, double& lo, double& hi, const char* what,
+             const kinematics::Model& model, const std::string& joint) {
   const Eigen::VectorXd v = parseNumberList(text, what);
   if (v.size() != 2) throw InputError(fmt::format("{}: give LO,HI (two numbers), got {}", what, v.size()));
   const double f = deg ? M_PI / 180.0 : 1.0;
   lo = v[0] * f;
   hi = v[1] * f;
+  if (!(lo < hi)) throw InputError(fmt::format("{}: LO ({}) must be below HI ({})", what, v[0], v[1]));
+  const kinematics::Joint& j = model.joint(model.jointIndex(joint));
+  if (j.type == kinematics::JointType::Fixed) throw InputError(fmt::format("{}: joint {} is fixed", what, joint));
+  // A joint without position limits (continuous) still turns at most one turn either way here.
+  const double jl = j.limits.has_position_limits ? j.limits.lower : -2 * M_PI;
+  const double ju = j.limits.has_position_limits ? j.limits.upper : 2 * M_PI;
+  const double tol = 1e-9;
+  if (lo < jl - tol || hi > ju + tol) {
+    throw InputError(fmt::format("{}: [{:.6g}, {:.6g}] rad is not within the limits of {} ({}) [{:.4f}, {:.4f}] rad",
+                                 what, lo, hi, joint, model.name(), jl, ju));
+  }
 }
 }  // namespace
 
@@ -66,20 +81,24 @@ void registerCalibrateCommand(CLI::App& app, Runner& runner) {
         h = std::make_unique<mapping::HabitualWorkspace>(mapping::loadHabitualWorkspace(o->habitual, &master, &slave));
       }
       if (!o->master_range.empty()) {
-        rangeOf(o->master_range, o->degrees, a, b, "--master-range");
+        rangeOf(o->master_range, o->degrees, a, b, "--master-range", master, o->master);
       } else {
         const mapping::JointRange* r = h->masterRange(o->master);
         if (r == nullptr) throw InputError(h->source + ": no master range for " + o->master + "; give --master-range");
         a = r->lower; b = r->upper; src_m = h->source + " (" + r->source + ")";
       }
       if (!o->slave_range.empty()) {
-        rangeOf(o->slave_range, o->degrees, c, e, "--slave-range");
+        rangeOf(o->slave_range, o->degrees, c, e, "--slave-range", slave, o->slave);
       } else {
         const mapping::JointRange* r = h->slaveRange(o->slave);
         if (r == nullptr) throw InputError(h->source + ": no slave range for " + o->slave + "; give --slave-range");
         c = r->lower; e = r->upper; src_s = h->source + " (" + r->source + ")";
       }
       const mapping::Calibration cal = mapping::calibrateRow(a, b, c, e, o->reversed);
+      if (!std::isfinite(cal.k) || cal.k == 0.0 || !std::isfinite(cal.d)) {
+        throw InputError(fmt::format("calibrate: the ranges [{}, {}] -> [{}, {}] give no usable row (k = {})", a, b,
+                                     c, e, cal.k));
+      }
       fmt::print("# master {} [{:.4f}, {:.4f}] rad from {}\n", o->master, a, b, src_m);
       fmt::print("# slave  {} [{:.4f}, {:.4f}] rad from {}\n", o->slave, c, e, src_s);
       fmt::print("# q^R = k (q^H - q0) + d maps {:.4f} -> {:.4f} and {:.4f} -> {:.4f}\n", a,

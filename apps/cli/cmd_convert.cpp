@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "motion_summary.hpp"
 #include "teleomap/core/error.hpp"
@@ -26,6 +27,10 @@ struct ConvertOptions {
   std::string joints;
   double stature = 1.70;
   bool degrees = false;
+  // The mapping whose habitual clamp the summary counts against (the defaults of `map`).
+  std::string robot = "lingxi5";
+  std::string table = "lingxi5_table1";
+  std::string habitual = "lingxi5_habitual";
 };
 }  // namespace
 
@@ -36,13 +41,18 @@ void registerConvertCommand(CLI::App& app, Runner& runner) {
                  "a BVH any viewer plays.");
   sub->add_option("INPUT", opt->input, "Built-in motion name or .bvh/.fbx/.csv file")->required();
   sub->add_option("--out", opt->out, "Output file; .csv (angles) or .bvh (skeleton) by extension")->required();
-  sub->add_option("--rate", opt->rate, "Frame-rate override of the input [Hz] (default 0: from the file; built-in motions: 100)");
+  sub->add_option("--rate", opt->rate, "Frame-rate override of the input [Hz] (default 0: from the file; built-in motions: 100)")
+      ->check(finiteIn(0, human::kMaxFrameRate, "Hz"));
   sub->add_flag("--left-arm", opt->left, "Read the left arm, mirrored onto the right-arm model");
   sub->add_option("--joints", opt->joints, "The four skeleton joints shoulder,upperarm,forearm,hand "
                                             "(default: detect common names)");
-  sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70): model lengths, BVH skeleton");
+  sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70): model lengths, BVH skeleton")->check(finiteIn(1.0, 2.5, "m"));
   sub->add_flag("--deg", opt->degrees, "CSV output in degrees (q*_deg columns); bare qK input columns are degrees; "
                                        "summary in degrees");
+  sub->add_option("--robot", opt->robot, "Slave of the mapping whose habitual clamp is counted")->capture_default_str();
+  sub->add_option("--table", opt->table, "Mapping table (file or built-in name)")->capture_default_str();
+  sub->add_option("--habitual", opt->habitual, "Habitual workspace (file or built-in name; 'none': the "
+                                               "table's ranges only)")->capture_default_str();
   sub->callback([opt, &runner] {
     runner = [opt] {
       std::string ext = std::filesystem::path(opt->out).extension().string();
@@ -59,7 +69,8 @@ void registerConvertCommand(CLI::App& app, Runner& runner) {
         w.stature = opt->stature;
         io::writeMotionBvh(clip, opt->out, w);
       }
-      fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees));
+      fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees,
+                                         mapperMasterClamp(opt->stature, opt->robot, opt->table, opt->habitual)));
       fmt::print("wrote {}\n", opt->out);
       return 0;
     };

@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "motion_summary.hpp"
 #include "teleomap/core/error.hpp"
@@ -18,6 +19,10 @@ struct MotionOptions {
   std::string joints;
   double stature = 1.70;
   bool degrees = false;
+  // The mapping whose habitual clamp the summary counts against (the defaults of `map`).
+  std::string robot = "lingxi5";
+  std::string table = "lingxi5_table1";
+  std::string habitual = "lingxi5_habitual";
 };
 }  // namespace
 
@@ -47,12 +52,17 @@ void registerMotionCommand(CLI::App& app, Runner& runner) {
   CLI::App* sub = app.add_subcommand(
       "motion", "List the built-in motions, or summarise one motion (built-in name, .bvh, .fbx or .csv file).");
   sub->add_option("INPUT", opt->input, "Built-in motion name or file (default: list the built-in motions)");
-  sub->add_option("--rate", opt->rate, "Frame-rate override [Hz] (default 0: from the file; built-in motions: 100)");
+  sub->add_option("--rate", opt->rate, "Frame-rate override [Hz] (default 0: from the file; built-in motions: 100)")
+      ->check(finiteIn(0, human::kMaxFrameRate, "Hz"));
   sub->add_flag("--left-arm", opt->left, "Read the left arm of a recording, mirrored onto the right-arm model");
   sub->add_option("--joints", opt->joints, "The four skeleton joints shoulder,upperarm,forearm,hand "
                                             "(default: detect common names)");
-  sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70)");
+  sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70)")->check(finiteIn(1.0, 2.5, "m"));
   sub->add_flag("--deg", opt->degrees, "Print angles in degrees; bare qK columns of a CSV are degrees");
+  sub->add_option("--robot", opt->robot, "Slave of the mapping whose habitual clamp is counted")->capture_default_str();
+  sub->add_option("--table", opt->table, "Mapping table (file or built-in name)")->capture_default_str();
+  sub->add_option("--habitual", opt->habitual, "Habitual workspace (file or built-in name; 'none': the "
+                                               "table's ranges only)")->capture_default_str();
   sub->callback([opt, &runner] {
     runner = [opt] {
       if (opt->input.empty()) {
@@ -62,7 +72,8 @@ void registerMotionCommand(CLI::App& app, Runner& runner) {
       }
       const auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
       const human::MotionClip clip = human::loadMotion(opt->input, o);
-      fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees));
+      fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees,
+                                         mapperMasterClamp(opt->stature, opt->robot, opt->table, opt->habitual)));
       return 0;
     };
   });

@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "sim_summary.hpp"
 #include "teleomap/sim/report_writer.hpp"
@@ -26,9 +27,11 @@ void registerReportCommand(CLI::App& app, Runner& runner) {
       "report", "The offline HTML report of a `teleomap serve --log` session (the same page as sim).");
   sub->add_option("LOG", o->log, "Cycle log written by teleomap serve --log")->required();
   sub->add_option("--robot", o->robot, "The slave the session drove (URDF or built-in)")->capture_default_str();
-  sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str();
+  sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str()->check(finiteIn(1.0, 2.5, "m"));
   sub->add_option("--out", o->out, "Report folder (default: report-<log name>)");
-  sub->add_option("--max-frames", o->max_frames, "Cycles shown in the page (evenly subsampled)")->capture_default_str();
+  sub->add_option("--max-frames", o->max_frames, "Cycles shown in the page (evenly subsampled)")
+      ->capture_default_str()
+      ->check(finiteIn(1, 1e6));
   sub->callback([o, &runner] {
     runner = [o] {
       const sim::SimResult r = sim::readServeLog(o->log, o->robot, o->stature);

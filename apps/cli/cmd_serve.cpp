@@ -75,24 +75,33 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--listen", o->listen, "Where master datagrams arrive, HOST:PORT")->capture_default_str();
   sub->add_option("--send", o->send, "Where slave commands go, HOST:PORT")->capture_default_str();
   sub->add_flag("--no-send", o->no_send, "Send no commands (log only)");
-  sub->add_option("--rate", o->rate, "Control rate [Hz], 1..1000")->capture_default_str();
-  sub->add_option("--watchdog", o->watchdog, "Stop and hold when no valid input for this long [s]")->capture_default_str();
+  sub->add_option("--rate", o->rate, "Control rate [Hz], 1..1000")->capture_default_str()->check(finiteIn(1, 1000, "Hz"));
+  sub->add_option("--watchdog", o->watchdog, "Stop and hold when no valid input for this long [s]")
+      ->capture_default_str()
+      ->check(finiteIn(1e-3, 10, "s"));
   sub->add_option("--key", o->key, "Pre-shared key file (64 hex characters): datagrams must be authenticated");
   sub->add_option("--log", o->log, "CSV log of every cycle");
-  sub->add_option("--duration", o->duration, "Stop after this long [s]; 0 = until Ctrl-C (or the replay ends)")->capture_default_str();
-  sub->add_option("--speed", o->speed, "Replay speed factor")->capture_default_str();
-  sub->add_option("--frame-rate", o->frame_rate, "Override the recording's frame rate [Hz] (replay)");
+  sub->add_option("--duration", o->duration, "Stop after this long [s]; 0 = until Ctrl-C (or the replay ends)")
+      ->capture_default_str()
+      ->check(finiteIn(0, 1e7, "s"));
+  sub->add_option("--speed", o->speed, "Replay speed factor")->capture_default_str()->check(finiteIn(1e-3, 100));
+  sub->add_option("--frame-rate", o->frame_rate, "Override the recording's frame rate [Hz] (replay)")->check(finiteIn(0, 10000, "Hz"));
   sub->add_option("--robot", o->robot, "Slave URDF or built-in name")->capture_default_str();
   sub->add_option("--mapping", o->mapping, "table or baseline")->capture_default_str();
   sub->add_option("--table", o->table, "Mapping table file or name (default: <robot>_table1)");
-  sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str();
-  sub->add_option("--range-margin", o->margin, "Accepted excess over the master joint limits [rad]")->capture_default_str();
-  sub->add_option("--max-age", o->max_age, "Datagrams later than this beyond the fastest are stale [s]")->capture_default_str();
+  sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str()->check(finiteIn(1.0, 2.5, "m"));
+  sub->add_option("--range-margin", o->margin, "Accepted excess over the master joint limits [rad]")
+      ->capture_default_str()
+      ->check(finiteIn(0, M_PI, "rad"));
+  sub->add_option("--max-age", o->max_age, "Datagrams later than this beyond the fastest are stale [s]")
+      ->capture_default_str()
+      ->check(finiteIn(1e-4, 10, "s"));
   sub->add_option("--initial-slave", o->initial, "The slave's pose at start, comma-separated [rad] "
                                                  "(default: all zero); the engage ramp starts there");
   sub->add_option("--scene", o->scene, "Simulate the proximity sensors against this scene (file or built-in)");
   sub->add_flag("--no-safety", o->no_safety, "Run without the safety layer (mapping only)");
-  sub->add_option("--viewer", o->viewer, "Serve the live 3D view on http://127.0.0.1:PORT/live.html (0 = any free port)");
+  sub->add_option("--viewer", o->viewer, "Serve the live 3D view on http://127.0.0.1:PORT/index.html (0 = any free port)")
+      ->check(finiteIn(0, 65535));
   sub->callback([o, &runner] {
     runner = [o] {
       runtime::TeleopConfig tc;
@@ -148,7 +157,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       if (o->viewer >= 0) {
         live = std::make_unique<viewer::LiveViewer>(loop.snapshot(), pipeline.master(), pipeline.slave(), o->viewer,
                                                     sim::sceneJsonText(o->scene));
-        fmt::print("live viewer: http://127.0.0.1:{}/live.html\n", live->port());
+        fmt::print("live viewer: {}\n", live->url());
       }
       g_stop = false;
       std::signal(SIGINT, onSignal);

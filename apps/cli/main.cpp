@@ -2,8 +2,11 @@
 // Usage: teleomap VERB INPUT [--out PATH] [options]; `teleomap VERB --help` for each verb.
 #include <fmt/core.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
 
 #include "commands.hpp"
 #include "teleomap/core/error.hpp"
@@ -43,6 +46,20 @@ int main(int argc, char** argv) {
     return runner ? runner() : 2;
   } catch (const teleomap::InputError& e) {
     fmt::print(stderr, "teleomap: error: {}\n", e.what());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that cannot be read, created or replaced (e.g. --out under a file or
+    // in a read-only folder): their input, not our bug.
+    fmt::print(stderr, "teleomap: error: {}: {}\n", e.path1().string(), e.code().message());
+    return 2;
+  } catch (const YAML::Exception& e) {
+    // Loaders check their keys and values; this is the backstop for a YAML node of the wrong
+    // kind that one of them did not anticipate.
+    if (e.mark.line >= 0) {
+      fmt::print(stderr, "teleomap: error: YAML input, line {}: {}\n", e.mark.line + 1, e.msg);
+    } else {
+      fmt::print(stderr, "teleomap: error: YAML input: {}\n", e.msg);
+    }
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "teleomap: internal error: {}\n", e.what());

@@ -3,12 +3,36 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <optional>
 
 #include "teleomap/human/human_arm.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/mapping/habitual_workspace.hpp"
+#include "teleomap/mapping/joint_group_mapper.hpp"
+#include "teleomap/mapping/mapping_table.hpp"
 
 namespace teleomap::cli {
 
-std::string summarizeMotion(const human::MotionClip& clip, double stature, bool degrees) {
+MasterClamp mapperMasterClamp(double stature, const std::string& robot, const std::string& table,
+                              const std::string& habitual) {
+  const kinematics::Model master = human::loadHumanArm(stature);
+  const kinematics::Model slave = kinematics::loadUrdfModel(kinematics::resolveRobot(robot));
+  mapping::MappingTable t = mapping::loadMappingTable(table, slave);
+  MasterClamp c;
+  c.source = t.source;
+  std::optional<mapping::HabitualWorkspace> h;
+  if (habitual != "none") {
+    h = mapping::loadHabitualWorkspace(habitual, &master, &slave);
+    c.source += " + " + h->source;
+  }
+  // The mapper is the one place that intersects the two; ask it rather than redo it.
+  const mapping::JointGroupMapper mapper(std::move(t), master, slave, h ? &*h : nullptr);
+  c.lower = mapper.masterLower();
+  c.upper = mapper.masterUpper();
+  return c;
+}
+
+std::string summarizeMotion(const human::MotionClip& clip, double stature, bool degrees, const MasterClamp& clamp) {
   const kinematics::Model model = human::loadHumanArm(stature);
   const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
   const double f = degrees ? 180.0 / M_PI : 1.0;
@@ -20,26 +44,29 @@ std::string summarizeMotion(const human::MotionClip& clip, double stature, bool 
   for (const auto& q : clip.q) {
     bool any = false;
     for (int k = 0; k < 7; ++k) {
-      if (q[k] < lo[k] || q[k] > hi[k]) {
+      // The mapper's test: the angle changes when clamped into [lower, upper].
+      if (q[k] < clamp.lower[k] || q[k] > clamp.upper[k]) {
         ++outside[static_cast<size_t>(k)];
         any = true;
       }
     }
     outside_any += any;
   }
-  out += fmt::format("  {:<3} {:<15} {:>9} {:>9}   {:>9} {:>9}  {}\n", "q", "joint", "min", "max", "limit lo",
-                     "limit hi", "frames outside");
+  out += fmt::format("  {:<3} {:<15} {:>9} {:>9}   {:>9} {:>9}   {:>9} {:>9}  {}\n", "q", "joint", "min", "max",
+                     "limit lo", "limit hi", "habit lo", "habit hi", "frames outside");
   for (int k = 0; k < 7; ++k) {
     double mn = INFINITY, mx = -INFINITY;
     for (const auto& q : clip.q) {
       mn = std::min(mn, q[k]);
       mx = std::max(mx, q[k]);
     }
-    out += fmt::format("  q{:<2} {:<15} {:>9.3f} {:>9.3f}   {:>9.3f} {:>9.3f}  {}\n", k + 1, human::kJointNames[k],
-                       mn * f, mx * f, lo[k] * f, hi[k] * f, outside[static_cast<size_t>(k)]);
+    out += fmt::format("  q{:<2} {:<15} {:>9.3f} {:>9.3f}   {:>9.3f} {:>9.3f}   {:>9.3f} {:>9.3f}  {}\n", k + 1,
+                       human::kJointNames[k], mn * f, mx * f, lo[k] * f, hi[k] * f, clamp.lower[k] * f,
+                       clamp.upper[k] * f, outside[static_cast<size_t>(k)]);
   }
-  out += fmt::format("  angles in {}; {} of {} frames outside the habitual workspace (for now: the human model's "
-                     "joint limits)\n", unit, outside_any, clip.size());
+  out += fmt::format("  angles in {}; limits: the human model's joints; habit: the habitual workspace the "
+                     "mapping clamps into ({})\n  {} of {} frames outside the habitual workspace\n",
+                     unit, clamp.source, outside_any, clip.size());
   return out;
 }
 

@@ -93,6 +93,7 @@ LiveViewer::LiveViewer(const runtime::StateSnapshot& snapshot, kinematics::Model
       return true;
     });
   });
+  if (port < 0 || port > 65535) throw InputError("--viewer: port " + std::to_string(port) + " is outside [0, 65535]");
   if (port == 0) {
     im.port = im.server.bind_to_any_port("127.0.0.1");
   } else {
@@ -109,6 +110,8 @@ LiveViewer::~LiveViewer() {
 }
 
 int LiveViewer::port() const { return impl_->port; }
+
+std::string LiveViewer::url() const { return "http://127.0.0.1:" + std::to_string(impl_->port) + "/index.html"; }
 
 std::string LiveViewer::stateJson() { return impl_->state(); }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The live viewer of `teleomap serve --viewer PORT`: a small HTTP server on 127.0.0.1 that serves
-// the report's 3D view (data/report/live.html) and streams the loop's newest state as server-sent
-// events. It reads the loop's seqlock snapshot from its own threads and computes the arm poses
+// the report's page (data/report/index.html: without report data it switches to live mode) and
+// streams the loop's newest state as server-sent events. It reads the loop's seqlock snapshot from its own threads and computes the arm poses
 // there, so the control loop does no extra work for it.
 #include <atomic>
 #include <memory>
@@ -21,6 +21,8 @@ class LiveViewer {
              int port, std::string scene_json = "[]", double stream_rate = 25.0);
   ~LiveViewer();
   int port() const;
+  /// The address of the page, as printed by `serve` (the page is the report's index.html).
+  std::string url() const;
   /// The state as the page receives it (one JSON object).
   std::string stateJson();
 

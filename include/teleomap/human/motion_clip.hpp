@@ -10,6 +10,10 @@ namespace teleomap::human {
 
 using ArmAngles = Eigen::Matrix<double, 7, 1>;  // [rad] q1..q7 in the paper's order
 
+/// The highest frame rate a motion may have, from any source [Hz] (BVH Frame Time, CSV time
+/// column, a rate override): above it a clip is mis-timed, not recorded (suits stream <= 1 kHz).
+inline constexpr double kMaxFrameRate = 10000.0;
+
 struct MotionClip {
   std::string name;             // e.g. "wrist_wrestling" or the file stem
   std::string source;           // file path or "builtin:<name>"

@@ -11,6 +11,10 @@
 
 namespace teleomap::sim {
 
+/// The longest run a scenario may ask for [s], whether from `duration` or from the motion's own
+/// length plus `settle` (the runner keeps every cycle in memory).
+inline constexpr double kMaxScenarioDuration = 3600.0;
+
 struct Scenario {
   std::string name;                 // default: the file stem
   std::string description;

@@ -41,6 +41,10 @@ void validateMotionClip(const MotionClip& clip, const std::string& where) {
                                  clip.reference_hand.size(), clip.q.size()));
   }
   if (!std::isfinite(clip.rate) || clip.rate < 0) throw InputError(where + ": the frame rate is not a finite positive number");
+  if (clip.rate > kMaxFrameRate) {
+    throw InputError(fmt::format("{}: frame rate {:.6g} Hz is above {:.0f} Hz (frame time too short)", where,
+                                 clip.rate, kMaxFrameRate));
+  }
   if (clip.time.front() != 0.0) throw InputError(where + ": frame 0: time must be 0");
   for (size_t i = 0; i < clip.q.size(); ++i) {
     if (!clip.q[i].allFinite()) throw InputError(fmt::format("{}: frame {}: an angle is not finite", where, i));
@@ -55,9 +59,10 @@ void validateMotionClip(const MotionClip& clip, const std::string& where) {
 }
 
 MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& options) {
-  if (!std::isfinite(options.frame_rate_override) || options.frame_rate_override < 0) {
-    throw InputError(fmt::format("frame-rate override must be a positive number of Hz (0 = from the file), got {}",
-                                 options.frame_rate_override));
+  if (!std::isfinite(options.frame_rate_override) || options.frame_rate_override < 0 ||
+      options.frame_rate_override > kMaxFrameRate) {
+    throw InputError(fmt::format("frame-rate override must be a number of Hz in [0, {:.0f}] (0 = from the file), got {}",
+                                 kMaxFrameRate, options.frame_rate_override));
   }
   const auto synth = syntheticMotionNames();
   if (std::find(synth.begin(), synth.end(), name_or_path) != synth.end() &&

@@ -192,7 +192,10 @@ SkeletonAnimation parseBvh(const std::string& text, const std::string& src) {
   lx.expect("Time:");
   const Token tt = lx.next("the frame time");
   const double dt = lx.toNumber(tt, "Frame Time");
-  if (!(dt > 0)) throw InputError(fmt::format("{}:{}: Frame Time must be positive, got {}", src, tt.line, dt));
+  if (!(dt >= 1.0 / human::kMaxFrameRate)) {
+    throw InputError(fmt::format("{}:{}: Frame Time must be at least {} s ({} Hz at most), got {}", src, tt.line,
+                                 1.0 / human::kMaxFrameRate, human::kMaxFrameRate, dt));
+  }
   const size_t frames = static_cast<size_t>(nf);
   const size_t nj = anim.joints.size();
   anim.rate = 1.0 / dt;

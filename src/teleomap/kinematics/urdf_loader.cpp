@@ -3,8 +3,11 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <fmt/core.h>
+
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -44,22 +47,33 @@ Pose toPose(const urdf::Pose& pose, double scale) {
   return out;
 }
 
-LinkGeometry toGeometry(const urdf::Link& link, double scale) {
+// A size of a collision shape: finite and not negative (a negative radius would put the slave's
+// surface inside its own axis and every clearance off by twice the radius).
+double shapeSize(double v, const urdf::Link& link, const char* what, const std::string& source) {
+  if (!(v >= 0.0) || !std::isfinite(v)) {
+    throw InputError(fmt::format("{}: link '{}': collision {} must be a finite number >= 0, got {}", source,
+                                 link.name, what, v));
+  }
+  return v;
+}
+
+LinkGeometry toGeometry(const urdf::Link& link, double scale, const std::string& source) {
   LinkGeometry g;
   if (!link.collision || !link.collision->geometry) return g;
   g.origin = toPose(link.collision->origin, scale);
   const auto& geom = link.collision->geometry;
   if (auto cyl = std::dynamic_pointer_cast<urdf::Cylinder>(geom)) {
-    g.radius = scale * cyl->radius;
-    g.length = scale * cyl->length;
+    g.radius = scale * shapeSize(cyl->radius, link, "cylinder radius", source);
+    g.length = scale * shapeSize(cyl->length, link, "cylinder length", source);
     g.present = true;
   } else if (auto sph = std::dynamic_pointer_cast<urdf::Sphere>(geom)) {
-    g.radius = scale * sph->radius;
+    g.radius = scale * shapeSize(sph->radius, link, "sphere radius", source);
     g.present = true;
   } else if (auto box = std::dynamic_pointer_cast<urdf::Box>(geom)) {
     // A box is treated as the cylinder around its z axis that contains it.
-    g.radius = scale * 0.5 * std::hypot(box->dim.x, box->dim.y);
-    g.length = scale * box->dim.z;
+    g.radius = scale * 0.5 * std::hypot(shapeSize(box->dim.x, link, "box size x", source),
+                                         shapeSize(box->dim.y, link, "box size y", source));
+    g.length = scale * shapeSize(box->dim.z, link, "box size z", source);
     g.present = true;
   }
   return g;
@@ -107,6 +121,15 @@ Joint toJoint(const urdf::Joint& uj, const std::string& source, double scale) {
       j.limits.velocity = lin * uj.limits->velocity;
       j.limits.effort = uj.limits->effort;
       j.limits.has_position_limits = uj.type != urdf::Joint::CONTINUOUS;
+      // A negative speed or effort would turn the velocity bound of every cycle inside out.
+      if (!(uj.limits->velocity >= 0.0) || !std::isfinite(uj.limits->velocity)) {
+        throw InputError(fmt::format("{}: joint '{}': <limit velocity> must be a finite number >= 0, got {}", source,
+                                     uj.name, uj.limits->velocity));
+      }
+      if (!(uj.limits->effort >= 0.0) || !std::isfinite(uj.limits->effort)) {
+        throw InputError(fmt::format("{}: joint '{}': <limit effort> must be a finite number >= 0, got {}", source,
+                                     uj.name, uj.limits->effort));
+      }
       if (j.limits.has_position_limits && !(j.limits.lower <= j.limits.upper)) {
         throw InputError(source + ": joint '" + uj.name + "' has lower limit above upper limit");
       }
@@ -185,7 +208,7 @@ Model loadUrdfModelFromString(const std::string& xml, const std::string& source,
   std::vector<Link> links;
   std::vector<Joint> joints;
   for (size_t i = 0; i < chain_links.size(); ++i) {
-    links.push_back(Link{chain_links[i]->name, toGeometry(*chain_links[i], scale)});
+    links.push_back(Link{chain_links[i]->name, toGeometry(*chain_links[i], scale, source)});
     if (i > 0) joints.push_back(toJoint(*chain_links[i]->parent_joint, source, scale));
   }
   return Model(urdf_model->getName(), std::move(links), std::move(joints));

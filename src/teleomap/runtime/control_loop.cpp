@@ -115,11 +115,22 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   if (!(config_.replay_speed > 0.0 && config_.replay_speed <= 100.0)) {
     throw InputError("--speed: the replay speed must be in (0, 100]");
   }
+  // NaN passes every ordered comparison, so each check is written to fail on it.
+  if (!(config_.duration >= 0.0 && std::isfinite(config_.duration))) {
+    throw InputError("--duration: must be a finite number of seconds >= 0 (0 = until stopped)");
+  }
+  if (!(config_.input_limits.margin >= 0.0 && std::isfinite(config_.input_limits.margin))) {
+    throw InputError("--range-margin: must be a finite angle >= 0 [rad]");
+  }
+  if (!(config_.input_limits.max_age > 0.0 && std::isfinite(config_.input_limits.max_age))) {
+    throw InputError("--max-age: must be a finite time > 0 [s]");
+  }
   const int n = pipeline_.slaveDof();
   lower_ = pipeline_.slaveLower();
   upper_ = pipeline_.slaveUpper();
   if (config_.initial_slave.size() == 0) config_.initial_slave = Eigen::VectorXd::Zero(n);
   if (config_.initial_slave.size() != n) throw InputError("initial slave pose has the wrong size");
+  if (!config_.initial_slave.allFinite()) throw InputError("initial slave pose: a value is not finite");
   command_ = config_.initial_slave.cwiseMax(lower_).cwiseMin(upper_);
   previous_command_ = command_;
   stop_velocity_ = Eigen::VectorXd::Zero(n);

@@ -204,7 +204,11 @@ SafetySettings parseSafetySettings(const std::string& yaml, const std::string& s
   if (root.IsNull()) return s;
   if (!root.IsMap()) throw InputError(source + ": safety: expected a mapping of parameters");
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      throw InputError(source + ": safety: line " + std::to_string(kv.first.Mark().line + 1) +
+                       ": a key must be a plain name, not a list or a mapping");
+    }
+    const std::string key = kv.first.Scalar();
     const std::string where = source + ": safety." + key;
     const auto& table = params();
     const auto it = std::find_if(table.begin(), table.end(), [&](const Param& p) { return p.info.key == key; });

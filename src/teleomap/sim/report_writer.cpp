@@ -146,6 +146,9 @@ json summaryJson(const std::vector<SimResult>& results) {
 std::string sceneJsonText(const std::string& scene_name_or_path) { return sceneJsonOf(scene_name_or_path).dump(); }
 
 void writeReport(const std::vector<SimResult>& results, const fs::path& dir, const ReportOptions& options) {
+  if (options.max_frames < 1) {
+    throw InputError("report: max_frames must be at least 1, got " + std::to_string(options.max_frames));
+  }
   const fs::path assets = dataDir() / "report";
   std::error_code ec;
   if (!fs::is_regular_file(assets / "index.html", ec)) {

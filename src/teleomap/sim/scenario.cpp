@@ -1,5 +1,6 @@
 #include "teleomap/sim/scenario.hpp"
 
+#include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -29,7 +30,11 @@ void checkKeys(const YAML::Node& node, const std::set<std::string>& allowed, con
                const Ctx& ctx) {
   if (!node.IsMap()) ctx.fail(where.empty() ? "(top level)" : where, "expected a mapping of keys");
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      ctx.fail((where.empty() ? "" : where + ": ") + "line " + std::to_string(kv.first.Mark().line + 1),
+               "a key must be a plain name, not a list or a mapping");
+    }
+    const std::string key = kv.first.Scalar();
     if (allowed.count(key) == 0) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -110,7 +115,10 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
       if (!jn.IsSequence() || jn.size() != 4) {
         ctx.fail("motion_options.joint_names", "four names: shoulder, upper arm, forearm, hand");
       }
-      for (std::size_t i = 0; i < 4; ++i) s.motion_options.joint_names[i] = jn[i].as<std::string>();
+      for (std::size_t i = 0; i < 4; ++i) {
+        if (!jn[i].IsScalar()) ctx.fail("motion_options.joint_names[" + std::to_string(i) + "]", "must be a name");
+        s.motion_options.joint_names[i] = jn[i].Scalar();
+      }
     }
   }
 
@@ -156,7 +164,9 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
   s.rate = getNumber(root, "rate", 100.0, ctx);
   if (s.rate < 1.0 || s.rate > 1000.0) ctx.fail("rate", "must be in [1, 1000] Hz");
   s.duration = getNumber(root, "duration", 0.0, ctx);
-  if (s.duration < 0.0 || s.duration > 3600.0) ctx.fail("duration", "must be in [0, 3600] s (0 = the motion's length)");
+  if (s.duration < 0.0 || s.duration > kMaxScenarioDuration) {
+    ctx.fail("duration", fmt::format("must be in [0, {}] s (0 = the motion's length)", kMaxScenarioDuration));
+  }
   s.settle = getNumber(root, "settle", 0.5, ctx);
   if (s.settle < 0.0 || s.settle > 60.0) ctx.fail("settle", "must be in [0, 60] s");
   const std::string start = get<std::string>(root, "start", "engaged", ctx);
@@ -175,6 +185,9 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
         s.initial_slave[static_cast<Eigen::Index>(i)] = init[i].as<double>();
       } catch (const YAML::Exception&) {
         ctx.fail("initial_slave[" + std::to_string(i) + "]", "not a number");
+      }
+      if (!std::isfinite(s.initial_slave[static_cast<Eigen::Index>(i)])) {
+        ctx.fail("initial_slave[" + std::to_string(i) + "]", "must be a finite angle [rad]");
       }
     }
   }

@@ -38,6 +38,12 @@ double readNumber(const Ctx& c, const YAML::Node& n, const std::string& key) {
   return v;
 }
 
+// A name or a key: yaml-cpp's as<std::string>() throws its own exception on a list or a mapping.
+std::string readName(const Ctx& c, const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) throw InputError(c.at(n, key) + ": expected a plain name, not a list or a mapping");
+  return n.Scalar();
+}
+
 Vector3d readVector(const Ctx& c, const YAML::Node& n, const std::string& key) {
   if (!n.IsSequence() || n.size() != 3) throw InputError(c.at(n, key) + ": expected [x, y, z]");
   Vector3d v;
@@ -54,10 +60,10 @@ const YAML::Node require(const Ctx& c, const YAML::Node& map, const std::string&
 
 Obstacle readObstacle(const Ctx& c, const YAML::Node& n, const std::string& path) {
   if (!n.IsMap()) throw InputError(c.at(n, path) + ": expected a mapping");
-  const std::string type = require(c, n, "type", path).as<std::string>();
+  const std::string type = readName(c, require(c, n, "type", path), path + ".type");
   std::set<std::string> allowed{"name", "type", "velocity"};
   Obstacle o;
-  if (n["name"]) o.name = n["name"].as<std::string>();
+  if (n["name"]) o.name = readName(c, n["name"], path + ".name");
   auto vec = [&](const std::string& key) { return readVector(c, require(c, n, key, path), path + "." + key); };
   auto num = [&](const std::string& key) { return readNumber(c, require(c, n, key, path), path + "." + key); };
   auto positive = [&](const std::string& key) {
@@ -103,7 +109,7 @@ Obstacle readObstacle(const Ctx& c, const YAML::Node& n, const std::string& path
   }
   if (n["velocity"]) o.velocity = readVector(c, n["velocity"], path + ".velocity");
   for (const auto& kv : n) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = readName(c, kv.first, path + " (a key)");
     if (!allowed.count(key)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -130,11 +136,11 @@ Scene loadSceneFromString(const std::string& yaml, const std::string& source_nam
   if (!root.IsMap()) throw InputError(source_name + ": expected a mapping with 'obstacles'");
   Scene scene;
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = readName(c, kv.first, "(a key)");
     if (key != "name" && key != "obstacles" && key != "description")
       throw InputError(c.at(kv.first, key) + ": unknown key (name, description, obstacles)");
   }
-  if (root["name"]) scene.name = root["name"].as<std::string>();
+  if (root["name"]) scene.name = readName(c, root["name"], "name");
   const YAML::Node obs = root["obstacles"];
   if (!obs) throw InputError(source_name + ": missing key 'obstacles'");
   if (!obs.IsSequence()) throw InputError(c.at(obs, "obstacles") + ": expected a list");

@@ -1,5 +1,7 @@
 #include "teleomap/sim/sim_runner.hpp"
 
+#include <fmt/core.h>
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -30,6 +32,15 @@ SimResult runScenario(const Scenario& scenario) {
   r.scenario = scenario;
   const human::MotionClip clip = human::loadMotion(scenario.motion, scenario.motion_options);
   r.motion_source = clip.source;
+  // The cap holds whatever sets the length: `duration`, or the motion itself (a long or
+  // mis-timed recording) when duration is 0.
+  const double end = scenario.duration > 0 ? scenario.duration : clip.duration() + scenario.settle;
+  if (!(end <= kMaxScenarioDuration)) {
+    throw InputError(fmt::format("{}: motion: {} lasts {:.6g} s (+ settle {:.6g} s); a scenario runs at most "
+                                 "{:.0f} s (set `duration:` to run the start of it)",
+                                 scenario.source, clip.source, clip.duration(), scenario.settle,
+                                 kMaxScenarioDuration));
+  }
   runtime::TeleopPipeline pipeline(scenario.teleop);
   const kinematics::Model& slave = pipeline.slave();
   for (const auto& l : slave.links()) r.slave_link_names.push_back(l.name);
@@ -59,7 +70,6 @@ SimResult runScenario(const Scenario& scenario) {
     pipeline.engage(command);
   }
 
-  const double end = scenario.duration > 0 ? scenario.duration : clip.duration() + scenario.settle;
   const auto frames = static_cast<std::size_t>(std::floor(end / dt + 1e-9)) + 1;
   std::vector<double> cycle_seconds;
   cycle_seconds.reserve(frames);
