@@ -11,7 +11,7 @@ namespace {
 
 TEST(FastMath, SincosMatchesLibmWithinTwoUlpScale) {
   std::mt19937_64 rng(teleomap::test::testSeed(3));
-  const int n = teleomap::test::testCount(10000) * 20;
+  const int n = teleomap::test::testCount(200000);
   double worst = 0;
   for (int i = 0; i < n; ++i) {
     const double range = (i % 3 == 0) ? 4.0 : (i % 3 == 1 ? 50.0 : 2e5);

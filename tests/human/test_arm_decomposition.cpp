@@ -38,7 +38,8 @@ TEST(ArmDecomposition, RecoversRandomPosesFromForwardKinematics) {
   Fixture f;
   std::mt19937_64 rng(teleomap::test::testSeed(12));
   int checked = 0;
-  for (int i = 0; i < teleomap::test::testCount(2000); ++i) {
+  const int n = teleomap::test::testCount(2000);
+  for (int i = 0; i < n; ++i) {
     const th::ArmAngles q = teleomap::test::randomConfiguration(f.model, rng);
     // Away from the gimbal (q2 = 90 deg) the angles are unique; there only q1 -+ q3 is.
     if (std::abs(q[1] - M_PI / 2) < 1.5 * kDeg) continue;  // no previous frame: only the inner band
@@ -52,7 +53,7 @@ TEST(ArmDecomposition, RecoversRandomPosesFromForwardKinematics) {
     for (int k = 0; k < 7; ++k) EXPECT_NEAR(r[k], q[k], 1e-9) << "q" << k + 1 << " case " << i;
     ++checked;
   }
-  EXPECT_GT(checked, teleomap::test::testCount(2000) * 9 / 10);
+  EXPECT_GE(checked, n * 9 / 10);
 }
 
 TEST(ArmDecomposition, GimbalKeepsPreviousShoulderPitch) {

@@ -79,7 +79,7 @@ TEST_P(AgainstKdl, JacobiansMatchFiniteDifferences) {
   tk::Data data(model), plus(model), minus(model);
   std::mt19937_64 rng(teleomap::test::testSeed(7));
   const double h = 1e-6;
-  const int n = teleomap::test::testCount(10000) / 10;
+  const int n = teleomap::test::testCount(1000);
   Eigen::Matrix<double, 6, Eigen::Dynamic> Jp(6, model.nq());
   for (int trial = 0; trial < n; ++trial) {
     const Eigen::VectorXd q = teleomap::test::randomConfiguration(model, rng);

@@ -168,7 +168,7 @@ TEST(Metrics, JointSmoothnessOfAKnownPolynomial) {
 // The baseline passes the same limits: random frames (jumps, NaN, out of reach) never give a
 // target outside the position limits or a step beyond the velocity limits.
 TEST(BaselineProperty, NoLimitViolationsOnRandomFrames) {
-  const int n = teleomap::test::testCount(1000000) / 500;  // IK is ~1000x slower than the mapper
+  const int n = teleomap::test::testCount(2000);  // IK is ~1000x slower than the mapper (10^6 frames there)
   std::mt19937_64 rng(teleomap::test::testSeed(5));
   tmap::CartesianBaseline b(human(), slave());
   const Eigen::VectorXd lo = slave().lowerLimits(), hi = slave().upperLimits(), v = slave().velocityLimits();

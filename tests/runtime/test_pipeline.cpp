@@ -38,7 +38,7 @@ TEST(TeleopPipeline, FullCycleAllocatesNothing) {
 TEST(TeleopPipeline, RandomMasterFramesNeverLeaveTheSlaveLimits) {
   tr::TeleopPipeline p(tr::TeleopConfig{});
   std::mt19937_64 rng(teleomap::test::testSeed(5));
-  const int n = teleomap::test::testCount(10000) * 10;
+  const int n = teleomap::test::testCount(100000);
   Eigen::VectorXd cmd = Eigen::VectorXd::Zero(p.slaveDof()), prev = cmd;
   p.engage(cmd);
   const Eigen::VectorXd v = p.slave().velocityLimits();

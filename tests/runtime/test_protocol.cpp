@@ -99,7 +99,7 @@ TEST(Protocol, JsonEncodeDecodeRoundTrip) {
 TEST(Protocol, RandomGarbageNeverDecodesAsAngles) {
   std::mt19937_64 rng(teleomap::test::testSeed(99));
   std::uint8_t buf[tr::kMaxDatagram + 10];
-  const int n = teleomap::test::testCount(10000) * 10;
+  const int n = teleomap::test::testCount(100000);
   int accepted = 0;
   for (int i = 0; i < n; ++i) {
     const std::size_t len = std::uniform_int_distribution<std::size_t>(0, sizeof buf)(rng);

@@ -20,7 +20,8 @@ KDL::Chain kdlChainFromUrdf(const std::string& urdf_xml, const std::string& base
 Eigen::VectorXd randomConfiguration(const kinematics::Model& model, std::mt19937_64& rng);
 
 /// Count of random cases for property tests: `--count N` on the test program's command line,
-/// else $TELEOMAP_TEST_COUNT, else `fallback`.
+/// else $TELEOMAP_TEST_COUNT, else `fallback`. A test runs exactly this many cases: never scale
+/// the result (pass the scaled default as `fallback` instead), or `--count N` stops meaning N.
 int testCount(int fallback);
 /// Seed of the random cases: `--seed S` on the command line, else the test's fixed `fallback`.
 unsigned long long testSeed(unsigned long long fallback);
