@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <thread>
 
@@ -229,6 +230,22 @@ TEST(ControlLoop, BadSettingsFailUpFront) {
   EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError);
   c = baseConfig(1);
   c.watchdog_timeout = 0;
+  EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError);
+  // NaN passes ordered comparisons: each setting is checked so that it fails on NaN too.
+  for (const double bad : {std::nan(""), -1.0, std::numeric_limits<double>::infinity()}) {
+    c = baseConfig(1);
+    c.duration = bad;
+    EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError) << "duration " << bad;
+    c = baseConfig(1);
+    c.input_limits.margin = bad;
+    EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError) << "margin " << bad;
+    c = baseConfig(1);
+    c.input_limits.max_age = bad;
+    EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError) << "max_age " << bad;
+  }
+  c = baseConfig(1);
+  c.initial_slave = Eigen::VectorXd::Zero(p.slaveDof());
+  c.initial_slave[0] = std::nan("");
   EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError);
 }
 

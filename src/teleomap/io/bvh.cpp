@@ -193,7 +193,7 @@ SkeletonAnimation parseBvh(const std::string& text, const std::string& src) {
   const Token tt = lx.next("the frame time");
   const double dt = lx.toNumber(tt, "Frame Time");
   if (!(dt >= 1.0 / human::kMaxFrameRate)) {
-    throw InputError(fmt::format("{}:{}: Frame Time must be at least {} s ({} Hz at most), got {}", src, tt.line,
+    throw InputError(fmt::format("{}:{}: Frame Time must be positive and at least {} s ({} Hz at most), got {}", src, tt.line,
                                  1.0 / human::kMaxFrameRate, human::kMaxFrameRate, dt));
   }
   const size_t frames = static_cast<size_t>(nf);

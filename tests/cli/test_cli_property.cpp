@@ -1,0 +1,185 @@
+// A property of the whole command line (issue 15 item 6): every verb, given random option values
+// (NaN, inf, negative, huge, tiny, empty, wrong type, lists with holes, missing files), exits 0,
+// or 2 with a message; never 1 ("internal error"), a signal, or a hang. Seeded (`--seed S`), the
+// number of cases from `--count N` (default 60: each case is one process, ~0.1 s).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "support/kdl_oracle.hpp"
+#include "support/paths.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Option {
+  std::string name;                  // "--rate", or "" for the positional argument
+  std::vector<std::string> typical;  // values a user means (the others come from the hostile set)
+};
+
+struct Verb {
+  std::string name;
+  std::vector<std::string> fixed;  // always given (keeps long-running verbs short)
+  std::vector<Option> options;
+  std::vector<std::string> flags;
+};
+
+// Shell-quote one argument ('' for the empty one).
+std::string quote(const std::string& s) {
+  std::string q(1, '\'');
+  for (char c : s) {
+    if (c == '\'') {
+      q.append("'\\''");
+    } else {
+      q.push_back(c);
+    }
+  }
+  q.push_back('\'');
+  return q;
+}
+
+struct Outcome {
+  bool exited = false;
+  int code = -1;
+  int signal = 0;
+  std::string output;
+};
+
+Outcome runArgs(const std::vector<std::string>& args) {
+  // A hang is a failure too: `timeout` kills the case after 60 s (exit 137 = SIGKILL).
+  std::string cmd = "timeout -s KILL 60 " + teleomap::test::cliPath();
+  for (const auto& a : args) {
+    cmd.push_back(' ');
+    cmd.append(quote(a));
+  }
+  cmd += " 2>&1 < /dev/null";
+  Outcome o;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return o;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) o.output.append(buf, n);
+  const int status = pclose(pipe);
+  o.exited = WIFEXITED(status);
+  o.code = o.exited ? WEXITSTATUS(status) : -1;
+  if (o.exited && o.code > 128) o.signal = o.code - 128;  // the shell reports a killed child so
+  if (WIFSIGNALED(status)) o.signal = WTERMSIG(status);
+  return o;
+}
+
+TEST(CliProperty, RandomOptionValuesExitZeroOrTwoWithAMessage) {
+  const fs::path dir = fs::temp_directory_path() / ("teleomap_cli_property_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string tmp = dir.string();
+  std::ofstream(dir / "a_file") << "not a folder\n";
+  std::ofstream(dir / "garbage.yaml") << "{[: ::\n\t- x\n";
+  std::ofstream(dir / "garbage.urdf") << "<robot name='x'><link name='a'/><joint";
+  std::ofstream(dir / "garbage.csv") << "time_s,q1_rad\n0,nan\n";
+  std::ofstream(dir / "garbage.bvh") << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0\n";
+  std::ofstream(dir / "empty.yaml") << "";
+  std::ofstream(dir / "key.hex") << std::string(64, 'a') << "\n";
+  std::ofstream(dir / "scenario.yaml") << "motion: still\nduration: 0.2\n";
+  // A real serve log, for report.
+  const std::string log = tmp + "/serve.csv";
+  ASSERT_EQ(runArgs({"serve", "still", "--no-send", "--rate", "100", "--duration", "0.3", "--log", log}).code, 0);
+
+  // Values no option should crash on.
+  const std::vector<std::string> hostile = {
+      "nan", "NaN", "inf", "-inf", "-1", "0", "-0", "1e308", "-1e308", "1e-300", "99999999999999999999",
+      "", " ", "abc", "1,2,", ",", "0,,0", "1e", "0x10", "--", "/nonexistent/file.yaml", tmp + "/a_file/sub",
+      tmp + "/garbage.yaml", tmp + "/garbage.urdf", tmp + "/garbage.csv", tmp + "/garbage.bvh",
+      tmp + "/empty.yaml", "\xff\xfe", std::string(3000, 'x')};
+  const std::string out = tmp + "/out";
+  const std::vector<Verb> verbs = {
+      {"fk", {}, {{"", {"lingxi5", "ur5", "human_right_arm"}}, {"--base", {"base_link"}}, {"--tip", {"tool_link"}},
+                  {"--q", {"0,0,0,0,0", "0.1,0.2,0.3,0.4,0.5", "0,-90,0,0,0,0"}}}, {"--deg", "--json"}},
+      {"motion", {}, {{"", {"kite", "still", "lucky_cat"}}, {"--rate", {"50", "0"}}, {"--stature", {"1.8"}},
+                      {"--joints", {"a,b,c,d"}}, {"--robot", {"lingxi5"}}, {"--table", {"lingxi5_table1"}},
+                      {"--habitual", {"none", "lingxi5_habitual"}}}, {"--deg", "--left-arm"}},
+      {"convert", {}, {{"", {"still", "kite"}}, {"--out", {out + ".csv", out + ".bvh", out + ".txt"}},
+                       {"--rate", {"25"}}, {"--stature", {"1.6"}}, {"--joints", {"a,b,c,d"}}}, {"--deg"}},
+      {"calibrate", {}, {{"", {"lingxi5_habitual"}}, {"--master", {"shoulder_yaw", "elbow_pitch"}},
+                         {"--slave", {"base_yaw", "elbow_pitch"}}, {"--master-range", {"0,1", "-10,10"}},
+                         {"--slave-range", {"0,0.5", "-1,1"}}, {"--robot", {"lingxi5"}}}, {"--deg", "--reversed"}},
+      // --repeat and --scale are left out: map belongs to another change (see the report).
+      {"map", {"--quiet"}, {{"", {"still", "lucky_cat"}}, {"--out", {out}}, {"--mapping", {"table", "baseline"}},
+                            {"--table", {"lingxi5_table1"}}, {"--robot", {"lingxi5"}}, {"--tip", {"tool_link"}},
+                            {"--habitual", {"none", "lingxi5_habitual"}}, {"--stature", {"1.7"}},
+                            {"--ik", {"nrjl", "lma"}}, {"--start", {"mapped", "ramp"}}}, {}},
+      {"sim", {}, {{"", {tmp + "/scenario.yaml"}}, {"--out", {out}}}, {}},
+      {"report", {}, {{"", {log}}, {"--robot", {"lingxi5"}}, {"--stature", {"1.7"}}, {"--out", {out}},
+                      {"--max-frames", {"10", "1"}}}, {}},
+      // Replays of `still` with a fixed short duration and nothing sent: a case never waits long.
+      {"serve", {"--duration", "0.2"}, {{"", {"still"}}, {"--rate", {"100", "1000"}}, {"--watchdog", {"0.1"}},
+                                        {"--speed", {"1", "100"}}, {"--frame-rate", {"50"}},
+                                        {"--robot", {"lingxi5"}}, {"--mapping", {"table", "baseline"}},
+                                        {"--table", {"lingxi5_table1"}}, {"--stature", {"1.7"}},
+                                        {"--range-margin", {"0.35"}}, {"--max-age", {"0.05"}},
+                                        {"--initial-slave", {"0,0,0,0,0"}}, {"--scene", {"kitchen"}},
+                                        {"--listen", {"127.0.0.1:0"}}, {"--send", {"127.0.0.1:9"}},
+                                        {"--viewer", {"0"}}, {"--key", {tmp + "/key.hex"}}, {"--log", {out + ".log"}}},
+       {"--no-send", "--no-safety"}},
+  };
+
+  std::mt19937_64 rng(teleomap::test::testSeed(1515));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto pick = [&](const std::vector<std::string>& v) { return v[static_cast<std::size_t>(u(rng) * static_cast<double>(v.size())) % v.size()]; };
+  const int n = teleomap::test::testCount(60);
+  std::map<std::string, int> codes;
+  for (int i = 0; i < n; ++i) {
+    const Verb& verb = verbs[static_cast<std::size_t>(u(rng) * static_cast<double>(verbs.size())) % verbs.size()];
+    std::vector<std::string> args{verb.name};
+    for (const auto& f : verb.fixed) args.push_back(f);
+    // Mostly one hostile value among typical ones (so that the checks after the first are
+    // reached too); sometimes none, sometimes every value hostile.
+    const bool all_hostile = u(rng) < 0.15;
+    // bad == size: no hostile value (a valid run, when the typical values fit together).
+    const std::size_t bad = static_cast<std::size_t>(u(rng) * static_cast<double>(verb.options.size() + 1));
+    for (std::size_t k = 0; k < verb.options.size(); ++k) {
+      const Option& opt = verb.options[k];
+      if (k != bad && u(rng) < 0.5) continue;
+      const bool hostile_here = all_hostile || k == bad || opt.typical.empty();
+      const std::string value = hostile_here ? pick(hostile) : pick(opt.typical);
+      if (!opt.name.empty()) args.push_back(opt.name);
+      args.push_back(value);
+    }
+    for (const auto& f : verb.flags) {
+      if (u(rng) < 0.3) args.push_back(f);
+    }
+    std::string line;
+    for (const auto& a : args) {
+      line.push_back(' ');
+      line.append(quote(a));
+    }
+    const Outcome o = runArgs(args);
+    ++codes[verb.name + " " + std::to_string(o.code)];
+    EXPECT_EQ(o.signal, 0) << "case " << i << ": teleomap" << line << "\nkilled by signal " << o.signal << "\n" << o.output;
+    EXPECT_TRUE(o.exited && (o.code == 0 || o.code == 2))
+        << "case " << i << ": teleomap" << line << "\nexit " << o.code << "\n" << o.output;
+    EXPECT_EQ(o.output.find("internal error"), std::string::npos) << "case " << i << ": teleomap" << line << "\n" << o.output;
+    if (o.code == 2) {
+      EXPECT_FALSE(o.output.empty()) << "case " << i << ": exit 2 without a message: teleomap" << line;
+    }
+    fs::remove_all(out);
+    fs::remove(out + ".csv");
+    fs::remove(out + ".bvh");
+    fs::remove(out + ".log");
+  }
+  // What the run covered (per verb and exit code), for the log.
+  std::string summary;
+  for (const auto& [k, c] : codes) summary.append(" [").append(k).append("]x").append(std::to_string(c));
+  std::printf("%d cases:%s\n", n, summary.c_str());
+  fs::remove_all(dir);
+}
+
+}  // namespace
