@@ -60,6 +60,8 @@ void registerConvertCommand(CLI::App& app, Runner& runner) {
       if (ext != ".csv" && ext != ".bvh") throw InputError("--out " + opt->out + ": the extension must be .csv or .bvh");
       const auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
       const human::MotionClip clip = human::loadMotion(opt->input, o);
+      // Before writing: a bad --robot/--table/--habitual leaves no file behind.
+      const MasterClamp clamp = mapperMasterClamp(opt->stature, opt->robot, opt->table, opt->habitual);
       if (ext == ".csv") {
         io::CsvWriteOptions w;
         w.degrees = opt->degrees;
@@ -69,8 +71,7 @@ void registerConvertCommand(CLI::App& app, Runner& runner) {
         w.stature = opt->stature;
         io::writeMotionBvh(clip, opt->out, w);
       }
-      fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees,
-                                         mapperMasterClamp(opt->stature, opt->robot, opt->table, opt->habitual)));
+      fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees, clamp));
       fmt::print("wrote {}\n", opt->out);
       return 0;
     };
