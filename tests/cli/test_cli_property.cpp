@@ -116,7 +116,7 @@ TEST(CliProperty, RandomOptionValuesExitZeroOrTwoWithAMessage) {
                             {"--table", {"lingxi5_table1"}}, {"--robot", {"lingxi5"}}, {"--tip", {"tool_link"}},
                             {"--habitual", {"none", "lingxi5_habitual"}}, {"--stature", {"1.7"}},
                             {"--ik", {"nrjl", "lma"}}, {"--start", {"mapped", "ramp"}}}, {}},
-      {"sim", {}, {{"", {tmp + "/scenario.yaml"}}, {"--out", {out}}}, {}},
+      {"sim", {}, {{"", {tmp + "/scenario.yaml", tmp + "/random.yaml", tmp + "/random.yaml"}}, {"--out", {out}}}, {}},
       {"report", {}, {{"", {log}}, {"--robot", {"lingxi5"}}, {"--stature", {"1.7"}}, {"--out", {out}},
                       {"--max-frames", {"10", "1"}}}, {}},
       // Replays of `still` with a fixed short duration and nothing sent: a case never waits long.
@@ -138,6 +138,26 @@ TEST(CliProperty, RandomOptionValuesExitZeroOrTwoWithAMessage) {
   std::map<std::string, int> codes;
   for (int i = 0; i < n; ++i) {
     const Verb& verb = verbs[static_cast<std::size_t>(u(rng) * static_cast<double>(verbs.size())) % verbs.size()];
+    if (verb.name == "sim") {
+      // A scenario with random values in a few keys (YAML-quoted, so every value is a string
+      // or number the loader has to judge); short runs only: `duration` is bounded below 2 s.
+      std::ofstream y(dir / "random.yaml");
+      auto sq = [](const std::string& v) {  // a YAML single-quoted scalar (no value has a quote)
+        std::string r(1, '\'');
+        r.append(v);
+        r.push_back('\'');
+        return r;
+      };
+      y << "motion: " << (u(rng) < 0.7 ? std::string("still") : sq(pick(hostile))) << "\n";
+      const std::vector<std::string> keys = {"rate", "settle", "stature", "start", "scene", "mapping", "robot"};
+      for (const auto& key : keys) {
+        if (u(rng) < 0.3) y << key << ": " << sq(pick(hostile)) << "\n";
+      }
+      y << "duration: " << (u(rng) < 0.5 ? std::string("0.3") : sq(pick(hostile))) << "\n";
+      if (u(rng) < 0.4) y << "initial_slave: [0, " << sq(pick(hostile)) << ", 0, 0, 0]\n";
+      if (u(rng) < 0.3) y << "safety: {kappa: " << sq(pick(hostile)) << "}\n";
+      if (u(rng) < 0.2) y << sq(pick(hostile)) << ": 1\n";
+    }
     std::vector<std::string> args{verb.name};
     for (const auto& f : verb.fixed) args.push_back(f);
     // Mostly one hostile value among typical ones (so that the checks after the first are
