@@ -193,8 +193,8 @@ SkeletonAnimation parseBvh(const std::string& text, const std::string& src) {
   const Token tt = lx.next("the frame time");
   const double dt = lx.toNumber(tt, "Frame Time");
   if (!(dt >= 1.0 / human::kMaxFrameRate)) {
-    throw InputError(fmt::format("{}:{}: Frame Time must be positive and at least {} s ({} Hz at most), got {}", src, tt.line,
-                                 1.0 / human::kMaxFrameRate, human::kMaxFrameRate, dt));
+    throw InputError(fmt::format("{}:{}: Frame Time must be positive and at least {} s ({} Hz at most), got {}",
+                                 src, tt.line, 1.0 / human::kMaxFrameRate, human::kMaxFrameRate, dt));
   }
   const size_t frames = static_cast<size_t>(nf);
   const size_t nj = anim.joints.size();

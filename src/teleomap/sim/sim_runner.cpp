@@ -59,6 +59,7 @@ SimResult runScenario(const Scenario& scenario) {
       throw InputError(scenario.source + ": initial_slave: " + std::to_string(scenario.initial_slave.size()) +
                        " values, the robot has " + std::to_string(slave.nq()) + " joints");
     }
+    if (!scenario.initial_slave.allFinite()) throw InputError(scenario.source + ": initial_slave: an angle is not finite");
     command = scenario.initial_slave;
   }
   command = command.cwiseMax(pipeline.slaveLower()).cwiseMin(pipeline.slaveUpper());
