@@ -1,5 +1,7 @@
 #include "teleomap/sim/sim_runner.hpp"
 
+#include <fmt/core.h>
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -67,6 +69,15 @@ SimResult runScenario(const Scenario& scenario) {
   r.scenario = scenario;
   const human::MotionClip clip = human::loadMotion(scenario.motion, scenario.motion_options);
   r.motion_source = clip.source;
+  // The cap holds whatever sets the length: `duration`, or the motion itself (a long or
+  // mis-timed recording) when duration is 0.
+  const double end = scenario.duration > 0 ? scenario.duration : clip.duration() + scenario.settle;
+  if (!(end <= kMaxScenarioDuration)) {
+    throw InputError(fmt::format("{}: motion: {} lasts {:.6g} s (+ settle {:.6g} s); a scenario runs at most "
+                                 "{:.0f} s (set `duration:` to run the start of it)",
+                                 scenario.source, clip.source, clip.duration(), scenario.settle,
+                                 kMaxScenarioDuration));
+  }
   runtime::TeleopPipeline pipeline(scenario.teleop);
   r.method = scenario.teleop.mapping == runtime::MappingKind::Table
                  ? std::filesystem::path(pipeline.tableSource()).stem().string()
@@ -88,6 +99,7 @@ SimResult runScenario(const Scenario& scenario) {
       throw InputError(scenario.source + ": initial_slave: " + std::to_string(scenario.initial_slave.size()) +
                        " values, the robot has " + std::to_string(slave.nq()) + " joints");
     }
+    if (!scenario.initial_slave.allFinite()) throw InputError(scenario.source + ": initial_slave: an angle is not finite");
     command = scenario.initial_slave;
   }
   command = command.cwiseMax(pipeline.slaveLower()).cwiseMin(pipeline.slaveUpper());
@@ -99,7 +111,6 @@ SimResult runScenario(const Scenario& scenario) {
     pipeline.engage(command);
   }
 
-  const double end = scenario.duration > 0 ? scenario.duration : clip.duration() + scenario.settle;
   const auto frames = static_cast<std::size_t>(std::floor(end / dt + 1e-9)) + 1;
   std::vector<double> cycle_seconds;
   cycle_seconds.reserve(frames);
