@@ -13,7 +13,7 @@ set_source_files_properties(support/paths.cpp PROPERTIES COMPILE_DEFINITIONS
 
 # One test program per pipeline stage folder: tests/<stage>/*.cpp.
 # e2e: processes talking over loopback at real time; its tests run alone.
-foreach(stage core kinematics human mapping safety sim io runtime cli e2e)
+foreach(stage core kinematics human metrics mapping safety sim io runtime cli e2e)
   file(GLOB stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp")
   if(stage_sources)
     set(serial "")

@@ -29,8 +29,8 @@ struct ConvertOptions {
   bool degrees = false;
   // The mapping whose habitual clamp the summary counts against (the defaults of `map`).
   std::string robot = "lingxi5";
-  std::string table = "lingxi5_table1";
-  std::string habitual = "lingxi5_habitual";
+  std::string table;     // "": the robot profile's default, as `map`
+  std::string habitual;  // "": the robot profile's default
 };
 }  // namespace
 
@@ -50,7 +50,7 @@ void registerConvertCommand(CLI::App& app, Runner& runner) {
   sub->add_flag("--deg", opt->degrees, "CSV output in degrees (q*_deg columns); bare qK input columns are degrees; "
                                        "summary in degrees");
   sub->add_option("--robot", opt->robot, "Slave of the mapping whose habitual clamp is counted")->capture_default_str();
-  sub->add_option("--table", opt->table, "Mapping table (file or built-in name)")->capture_default_str();
+  sub->add_option("--table", opt->table, "Mapping table (file or built-in name; default: the robot's own)");
   sub->add_option("--habitual", opt->habitual, "Habitual workspace (file or built-in name; 'none': the "
                                                "table's ranges only)")->capture_default_str();
   sub->callback([opt, &runner] {

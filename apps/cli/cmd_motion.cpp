@@ -21,8 +21,8 @@ struct MotionOptions {
   bool degrees = false;
   // The mapping whose habitual clamp the summary counts against (the defaults of `map`).
   std::string robot = "lingxi5";
-  std::string table = "lingxi5_table1";
-  std::string habitual = "lingxi5_habitual";
+  std::string table;     // "": the robot profile's default, as `map`
+  std::string habitual;  // "": the robot profile's default
 };
 }  // namespace
 
@@ -60,7 +60,7 @@ void registerMotionCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70)")->check(finiteIn(1.0, 2.5, "m"));
   sub->add_flag("--deg", opt->degrees, "Print angles in degrees; bare qK columns of a CSV are degrees");
   sub->add_option("--robot", opt->robot, "Slave of the mapping whose habitual clamp is counted")->capture_default_str();
-  sub->add_option("--table", opt->table, "Mapping table (file or built-in name)")->capture_default_str();
+  sub->add_option("--table", opt->table, "Mapping table (file or built-in name; default: the robot's own)");
   sub->add_option("--habitual", opt->habitual, "Habitual workspace (file or built-in name; 'none': the "
                                                "table's ranges only)")->capture_default_str();
   sub->callback([opt, &runner] {

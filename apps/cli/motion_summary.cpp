@@ -10,6 +10,8 @@
 #include "teleomap/mapping/habitual_workspace.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
+#include "teleomap/mapping/robot_profile.hpp"
+#include "teleomap/core/error.hpp"
 
 namespace teleomap::cli {
 
@@ -17,12 +19,19 @@ MasterClamp mapperMasterClamp(double stature, const std::string& robot, const st
                               const std::string& habitual) {
   const kinematics::Model master = human::loadHumanArm(stature);
   const kinematics::Model slave = kinematics::loadUrdfModel(kinematics::resolveRobot(robot));
-  mapping::MappingTable t = mapping::loadMappingTable(table, slave);
+  // The robot's own defaults, as `map` takes them (its profile).
+  const mapping::RobotProfile profile = mapping::loadRobotProfile(robot, slave);
+  const std::string table_name = table.empty() ? profile.table : table;
+  if (table_name.empty()) {
+    throw InputError("no default mapping table for robot '" + robot + "': give --table (or write one with `teleomap synthesize " + robot + "`)");
+  }
+  const std::string habitual_name = habitual.empty() ? (profile.habitual.empty() ? "none" : profile.habitual) : habitual;
+  mapping::MappingTable t = mapping::loadMappingTable(table_name, slave);
   MasterClamp c;
   c.source = t.source;
   std::optional<mapping::HabitualWorkspace> h;
-  if (habitual != "none") {
-    h = mapping::loadHabitualWorkspace(habitual, &master, &slave);
+  if (habitual_name != "none") {
+    h = mapping::loadHabitualWorkspace(habitual_name, &master, &slave);
     c.source += " + " + h->source;
   }
   // The mapper is the one place that intersects the two; ask it rather than redo it.

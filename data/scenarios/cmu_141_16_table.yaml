@@ -1,6 +1,6 @@
-# CMU 141_16 wave hello, replayed at 60 fps as its motion needs (table mapping).
+# CMU 141_16 wave hello, replayed at 60 fps as its motion needs (synthesized table, the lingxi5 default).
 name: cmu_141_16_table
-description: "CMU 141_16 wave hello, replayed at 60 fps as its motion needs (table mapping)."
+description: "CMU 141_16 wave hello, replayed at 60 fps as its motion needs (synthesized table, the lingxi5 default)."
 motion: ../mocap/cmu_141_16_wave_hello.bvh
 robot: lingxi5
 mapping: table

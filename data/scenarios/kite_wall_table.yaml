@@ -1,7 +1,7 @@
 # Paper Fig. 8(b): the kite of Fig. 8(a) while an obstacle the operator does not notice stands
 # where the unconstrained slave path (Table 1 mapping) would cross it (data/scenes/fig8b_wall.yaml).
 name: kite_wall_table
-description: "Paper Fig. 8(b): the kite with a wall across the slave's unconstrained path; the safety layer slows only the joints moving towards it and raises alarms (table mapping)."
+description: "Paper Fig. 8(b): the kite with a wall across the slave's unconstrained path; the safety layer slows only the joints moving towards it and raises alarms (synthesized table, the lingxi5 default)."
 motion: kite
 robot: lingxi5
 mapping: table

@@ -4,7 +4,7 @@
 name: jaco2_synth
 master_model: human_right_arm
 slave_model: jaco2
-synthesis: {samples: 2500, seed: 1, segments: 3, scale: 1.0391, limit_margin: 0.05, tip: tool_link, habitual: "/work/main/data/tables/jaco2_habitual.yaml"}
+synthesis: {samples: 2500, seed: 1, segments: 3, scale: 1.0391, limit_margin: 0.05, tip: tool_link, habitual: jaco2_habitual}
 slave_offset:
   joint_1: 2.02982909
   joint_2: 5.64881590

@@ -4,7 +4,7 @@
 name: lingxi5_synth
 master_model: human_right_arm
 slave_model: lingxi5
-synthesis: {samples: 2500, seed: 1, segments: 3, scale: 1.3448, limit_margin: 0.05, tip: tool_link, habitual: "/work/main/data/tables/lingxi5_habitual.yaml"}
+synthesis: {samples: 2500, seed: 1, segments: 3, scale: 1.3448, limit_margin: 0.05, tip: tool_link, habitual: lingxi5_habitual}
 slave_offset:
   base_yaw: -0.35769131
   shoulder_pitch: -0.69409091

@@ -4,7 +4,7 @@
 name: ur5_synth
 master_model: human_right_arm
 slave_model: ur5
-synthesis: {samples: 2500, seed: 1, segments: 3, scale: 1.0045, limit_margin: 0.05, tip: tool0, habitual: "/work/main/data/tables/ur5_habitual.yaml"}
+synthesis: {samples: 2500, seed: 1, segments: 3, scale: 1.0045, limit_margin: 0.05, tip: tool0, habitual: ur5_habitual}
 slave_offset:
   shoulder_pan_joint: 3.61242540
   shoulder_lift_joint: 0.64447822

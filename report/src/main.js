@@ -24,7 +24,7 @@ function el(tag, attrs = {}, ...children) {
 }
 
 function fmt(v) {
-  if (v === null || v === undefined) return '—';
+  if (v === null || v === undefined) return 'n/a';  // undefined metrics are never shown as numbers
   if (typeof v !== 'number') return String(v);
   if (!Number.isFinite(v)) return String(v);
   if (Number.isInteger(v)) return String(v);
@@ -140,8 +140,14 @@ function findScenarioForRow(scenarios, row) {
 
 function metricsList(m) {
   if (!m) return null;
+  // What the operator feels first (docs/mapping.md, "Metrics"); null = undefined, shown as n/a.
   const names = {
-    shape_distance: ['shape distance', ''], intuitive_distance: ['intuitive distance', ''],
+    direction_cosine: ['direction cosine (palm vs tool)', ''], reversed_share: ['reversed windows', ''],
+    intuitive_distance: ['intuitive distance', ''],
+    direction_cosine_command: ['direction cosine, command', ''], intuitive_distance_command: ['intuitive distance, command', ''],
+    upper_arm_error_deg: ['upper-arm posture error', '°'], forearm_error_deg: ['forearm posture error', '°'],
+    longest_freeze_s: ['longest freeze', 's'], lag_s: ['lag', 's'],
+    shape_distance: ['shape distance, command', ''],
     peak_joint_speed: ['peak joint speed', 'rad/s'], ik_failures: ['IK failures', ''],
     time_per_frame_us: ['time per frame', 'µs'], min_obstacle_distance: ['min obstacle distance', 'm'],
   };

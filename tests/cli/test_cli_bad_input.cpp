@@ -188,18 +188,21 @@ TEST(BadInput, FkTrailingCommaAndEmptyItems) {
 // `motion` counts the frames the mapper clamps: the same number `map` reports.
 TEST(BadInput, MotionCountsWhatTheMapperClamps) {
   Scratch s;
-  for (const char* clip : {"kite", "wrist_wrestling", "lucky_cat"}) {
-    const CliResult m = run(std::string("motion ") + clip);
-    ASSERT_EQ(m.code, 0) << m.output;
-    std::smatch match;
-    ASSERT_TRUE(std::regex_search(m.output, match, std::regex("(\\d+) of (\\d+) frames outside the habitual")))
-        << m.output;
-    const CliResult r = run(std::string("map ") + clip + " --out " + s.path(clip));
-    ASSERT_EQ(r.code, 0) << r.output;
-    const auto j = nlohmann::json::parse(readFile(s.path(clip) + "/metrics.json"));
-    EXPECT_EQ(std::stol(match[1].str()), j["counts"]["outside_habitual"].get<long>()) << clip << "\n" << m.output;
-    if (std::string(clip) == "kite") {
-      EXPECT_GT(std::stol(match[1].str()), 0);
+  // The robot's default table and the paper's Table 1 (which covers upper-arm roll [0, pi/2] only).
+  for (const std::string table : {"", " --table lingxi5_table1"}) {
+    for (const char* clip : {"kite", "wrist_wrestling", "lucky_cat"}) {
+      const CliResult m = run(std::string("motion ") + clip + table);
+      ASSERT_EQ(m.code, 0) << m.output;
+      std::smatch match;
+      ASSERT_TRUE(std::regex_search(m.output, match, std::regex("(\\d+) of (\\d+) frames outside the habitual")))
+          << m.output;
+      const CliResult r = run(std::string("map ") + clip + table + " --out " + s.path(clip));
+      ASSERT_EQ(r.code, 0) << r.output;
+      const auto j = nlohmann::json::parse(readFile(s.path(clip) + "/metrics.json"));
+      EXPECT_EQ(std::stol(match[1].str()), j["counts"]["outside_habitual"].get<long>()) << clip << table << "\n" << m.output;
+      if (std::string(clip) == "kite" && !table.empty()) {
+        EXPECT_GT(std::stol(match[1].str()), 0);
+      }
     }
   }
 }

@@ -199,6 +199,7 @@ TEST(ClipRunner, ElbowZeroFixesThePapersRollDemonstrations) {
   const auto clip = teleomap::human::makeSyntheticMotion("wrist_wrestling");
   tmap::ClipRunOptions o;
   o.timing_repeat = 1;
+  o.table = "lingxi5_table1";
   const tmap::ClipRun fixed = tmap::runClip(clip, human(), slave(), o);
   EXPECT_LT(fixed.similarity.intuitive_distance, 0.12);
   EXPECT_LT(fixed.similarity.shape_distance, 0.09);

@@ -25,7 +25,7 @@ std::filesystem::path tempDir(const std::string& name) {
 
 TEST(MapCli, TableAndBaselineWriteCsvAndMetrics) {
   const auto dir = tempDir("ww");
-  Result r = run("map wrist_wrestling --repeat 1 --out " + (dir / "t").string());
+  Result r = run("map wrist_wrestling --table lingxi5_table1 --repeat 1 --out " + (dir / "t").string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("shape distance"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("discontinuity"), std::string::npos) << r.output;  // the table's warning

@@ -173,16 +173,28 @@ TEST(MappingTable, ValidationNamesFileAndRow) {
   EXPECT_THROW(tmap::loadMappingTable("no_such_table", slave()), teleomap::InputError);
 }
 
-TEST(MappingTable, DiscontinuityIsAWarningWithItsSize) {
+TEST(MappingTable, DiscontinuityIsAWarningWithItsSizeAndAJumpAnError) {
+  // Below the bound (0.01 rad): a warning with its size and rows.
   const tmap::MappingTable t = fromText(
       "  - {master: upper_arm_roll, slave: base_yaw, k: 1, range: [0, 0.5]}\n"
-      "  - {master: upper_arm_roll, slave: base_yaw, k: 1, d: 0.25, q0: 0.5, range: [0.5, 1]}\n");
+      "  - {master: upper_arm_roll, slave: base_yaw, k: 1, d: 0.505, q0: 0.5, range: [0.5, 1]}\n");
   ASSERT_EQ(t.discontinuities.size(), 1u);
-  EXPECT_NEAR(t.discontinuities[0].size, 0.25, 1e-12);
+  EXPECT_NEAR(t.discontinuities[0].size, 0.005, 1e-12);
   EXPECT_NEAR(t.discontinuities[0].at, 0.5, 1e-12);
   ASSERT_EQ(t.warnings.size(), 1u);
-  EXPECT_NE(t.warnings[0].find("0.25"), std::string::npos) << t.warnings[0];
+  EXPECT_NE(t.warnings[0].find("0.005"), std::string::npos) << t.warnings[0];
   EXPECT_NE(t.warnings[0].find("rows 1, 2"), std::string::npos) << t.warnings[0];
+  // Above it: an error naming the file, the joints, the place and the size.
+  try {
+    fromText("  - {master: upper_arm_roll, slave: base_yaw, k: 1, range: [0, 0.5]}\n"
+             "  - {master: upper_arm_roll, slave: base_yaw, k: 1, d: 0.25, q0: 0.5, range: [0.5, 1]}\n");
+    FAIL() << "a jump of 0.25 rad was accepted";
+  } catch (const teleomap::InputError& e) {
+    const std::string m = e.what();
+    for (const char* part : {"test.yaml", "0.25 rad", "base_yaw", "upper_arm_roll", "0.5 rad"}) {
+      EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
+    }
+  }
   EXPECT_EQ(t.coverageLower(2), 0.0);
   EXPECT_EQ(t.coverageUpper(2), 1.0);
 }
@@ -234,4 +246,36 @@ TEST(HabitualWorkspace, LoadsWithSourcesAndCalibrates) {
   const tmap::Calibration p = tmap::calibrateRow(0, M_PI / 4, 0.7063, 1.0, true);
   EXPECT_NEAR(p.k, -0.374, 5e-4);
   EXPECT_DOUBLE_EQ(p.d, 1.0);
+}
+
+TEST(MappingTable, UnknownKeysAreErrorsNamingFileAndKey) {
+  // A typo must not silently drop the elbow offset.
+  try {
+    fromText("  - {master: 1, slave: 1, k: 1}\n", "slave_ofset: {elbow_pitch: -pi/2}\n");
+    FAIL() << "slave_ofset accepted";
+  } catch (const teleomap::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("test.yaml:2"), std::string::npos) << m;
+    EXPECT_NE(m.find("'slave_ofset'"), std::string::npos) << m;
+  }
+  EXPECT_THROW(fromText("  - {master: 1, slave: 1, k: 1}\n", "condition: {elbow_lnk: elbow_link}\n"), teleomap::InputError);
+  EXPECT_THROW(fromText("  - {master: 1, slave: 1, k: 1}\n", "{a: 1}: 2\n"), teleomap::InputError);
+}
+
+TEST(HabitualWorkspace, RobotFilesShareTheOperatorsRanges) {
+  const tmap::HabitualWorkspace op = tmap::loadHabitualWorkspace("operator_habitual", &human());
+  for (const char* name : {"lingxi5_habitual", "ur5_habitual", "jaco2_habitual"}) {
+    const tmap::HabitualWorkspace h = tmap::loadHabitualWorkspace(name);
+    ASSERT_EQ(h.master.size(), op.master.size()) << name;
+    for (size_t i = 0; i < op.master.size(); ++i) {
+      EXPECT_EQ(h.master[i].joint, op.master[i].joint);
+      EXPECT_EQ(h.master[i].lower, op.master[i].lower);
+      EXPECT_EQ(h.master[i].upper, op.master[i].upper);
+    }
+    EXPECT_FALSE(h.slave.empty()) << name;
+  }
+  // Forearm roll counted from thumb-up (q5 = pi/2): pronation to palm down, supination 80 deg.
+  const tmap::JointRange* q5 = op.masterRange("forearm_roll");
+  ASSERT_NE(q5, nullptr);
+  EXPECT_NEAR(0.5 * (q5->lower + q5->upper), M_PI / 2 - 5 * M_PI / 180, 1e-3);
 }

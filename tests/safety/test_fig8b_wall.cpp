@@ -159,9 +159,9 @@ TEST(Fig8b, KiteAlongAWallNoPenetrationAlarmsAndTheKiteKeepsItsShape) {
   // against the unconstrained slave path itself.
   const size_t n = run.hand.size();
   const std::vector<Eigen::Vector3d> filtered(tool.begin(), tool.begin() + static_cast<long>(n));
-  const tmetrics::PathSimilarity free_sim = tmetrics::pathSimilarity(run.hand, run.tool_target);
-  const tmetrics::PathSimilarity wall_sim = tmetrics::pathSimilarity(run.hand, filtered);
-  const tmetrics::PathSimilarity to_free = tmetrics::pathSimilarity(run.tool_target, filtered);
+  const teleomap::metrics::PathSimilarity free_sim = teleomap::metrics::pathSimilarity(run.hand, run.tool_target);
+  const teleomap::metrics::PathSimilarity wall_sim = teleomap::metrics::pathSimilarity(run.hand, filtered);
+  const teleomap::metrics::PathSimilarity to_free = teleomap::metrics::pathSimilarity(run.tool_target, filtered);
   ASSERT_TRUE(free_sim.valid && wall_sim.valid && to_free.valid);
   std::printf("shape distance to the hand path: unconstrained slave %.4f, along the wall %.4f; "
               "filtered to unconstrained slave path %.4f\n",
@@ -183,7 +183,7 @@ TEST(Fig8b, KiteAlongAWallNoPenetrationAlarmsAndTheKiteKeepsItsShape) {
       ++settled;
     }
   }
-  const tmetrics::PathSimilarity away = tmetrics::pathSimilarity(away_free, away_wall);
+  const teleomap::metrics::PathSimilarity away = teleomap::metrics::pathSimilarity(away_free, away_wall);
   std::printf("away from the wall (%zu of %zu frames): shape distance to the unconstrained path %.4f; "
               "deviation on the %d frames free for 1 s: %.4f m\n",
               away_free.size(), n, away.shape_distance, settled, max_dev);

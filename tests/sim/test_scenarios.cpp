@@ -71,7 +71,8 @@ TEST(Scenarios, SimRunWritesACompleteReport) {
   ts::Scenario s = ts::loadScenario("wrist_wrestling_table");
   const ts::SimResult r = ts::runScenario(s);
   EXPECT_EQ(r.time.size(), r.command.size());
-  EXPECT_TRUE(r.metrics.similarity.valid);
+  EXPECT_TRUE(r.metrics.run.commanded.similarity.valid);
+  EXPECT_TRUE(r.metrics.run.mapped.direction.mean_cosine.has_value());
   const fs::path out = fs::temp_directory_path() / "teleomap_sim_report";
   fs::remove_all(out);
   ts::writeReport({r}, out);

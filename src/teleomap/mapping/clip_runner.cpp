@@ -4,8 +4,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
+#include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
@@ -21,7 +23,15 @@ double nowSeconds() {
 ClipRun runClip(const human::MotionClip& clip, const kinematics::Model& master,
                 const kinematics::Model& slave, const ClipRunOptions& options) {
   ClipRunOptions o = options;
-  const RobotProfile profile = o.robot.empty() ? deriveRobotProfile(slave, o.tip_link) : loadRobotProfile(o.robot, slave);
+  // The robot's profile: the one named, else the built-in of the model's name, else derived.
+  const RobotProfile profile = [&] {
+    if (!o.robot.empty()) return loadRobotProfile(o.robot, slave);
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(dataDir() / "robots" / (slave.name() + ".urdf"), ec)) {
+      return loadRobotProfile(slave.name(), slave);
+    }
+    return deriveRobotProfile(slave, o.tip_link);
+  }();
   if (o.tip_link.empty()) o.tip_link = profile.tip_link;
   if (o.habitual.empty()) o.habitual = profile.habitual;
   if (o.table.empty() && !o.baseline) {

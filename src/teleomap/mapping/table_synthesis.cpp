@@ -575,7 +575,7 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   y += "# rather than edit by hand. Angles in rad.\n";
   y += fmt::format("name: {}_synth\nmaster_model: {}\nslave_model: {}\n", slave.name(), "human_right_arm", slave.name());
   y += fmt::format("synthesis: {{samples: {}, seed: {}, segments: {}, scale: {:.4f}, limit_margin: {}, tip: {}, "
-                   "habitual: \"{}\"}}\n", o.samples, o.seed, K, scale, o.limit_margin, prof.tip_link, habitual.source);
+                   "habitual: {}}}\n", o.samples, o.seed, K, scale, o.limit_margin, prof.tip_link, habitual.name);
   y += "slave_offset:\n";
   for (int i = 0; i < ns; ++i) {
     y += fmt::format("  {}: {}\n", slave.coordinateName(i), num(theta[const_col[0][static_cast<size_t>(i)]]));

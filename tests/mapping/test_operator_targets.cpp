@@ -1,0 +1,107 @@
+// Issue 11's targets, read from the metrics of the shipped default tables on the shipped motions
+// (mapped target path; none of these motions is used in the fit). Where the target is not met
+// yet, the test holds today's level as a floor and says so (docs/mapping.md, "Evidence"); those
+// rows must move up to the target, never down.
+#include <gtest/gtest.h>
+
+#include "support/models.hpp"
+#include "support/paths.hpp"
+#include "teleomap/human/motion_source.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/mapping/clip_runner.hpp"
+
+namespace tmap = teleomap::mapping;
+namespace tk = teleomap::kinematics;
+
+namespace {
+
+struct Target {
+  const char* robot;
+  const char* motion;
+  double min_cosine;     // mean direction cosine, mapped target
+  double max_reversed;   // share of reversed windows
+  double max_intuitive;  // intuitive distance
+  bool meets_issue_target;
+};
+
+std::string motionPath(const std::string& m) {
+  return m.rfind("cmu_", 0) == 0 ? teleomap::test::testDataDir() + "/mocap/" + m + ".bvh" : m;
+}
+
+// The issue's targets: cosine >= 0.8, reversed <= 5 %, intuitive <= 0.35 (CMU 13_26: >= 0.6,
+// <= 15 %). Rows marked false fall short today; their numbers are today's floor.
+const Target kTargets[] = {
+    {"lingxi5", "wrist_wrestling", 0.80, 0.05, 0.35, true},
+    {"lingxi5", "lucky_cat", 0.80, 0.05, 0.35, true},
+    {"lingxi5", "kite", 0.80, 0.05, 0.35, true},
+    {"lingxi5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.42, false},
+    {"lingxi5", "cmu_141_16_wave_hello", 0.52, 0.12, 0.56, false},
+    {"lingxi5", "cmu_16_11_walk_veer_left", 0.70, 0.05, 0.65, false},
+    {"ur5", "wrist_wrestling", 0.80, 0.05, 0.52, false},
+    {"ur5", "lucky_cat", 0.80, 0.05, 0.45, false},
+    {"ur5", "kite", 0.80, 0.05, 0.35, true},
+    {"ur5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.47, false},
+    {"ur5", "cmu_141_16_wave_hello", 0.37, 0.22, 0.58, false},
+    {"ur5", "cmu_16_11_walk_veer_left", 0.68, 0.05, 0.66, false},
+    {"jaco2", "wrist_wrestling", 0.80, 0.05, 0.35, true},
+    {"jaco2", "lucky_cat", 0.80, 0.05, 0.35, true},
+    {"jaco2", "kite", 0.80, 0.05, 0.46, false},
+    {"jaco2", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.47, false},
+    {"jaco2", "cmu_141_16_wave_hello", 0.22, 0.42, 0.61, false},
+    {"jaco2", "cmu_16_11_walk_veer_left", 0.60, 0.06, 0.68, false},
+};
+
+tmap::ClipRun run(const std::string& robot, const std::string& motion, const std::string& table = "") {
+  const tk::Model slave = tk::loadUrdfModel(tk::resolveRobot(robot));
+  tmap::ClipRunOptions o;
+  o.robot = robot;
+  o.table = table;
+  o.timing_repeat = 1;
+  return tmap::runClip(teleomap::human::loadMotion(motionPath(motion)), teleomap::test::builtinHuman(), slave, o);
+}
+
+}  // namespace
+
+TEST(OperatorTargets, DefaultTablesMoveTheToolTheWayThePalmMoves) {
+  int met = 0;
+  for (const Target& t : kTargets) {
+    const tmap::ClipRun r = run(t.robot, t.motion);
+    const auto& m = r.metrics.mapped;
+    ASSERT_TRUE(m.direction.mean_cosine.has_value()) << t.robot << " " << t.motion;
+    ASSERT_TRUE(m.similarity.valid);
+    EXPECT_GE(*m.direction.mean_cosine, t.min_cosine) << t.robot << " " << t.motion;
+    EXPECT_LE(*m.direction.reversed_share, t.max_reversed) << t.robot << " " << t.motion;
+    EXPECT_LE(m.similarity.intuitive_distance, t.max_intuitive) << t.robot << " " << t.motion;
+    EXPECT_EQ(r.counts.ik_failures, 0);  // there is no IK in the cycle
+    const bool cmu1326 = std::string(t.motion).rfind("cmu_13_26", 0) == 0;
+    const bool meets = *m.direction.mean_cosine >= (cmu1326 ? 0.6 : 0.8) &&
+                       *m.direction.reversed_share <= (cmu1326 ? 0.15 : 0.05) && m.similarity.intuitive_distance <= 0.35;
+    met += meets;
+    // A row marked as meeting the issue's target must keep meeting it.
+    if (t.meets_issue_target) {
+      EXPECT_TRUE(meets) << t.robot << " " << t.motion;
+    }
+    std::printf("%-8s %-32s cos %.3f rev %4.1f%% intuitive %.3f command cos %s%s\n", t.robot, t.motion,
+                *m.direction.mean_cosine, 100 * *m.direction.reversed_share, m.similarity.intuitive_distance,
+                r.metrics.commanded.direction.mean_cosine ? std::to_string(*r.metrics.commanded.direction.mean_cosine).c_str() : "n/a",
+                meets ? "" : "   (below the issue's target)");
+  }
+  std::printf("%d of %zu runs meet issue 11's targets\n", met, std::size(kTargets));
+}
+
+TEST(OperatorTargets, SynthesisedTableBeatsThePapersTable) {
+  // On the roll motions Table 1 was designed for, as good within 0.05; everywhere else far better.
+  for (const char* motion : {"wrist_wrestling", "lucky_cat", "kite", "cmu_13_26_direct_traffic_wave",
+                             "cmu_141_16_wave_hello", "cmu_16_11_walk_veer_left"}) {
+    const double synth = *run("lingxi5", motion).metrics.mapped.direction.mean_cosine;
+    const double paper = *run("lingxi5", motion, "lingxi5_table1").metrics.mapped.direction.mean_cosine;
+    const bool roll = std::string(motion) == "wrist_wrestling" || std::string(motion) == "lucky_cat";
+    EXPECT_GT(synth, roll ? paper - 0.05 : paper + 0.3) << motion << ": synthesized " << synth << ", Table 1 " << paper;
+  }
+}
+
+TEST(OperatorTargets, PapersTableIsKeptAndMeasuredAsIs) {
+  // Table 1 follows the roll motions and goes against the operator on the kite (issue 11).
+  EXPECT_GT(*run("lingxi5", "wrist_wrestling", "lingxi5_table1").metrics.mapped.direction.mean_cosine, 0.85);
+  EXPECT_LT(*run("lingxi5", "kite", "lingxi5_table1").metrics.mapped.direction.mean_cosine, 0.2);
+}
