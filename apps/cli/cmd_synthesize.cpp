@@ -136,6 +136,9 @@ void registerSynthesizeCommand(CLI::App& app, Runner& runner) {
       ->capture_default_str();
   sub->add_option("--min-contribution", o->synth.min_contribution,
                   "Drop a master joint's effect on a slave joint smaller than this [rad]")->capture_default_str();
+  sub->add_option("--natural", o->synth.natural_share, "Share of samples drawn around the middle of the habitual "
+                                                     "ranges (normal, sd = range / 4); the rest uniform")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   sub->add_flag("!--no-evaluate", o->evaluate, "Skip the metrics on the shipped motions");
   sub->callback([o, &runner] { runner = [o] { return runSynthesize(*o); }; });
 }

@@ -2,7 +2,9 @@
 // Mapping tables synthesised for any serial arm (SPEC 6): Eq. 1 rows that make the slave follow
 // the operator, written in the same YAML the mapper reads.
 //
-// 1. Sample the operator's habitual workspace (uniform over the habitual ranges, seeded).
+// 1. Sample the operator's habitual workspace, seeded: by default around its middle (a normal of
+//    a quarter of each range, kept inside it), where daily motion concentrates; optionally
+//    uniform over the ranges (natural_share).
 // 2. For each sample, a posture-consistent slave target (NLopt L-BFGS inside the slave's limits
 //    minus a margin): the tool at the palm's position relative to the centre of the operator's
 //    habitual workspace, scaled, from the centre of the slave's (the paper's habitual workspaces
@@ -45,6 +47,8 @@ struct SynthesisOptions {
   double joint_weight = 0.05;      // [-] joint-space share of the fit (the rest is tool position)
   double derivative_weight = 1.0;  // [-] the tool's response to each operator joint (direction of motion)
   double smoothness = 1e-3;
+  double natural_share = 1.0;      // [-] share of samples drawn around home (normal, sd = range / 4,
+                                   //     kept inside the ranges); the rest uniform over the ranges
   bool use_condition = false;      // separate functions with the elbow above / below the shoulder
   double continuity_weight = 100.0;  // [-] agreement of the two where the elbow passes shoulder height        // [-] penalty on slope changes between segments
   std::function<void(const std::string& stage, int done, int total)> progress;  // optional

@@ -262,6 +262,7 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
                                 const SynthesisOptions& o) {
   if (o.samples < 50 || o.samples > 200000) throw InputError(fmt::format("samples: {} is outside [50, 200000]", o.samples));
   if (o.test_samples < 1 || o.test_samples > 200000) throw InputError(fmt::format("test samples: {} is outside [1, 200000]", o.test_samples));
+  if (!(o.natural_share >= 0 && o.natural_share <= 1)) throw InputError(fmt::format("natural share: {} is outside [0, 1]", o.natural_share));
   if (o.segments < 1 || o.segments > 8) throw InputError(fmt::format("segments: {} is outside [1, 8]", o.segments));
   for (const auto& [name, v] : {std::pair{"limit margin", o.limit_margin}, {"scale", o.scale},
                                 {"min contribution", o.min_contribution}, {"posture weight", o.posture_weight},
@@ -354,6 +355,7 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   // branch (elbow up or down, wrist flips) the slave takes from home, as it would when teleoperated.
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
   const int total = o.samples + o.test_samples;
   std::vector<VectorXd> qh(static_cast<size_t>(total)), qs(static_cast<size_t>(total));
   std::vector<MatrixXd> dq(static_cast<size_t>(o.samples));  // d target / d q^H per fit sample
@@ -363,9 +365,19 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   constexpr int kSteps = 8;
   VectorXd walk(nh), warm;
   for (int n = 0; n < total; ++n) {
+    const bool natural = o.natural_share > 0 && uni(rng) < o.natural_share;
     for (int j = 0; j < nh; ++j) {
       const Knots& kn = knots[static_cast<size_t>(j)];
-      walk[j] = kn.lo + (kn.hi - kn.lo) * uni(rng);
+      if (natural) {
+        // Around home, a quarter of the range as standard deviation, kept inside the range.
+        double x;
+        do {
+          x = home_h[j] + 0.25 * (kn.hi - kn.lo) * gauss(rng);
+        } while (x < kn.lo || x > kn.hi);
+        walk[j] = x;
+      } else {
+        walk[j] = kn.lo + (kn.hi - kn.lo) * uni(rng);
+      }
     }
     qh[static_cast<size_t>(n)] = walk;
     warm = home_s;
@@ -574,8 +586,9 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   y += "# fitted to posture-consistent targets over the operator's habitual workspace. Regenerate\n";
   y += "# rather than edit by hand. Angles in rad.\n";
   y += fmt::format("name: {}_synth\nmaster_model: {}\nslave_model: {}\n", slave.name(), "human_right_arm", slave.name());
-  y += fmt::format("synthesis: {{samples: {}, seed: {}, segments: {}, scale: {:.4f}, limit_margin: {}, tip: {}, "
-                   "habitual: {}}}\n", o.samples, o.seed, K, scale, o.limit_margin, prof.tip_link, habitual.name);
+  y += fmt::format("synthesis: {{samples: {}, seed: {}, segments: {}, natural: {}, scale: {:.4f}, limit_margin: {}, "
+                   "tip: {}, habitual: {}}}\n", o.samples, o.seed, K, o.natural_share, scale, o.limit_margin,
+                   prof.tip_link, habitual.name);
   y += "slave_offset:\n";
   for (int i = 0; i < ns; ++i) {
     y += fmt::format("  {}: {}\n", slave.coordinateName(i), num(theta[const_col[0][static_cast<size_t>(i)]]));
