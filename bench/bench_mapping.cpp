@@ -2,7 +2,7 @@
 // condition, Table 1, habitual clamp, position and velocity limits) against the Cartesian
 // forward-inverse baseline (human FK, scaling, KDL IK warm-started from the last solution, the
 // same limits). Names "cycle/<motion>/teleomap" and "cycle/<motion>/kdl_nrjl|kdl_lma": bench_main
-// prints the ratios.
+// prints the ratios. "synth_vs_table1/<motion>/...": the synthesized default table against Table 1.
 #include <benchmark/benchmark.h>
 
 #include "mapping_fixture.hpp"
@@ -31,10 +31,10 @@ const teleomap::human::MotionClip& clip(const std::string& name) {
   return name == "kite" ? kite : ww;
 }
 
-void mapperCycle(benchmark::State& state, const std::string& motion) {
+void mapperCycle(benchmark::State& state, const std::string& motion, bool synthesized) {
   const Fixture& f = fixture();
   const auto& c = clip(motion);
-  tmap::JointGroupMapper m(f.table, f.master, f.slave, &f.habitual);
+  tmap::JointGroupMapper m(synthesized ? f.synth : f.table, f.master, f.slave, &f.habitual);
   const Eigen::VectorXd start = m.update(c.q[0], 0.01).mapped;
   m.engage(start);
   size_t i = 0;
@@ -63,9 +63,15 @@ void baselineCycle(benchmark::State& state, const std::string& motion, tmap::IkS
 
 }  // namespace
 
-BENCHMARK_CAPTURE(mapperCycle, "wrist_wrestling", std::string("wrist_wrestling"))->Name("cycle/wrist_wrestling/teleomap");
+BENCHMARK_CAPTURE(mapperCycle, "wrist_wrestling", std::string("wrist_wrestling"), false)->Name("cycle/wrist_wrestling/teleomap");
 BENCHMARK_CAPTURE(baselineCycle, "ww_nrjl", std::string("wrist_wrestling"), tmap::IkSolver::NrJl)->Name("cycle/wrist_wrestling/kdl_nrjl");
 BENCHMARK_CAPTURE(baselineCycle, "ww_lma", std::string("wrist_wrestling"), tmap::IkSolver::Lma)->Name("cycle/wrist_wrestling/kdl_lma");
-BENCHMARK_CAPTURE(mapperCycle, "kite", std::string("kite"))->Name("cycle/kite/teleomap");
+BENCHMARK_CAPTURE(mapperCycle, "kite", std::string("kite"), false)->Name("cycle/kite/teleomap");
+// The synthesized default table (~90 rows, no condition) against Table 1 (11 rows, the elbow
+// condition's FK): the ratio is Table 1's time over the synthesized table's (issue 11: >= 1/1.5).
+BENCHMARK_CAPTURE(mapperCycle, "ww_synth", std::string("wrist_wrestling"), true)->Name("synth_vs_table1/wrist_wrestling/teleomap");
+BENCHMARK_CAPTURE(mapperCycle, "ww_table1", std::string("wrist_wrestling"), false)->Name("synth_vs_table1/wrist_wrestling/table1");
+BENCHMARK_CAPTURE(mapperCycle, "kite_synth", std::string("kite"), true)->Name("synth_vs_table1/kite/teleomap");
+BENCHMARK_CAPTURE(mapperCycle, "kite_table1", std::string("kite"), false)->Name("synth_vs_table1/kite/table1");
 BENCHMARK_CAPTURE(baselineCycle, "kite_nrjl", std::string("kite"), tmap::IkSolver::NrJl)->Name("cycle/kite/kdl_nrjl");
 BENCHMARK_CAPTURE(baselineCycle, "kite_lma", std::string("kite"), tmap::IkSolver::Lma)->Name("cycle/kite/kdl_lma");

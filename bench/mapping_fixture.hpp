@@ -1,5 +1,5 @@
 #pragma once
-// The built-in master, slave, habitual workspace and Table 1, loaded once, for the benchmarks
+// The built-in master, slave, habitual workspace, Table 1 and the synthesized table, loaded once, for the benchmarks
 // that run the mapping.
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
@@ -13,6 +13,7 @@ struct MappingFixture {
   kinematics::Model slave = kinematics::loadUrdfModel(kinematics::resolveRobot("lingxi5"));
   mapping::HabitualWorkspace habitual = mapping::loadHabitualWorkspace("lingxi5_habitual");
   mapping::MappingTable table = mapping::loadMappingTable("lingxi5_table1", slave);
+  mapping::MappingTable synth = mapping::loadMappingTable("lingxi5_synth", slave);  // the default
 };
 
 }  // namespace teleomap::bench

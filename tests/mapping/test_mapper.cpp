@@ -263,3 +263,21 @@ TEST(Mapper, UpdateAllocatesNothing) {
   }
   EXPECT_EQ(count, 0u);
 }
+
+TEST(Mapper, SynthesizedTableUpdateAllocatesNothing) {
+  const tmap::JointGroupMapper proto(tmap::loadMappingTable("lingxi5_synth", slave()), human(), slave());
+  tmap::JointGroupMapper m = proto;
+  m.engage(Eigen::VectorXd::Zero(5));
+  teleomap::human::ArmAngles q = teleomap::human::ArmAngles::Zero();
+  std::size_t count = 0;
+  {
+    teleomap::test::AllocationCounter counter;
+    for (int i = 0; i < 1000; ++i) {
+      for (int j = 0; j < 7; ++j) q[j] = 0.8 * std::sin(0.01 * i * (j + 1));
+      const tmap::MapResult r = m.update(q, 0.01);
+      (void)r;
+    }
+    count = counter.count();
+  }
+  EXPECT_EQ(count, 0u);
+}

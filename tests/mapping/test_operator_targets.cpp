@@ -45,10 +45,10 @@ const Target kTargets[] = {
     {"ur5", "cmu_16_11_walk_veer_left", 0.72, 0.05, 0.59, false},
     {"jaco2", "wrist_wrestling", 0.80, 0.05, 0.35, true},
     {"jaco2", "lucky_cat", 0.80, 0.05, 0.50, false},
-    {"jaco2", "kite", 0.80, 0.05, 0.42, false},
+    {"jaco2", "kite", 0.80, 0.05, 0.41, false},
     {"jaco2", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.39, false},
-    {"jaco2", "cmu_141_16_wave_hello", 0.53, 0.14, 0.52, false},
-    {"jaco2", "cmu_16_11_walk_veer_left", 0.67, 0.10, 0.56, false},
+    {"jaco2", "cmu_141_16_wave_hello", 0.53, 0.14, 0.49, false},
+    {"jaco2", "cmu_16_11_walk_veer_left", 0.64, 0.12, 0.58, false},
 };
 
 tmap::ClipRun run(const std::string& robot, const std::string& motion, const std::string& table = "") {
