@@ -148,3 +148,20 @@ TEST(MetricsJson, UndefinedIsNullAndNeverZero) {
   EXPECT_NEAR(jf["intuitive_distance"].get<double>(), 0.0, 1e-6);
   EXPECT_TRUE(jf["posture_error_deg"]["upper_arm_mean"].is_null());  // no counterparts given
 }
+
+TEST(PathFeel, TheWindowIsATimeSoEveryRateCountsTheSameMotion) {
+  // The same circle sampled at 100 Hz and at 500 Hz: the same windows in time, the same answer.
+  std::vector<Vector3d> slow, fast;
+  for (int i = 0; i < 400; ++i) slow.emplace_back(0.3, 0.2 * std::cos(2 * M_PI * i / 200.0), 0.2 * std::sin(2 * M_PI * i / 200.0));
+  for (int i = 0; i < 2000; ++i) fast.emplace_back(0.3, 0.2 * std::cos(2 * M_PI * i / 1000.0), 0.2 * std::sin(2 * M_PI * i / 1000.0));
+  const auto half = [](const std::vector<Vector3d>& p) {  // the tool lags by a quarter turn: cosine 0
+    std::vector<Vector3d> q;
+    for (const auto& x : p) q.emplace_back(x.x(), -x.z(), x.y());
+    return q;
+  };
+  const mx::PathFeel a = mx::pathFeel(slow, half(slow), times(slow.size(), 0.01), {}, {});
+  const mx::PathFeel b = mx::pathFeel(fast, half(fast), times(fast.size(), 0.002), {}, {});
+  EXPECT_EQ(a.direction.windows, 395);
+  EXPECT_EQ(b.direction.windows, 1975);  // 25-sample windows at 500 Hz: 50 ms each
+  EXPECT_NEAR(*a.direction.mean_cosine, *b.direction.mean_cosine, 1e-9);
+}

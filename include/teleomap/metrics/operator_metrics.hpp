@@ -21,7 +21,9 @@ namespace teleomap::metrics {
 using Maybe = std::optional<double>;
 
 struct FeelOptions {
-  int window = 5;                   // [samples] displacement window for direction and freeze
+  double window_s = 0.05;           // [s] displacement window for direction and freeze: 5 samples at
+                                    //     100 Hz; pathFeel() turns it into samples at the run's rate
+  int window = 5;                   // [samples] the window of the sample-based functions below
   double min_palm_motion = 0.002;   // [m] palm displacement over a window for it to count
   double freeze_ratio = 0.1;        // [-] tool "still": its displacement below this share of the
                                     //     palm's, times the path-size ratio (robot RMS / hand RMS)

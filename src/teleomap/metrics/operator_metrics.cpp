@@ -142,8 +142,13 @@ ArmDirections armDirections(const std::vector<std::vector<Eigen::Vector3d>>& lin
 
 PathFeel pathFeel(const std::vector<Eigen::Vector3d>& palm, const std::vector<Eigen::Vector3d>& tool,
                   const std::vector<double>& time, const ArmDirections& human, const ArmDirections& slave,
-                  const FeelOptions& o) {
+                  const FeelOptions& options) {
   PathFeel f;
+  FeelOptions o = options;
+  if (time.size() >= 2 && time.back() > time.front()) {
+    const double dt = (time.back() - time.front()) / static_cast<double>(time.size() - 1);
+    o.window = std::max(1, static_cast<int>(std::lround(o.window_s / dt)));
+  }
   f.direction = directionAgreement(palm, tool, o);
   f.similarity = pathSimilarity(palm, tool);
   f.posture.upper_arm = directionError(human.upper_arm, slave.upper_arm);
