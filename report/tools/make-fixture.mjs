@@ -219,7 +219,7 @@ function simulate({ name, description, mapping, motion, duration, rate, walls = 
     res.joints.slave_command.push(cmd.slice());
   }
   const minD = safety ? Math.min(...safety.min_distance.filter((v) => v !== null)) : null;
-  res.metrics = { shape_distance: 0.02 + 0.1 * rand(), intuitive_distance: 0.08 + 0.2 * rand(), peak_joint_speed: peak, ik_failures: mapping === 'baseline' ? 3 : 0, time_per_frame_us: mapping === 'baseline' ? 24.5 : 0.31 };
+  res.metrics = { direction_cosine: 0.8 + 0.15 * rand(), reversed_share: 0, intuitive_distance: 0.08 + 0.2 * rand(), direction_cosine_command: null, shape_distance: 0.02 + 0.1 * rand(), peak_joint_speed: peak, ik_failures: mapping === 'baseline' ? 3 : 0, time_per_frame_us: mapping === 'baseline' ? 24.5 : 0.31 };
   if (safety) { res.safety = safety; res.alarms = alarms; }
   if (scene.length) res.scene = scene;
   return { scenario: round(res), minDistance: minD === Infinity ? null : minD, alarms: alarms.length };
@@ -276,11 +276,11 @@ const data = {
   generated: '2026-12-14T05:00:00Z',
   complete: !incomplete,
   summary: {
-    columns: ['scenario', 'mapping', 'shape distance', 'intuitive distance', 'min obstacle distance [m]', 'alarms', 'time per frame [us]'],
+    columns: ['scenario', 'mapping', 'direction cosine', 'intuitive distance', 'shape distance', 'min obstacle distance [m]', 'alarms', 'time per frame [us]'],
     rows: runs.map((r) => {
       const s = r.scenario;
       const base = s.name.replace(/_(table|baseline)$/, '');
-      return [base, s.mapping, s.metrics.shape_distance, s.metrics.intuitive_distance, r.minDistance === null ? null : r6(r.minDistance), r.alarms, s.metrics.time_per_frame_us];
+      return [base, s.mapping, s.metrics.direction_cosine, s.metrics.intuitive_distance, s.metrics.shape_distance, r.minDistance === null ? null : r6(r.minDistance), r.alarms, s.metrics.time_per_frame_us];
     }),
   },
   scenarios: incomplete ? scenarios.slice(0, 2) : scenarios,
