@@ -27,6 +27,14 @@ set(TELEOMAP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_subdirectory(src)
 add_subdirectory(apps)
+# The tests' and benchmarks' independent oracle: a URDF as a KDL chain through urdfdom, as
+# kdl_parser builds it (tests/support/urdf_kdl.cpp), so that ROS's kdl_parser is not needed.
+if(TELEOMAP_BUILD_TESTS OR TELEOMAP_BUILD_BENCHMARKS)
+  add_library(teleomap_urdf_kdl STATIC tests/support/urdf_kdl.cpp)
+  teleomap_target_defaults(teleomap_urdf_kdl)
+  target_include_directories(teleomap_urdf_kdl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(teleomap_urdf_kdl PUBLIC teleomap_deps::kdl PRIVATE urdfdom::urdfdom_model)
+endif()
 add_subdirectory(examples)
 
 if(TELEOMAP_BUILD_TESTS)

@@ -10,7 +10,6 @@ foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   teleomap_target_defaults(${name})
-  target_link_libraries(${name} PRIVATE teleomap::teleomap teleomap_bench_main teleomap_deps::kdl_parser
-    teleomap_deps::kdl)
+  target_link_libraries(${name} PRIVATE teleomap::teleomap teleomap_bench_main teleomap_urdf_kdl)
   target_compile_definitions(${name} PRIVATE TELEOMAP_BENCH_DATA_DIR="${TELEOMAP_DATA_DIR}")
 endforeach()

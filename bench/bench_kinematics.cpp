@@ -1,17 +1,16 @@
 // Forward kinematics, and FK plus the Jacobian of every link, teleomap against Orocos KDL on the
-// same chain (KDL built by kdl_parser from the same URDF), same configurations, same run.
+// same chain (KDL's chain built from urdfdom's parse of the same URDF, tests/support/urdf_kdl), same configurations, same run.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
-#include <kdl/tree.hpp>
-#include <kdl_parser/kdl_parser.hpp>
 #include <random>
 #include <sstream>
 
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
+#include "support/urdf_kdl.hpp"
 
 namespace tk = teleomap::kinematics;
 
@@ -32,9 +31,7 @@ Setup makeSetup(const std::string& name, const std::string& base, const std::str
   std::stringstream ss;
   ss << in.rdbuf();
   s.model = tk::loadUrdfModelFromString(ss.str(), s.file, {base, tip, 1.0});
-  KDL::Tree tree;
-  kdl_parser::treeFromString(ss.str(), tree);
-  tree.getChain(base, tip, s.chain);
+  s.chain = teleomap::test::kdlChainFromUrdf(ss.str(), base, tip);
   std::mt19937_64 rng(42);
   const Eigen::VectorXd lo = s.model.lowerLimits(), hi = s.model.upperLimits();
   for (int i = 0; i < 256; ++i) {

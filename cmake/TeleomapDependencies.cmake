@@ -18,18 +18,6 @@ if(NOT TARGET teleomap_deps::kdl)
   target_include_directories(teleomap_deps::kdl INTERFACE ${orocos_kdl_INCLUDE_DIRS})
 endif()
 
-# kdl_parser (URDF -> KDL tree) is the independent oracle in the tests. Its CMake config drags in
-# the ROS build system, so link the plain library instead.
-find_library(TELEOMAP_KDL_PARSER_LIBRARY NAMES kdl_parser)
-find_library(TELEOMAP_TINYXML_LIBRARY NAMES tinyxml)
-find_library(TELEOMAP_TINYXML2_LIBRARY NAMES tinyxml2)
-if(TELEOMAP_KDL_PARSER_LIBRARY AND NOT TARGET teleomap_deps::kdl_parser)
-  add_library(teleomap_deps::kdl_parser INTERFACE IMPORTED)
-  target_link_libraries(teleomap_deps::kdl_parser INTERFACE
-    ${TELEOMAP_KDL_PARSER_LIBRARY} ${TELEOMAP_TINYXML_LIBRARY} ${TELEOMAP_TINYXML2_LIBRARY}
-    teleomap_deps::kdl)
-endif()
-
 # CLI11 in Debian 12 is header-only and may come without a config file.
 if(NOT TARGET CLI11::CLI11)
   find_path(TELEOMAP_CLI11_INCLUDE CLI/CLI.hpp REQUIRED)

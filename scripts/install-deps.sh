@@ -10,7 +10,9 @@ PACKAGES=(
   # toolchain
   build-essential cmake ninja-build pkg-config ccache clang libclang-rt-14-dev
   # the field's libraries
-  libeigen3-dev liburdfdom-dev liburdfdom-headers-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml-dev libtinyxml2-dev
+  # (urdfdom's CMake export links libtinyxml.so by path, hence libtinyxml-dev; the tests build their
+  # KDL oracle from urdfdom, so ROS's libkdl-parser-dev and its ~95 packages are not needed)
+  libeigen3-dev liburdfdom-dev liburdfdom-headers-dev liborocos-kdl-dev libtinyxml-dev
   libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
   libnlopt-cxx-dev libsodium-dev libcpp-httplib-dev
   # tests and benchmarks

@@ -6,8 +6,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <kdl/tree.hpp>
-#include <kdl_parser/kdl_parser.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,15 +17,6 @@ std::string readFile(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-KDL::Chain kdlChainFromUrdf(const std::string& urdf_xml, const std::string& base,
-                            const std::string& tip) {
-  KDL::Tree tree;
-  if (!kdl_parser::treeFromString(urdf_xml, tree)) throw std::runtime_error("kdl_parser failed");
-  KDL::Chain chain;
-  if (!tree.getChain(base, tip, chain)) throw std::runtime_error("KDL getChain failed");
-  return chain;
 }
 
 Eigen::VectorXd randomConfiguration(const kinematics::Model& model, std::mt19937_64& rng) {

@@ -1,20 +1,16 @@
 #pragma once
-// Orocos KDL as an independent oracle: the chain is built by kdl_parser from the same URDF text,
-// without any of teleomap's own parsing.
+// Orocos KDL as an independent oracle: the chain is built from urdfdom's parse of the same URDF
+// text (support/urdf_kdl.hpp, as kdl_parser builds it), without any of teleomap's own model code.
 #include <Eigen/Core>
-#include <kdl/chain.hpp>
 #include <random>
 #include <string>
 
+#include "support/urdf_kdl.hpp"
 #include "teleomap/kinematics/model.hpp"
 
 namespace teleomap::test {
 
 std::string readFile(const std::string& path);
-
-/// The KDL chain between two links of a URDF, through kdl_parser.
-KDL::Chain kdlChainFromUrdf(const std::string& urdf_xml, const std::string& base,
-                            const std::string& tip);
 
 /// A uniformly random configuration inside the model's limits (+-pi for unlimited joints).
 Eigen::VectorXd randomConfiguration(const kinematics::Model& model, std::mt19937_64& rng);
