@@ -12,18 +12,22 @@ endif()
 option(TELEOMAP_BUILD_TESTS "Build the unit tests" ON)
 option(TELEOMAP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TELEOMAP_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(TELEOMAP_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+include(GNUInstallDirs)
 include(cmake/TeleomapDependencies.cmake)
 include(cmake/TeleomapTargets.cmake)
 
 # Where the built-in models, tables, motions and scenarios live (data/); overridable at run time
-# with the TELEOMAP_DATA_DIR environment variable.
+# with the TELEOMAP_DATA_DIR environment variable. Installed as <prefix>/share/teleomap/data.
 set(TELEOMAP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(TELEOMAP_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/teleomap/data")
+file(RELATIVE_PATH TELEOMAP_LIB_FROM_BINDIR "/p/${CMAKE_INSTALL_BINDIR}" "/p/${CMAKE_INSTALL_LIBDIR}")
 
 add_subdirectory(src)
 add_subdirectory(apps)
@@ -36,6 +40,7 @@ if(TELEOMAP_BUILD_TESTS OR TELEOMAP_BUILD_BENCHMARKS)
   target_link_libraries(teleomap_urdf_kdl PUBLIC teleomap_deps::kdl PRIVATE urdfdom::urdfdom_model)
 endif()
 add_subdirectory(examples)
+include(cmake/TeleomapInstall.cmake)  # the data folder and the CMake package (teleomap::teleomap)
 
 if(TELEOMAP_BUILD_TESTS)
   enable_testing()
@@ -44,4 +49,7 @@ if(TELEOMAP_BUILD_TESTS)
 endif()
 if(TELEOMAP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(TELEOMAP_BUILD_PYTHON)
+  add_subdirectory(python)  # after enable_testing(): it registers python_pytest
 endif()

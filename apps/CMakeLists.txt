@@ -10,3 +10,6 @@ add_executable(teleomap_cli ${TELEOMAP_CLI_SOURCES})
 set_target_properties(teleomap_cli PROPERTIES OUTPUT_NAME teleomap)
 teleomap_target_defaults(teleomap_cli)
 target_link_libraries(teleomap_cli PRIVATE teleomap::teleomap teleomap_viewer CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+# Installed as <prefix>/bin/teleomap, finding libteleomap in <prefix>/lib wherever the prefix is.
+set_target_properties(teleomap_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${TELEOMAP_LIB_FROM_BINDIR}")
+install(TARGETS teleomap_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -17,6 +17,8 @@ PACKAGES=(
   libnlopt-cxx-dev libsodium-dev libcpp-httplib-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the Python module (python/) and its tests; Debian's python3, not one earlier on PATH
+  pybind11-dev python3-dev python3-numpy python3-pytest
   # the report's browser test (tests/browser): Debian's browser, driven by playwright-core
   chromium
 )

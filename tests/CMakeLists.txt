@@ -6,7 +6,9 @@ add_library(teleomap_test_support STATIC support/kdl_oracle.cpp support/alloc_co
   support/paths.cpp)
 teleomap_target_defaults(teleomap_test_support)
 target_include_directories(teleomap_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(teleomap_test_support PUBLIC teleomap::teleomap teleomap_urdf_kdl GTest::gtest)
+# The libraries some tests use directly (the shared libteleomap links them privately).
+target_link_libraries(teleomap_test_support PUBLIC teleomap::teleomap teleomap_urdf_kdl GTest::gtest
+  fmt::fmt nlohmann_json::nlohmann_json assimp::assimp)
 # The only absolute paths compiled into the tests (support/paths.cpp).
 set_source_files_properties(support/paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "TELEOMAP_TEST_DATA_DIR=\"${TELEOMAP_DATA_DIR}\";TELEOMAP_CLI_PATH=\"$<TARGET_FILE:teleomap_cli>\"")
@@ -25,3 +27,4 @@ foreach(stage core kinematics human mapping safety sim io runtime cli e2e)
   endif()
 endforeach()
 add_subdirectory(browser)
+add_subdirectory(package)  # install, find_package(teleomap) from a consumer, the installed CLI

@@ -8,7 +8,9 @@
 
 namespace teleomap {
 
-/// The data folder: $TELEOMAP_DATA_DIR if set, else the one compiled in.
+/// The data folder: $TELEOMAP_DATA_DIR if set; else an installed copy's
+/// <prefix>/share/teleomap/data, found from the folder of the loaded libteleomap (or of the
+/// executable); else the source tree's data/ compiled in.
 std::filesystem::path dataDir();
 
 /// Resolve `name_or_path` in a data category ("robots", "tables", "motions", "scenarios").

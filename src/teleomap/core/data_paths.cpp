@@ -1,18 +1,62 @@
 #include "teleomap/core/data_paths.hpp"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
+#include <optional>
 
 #include "teleomap/core/error.hpp"
+
+// The installed data folder relative to the installed library's and executable's folders
+// (CMake computes them from GNUInstallDirs); builds without install rules (fuzz/) get the default.
+#ifndef TELEOMAP_DATA_FROM_LIBDIR
+#define TELEOMAP_DATA_FROM_LIBDIR "../share/teleomap/data"
+#endif
+#ifndef TELEOMAP_DATA_FROM_BINDIR
+#define TELEOMAP_DATA_FROM_BINDIR "../share/teleomap/data"
+#endif
 
 namespace teleomap {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Any object of this library: its address tells dladdr which file the library was loaded from
+// (libteleomap.so, or the executable when linked statically).
+const int kAnchor = 0;
+
+// The data folder of an installed copy, found from where the library and the executable are,
+// so that an installed prefix can be moved. Empty when neither is installed (a build tree).
+std::optional<fs::path> installedDataDir() {
+  std::vector<fs::path> candidates;
+  std::error_code ec;
+  Dl_info info{};
+  if (dladdr(&kAnchor, &info) != 0 && info.dli_fname != nullptr && *info.dli_fname != '\0') {
+    const fs::path lib = fs::canonical(info.dli_fname, ec);
+    if (!ec) candidates.push_back(lib.parent_path() / TELEOMAP_DATA_FROM_LIBDIR);
+  }
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path() / TELEOMAP_DATA_FROM_BINDIR);
+    candidates.push_back(exe.parent_path() / TELEOMAP_DATA_FROM_LIBDIR);
+  }
+  for (const fs::path& c : candidates) {
+    if (fs::is_directory(c / "robots", ec)) return c.lexically_normal();
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 fs::path dataDir() {
   if (const char* env = std::getenv("TELEOMAP_DATA_DIR"); env != nullptr && *env != '\0') {
     return fs::path(env);
   }
+  // Where the library is does not change while the process runs: look once.
+  static const std::optional<fs::path> installed = installedDataDir();
+  if (installed) return *installed;
   return fs::path(TELEOMAP_DEFAULT_DATA_DIR);
 }
 

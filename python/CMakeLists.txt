@@ -1,0 +1,24 @@
+# The Python module `teleomap` (pybind11 from Debian), built next to the library: importable from
+# the build tree with PYTHONPATH=<build>/python, installed with the package.
+# Debian's interpreter, for which python3-numpy, python3-pytest and pybind11-dev are packaged (a
+# pyenv or venv python3 earlier on PATH has none of them); override with -DPython_EXECUTABLE=.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 REQUIRED CONFIG)
+
+# NO_EXTRAS: no link-time optimisation (it would triple the link time on 2 cores).
+pybind11_add_module(teleomap_python MODULE NO_EXTRAS teleomap_module.cpp)
+set_target_properties(teleomap_python PROPERTIES OUTPUT_NAME teleomap
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+teleomap_target_defaults(teleomap_python)
+target_link_libraries(teleomap_python PRIVATE teleomap::teleomap)
+
+if(TELEOMAP_BUILD_TESTS)
+  add_test(NAME python_pytest
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_pytest PROPERTIES TIMEOUT 600 LABELS python
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TELEOMAP_DATA_DIR=${TELEOMAP_DATA_DIR};TELEOMAP_CLI=$<TARGET_FILE:teleomap_cli>")
+endif()

@@ -1,0 +1,351 @@
+// The Python module `teleomap` (pybind11): models, motions and the joint-group mapper with numpy
+// arrays in and out. Errors are teleomap.InputError (a ValueError) with the C++ message, which
+// names the file, line or key as the CLI does. Long calls release the GIL.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "teleomap/core/data_paths.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/human_arm.hpp"
+#include "teleomap/human/motion_source.hpp"
+#include "teleomap/kinematics/data.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/mapping/habitual_workspace.hpp"
+#include "teleomap/mapping/joint_group_mapper.hpp"
+#include "teleomap/mapping/mapping_table.hpp"
+
+namespace py = pybind11;
+namespace tk = teleomap::kinematics;
+namespace th = teleomap::human;
+namespace tmap = teleomap::mapping;
+
+namespace {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// C-contiguous float64 only: a matching numpy array is used in place, anything else is converted.
+using InArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+void checkSize(const char* what, Eigen::Index got, int want) {
+  if (got != want) {
+    throw teleomap::InputError(std::string(what) + ": expected " + std::to_string(want) +
+                               " values, got " + std::to_string(got));
+  }
+}
+
+std::vector<std::string> linkNames(const tk::Model& m) {
+  std::vector<std::string> names;
+  for (const tk::Link& l : m.links()) names.push_back(l.name);
+  return names;
+}
+
+std::vector<std::string> coordinateNames(const tk::Model& m) {
+  std::vector<std::string> names;
+  for (int k = 0; k < m.nq(); ++k) names.push_back(m.coordinateName(k));
+  return names;
+}
+
+// Every link frame as an (L, 4, 4) homogeneous transform in the base frame.
+py::array_t<double> framesArray(const tk::Data& d) {
+  const auto L = static_cast<py::ssize_t>(d.link_pose.size());
+  py::array_t<double> out({L, py::ssize_t{4}, py::ssize_t{4}});
+  auto o = out.mutable_unchecked<3>();
+  for (py::ssize_t l = 0; l < L; ++l) {
+    const tk::Pose& p = d.link_pose[static_cast<size_t>(l)];
+    for (py::ssize_t r = 0; r < 3; ++r) {
+      for (py::ssize_t c = 0; c < 3; ++c) o(l, r, c) = p.R(r, c);
+      o(l, r, 3) = p.p(r);
+    }
+    o(l, 3, 0) = o(l, 3, 1) = o(l, 3, 2) = 0.0;
+    o(l, 3, 3) = 1.0;
+  }
+  return out;
+}
+
+struct PyMotion {
+  std::string name, source;
+  double rate = 0.0;
+  py::array_t<double> q, time, reference_hand;
+};
+
+PyMotion loadMotion(const std::string& name_or_path, double rate, bool left_arm,
+                    std::optional<std::array<std::string, 4>> joints, double stature,
+                    bool degrees) {
+  th::MotionLoadOptions o;
+  o.frame_rate_override = rate;
+  o.left_arm = left_arm;
+  if (joints) o.joint_names = *joints;
+  o.stature = stature;
+  o.degrees = degrees;
+  th::MotionClip clip;
+  {
+    py::gil_scoped_release release;  // BVH/FBX decoding can take a while
+    clip = th::loadMotion(name_or_path, o);
+  }
+  PyMotion m;
+  m.name = clip.name;
+  m.source = clip.source;
+  m.rate = clip.rate;
+  const auto n = static_cast<py::ssize_t>(clip.size());
+  m.q = py::array_t<double>({n, py::ssize_t{7}});
+  auto q = m.q.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    for (py::ssize_t j = 0; j < 7; ++j) q(i, j) = clip.q[static_cast<size_t>(i)][j];
+  }
+  m.time = py::array_t<double>(n, clip.time.data());
+  if (!clip.reference_hand.empty()) {
+    const auto h = static_cast<py::ssize_t>(clip.reference_hand.size());
+    m.reference_hand = py::array_t<double>({h, py::ssize_t{3}});
+    auto r = m.reference_hand.mutable_unchecked<2>();
+    for (py::ssize_t i = 0; i < h; ++i) {
+      for (py::ssize_t j = 0; j < 3; ++j) r(i, j) = clip.reference_hand[static_cast<size_t>(i)][j];
+    }
+  }
+  return m;
+}
+
+// The mapper with the habitual workspace it was built from, and the per-frame batch loop.
+class PyMapper {
+ public:
+  PyMapper(const tmap::MappingTable& table, const tk::Model& master, const tk::Model& slave,
+           std::optional<tmap::HabitualWorkspace> habitual, const tmap::MapperOptions& options)
+      : habitual_(std::move(habitual)),
+        mapper_(table, master, slave, habitual_ ? &*habitual_ : nullptr, options),
+        nq_(slave.nq()),
+        nm_(master.nq()) {}
+
+  void engage(const Eigen::Ref<const Eigen::VectorXd>& q_slave) {
+    checkSize("engage: slave angles", q_slave.size(), nq_);
+    mapper_.engage(q_slave);
+  }
+  void clutch() { mapper_.clutch(); }
+  void release() { mapper_.release(); }
+  void resetAnchor() { mapper_.resetAnchor(); }
+  bool engaged() const { return mapper_.engaged(); }
+
+  py::tuple update(const Eigen::Ref<const Eigen::VectorXd>& q_human, double dt) {
+    checkSize("update: master angles", q_human.size(), nm_);
+    const tmap::MapResult r = mapper_.update(q_human, dt);
+    return py::make_tuple(Eigen::VectorXd(r.target), Eigen::VectorXd(r.mapped), r.status.flags);
+  }
+
+  // The low-overhead form: float64 C-contiguous arrays only (no conversion, no Eigen caster,
+  // which costs about a microsecond per argument), the target written into `out`.
+  std::uint32_t updateInto(const py::array_t<double, py::array::c_style>& q_human, double dt,
+                           py::array_t<double, py::array::c_style>& out) {
+    checkSize("update_into: master angles", q_human.size(), nm_);
+    checkSize("update_into: out", out.size(), nq_);
+    const tmap::MapResult r =
+        mapper_.update(Eigen::Map<const Eigen::VectorXd>(q_human.data(), nm_), dt);
+    Eigen::Map<Eigen::VectorXd>(out.mutable_data(), nq_) = r.target;
+    return r.status.flags;
+  }
+
+  // Frames (N, 7) with their times (N) through update(), continuing from the mapper's state; the
+  // first frame's step is dt0. Targets go straight into `out` (N, nq), flags into an (N) array.
+  py::tuple mapBatch(const InArray& q, const InArray& time, double dt0,
+                     std::optional<py::array_t<double>> out_opt) {
+    if (q.ndim() != 2 || q.shape(1) != nm_) {
+      throw teleomap::InputError("map_batch: q must have shape (N, " + std::to_string(nm_) + ")");
+    }
+    const py::ssize_t n = q.shape(0);
+    if (time.ndim() != 1 || time.shape(0) != n) {
+      throw teleomap::InputError("map_batch: time must have shape (N,) with N = " +
+                                 std::to_string(n));
+    }
+    py::array_t<double> out;
+    if (out_opt) {
+      out = *out_opt;
+      if (out.ndim() != 2 || out.shape(0) != n || out.shape(1) != nq_ ||
+          !(out.flags() & py::array::c_style) || !out.writeable()) {
+        throw teleomap::InputError("map_batch: out must be a writeable C-contiguous float64 array "
+                                   "of shape (" + std::to_string(n) + ", " + std::to_string(nq_) +
+                                   ")");
+      }
+    } else {
+      out = py::array_t<double>({n, static_cast<py::ssize_t>(nq_)});
+    }
+    py::array_t<std::uint32_t> flags(n);
+    const double* qp = q.data();
+    const double* tp = time.data();
+    double* op = out.mutable_data();
+    std::uint32_t* fp = flags.mutable_data();
+    {
+      py::gil_scoped_release release;
+      for (py::ssize_t i = 0; i < n; ++i) {
+        const double dt = i == 0 ? dt0 : tp[i] - tp[i - 1];
+        const tmap::MapResult r =
+            mapper_.update(Eigen::Map<const Eigen::VectorXd>(qp + i * nm_, nm_), dt);
+        Eigen::Map<Eigen::VectorXd>(op + i * nq_, nq_) = r.target;
+        fp[i] = r.status.flags;
+      }
+    }
+    return py::make_tuple(out, flags);
+  }
+
+ private:
+  std::optional<tmap::HabitualWorkspace> habitual_;
+  tmap::JointGroupMapper mapper_;
+  int nq_, nm_;
+};
+
+}  // namespace
+
+PYBIND11_MODULE(teleomap, m) {
+  m.doc() =
+      "teleomap: joint-space motion mapping from a human arm (7 angles) to a robot arm.\n"
+      "Angles in radians, lengths in metres, times in seconds, rates in Hz.";
+  py::register_exception<teleomap::InputError>(m, "InputError", PyExc_ValueError);
+  m.attr("__version__") = "0.1.0";
+  m.def("data_dir", [] { return teleomap::dataDir().string(); },
+        "The data folder the library uses (built-in robots, tables, motions, scenarios).");
+
+  // ---- models
+  py::class_<tk::Model>(m, "Model", "A serial chain read from a URDF.")
+      .def_property_readonly("name", &tk::Model::name)
+      .def_property_readonly("nq", &tk::Model::nq, "Number of coordinates (moving joints).")
+      .def_property_readonly("link_names", &linkNames, "Link names, base first (L of them).")
+      .def_property_readonly("joint_names", &coordinateNames, "Joint name of each coordinate.")
+      .def_property_readonly("lower_limits", &tk::Model::lowerLimits, "[rad] (-inf: none).")
+      .def_property_readonly("upper_limits", &tk::Model::upperLimits, "[rad] (+inf: none).")
+      .def_property_readonly("velocity_limits", &tk::Model::velocityLimits, "[rad/s] (+inf: none).")
+      .def("link_index", [](const tk::Model& model, const std::string& name) {
+             return model.linkIndex(name);
+           }, py::arg("name"), "Index of a link, -1 when absent.")
+      .def("fk", [](const tk::Model& model, const Eigen::Ref<const Eigen::VectorXd>& q) {
+             checkSize("fk: q", q.size(), model.nq());
+             tk::Data d(model);
+             tk::forwardKinematics(model, d, q);
+             return framesArray(d);
+           }, py::arg("q"),
+           "Every link frame at q [rad]: an (L, 4, 4) array of homogeneous transforms in the base "
+           "frame [m].")
+      .def("jacobians", [](const tk::Model& model, const Eigen::Ref<const Eigen::VectorXd>& q) {
+             checkSize("jacobians: q", q.size(), model.nq());
+             tk::Data d(model);
+             tk::forwardKinematicsAndJacobians(model, d, q);
+             const auto L = static_cast<py::ssize_t>(d.link_jacobian.size());
+             py::array_t<double> out({L, py::ssize_t{6}, static_cast<py::ssize_t>(model.nq())});
+             auto o = out.mutable_unchecked<3>();
+             for (py::ssize_t l = 0; l < L; ++l) {
+               for (py::ssize_t r = 0; r < 6; ++r) {
+                 for (py::ssize_t c = 0; c < model.nq(); ++c) {
+                   o(l, r, c) = d.link_jacobian[static_cast<size_t>(l)](r, c);
+                 }
+               }
+             }
+             return out;
+           }, py::arg("q"),
+           "The geometric Jacobian of every link frame origin at q: an (L, 6, nq) array, rows "
+           "linear [m/rad] then angular [rad/rad] velocity, base frame.");
+
+  m.def("load_robot", [](const std::string& name_or_path, const std::string& base_link,
+                         const std::string& tip_link, double length_scale) {
+          return tk::loadUrdfModel(tk::resolveRobot(name_or_path),
+                                   tk::ChainSelection{base_link, tip_link, length_scale});
+        }, py::arg("name_or_path"), py::arg("base_link") = "", py::arg("tip_link") = "",
+        py::arg("length_scale") = 1.0,
+        "A URDF file or built-in robot name (lingxi5, ur5, human_right_arm) to a Model; base "
+        "link '' = the root, tip link '' = the only leaf.");
+  m.def("load_human_arm", &th::loadHumanArm, py::arg("stature") = th::kDefaultStature,
+        py::arg("urdf") = "human_right_arm",
+        "The operator's right-arm model (7 joints) scaled to a stature [m] in [1.0, 2.5].");
+
+  // ---- motion
+  py::class_<PyMotion>(m, "Motion", "A motion of the operator's right arm.")
+      .def_readonly("name", &PyMotion::name)
+      .def_readonly("source", &PyMotion::source, "File path or builtin:<name>.")
+      .def_readonly("rate", &PyMotion::rate, "[Hz] nominal frame rate.")
+      .def_readonly("q", &PyMotion::q, "(N, 7) [rad] the paper's angles q1..q7 per frame.")
+      .def_readonly("time", &PyMotion::time, "(N,) [s] from 0, strictly increasing.")
+      .def_readonly("reference_hand", &PyMotion::reference_hand,
+                    "(N, 3) [m] palm centre in the shoulder frame when the source knows it, else None.")
+      .def("__len__", [](const PyMotion& mo) { return mo.time.shape(0); });
+  m.def("load_motion", &loadMotion, py::arg("name_or_path"), py::arg("rate") = 0.0,
+        py::arg("left_arm") = false, py::arg("joints") = std::nullopt,
+        py::arg("stature") = th::kDefaultStature, py::arg("degrees") = false,
+        "A built-in motion name or a BVH/FBX/CSV file to a Motion. rate [Hz] overrides the "
+        "file's (0: keep); left_arm mirrors a left arm; joints names the four skeleton joints "
+        "(shoulder, upper arm, forearm, hand; None: detect); stature [m]; degrees: CSV values in "
+        "degrees when the header does not say.");
+  m.def("builtin_motions", &th::builtinMotionNames, "The built-in motion names.");
+
+  // ---- mapping
+  py::class_<tmap::MappingTable>(m, "MappingTable", "Rows of Eq. 1 (paper Table 1).")
+      .def_readonly("name", &tmap::MappingTable::name)
+      .def_readonly("source", &tmap::MappingTable::source)
+      .def_readonly("master_joints", &tmap::MappingTable::master_joints)
+      .def_readonly("slave_joints", &tmap::MappingTable::slave_joints)
+      .def_readonly("warnings", &tmap::MappingTable::warnings)
+      .def_property_readonly("max_discontinuity", &tmap::MappingTable::maxDiscontinuity, "[rad]");
+  m.def("load_table", &tmap::loadMappingTable, py::arg("name_or_path"), py::arg("slave"),
+        "A mapping-table YAML file or built-in name (lingxi5_table1, ...) for a slave Model.");
+  py::class_<tmap::HabitualWorkspace>(m, "HabitualWorkspace", "Joint ranges the operator uses.")
+      .def_readonly("name", &tmap::HabitualWorkspace::name)
+      .def_readonly("source", &tmap::HabitualWorkspace::source);
+  m.def("load_habitual", [](const std::string& name_or_path, const tk::Model* master,
+                            const tk::Model* slave) {
+          return tmap::loadHabitualWorkspace(name_or_path, master, slave);
+        }, py::arg("name_or_path"), py::arg("master") = nullptr, py::arg("slave") = nullptr,
+        "A habitual-workspace YAML file or built-in name (lingxi5_habitual).");
+
+  py::enum_<tmap::MapFlag>(m, "MapFlag", py::arithmetic(), "Bits of the flags of update().")
+      .value("OUTSIDE_HABITUAL", tmap::kOutsideHabitual)
+      .value("AT_POSITION_LIMIT", tmap::kAtPositionLimit)
+      .value("VELOCITY_LIMITED", tmap::kVelocityLimited)
+      .value("ENGAGING", tmap::kEngaging)
+      .value("INPUT_REJECTED", tmap::kInputRejected)
+      .value("CLUTCHED", tmap::kClutched)
+      .value("NOT_ENGAGED", tmap::kNotEngaged)
+      .value("ELBOW_ABOVE", tmap::kElbowAbove);
+
+  py::class_<PyMapper>(m, "Mapper", "The joint-group mapper with limits, engage and clutch.")
+      .def(py::init([](const tmap::MappingTable& table, const tk::Model& master,
+                       const tk::Model& slave, std::optional<tmap::HabitualWorkspace> habitual,
+                       double velocity_fraction, double engage_fraction, double max_dt,
+                       double position_margin, double engaged_tolerance, bool clamp_to_habitual) {
+             tmap::MapperOptions o;
+             o.velocity_fraction = velocity_fraction;
+             o.engage_fraction = engage_fraction;
+             o.max_dt = max_dt;
+             o.position_margin = position_margin;
+             o.engaged_tolerance = engaged_tolerance;
+             o.clamp_to_habitual = clamp_to_habitual;
+             return std::make_unique<PyMapper>(table, master, slave, std::move(habitual), o);
+           }),
+           py::arg("table"), py::arg("master"), py::arg("slave"), py::arg("habitual") = std::nullopt,
+           py::arg("velocity_fraction") = 1.0, py::arg("engage_fraction") = 0.25,
+           py::arg("max_dt") = 0.05, py::arg("position_margin") = 0.0,
+           py::arg("engaged_tolerance") = 1e-4, py::arg("clamp_to_habitual") = true,
+           "velocity_fraction, engage_fraction: shares [-] of the slave's velocity limits while "
+           "tracking and engaging; max_dt [s]: a longer gap counts as this; position_margin [rad] "
+           "kept clear of the limits; engaged_tolerance [rad].")
+      .def("engage", &PyMapper::engage, py::arg("q_slave"),
+           "Start from the slave's current angles [rad]: ramp to the mapped pose, then track.")
+      .def("clutch", &PyMapper::clutch, "Hold the target, ignore the master until release().")
+      .def("release", &PyMapper::release, "Follow the master again, re-anchored where it is.")
+      .def("reset_anchor", &PyMapper::resetAnchor, "Drop the clutch re-anchoring offset.")
+      .def_property_readonly("engaged", &PyMapper::engaged)
+      .def("update", &PyMapper::update, py::arg("q_human"), py::arg("dt"),
+           "One control cycle: master angles (7,) [rad], dt [s] -> (target (nq,) [rad], mapped "
+           "(nq,) [rad] before the velocity limits, flags: MapFlag bits).")
+      .def("update_into", &PyMapper::updateInto, py::arg("q_human").noconvert(), py::arg("dt"),
+           py::arg("out").noconvert(),
+           "update() writing the target into out (float64 (nq,)); returns the flags.")
+      .def("map_batch", &PyMapper::mapBatch, py::arg("q"), py::arg("time"), py::arg("dt0"),
+           py::arg("out") = std::nullopt,
+           "update() over frames q (N, 7) [rad] at times (N,) [s], continuing from the mapper's "
+           "state; the first frame's dt is dt0 [s]. Returns (target (N, nq) [rad], flags (N,) "
+           "uint32); targets are written into out (C-contiguous float64 (N, nq)) when given. The "
+           "GIL is released.");
+}
