@@ -44,12 +44,14 @@ include(cmake/TeleomapInstall.cmake)  # the data folder and the CMake package (t
 
 if(TELEOMAP_BUILD_TESTS)
   enable_testing()
+endif()
+if(TELEOMAP_BUILD_PYTHON)
+  add_subdirectory(python)  # before tests/: the package test imports the installed module
+endif()
+if(TELEOMAP_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(fuzz)  # a short libFuzzer run (clang), skipped without clang
 endif()
 if(TELEOMAP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
-endif()
-if(TELEOMAP_BUILD_PYTHON)
-  add_subdirectory(python)  # after enable_testing(): it registers python_pytest
 endif()

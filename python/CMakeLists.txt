@@ -8,6 +8,7 @@ endif()
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.6 REQUIRED CONFIG)
+set(TELEOMAP_PYTHON "${Python_EXECUTABLE}" CACHE INTERNAL "the interpreter of the Python module")
 
 # NO_EXTRAS: no link-time optimisation (it would triple the link time on 2 cores).
 pybind11_add_module(teleomap_python MODULE NO_EXTRAS teleomap_module.cpp)
@@ -15,6 +16,15 @@ set_target_properties(teleomap_python PROPERTIES OUTPUT_NAME teleomap
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 teleomap_target_defaults(teleomap_python)
 target_link_libraries(teleomap_python PRIVATE teleomap::teleomap)
+
+# Installed where Debian's python3 looks for a prefix's modules (<prefix>/lib/python3.11/
+# dist-packages is on sys.path for /usr/local), finding libteleomap in <prefix>/lib.
+set(TELEOMAP_PYTHON_INSTALL_DIR
+  "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+  CACHE STRING "Where the Python module is installed, relative to the prefix")
+file(RELATIVE_PATH lib_from_python "/p/${TELEOMAP_PYTHON_INSTALL_DIR}" "/p/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(teleomap_python PROPERTIES INSTALL_RPATH "$ORIGIN/${lib_from_python}")
+install(TARGETS teleomap_python LIBRARY DESTINATION ${TELEOMAP_PYTHON_INSTALL_DIR})
 
 if(TELEOMAP_BUILD_TESTS)
   add_test(NAME python_pytest

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "teleomap/core/data_paths.hpp"
@@ -114,6 +115,30 @@ PyMotion loadMotion(const std::string& name_or_path, double rate, bool left_arm,
   return m;
 }
 
+// A C-contiguous float64 buffer of a Python object (a numpy array), released on scope exit.
+struct Float64Buffer {
+  Py_buffer view{};
+  double* data = nullptr;
+  Eigen::Index size = 0;
+  Float64Buffer(const char* what, py::handle obj, bool writable) {
+    const int flags = PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0);
+    if (PyObject_GetBuffer(obj.ptr(), &view, flags) != 0) {
+      PyErr_Clear();
+      throw teleomap::InputError(std::string(what) + ": expected a C-contiguous" +
+                                 (writable ? " writeable" : "") + " float64 array");
+    }
+    if (view.itemsize != 8 || view.format == nullptr || std::string_view(view.format) != "d") {
+      PyBuffer_Release(&view);
+      throw teleomap::InputError(std::string(what) + ": expected float64 values");
+    }
+    data = static_cast<double*>(view.buf);
+    size = static_cast<Eigen::Index>(view.len / 8);
+  }
+  ~Float64Buffer() { PyBuffer_Release(&view); }
+  Float64Buffer(const Float64Buffer&) = delete;
+  Float64Buffer& operator=(const Float64Buffer&) = delete;
+};
+
 // The mapper with the habitual workspace it was built from, and the per-frame batch loop.
 class PyMapper {
  public:
@@ -139,15 +164,15 @@ class PyMapper {
     return py::make_tuple(Eigen::VectorXd(r.target), Eigen::VectorXd(r.mapped), r.status.flags);
   }
 
-  // The low-overhead form: float64 C-contiguous arrays only (no conversion, no Eigen caster,
-  // which costs about a microsecond per argument), the target written into `out`.
-  std::uint32_t updateInto(const py::array_t<double, py::array::c_style>& q_human, double dt,
-                           py::array_t<double, py::array::c_style>& out) {
-    checkSize("update_into: master angles", q_human.size(), nm_);
-    checkSize("update_into: out", out.size(), nq_);
-    const tmap::MapResult r =
-        mapper_.update(Eigen::Map<const Eigen::VectorXd>(q_human.data(), nm_), dt);
-    Eigen::Map<Eigen::VectorXd>(out.mutable_data(), nq_) = r.target;
+  // The low-overhead form: the buffer protocol on C-contiguous float64 arrays, no conversion
+  // (pybind11's array and Eigen casters cost 0.2-0.5 us per argument), the target into `out`.
+  std::uint32_t updateInto(py::handle q_human, double dt, py::handle out) {
+    const Float64Buffer q("update_into: q_human", q_human, false);
+    const Float64Buffer o("update_into: out", out, true);
+    checkSize("update_into: master angles", q.size, nm_);
+    checkSize("update_into: out", o.size, nq_);
+    const tmap::MapResult r = mapper_.update(Eigen::Map<const Eigen::VectorXd>(q.data, nm_), dt);
+    Eigen::Map<Eigen::VectorXd>(o.data, nq_) = r.target;
     return r.status.flags;
   }
 
@@ -339,9 +364,11 @@ PYBIND11_MODULE(teleomap, m) {
       .def("update", &PyMapper::update, py::arg("q_human"), py::arg("dt"),
            "One control cycle: master angles (7,) [rad], dt [s] -> (target (nq,) [rad], mapped "
            "(nq,) [rad] before the velocity limits, flags: MapFlag bits).")
-      .def("update_into", &PyMapper::updateInto, py::arg("q_human").noconvert(), py::arg("dt"),
-           py::arg("out").noconvert(),
-           "update() writing the target into out (float64 (nq,)); returns the flags.")
+      .def("update_into", &PyMapper::updateInto, py::arg("q_human"), py::arg("dt"),
+           py::arg("out"),
+           "update() for a real-time loop: q_human and out C-contiguous float64 arrays (7,) and "
+           "(nq,), used in place (no conversion); the target is written into out; returns the "
+           "flags.")
       .def("map_batch", &PyMapper::mapBatch, py::arg("q"), py::arg("time"), py::arg("dt0"),
            py::arg("out") = std::nullopt,
            "update() over frames q (N, 7) [rad] at times (N,) [s], continuing from the mapper's "

@@ -203,3 +203,21 @@ def test_errors_carry_the_cli_messages(tmp_path):
 
 def test_installed_data_dir_is_the_one_in_use():
     assert os.path.isdir(os.path.join(teleomap.data_dir(), "robots"))
+
+
+def test_update_into_takes_float64_arrays_in_place_only():
+    motion = teleomap.load_motion("kite")
+    mapper, dt0 = mapped_like_cli(motion)
+    out = np.empty(5)
+    with pytest.raises(teleomap.InputError, match="float64"):
+        mapper.update_into(motion.q[0].astype(np.float32), dt0, out)
+    with pytest.raises(teleomap.InputError, match="C-contiguous"):
+        mapper.update_into(motion.q[:, 0], dt0, out)  # a strided column of the (N, 7) array
+    readonly = np.empty(5)
+    readonly.flags.writeable = False
+    with pytest.raises(teleomap.InputError, match="writeable"):
+        mapper.update_into(motion.q[0], dt0, readonly)
+    with pytest.raises(teleomap.InputError, match="expected 5 values, got 4"):
+        mapper.update_into(motion.q[0], dt0, np.empty(4))
+    with pytest.raises(teleomap.InputError, match="expected 7 values, got 6"):
+        mapper.update_into(motion.q[0][:6], dt0, out)

@@ -7,5 +7,7 @@ add_test(NAME package_install_consumer
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    "-DPYTHON=$<$<BOOL:${TELEOMAP_BUILD_PYTHON}>:${TELEOMAP_PYTHON}>"
+    -DPYTHON_DIR=${TELEOMAP_PYTHON_INSTALL_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_package_test.cmake)
 set_tests_properties(package_install_consumer PROPERTIES TIMEOUT 600 LABELS package)

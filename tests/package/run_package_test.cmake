@@ -61,6 +61,18 @@ if(NOT run_output MATCHES "\nok\n")
   message(FATAL_ERROR "the consumer's results are implausible")
 endif()
 
+# 3b. The installed Python module imports from the prefix and finds the same data.
+if(PYTHON)
+  run("python import" ${noenv} PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON}
+    ${CMAKE_CURRENT_LIST_DIR}/check_module.py)
+  message(STATUS "python:\n${run_output}")
+  string(FIND "${run_output}" "data ${data_dir}\n" at)
+  string(FIND "${run_output}" "module ${prefix}/${PYTHON_DIR}/teleomap" at_module)
+  if(at EQUAL -1 OR at_module EQUAL -1)
+    message(FATAL_ERROR "the installed Python module did not load from the prefix with its data")
+  endif()
+endif()
+
 # 4. The installed CLI's main job, from outside the source tree.
 run("teleomap demo" ${noenv} "${prefix}/bin/teleomap" demo --out "${work}/demo")
 expect_file("${work}/demo/index.html")
