@@ -2,8 +2,9 @@
 # Sources are globbed so that adding a file to a stage needs no CMake edit.
 file(GLOB_RECURSE TELEOMAP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/teleomap/*.cpp")
 # Shared: the installed library then carries its private dependencies (urdfdom, KDL, Assimp,
-# yaml-cpp, fmt, libsodium) itself, so a consumer needs only Eigen, and it finds its data folder
-# relative to where it is installed (core/data_paths.cpp).
+# yaml-cpp, fmt, libsodium) itself, so a consumer needs only header-only libraries (Eigen,
+# nlohmann-json), and it finds its data folder relative to where it is installed
+# (core/data_paths.cpp).
 add_library(teleomap SHARED ${TELEOMAP_SOURCES})
 add_library(teleomap::teleomap ALIAS teleomap)
 teleomap_target_defaults(teleomap)
@@ -18,8 +19,8 @@ file(RELATIVE_PATH TELEOMAP_DATA_FROM_BINDIR "/p/${CMAKE_INSTALL_BINDIR}" "/p/${
 set_source_files_properties(teleomap/core/data_paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "TELEOMAP_DEFAULT_DATA_DIR=\"${TELEOMAP_DATA_DIR}\";TELEOMAP_DATA_FROM_LIBDIR=\"${TELEOMAP_DATA_FROM_LIBDIR}\";TELEOMAP_DATA_FROM_BINDIR=\"${TELEOMAP_DATA_FROM_BINDIR}\"")
 target_link_libraries(teleomap
-  PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model fmt::fmt yaml-cpp nlohmann_json::nlohmann_json assimp::assimp
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json  # metrics/metrics_json.hpp includes it
+  PRIVATE urdfdom::urdfdom_model fmt::fmt yaml-cpp assimp::assimp
           teleomap_deps::kdl Threads::Threads PkgConfig::SODIUM ${CMAKE_DL_LIBS})
 set_target_properties(teleomap PROPERTIES POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}

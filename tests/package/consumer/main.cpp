@@ -23,6 +23,9 @@ int main() {
     const tl::kinematics::Model slave =
         tl::kinematics::loadUrdfModel(tl::kinematics::resolveRobot("lingxi5"));
     tl::mapping::ClipRunOptions options;
+    options.table = "lingxi5_table1";
+    options.habitual = "lingxi5_habitual";
+    options.tip_link = "tool_link";
     options.timing_repeat = 1;
     const tl::mapping::ClipRun run = tl::mapping::runClip(clip, master, slave, options);
 
