@@ -29,6 +29,7 @@ install(TARGETS teleomap_python LIBRARY DESTINATION ${TELEOMAP_PYTHON_INSTALL_DI
 if(TELEOMAP_BUILD_TESTS)
   add_test(NAME python_pytest
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_pytest PROPERTIES TIMEOUT 600 LABELS python
+  # RUN_SERIAL: one test drives `teleomap serve` in real time (as the e2e tests do).
+  set_tests_properties(python_pytest PROPERTIES TIMEOUT 600 LABELS python RUN_SERIAL TRUE
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TELEOMAP_DATA_DIR=${TELEOMAP_DATA_DIR};TELEOMAP_CLI=$<TARGET_FILE:teleomap_cli>")
 endif()

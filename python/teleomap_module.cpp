@@ -7,10 +7,12 @@
 #include <pybind11/stl.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +27,8 @@
 #include "teleomap/mapping/habitual_workspace.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
+#include "teleomap/runtime/auth.hpp"
+#include "teleomap/runtime/protocol.hpp"
 
 namespace py = pybind11;
 namespace tk = teleomap::kinematics;
@@ -224,6 +228,73 @@ class PyMapper {
   int nq_, nm_;
 };
 
+// ---- runtime: the datagrams of `teleomap serve` (docs/runtime.md)
+namespace tr = teleomap::runtime;
+
+std::span<const std::uint8_t> bytesOf(const py::bytes& b) {
+  char* data = nullptr;
+  Py_ssize_t size = 0;
+  PyBytes_AsStringAndSize(b.ptr(), &data, &size);
+  return {reinterpret_cast<const std::uint8_t*>(data), static_cast<std::size_t>(size)};
+}
+
+py::bytes encodeAngles(std::uint64_t seq, double t, const std::vector<double>& q, bool binary) {
+  if (q.empty() || q.size() > tr::kMaxAngles) {
+    throw teleomap::InputError("encode_angles: 1.." + std::to_string(tr::kMaxAngles) +
+                               " angles, got " + std::to_string(q.size()));
+  }
+  std::array<std::uint8_t, tr::kMaxDatagram> buf{};
+  const std::size_t n =
+      binary ? tr::encodeBinaryAngles(seq, t, q, buf)
+             : tr::encodeJsonAngles(seq, t, q, std::span<char>(reinterpret_cast<char*>(buf.data()), buf.size()));
+  if (n == 0) throw teleomap::InputError("encode_angles: the datagram does not fit 1400 bytes");
+  return py::bytes(reinterpret_cast<const char*>(buf.data()), n);
+}
+
+py::dict decodeInput(const py::bytes& datagram) {
+  tr::InputMessage msg;
+  const tr::DecodeError e = tr::decodeInput(bytesOf(datagram), msg);
+  if (e != tr::DecodeError::None) {
+    throw teleomap::InputError("decode_input: " + std::string(tr::toString(e)));
+  }
+  static constexpr const char* kKinds[] = {"angles", "status", "clutch", "unclutch"};
+  py::dict d;
+  d["type"] = kKinds[static_cast<int>(msg.kind)];
+  d["seq"] = msg.seq;
+  d["t"] = msg.t;
+  d["q"] = std::vector<double>(msg.q.begin(), msg.q.begin() + msg.count);
+  return d;
+}
+
+class PyAuthenticator {
+ public:
+  explicit PyAuthenticator(const py::bytes& key) : auth_(toKey(key)) {}
+  py::bytes sign(const py::bytes& payload) const {
+    std::array<std::uint8_t, tr::kMaxDatagram + tr::kAuthTagBytes> buf{};
+    const std::size_t n = auth_.sign(bytesOf(payload), buf);
+    if (n == 0) throw teleomap::InputError("sign: the payload is larger than 1400 bytes");
+    return py::bytes(reinterpret_cast<const char*>(buf.data()), n);
+  }
+  py::object verify(const py::bytes& datagram) const {
+    std::span<const std::uint8_t> payload;
+    if (!auth_.verify(bytesOf(datagram), payload)) return py::none();
+    return py::bytes(reinterpret_cast<const char*>(payload.data()), payload.size());
+  }
+
+ private:
+  static tr::AuthKey toKey(const py::bytes& key) {
+    const auto b = bytesOf(key);
+    tr::AuthKey k{};
+    if (b.size() != k.size()) {
+      throw teleomap::InputError("Authenticator: the key has " + std::to_string(b.size()) +
+                                 " bytes, expected 32");
+    }
+    std::copy(b.begin(), b.end(), k.begin());
+    return k;
+  }
+  tr::Authenticator auth_;
+};
+
 }  // namespace
 
 PYBIND11_MODULE(teleomap, m) {
@@ -375,4 +446,23 @@ PYBIND11_MODULE(teleomap, m) {
            "state; the first frame's dt is dt0 [s]. Returns (target (N, nq) [rad], flags (N,) "
            "uint32); targets are written into out (C-contiguous float64 (N, nq)) when given. The "
            "GIL is released.");
+
+  // ---- runtime
+  m.def("encode_angles", &encodeAngles, py::arg("seq"), py::arg("t"), py::arg("q"),
+        py::arg("binary") = true,
+        "An input datagram for `teleomap serve`: sequence number, sender time t [s], angles q "
+        "[rad] (1..16), in the binary (TMA1) or the JSON form; no authentication tag.");
+  m.def("decode_input", &decodeInput, py::arg("datagram"),
+        "An input datagram (without its tag) as serve decodes it: {'type', 'seq', 't' [s], 'q' "
+        "[rad]}; InputError naming the reason (malformed, truncated, not_finite, ...).");
+  m.def("load_auth_key", [](const std::string& path) {
+          const tr::AuthKey k = tr::loadAuthKey(path);
+          return py::bytes(reinterpret_cast<const char*>(k.data()), k.size());
+        }, py::arg("path"), "A key file of 64 hexadecimal characters to its 32 bytes.");
+  py::class_<PyAuthenticator>(m, "Authenticator",
+                              "Pre-shared-key datagram authentication (libsodium crypto_auth).")
+      .def(py::init<const py::bytes&>(), py::arg("key"))
+      .def("sign", &PyAuthenticator::sign, py::arg("payload"), "payload + its 32-byte tag.")
+      .def("verify", &PyAuthenticator::verify, py::arg("datagram"),
+           "The payload when the trailing tag is valid, else None.");
 }

@@ -4,6 +4,7 @@ import csv
 import json
 import math
 import os
+import re
 import subprocess
 
 import numpy as np
@@ -221,3 +222,118 @@ def test_update_into_takes_float64_arrays_in_place_only():
         mapper.update_into(motion.q[0], dt0, np.empty(4))
     with pytest.raises(teleomap.InputError, match="expected 7 values, got 6"):
         mapper.update_into(motion.q[0][:6], dt0, out)
+
+
+# ---- runtime: datagrams, against the documented layout (docs/runtime.md) and Python's own HMAC
+
+
+def test_binary_angles_follow_the_documented_layout():
+    import struct
+    q = [0.1, -0.2, 0.3, 0.4, -0.5, 0.6, 0.7]
+    d = teleomap.encode_angles(42, 12.345, q)
+    assert d == struct.pack("<4sBBHQd7d", b"TMA1", 1, 7, 0, 42, 12.345, *q)
+    assert teleomap.decode_input(d) == {"type": "angles", "seq": 42, "t": 12.345, "q": q}
+
+
+def test_json_angles_decode_back_and_parse_as_json():
+    q = [0.125, -1.5, 2.0, 0.0, 1e-9, -3.0, 0.7]
+    d = teleomap.encode_angles(7, 0.5, q, binary=False)
+    j = json.loads(d)
+    assert j["seq"] == 7 and j["t"] == 0.5 and j["q"] == q
+    assert teleomap.decode_input(d)["q"] == q
+    clutch = teleomap.decode_input(b'{"type": "clutch", "seq": 3}')
+    assert clutch["type"] == "clutch" and clutch["seq"] == 3
+
+
+def test_bad_datagrams_name_the_reason():
+    good = teleomap.encode_angles(1, 0.0, [0.0] * 7)
+    with pytest.raises(teleomap.InputError, match="truncated"):
+        teleomap.decode_input(good[:-3])
+    with pytest.raises(teleomap.InputError, match="magic|malformed"):
+        teleomap.decode_input(b"XXXX" + good[4:])
+    with pytest.raises(teleomap.InputError, match="malformed"):
+        teleomap.decode_input(b'{"seq": 1, "t": 0, "q": [0], "colour": "red"}')
+    with pytest.raises(teleomap.InputError, match="not_finite|finite"):
+        teleomap.decode_input(teleomap.encode_angles(1, 0.0, [float("nan")] * 7))
+    with pytest.raises(teleomap.InputError, match="1..16 angles"):
+        teleomap.encode_angles(1, 0.0, [0.0] * 17)
+
+
+def test_sign_is_hmac_sha512_256_and_verify_rejects_tampering(tmp_path):
+    import hashlib
+    import hmac
+    key_file = tmp_path / "key"
+    key_hex = "00112233445566778899aabbccddeeff" * 2
+    key_file.write_text(key_hex + "\n")
+    key = teleomap.load_auth_key(str(key_file))
+    assert key == bytes.fromhex(key_hex)
+    auth = teleomap.Authenticator(key)
+    payload = teleomap.encode_angles(9, 1.0, [0.1] * 7)
+    signed = auth.sign(payload)
+    assert signed == payload + hmac.new(key, payload, hashlib.sha512).digest()[:32]
+    assert auth.verify(signed) == payload
+    tampered = bytearray(signed)
+    tampered[10] ^= 1
+    assert auth.verify(bytes(tampered)) is None
+    assert teleomap.Authenticator(bytes(32)).verify(signed) is None
+    bad_key = tmp_path / "bad_key"
+    bad_key.write_text("not hex")
+    with pytest.raises(teleomap.InputError) as e:
+        teleomap.load_auth_key(str(bad_key))
+    assert str(bad_key) in str(e.value)
+    with pytest.raises(teleomap.InputError, match="expected 32"):
+        teleomap.Authenticator(b"short")
+
+
+def test_python_suit_bridge_drives_serve(tmp_path):
+    """Signed angle datagrams from Python at 100 Hz to `teleomap serve`; its commands come back."""
+    import socket
+    import time
+    key_hex = "5a" * 32
+    (tmp_path / "key").write_text(key_hex)
+    auth = teleomap.Authenticator(bytes.fromhex(key_hex))
+    rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    rx.bind(("127.0.0.1", 0))
+    rx.settimeout(0.02)
+    probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    probe.bind(("127.0.0.1", 0))
+    listen_port = probe.getsockname()[1]
+    probe.close()
+    serve = subprocess.Popen(
+        [CLI, "serve", "udp", "--listen", f"127.0.0.1:{listen_port}",
+         "--send", f"127.0.0.1:{rx.getsockname()[1]}", "--key", str(tmp_path / "key"),
+         "--rate", "100", "--duration", "4", "--no-safety"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    motion = teleomap.load_motion("kite")
+    slave = teleomap.load_robot("lingxi5")
+    commands = []
+    try:
+        time.sleep(0.5)  # serve binds its socket
+        t0 = time.monotonic()
+        for i in range(250):
+            q = motion.q[i % len(motion)].tolist()
+            tx.sendto(auth.sign(teleomap.encode_angles(i + 1, time.monotonic() - t0, q)),
+                      ("127.0.0.1", listen_port))
+            if i == 100:  # an unsigned datagram is refused
+                tx.sendto(teleomap.encode_angles(10_000, 0.0, q), ("127.0.0.1", listen_port))
+            deadline = t0 + (i + 1) * 0.01
+            while time.monotonic() < deadline:
+                try:
+                    payload = auth.verify(rx.recv(65536))  # serve signs its commands too
+                    assert payload is not None
+                    commands.append(json.loads(payload))
+                except socket.timeout:
+                    pass
+    finally:
+        out, err = serve.communicate(timeout=30)
+    assert serve.returncode == 0, err
+    active = [c for c in commands if c["state"] == "active"]
+    assert len(active) > 50, (len(commands), out)
+    lo, hi = slave.lower_limits, slave.upper_limits
+    for c in active:
+        assert len(c["q"]) == slave.nq
+        assert np.all(np.array(c["q"]) >= lo - 1e-9) and np.all(np.array(c["q"]) <= hi + 1e-9)
+    counts = re.search(r"input: (\d+) accepted.*?(\d+) bad_auth", out)
+    assert counts, out
+    assert int(counts.group(1)) >= 200 and int(counts.group(2)) == 1, out  # the unsigned one
