@@ -10,6 +10,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <memory>
 #include <optional>
 #include <span>
@@ -29,6 +33,9 @@
 #include "teleomap/mapping/mapping_table.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/protocol.hpp"
+#include "teleomap/sim/report_writer.hpp"
+#include "teleomap/sim/scenario.hpp"
+#include "teleomap/sim/sim_runner.hpp"
 
 namespace py = pybind11;
 namespace tk = teleomap::kinematics;
@@ -295,6 +302,53 @@ class PyAuthenticator {
   tr::Authenticator auth_;
 };
 
+// ---- sim: a scenario's run, its arrays, and the metrics exactly as `teleomap sim` writes them
+namespace ts = teleomap::sim;
+
+template <typename Vec>
+py::array_t<double> rowsArray(const std::vector<Vec>& rows, py::ssize_t width) {
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  py::array_t<double> out({n, width});
+  auto o = out.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    for (py::ssize_t j = 0; j < width; ++j) o(i, j) = rows[static_cast<size_t>(i)][j];
+  }
+  return out;
+}
+
+struct PySimRun {
+  ts::SimResult result;
+  py::dict metrics;
+};
+
+// The metrics.json, cycles.csv and alarms.jsonl of `teleomap sim` into `dir`.
+void writeSimFiles(const PySimRun& run, const std::string& dir) {
+  py::gil_scoped_release release;
+  std::filesystem::create_directories(dir);
+  ts::writeSimOutputs(run.result, dir);
+}
+
+PySimRun runScenario(const std::string& name_or_path) {
+  PySimRun run;
+  std::string metrics_text;
+  {
+    py::gil_scoped_release release;
+    run.result = ts::runScenario(ts::loadScenario(name_or_path));
+    // The dict is the library's own metrics.json, so it has every field the CLI writes.
+    std::string tmpl = (std::filesystem::temp_directory_path() / "teleomap-py-XXXXXX").string();
+    if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a temporary folder");
+    ts::writeSimOutputs(run.result, tmpl);
+    std::ifstream in(std::filesystem::path(tmpl) / "metrics.json");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    metrics_text = ss.str();
+    std::error_code ec;
+    std::filesystem::remove_all(tmpl, ec);
+  }
+  run.metrics = py::module_::import("json").attr("loads")(metrics_text);
+  return run;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(teleomap, m) {
@@ -446,6 +500,64 @@ PYBIND11_MODULE(teleomap, m) {
            "state; the first frame's dt is dt0 [s]. Returns (target (N, nq) [rad], flags (N,) "
            "uint32); targets are written into out (C-contiguous float64 (N, nq)) when given. The "
            "GIL is released.");
+
+  // ---- sim
+  py::class_<PySimRun>(m, "SimRun", "One scenario's run through the serve pipeline.")
+      .def_property_readonly("name", [](const PySimRun& r) { return r.result.scenario.name; })
+      .def_property_readonly("motion", [](const PySimRun& r) { return r.result.motion_source; })
+      .def_readonly("metrics", &PySimRun::metrics,
+                    "The metrics as `teleomap sim` writes them to metrics.json (a dict).")
+      .def_property_readonly("time", [](const PySimRun& r) {
+             return py::array_t<double>(static_cast<py::ssize_t>(r.result.time.size()),
+                                        r.result.time.data());
+           }, "(N,) [s] cycle times.")
+      .def_property_readonly("human", [](const PySimRun& r) { return rowsArray(r.result.human, 7); },
+                             "(N, 7) [rad] master angles per cycle.")
+      .def_property_readonly("target", [](const PySimRun& r) {
+             return rowsArray(r.result.target, r.result.target.empty() ? 0 : r.result.target[0].size());
+           }, "(N, nq) [rad] the mapper's output per cycle.")
+      .def_property_readonly("command", [](const PySimRun& r) {
+             return rowsArray(r.result.command, r.result.command.empty() ? 0 : r.result.command[0].size());
+           }, "(N, nq) [rad] the command after the safety filter.")
+      .def_property_readonly("hand", [](const PySimRun& r) { return rowsArray(r.result.hand, 3); },
+                             "(N, 3) [m] the operator's palm.")
+      .def_property_readonly("ee", [](const PySimRun& r) { return rowsArray(r.result.ee, 3); },
+                             "(N, 3) [m] the slave's end effector at the command.")
+      .def_property_readonly("safety", [](const PySimRun& r) {
+             std::vector<std::string> levels;
+             for (const auto& st : r.result.status) levels.emplace_back(teleomap::runtime::toString(st.safety));
+             return levels;
+           }, "Safety level per cycle: free, caution or stop.")
+      .def_property_readonly("alarms", [](const PySimRun& r) {
+             py::list out;
+             for (const ts::AlarmRecord& a : r.result.alarms) {
+               py::dict d;
+               d["t"] = a.t;
+               d["level"] = a.level;
+               d["event"] = a.event;
+               d["sensor"] = a.sensor;
+               d["link"] = a.link;
+               d["distance"] = a.distance;
+               d["human_place"] = a.human_place;
+               out.append(d);
+             }
+             return out;
+           }, "Alarm events: t [s], level, event (raise/clear), sensor, link, distance [m], human_place.")
+      .def("write", &writeSimFiles, py::arg("dir"),
+           "Write cycles.csv, alarms.jsonl and metrics.json into dir, as `teleomap sim` does.");
+  m.def("run_scenario", &runScenario, py::arg("name_or_path"),
+        "Run a scenario file or built-in name (see builtin_scenarios()); the GIL is released.");
+  m.def("builtin_scenarios", &ts::builtinScenarioNames, "The built-in scenario names.");
+  m.def("write_report", [](const std::vector<const PySimRun*>& runs, const std::string& dir,
+                           const std::string& title) {
+          std::vector<ts::SimResult> results;
+          for (const PySimRun* r : runs) results.push_back(r->result);
+          ts::ReportOptions o;
+          o.title = title;
+          py::gil_scoped_release release;
+          ts::writeReport(results, dir, o);
+        }, py::arg("runs"), py::arg("dir"), py::arg("title") = "teleomap report",
+        "The offline HTML report of some runs into dir (index.html opens offline).");
 
   // ---- runtime
   m.def("encode_angles", &encodeAngles, py::arg("seq"), py::arg("t"), py::arg("q"),

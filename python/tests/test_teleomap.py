@@ -337,3 +337,56 @@ def test_python_suit_bridge_drives_serve(tmp_path):
     counts = re.search(r"input: (\d+) accepted.*?(\d+) bad_auth", out)
     assert counts, out
     assert int(counts.group(1)) >= 200 and int(counts.group(2)) == 1, out  # the unsigned one
+
+
+# ---- sim: against `teleomap sim` on the same scenario
+
+
+def without_timing(d):
+    """The metrics minus the wall-clock ones, which differ between any two runs."""
+    if isinstance(d, dict):
+        return {k: without_timing(v) for k, v in d.items() if k != "time_per_frame_us"}
+    return d
+
+
+@pytest.mark.parametrize("scenario", ["kite_wall_table", "lucky_cat_baseline"])
+def test_run_scenario_equals_cli_sim(tmp_path, scenario):
+    run = teleomap.run_scenario(scenario)
+    out = cli("sim", scenario, "--out", str(tmp_path / "cli"))
+    assert out.returncode == 0, out.stderr
+    cli_dir = tmp_path / "cli" / "runs" / scenario
+    with open(cli_dir / "metrics.json") as f:
+        cli_metrics = json.load(f)
+    assert run.metrics["scenario"] == scenario and "time_per_frame_us" in run.metrics
+    # Same code, same inputs: every metric but the timing equal, bit for bit (JSON round-trips).
+    assert without_timing(run.metrics) == without_timing(cli_metrics)
+    # The per-cycle files written from Python equal the CLI's (no timing in them).
+    run.write(str(tmp_path / "py"))
+    assert (tmp_path / "py" / "cycles.csv").read_text() == (cli_dir / "cycles.csv").read_text()
+    assert (tmp_path / "py" / "alarms.jsonl").read_text() == (cli_dir / "alarms.jsonl").read_text()
+    n = len(run.time)
+    assert run.human.shape == (n, 7) and run.command.shape == (n, 5) and run.ee.shape == (n, 3)
+    assert len(run.safety) == n and set(run.safety) <= {"free", "caution", "stop"}
+    assert len([a for a in run.alarms if a["event"] == "raise"]) == run.metrics["alarms"]
+
+
+def test_the_wall_scenario_raises_alarms_and_keeps_clear():
+    run = teleomap.run_scenario("kite_wall_table")
+    assert run.metrics["alarms"] > 0 and "caution" in run.safety
+    assert run.metrics["min_obstacle_distance_m"] > 0  # no penetration
+    assert not np.array_equal(run.command, run.target)  # the filter acted
+
+
+def test_write_report_and_scenario_errors(tmp_path):
+    runs = [teleomap.run_scenario("kite_table"), teleomap.run_scenario("kite_baseline")]
+    teleomap.write_report(runs, str(tmp_path / "report"), title="from python")
+    html = (tmp_path / "report" / "index.html").read_text()
+    data = (tmp_path / "report" / "data.js").read_text()
+    assert "kite_table" in data and "kite_baseline" in data and len(html) > 100
+    assert "kite_table" in teleomap.builtin_scenarios()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("motion: kite\nrate: 5000\n")
+    with pytest.raises(teleomap.InputError) as e:
+        teleomap.run_scenario(str(bad))
+    assert str(bad) in str(e.value)
+    assert str(e.value) == cli_error("sim", str(bad), "--out", str(tmp_path / "x"))
