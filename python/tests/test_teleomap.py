@@ -390,3 +390,70 @@ def test_write_report_and_scenario_errors(tmp_path):
         teleomap.run_scenario(str(bad))
     assert str(bad) in str(e.value)
     assert str(e.value) == cli_error("sim", str(bad), "--out", str(tmp_path / "x"))
+
+
+# ---- safety: the rig, simulated readings against plain ray-plane geometry, the filter
+
+
+def test_simulated_readings_equal_ray_plane_distances(tmp_path):
+    slave = teleomap.load_robot("lingxi5")
+    cfg = "{rays_per_sensor: 1, range: 0.5}"  # one ray along each sensor's axis
+    rig = teleomap.SensorRig(slave, cfg)
+    assert rig.num_sensors == len(rig.names) == len(rig.links) > 20
+    scene_file = tmp_path / "floor.yaml"
+    scene_file.write_text("name: floor\nobstacles:\n"
+                          "  - {name: floor, type: plane, point: [0, 0, 0.6], normal: [0, 0, 1]}\n")
+    scene = teleomap.load_scene(str(scene_file))
+    sim = teleomap.ProximitySimulator(rig, cfg)
+    q = np.array([0.3, 1.2, -0.9, 0.4, 0.2])
+    distance, valid, obstacle = sim.read(q, scene)
+    assert distance.shape == (rig.num_sensors,) and valid.all()
+    frames = slave.fk(q)
+    idx = {name: i for i, name in enumerate(slave.link_names)}
+    n, x0 = np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0, 0.6])
+    seen = 0
+    for s in range(rig.num_sensors):
+        T = frames[idx[rig.links[s]]]
+        p = T[:3, :3] @ rig.positions[s] + T[:3, 3]
+        d = T[:3, :3] @ rig.directions[s]
+        if n @ (p - x0) <= 0:
+            continue  # a sensor inside the solid: not this oracle's case
+        t = (n @ (x0 - p)) / (n @ d) if n @ d < 0 else math.inf
+        expected = t if t <= rig.ranges[s] else math.inf
+        if math.isinf(expected):
+            assert math.isinf(distance[s]) and obstacle[s] == -1, s
+        else:
+            seen += 1
+            assert distance[s] == pytest.approx(expected, abs=1e-9) and obstacle[s] == 0, s
+    assert seen >= 10
+
+
+def test_safety_filter_passes_free_motion_and_holds_at_the_stop_distance():
+    slave = teleomap.load_robot("lingxi5")
+    rig = teleomap.SensorRig(slave)
+    filt = teleomap.SafetyFilter(rig, "{caution_distance: 0.2, stop_distance: 0.06, kappa: 4}")
+    q0 = np.array([0.0, 0.5, -0.5, 0.0, 0.0])
+    filt.reset(q0)
+    nothing = np.full(rig.num_sensors, np.inf)
+    target = q0 + 0.002
+    r = filt.update(q0, target, nothing, dt=0.01)
+    assert r["status"].lower() == "free" and np.allclose(r["command"], target, atol=1e-12)
+    assert np.all(r["scale"] == 1.0) and r["events"] == []
+    # Every sensor sees something at 3 cm: stop; no joint may move (every direction approaches).
+    close = np.full(rig.num_sensors, 0.03)
+    prev = r["command"]
+    r = filt.update(prev, prev + 0.002, close, dt=0.01)
+    assert r["status"].lower() == "stop" and r["min_distance"] == pytest.approx(0.03)
+    # Eq. 2: the joints whose motion brings some sensor closer are held; the wrist roll, which
+    # only turns the rings about their axis, may go on.
+    held = r["scale"] == 0
+    assert held.sum() >= 3 and not held[-1]
+    assert np.array_equal(r["command"][held], prev[held])
+    assert any(e["level"] == "stop" for e in r["events"])
+    # Invalid readings are flagged and bad sizes refused.
+    r = filt.update(prev, prev, nothing, valid=np.zeros(rig.num_sensors, dtype=bool), dt=0.01)
+    with pytest.raises(teleomap.InputError, match="distance"):
+        filt.update(prev, prev, nothing[:3], dt=0.01)
+    with pytest.raises(teleomap.InputError) as e:
+        teleomap.SafetyFilter(rig, "{kappa: 0.5}")
+    assert "kappa" in str(e.value)
