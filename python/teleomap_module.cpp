@@ -89,10 +89,22 @@ py::array_t<double> framesArray(const tk::Data& d) {
   return out;
 }
 
+template <typename Vec>
+py::array_t<double> rowsArray(const std::vector<Vec>& rows, py::ssize_t width) {
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  py::array_t<double> out({n, width});
+  auto o = out.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    for (py::ssize_t j = 0; j < width; ++j) o(i, j) = rows[static_cast<size_t>(i)][j];
+  }
+  return out;
+}
+
 struct PyMotion {
   std::string name, source;
   double rate = 0.0;
-  py::array_t<double> q, time, reference_hand;
+  py::array_t<double> q, time;
+  py::object reference_hand = py::none();
 };
 
 PyMotion loadMotion(const std::string& name_or_path, double rate, bool left_arm,
@@ -121,12 +133,7 @@ PyMotion loadMotion(const std::string& name_or_path, double rate, bool left_arm,
   }
   m.time = py::array_t<double>(n, clip.time.data());
   if (!clip.reference_hand.empty()) {
-    const auto h = static_cast<py::ssize_t>(clip.reference_hand.size());
-    m.reference_hand = py::array_t<double>({h, py::ssize_t{3}});
-    auto r = m.reference_hand.mutable_unchecked<2>();
-    for (py::ssize_t i = 0; i < h; ++i) {
-      for (py::ssize_t j = 0; j < 3; ++j) r(i, j) = clip.reference_hand[static_cast<size_t>(i)][j];
-    }
+    m.reference_hand = rowsArray(clip.reference_hand, 3);
   }
   return m;
 }
@@ -410,17 +417,6 @@ class PySafetyFilter {
 
 // ---- sim: a scenario's run, its arrays, and the metrics exactly as `teleomap sim` writes them
 namespace ts = teleomap::sim;
-
-template <typename Vec>
-py::array_t<double> rowsArray(const std::vector<Vec>& rows, py::ssize_t width) {
-  const auto n = static_cast<py::ssize_t>(rows.size());
-  py::array_t<double> out({n, width});
-  auto o = out.mutable_unchecked<2>();
-  for (py::ssize_t i = 0; i < n; ++i) {
-    for (py::ssize_t j = 0; j < width; ++j) o(i, j) = rows[static_cast<size_t>(i)][j];
-  }
-  return out;
-}
 
 struct PySimRun {
   ts::SimResult result;

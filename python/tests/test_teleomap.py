@@ -6,6 +6,7 @@ import math
 import os
 import re
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -73,6 +74,8 @@ def test_motion_builtin_and_csv_agree(tmp_path):
     assert again.q.shape == kite.q.shape
     np.testing.assert_allclose(again.q, kite.q, rtol=0, atol=1e-8)
     assert teleomap.load_motion("kite", rate=50.0).rate == 50.0
+    cmu = teleomap.load_motion("cmu_141_16_wave_hello")  # a skeleton knows the hand's positions
+    assert cmu.reference_hand.shape == (len(cmu), 3) and np.isfinite(cmu.reference_hand).all()
     assert "kite" in teleomap.builtin_motions()
 
 
@@ -457,3 +460,56 @@ def test_safety_filter_passes_free_motion_and_holds_at_the_stop_distance():
     with pytest.raises(teleomap.InputError) as e:
         teleomap.SafetyFilter(rig, "{kappa: 0.5}")
     assert "kappa" in str(e.value)
+
+
+# ---- examples/python: they run, and say what the library says
+
+EXAMPLES = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "python")
+
+
+def run_example(name, *args):
+    return subprocess.run([sys.executable, os.path.join(EXAMPLES, name), *args],
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_map_clip_example_writes_the_batch_mapping(tmp_path):
+    out = run_example("map_clip.py", "lucky_cat", "--out", str(tmp_path / "lucky.csv"))
+    assert out.returncode == 0, out.stderr
+    data = np.loadtxt(tmp_path / "lucky.csv", delimiter=",", skiprows=1)
+    motion = teleomap.load_motion("lucky_cat")
+    mapper, dt0 = mapped_like_cli(motion)
+    target, flags = mapper.map_batch(motion.q, motion.time, dt0)
+    np.testing.assert_allclose(data[:, 1:6], target, rtol=1e-8, atol=1e-9)
+    np.testing.assert_array_equal(data[:, 6], flags)
+    bad = run_example("map_clip.py", "no_such_motion", "--out", str(tmp_path / "x.csv"))
+    assert bad.returncode == 2 and "no_such_motion" in bad.stderr
+
+
+def free_port():
+    import socket
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def test_stream_to_serve_example_gets_signed_commands_back(tmp_path):
+    import time
+    (tmp_path / "key").write_text("c3" * 32)
+    listen, commands = free_port(), free_port()
+    serve = subprocess.Popen(
+        [CLI, "serve", "udp", "--listen", f"127.0.0.1:{listen}", "--send", f"127.0.0.1:{commands}",
+         "--key", str(tmp_path / "key"), "--rate", "100", "--duration", "3.5", "--no-safety"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        time.sleep(0.5)
+        out = run_example("stream_to_serve.py", "kite", "--server", f"127.0.0.1:{listen}",
+                          "--commands", f"127.0.0.1:{commands}", "--key", str(tmp_path / "key"),
+                          "--seconds", "2")
+    finally:
+        serve.communicate(timeout=30)
+    assert out.returncode == 0, out.stderr
+    m = re.search(r"sent (\d+) frames, received (\d+) commands", out.stdout)
+    assert m and int(m.group(1)) >= 150 and int(m.group(2)) >= 100, out.stdout
+    assert "bad tag" not in out.stderr and "state active" in out.stdout

@@ -1,0 +1,69 @@
+"""Stream a recording to `teleomap serve` as a suit bridge would, and print the commands it sends
+back (a robot driver's side). Start the server first, e.g.
+
+    build/apps/teleomap serve udp --listen 127.0.0.1:47001 --send 127.0.0.1:47002 [--key KEY]
+    PYTHONPATH=build/python python3 examples/python/stream_to_serve.py kite [--key KEY]
+
+Datagrams: binary angles (docs/runtime.md), signed when --key names the shared key file.
+"""
+import argparse
+import json
+import socket
+import sys
+import time
+
+import teleomap
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("motion", nargs="?", default="kite")
+    ap.add_argument("--server", default="127.0.0.1:47001", help="where serve listens, HOST:PORT")
+    ap.add_argument("--commands", default="127.0.0.1:47002", help="where serve sends, HOST:PORT")
+    ap.add_argument("--key", help="pre-shared key file (64 hex characters)")
+    ap.add_argument("--seconds", type=float, default=0.0, help="stop after this long; 0 = the clip")
+    a = ap.parse_args()
+
+    motion = teleomap.load_motion(a.motion)
+    auth = teleomap.Authenticator(teleomap.load_auth_key(a.key)) if a.key else None
+    host, port = a.server.rsplit(":", 1)
+    chost, cport = a.commands.rsplit(":", 1)
+    tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    rx.bind((chost, int(cport)))
+    rx.setblocking(False)
+    duration = a.seconds or motion.time[-1]
+    received, last = 0, None
+    t0 = time.monotonic()
+    i = 0
+    while True:
+        now = time.monotonic() - t0
+        if now > duration:
+            break
+        while i < len(motion) and motion.time[i] <= now:  # the frames that are due
+            datagram = teleomap.encode_angles(i + 1, now, motion.q[i].tolist())
+            tx.sendto(auth.sign(datagram) if auth else datagram, (host, int(port)))
+            i += 1
+        try:
+            while True:
+                data = rx.recv(65536)
+                payload = auth.verify(data) if auth else data
+                if payload is None:
+                    print("a command with a bad tag: ignored", file=sys.stderr)
+                    continue
+                last = json.loads(payload)
+                received += 1
+        except BlockingIOError:
+            pass
+        time.sleep(0.002)
+    print(f"sent {i} frames, received {received} commands")
+    if last:
+        print(f"last command: state {last['state']}, q {[round(v, 4) for v in last['q']]}, safety {last['safety']}")
+
+
+if __name__ == "__main__":
+    try:
+        main()
+    except teleomap.InputError as e:
+        print(f"stream_to_serve: error: {e}", file=sys.stderr)
+        sys.exit(2)
