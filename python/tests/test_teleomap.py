@@ -108,7 +108,8 @@ def test_map_batch_equals_cli(tmp_path, name):
     motion = teleomap.load_motion(name)
     mapper, dt0 = mapped_like_cli(motion)
     target, flags = mapper.map_batch(motion.q, motion.time, dt0)
-    out = cli("map", name, "--out", str(tmp_path), "--repeat", "1", "--quiet")
+    out = cli("map", name, "--mapping", "lingxi5_table1", "--habitual", "lingxi5_habitual",
+              "--tip", "tool_link", "--out", str(tmp_path), "--repeat", "1", "--quiet")
     assert out.returncode == 0, out.stderr
     cli_target, cli_flags = read_slave_csv(tmp_path / "slave.csv", target.shape[1])
     assert target.shape == cli_target.shape == (len(motion), 5)
@@ -373,8 +374,13 @@ def test_run_scenario_equals_cli_sim(tmp_path, scenario):
     assert len([a for a in run.alarms if a["event"] == "raise"]) == run.metrics["alarms"]
 
 
-def test_the_wall_scenario_raises_alarms_and_keeps_clear():
-    run = teleomap.run_scenario("kite_wall_table")
+def test_the_wall_scenario_raises_alarms_and_keeps_clear(tmp_path):
+    # Fig. 8(b)'s wall with Table 1, whose kite crosses it (data/scenes/fig8b_wall.yaml).
+    scenario = tmp_path / "wall.yaml"
+    scenario.write_text("name: wall\nmotion: kite\nrobot: lingxi5\nmapping: table\n"
+                        "table: lingxi5_table1\nhabitual: lingxi5_habitual\nscene: fig8b_wall\n"
+                        "safety: {kappa: 4, caution_distance: 0.20, stop_distance: 0.06}\nrate: 100\n")
+    run = teleomap.run_scenario(str(scenario))
     assert run.metrics["alarms"] > 0 and "caution" in run.safety
     assert run.metrics["min_obstacle_distance_m"] > 0  # no penetration
     assert not np.array_equal(run.command, run.target)  # the filter acted

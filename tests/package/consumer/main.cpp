@@ -9,6 +9,7 @@
 #include <teleomap/kinematics/forward_kinematics.hpp>
 #include <teleomap/kinematics/urdf_loader.hpp>
 #include <teleomap/mapping/clip_runner.hpp>
+#include <teleomap/metrics/metrics_json.hpp>  // its nlohmann-json must come with the package
 
 #include <cmath>
 #include <iostream>
