@@ -16,6 +16,13 @@ set_target_properties(teleomap_python PROPERTIES OUTPUT_NAME teleomap
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 teleomap_target_defaults(teleomap_python)
 target_link_libraries(teleomap_python PRIVATE teleomap::teleomap)
+# Type stubs generated from the built module itself (signatures and docstrings), so they follow it.
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/python/teleomap.pyi
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+          ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py ${CMAKE_BINARY_DIR}/python
+  DEPENDS teleomap_python ${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py
+  COMMENT "Type stubs build/python/teleomap.pyi" VERBATIM)
+add_custom_target(teleomap_python_stubs ALL DEPENDS ${CMAKE_BINARY_DIR}/python/teleomap.pyi)
 
 # Installed where Debian's python3 looks for a prefix's modules (<prefix>/lib/python3.11/
 # dist-packages is on sys.path for /usr/local), finding libteleomap in <prefix>/lib.
@@ -25,6 +32,7 @@ set(TELEOMAP_PYTHON_INSTALL_DIR
 file(RELATIVE_PATH lib_from_python "/p/${TELEOMAP_PYTHON_INSTALL_DIR}" "/p/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(teleomap_python PROPERTIES INSTALL_RPATH "$ORIGIN/${lib_from_python}")
 install(TARGETS teleomap_python LIBRARY DESTINATION ${TELEOMAP_PYTHON_INSTALL_DIR})
+install(FILES ${CMAKE_BINARY_DIR}/python/teleomap.pyi DESTINATION ${TELEOMAP_PYTHON_INSTALL_DIR})
 
 if(TELEOMAP_BUILD_TESTS)
   add_test(NAME python_pytest

@@ -374,7 +374,7 @@ class PySafetyFilter {
 
   py::dict update(const Eigen::Ref<const Eigen::VectorXd>& previous_command,
                   const Eigen::Ref<const Eigen::VectorXd>& target, const InArray& distance,
-                  std::optional<py::array_t<bool>> valid, double dt) {
+                  double dt, std::optional<py::array_t<bool>> valid) {
     checkSize("update: previous_command", previous_command.size(), rig_.model.nq());
     checkSize("update: target", target.size(), rig_.model.nq());
     checkSize("update: distance", distance.size(), rig_.rig.numSensors());
@@ -662,9 +662,9 @@ PYBIND11_MODULE(teleomap, m) {
            kYamlDoc)
       .def("reset", &PySafetyFilter::reset, py::arg("q"), "Start at slave angles q [rad].")
       .def("update", &PySafetyFilter::update, py::arg("previous_command"), py::arg("target"),
-           py::arg("distance"), py::arg("valid") = std::nullopt, py::arg("dt"),
+           py::arg("distance"), py::arg("dt"), py::arg("valid") = std::nullopt,
            "One cycle: the last command and the mapper's target [rad], the readings (distance (S,) "
-           "[m], inf = nothing; valid (S,) bool, default all), dt [s] -> {command [rad], scale "
+           "[m], inf = nothing), dt [s], valid (S,) bool (default all) -> {command [rad], scale "
            "(per joint, 0..1), status (free/caution/stop/fault), min_distance [m], closest_sensor, "
            "velocity_limited, position_limited, events}.");
 

@@ -519,3 +519,25 @@ def test_stream_to_serve_example_gets_signed_commands_back(tmp_path):
     m = re.search(r"sent (\d+) frames, received (\d+) commands", out.stdout)
     assert m and int(m.group(1)) >= 150 and int(m.group(2)) >= 100, out.stdout
     assert "bad tag" not in out.stderr and "state active" in out.stdout
+
+
+def test_type_stubs_declare_every_public_name():
+    import ast
+    stub_path = os.path.join(os.path.dirname(teleomap.__file__), "teleomap.pyi")
+    tree = ast.parse(open(stub_path).read())
+    declared = {}
+    for node in tree.body:
+        if isinstance(node, ast.ClassDef):
+            declared[node.name] = {n.name for n in node.body if isinstance(n, ast.FunctionDef)} | {
+                n.target.id for n in node.body if isinstance(n, ast.AnnAssign)}
+        elif isinstance(node, ast.FunctionDef):
+            declared[node.name] = set()
+    public = {n for n in dir(teleomap) if not n.startswith("_")}
+    assert public == set(declared)
+    for name in public:
+        obj = getattr(teleomap, name)
+        if isinstance(obj, type) and not issubclass(obj, BaseException):
+            members = {m for m in vars(obj) if not m.startswith("_")} - {"name", "value"}
+            assert members <= declared[name], (name, members - declared[name])
+    fk = next(n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef) and n.name == "map_batch")
+    assert [a.arg for a in fk.args.args] == ["self", "q", "time", "dt0", "out"]

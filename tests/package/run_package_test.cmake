@@ -63,6 +63,7 @@ endif()
 
 # 3b. The installed Python module imports from the prefix and finds the same data.
 if(PYTHON)
+  expect_file("${prefix}/${PYTHON_DIR}/teleomap.pyi")
   run("python import" ${noenv} PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON}
     ${CMAKE_CURRENT_LIST_DIR}/check_module.py)
   message(STATUS "python:\n${run_output}")
