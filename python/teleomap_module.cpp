@@ -31,6 +31,8 @@
 #include "teleomap/mapping/habitual_workspace.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
+#include "teleomap/mapping/robot_profile.hpp"
+#include "teleomap/mapping/table_synthesis.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/protocol.hpp"
 #include "teleomap/runtime/safety_settings.hpp"
@@ -246,6 +248,44 @@ class PyMapper {
   tmap::JointGroupMapper mapper_;
   int nq_, nm_;
 };
+
+// ---- table synthesis, loaded the way `teleomap synthesize ROBOT` loads it
+py::dict synthesizeTable(const std::string& robot, const std::string& tip,
+                         const std::string& habitual_name, int samples, int segments,
+                         std::uint64_t seed, double scale, double margin, double min_contribution) {
+  tmap::SynthesisResult res;
+  {
+    py::gil_scoped_release release;  // seconds for thousands of samples
+    tk::ChainSelection sel;
+    sel.tip_link = tip;
+    const tk::Model slave = tk::loadUrdfModel(tk::resolveRobot(robot), sel);
+    tmap::RobotProfile profile = tmap::loadRobotProfile(robot, slave);
+    if (!tip.empty() && profile.tip_link != tip) profile = tmap::deriveRobotProfile(slave, tip);
+    const tk::Model master = th::loadHumanArm();
+    const std::string hab = !habitual_name.empty() ? habitual_name
+                            : !profile.habitual.empty() ? profile.habitual : "operator_habitual";
+    const tmap::HabitualWorkspace habitual = tmap::loadHabitualWorkspace(hab, &master, &slave);
+    tmap::SynthesisOptions o;
+    o.samples = samples;
+    o.segments = segments;
+    o.seed = seed;
+    o.scale = scale;
+    o.limit_margin = margin;
+    o.min_contribution = min_contribution;
+    res = tmap::synthesizeTable(master, slave, profile, habitual, o);
+  }
+  py::dict d;
+  d["yaml"] = res.yaml;
+  d["slave_joints"] = res.slave_joints;
+  d["residual_rms"] = res.residual_rms;
+  d["residual_max"] = res.residual_max;
+  d["tool_error_rms"] = res.tool_error_rms;
+  d["target_tool_error_rms"] = res.target_tool_error_rms;
+  d["scale"] = res.scale;
+  d["rows"] = res.rows;
+  d["samples"] = res.samples;
+  return d;
+}
 
 // ---- runtime: the datagrams of `teleomap serve` (docs/runtime.md)
 namespace tr = teleomap::runtime;
@@ -542,6 +582,23 @@ PYBIND11_MODULE(teleomap, m) {
       .def_property_readonly("max_discontinuity", &tmap::MappingTable::maxDiscontinuity, "[rad]");
   m.def("load_table", &tmap::loadMappingTable, py::arg("name_or_path"), py::arg("slave"),
         "A mapping-table YAML file or built-in name (lingxi5_table1, ...) for a slave Model.");
+  m.def("load_table_from_string", [](const std::string& yaml, const std::string& source_name,
+                                     const tk::Model& slave) {
+          return tmap::loadMappingTableFromString(yaml, source_name, slave);
+        }, py::arg("yaml"), py::arg("source_name"), py::arg("slave"),
+        "A mapping table from YAML text (e.g. synthesize_table()['yaml']); source_name names it "
+        "in errors.");
+  m.def("synthesize_table", &synthesizeTable, py::arg("robot"), py::arg("tip") = "",
+        py::arg("habitual") = "", py::arg("samples") = 2500, py::arg("segments") = 3,
+        py::arg("seed") = 1, py::arg("scale") = 0.0, py::arg("margin") = 0.05,
+        py::arg("min_contribution") = 0.03,
+        "A mapping table for any serial arm, as `teleomap synthesize ROBOT` writes it "
+        "(docs/mapping.md, Table synthesis): robot a URDF or built-in name; tip link ('' = the "
+        "profile's); habitual workspace ('' = the robot's own, else operator_habitual); samples; "
+        "segments per master joint; seed; scale palm -> tool (0 = automatic); margin [rad] inside "
+        "the limits; min_contribution [rad]. Returns {yaml, slave_joints, residual_rms [rad], "
+        "residual_max [rad], tool_error_rms [m], target_tool_error_rms [m], scale, rows, "
+        "samples}. The GIL is released.");
   py::class_<tmap::HabitualWorkspace>(m, "HabitualWorkspace", "Joint ranges the operator uses.")
       .def_readonly("name", &tmap::HabitualWorkspace::name)
       .def_readonly("source", &tmap::HabitualWorkspace::source);

@@ -541,3 +541,27 @@ def test_type_stubs_declare_every_public_name():
             assert members <= declared[name], (name, members - declared[name])
     fk = next(n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef) and n.name == "map_batch")
     assert [a.arg for a in fk.args.args] == ["self", "q", "time", "dt0", "out"]
+
+
+def test_synthesize_table_equals_the_cli_and_maps(tmp_path):
+    res = teleomap.synthesize_table("lingxi5", samples=150)
+    # (the CLI's --seed is not passed on to the synthesis on main yet: compared at the default)
+    out = cli("synthesize", "lingxi5", "--samples", "150", "--no-evaluate",
+              "--out", str(tmp_path / "t.yaml"))
+    assert out.returncode == 0, out.stderr
+    assert res["yaml"] == (tmp_path / "t.yaml").read_text()  # the same code, byte for byte
+    assert teleomap.synthesize_table("lingxi5", samples=150)["yaml"] == res["yaml"]
+    assert teleomap.synthesize_table("lingxi5", samples=150, seed=3)["yaml"] != res["yaml"]
+    assert res["rows"] > 0 and res["samples"] == 150
+    assert len(res["residual_rms"]) == len(res["slave_joints"]) == 5
+    slave = teleomap.load_robot("lingxi5")
+    table = teleomap.load_table_from_string(res["yaml"], "synth.yaml", slave)
+    assert table.slave_joints == res["slave_joints"]
+    master = teleomap.load_human_arm()
+    mapper = teleomap.Mapper(table, master, slave)
+    motion = teleomap.load_motion("kite")
+    mapper.engage(mapper.update(motion.q[0], 0.01)[1])
+    target, _ = mapper.map_batch(motion.q, motion.time, 0.01)
+    assert np.isfinite(target).all() and np.ptp(target, axis=0).max() > 0.1  # the slave moves
+    with pytest.raises(teleomap.InputError, match="segments|1..8|segment"):
+        teleomap.synthesize_table("lingxi5", samples=100, segments=0)
