@@ -252,7 +252,8 @@ class PyMapper {
 // ---- table synthesis, loaded the way `teleomap synthesize ROBOT` loads it
 py::dict synthesizeTable(const std::string& robot, const std::string& tip,
                          const std::string& habitual_name, int samples, int segments,
-                         std::uint64_t seed, double scale, double margin, double min_contribution) {
+                         std::uint64_t seed, double scale, double margin, double min_contribution,
+                         double natural_share) {
   tmap::SynthesisResult res;
   {
     py::gil_scoped_release release;  // seconds for thousands of samples
@@ -272,6 +273,7 @@ py::dict synthesizeTable(const std::string& robot, const std::string& tip,
     o.scale = scale;
     o.limit_margin = margin;
     o.min_contribution = min_contribution;
+    o.natural_share = natural_share;
     res = tmap::synthesizeTable(master, slave, profile, habitual, o);
   }
   py::dict d;
@@ -591,12 +593,13 @@ PYBIND11_MODULE(teleomap, m) {
   m.def("synthesize_table", &synthesizeTable, py::arg("robot"), py::arg("tip") = "",
         py::arg("habitual") = "", py::arg("samples") = 2500, py::arg("segments") = 3,
         py::arg("seed") = 1, py::arg("scale") = 0.0, py::arg("margin") = 0.05,
-        py::arg("min_contribution") = 0.03,
+        py::arg("min_contribution") = 0.03, py::arg("natural_share") = 1.0,
         "A mapping table for any serial arm, as `teleomap synthesize ROBOT` writes it "
         "(docs/mapping.md, Table synthesis): robot a URDF or built-in name; tip link ('' = the "
         "profile's); habitual workspace ('' = the robot's own, else operator_habitual); samples; "
         "segments per master joint; seed; scale palm -> tool (0 = automatic); margin [rad] inside "
-        "the limits; min_contribution [rad]. Returns {yaml, slave_joints, residual_rms [rad], "
+        "the limits; min_contribution [rad]; natural_share of the samples drawn around the "
+        "middle of the habitual ranges (the rest uniform). Returns {yaml, slave_joints, residual_rms [rad], "
         "residual_max [rad], tool_error_rms [m], target_tool_error_rms [m], scale, rows, "
         "samples}. The GIL is released.");
   py::class_<tmap::HabitualWorkspace>(m, "HabitualWorkspace", "Joint ranges the operator uses.")

@@ -552,6 +552,11 @@ def test_synthesize_table_equals_the_cli_and_maps(tmp_path):
     assert res["yaml"] == (tmp_path / "t.yaml").read_text()  # the same code, byte for byte
     assert teleomap.synthesize_table("lingxi5", samples=150)["yaml"] == res["yaml"]
     assert teleomap.synthesize_table("lingxi5", samples=150, seed=3)["yaml"] != res["yaml"]
+    uniform = teleomap.synthesize_table("lingxi5", samples=150, natural_share=0.0)
+    out = cli("synthesize", "lingxi5", "--samples", "150", "--natural", "0", "--no-evaluate",
+              "--out", str(tmp_path / "u.yaml"))
+    assert out.returncode == 0, out.stderr
+    assert uniform["yaml"] == (tmp_path / "u.yaml").read_text() != res["yaml"]
     assert res["rows"] > 0 and res["samples"] == 150
     assert len(res["residual_rms"]) == len(res["slave_joints"]) == 5
     slave = teleomap.load_robot("lingxi5")
