@@ -59,6 +59,7 @@ int runSynthesize(const SynthesizeCliOptions& o) {
                std::filesystem::path(urdf).replace_extension(".profile.yaml").string());
   }
   mapping::SynthesisOptions so = o.synth;
+  so.seed = static_cast<std::uint64_t>(o.seed);
   const auto t0 = std::chrono::steady_clock::now();
   so.progress = [t0](const std::string& stage, int done, int total) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

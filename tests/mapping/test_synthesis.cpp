@@ -177,6 +177,14 @@ TEST(Synthesis, CliWritesTheTableAndRefusesBadRobots) {
   EXPECT_NE(ok.output.find("fit residual"), std::string::npos) << ok.output;
   EXPECT_TRUE(std::filesystem::exists(out));
   std::filesystem::remove(out);
+  // --seed reaches the sampling: another seed, another table; the same seed, the same bytes.
+  const std::string a = out + ".a", b = out + ".b", c = out + ".c";
+  ASSERT_EQ(teleomap::test::runCli("synthesize lingxi5 --samples 300 --no-evaluate --seed 2 --out " + a).code, 0);
+  ASSERT_EQ(teleomap::test::runCli("synthesize lingxi5 --samples 300 --no-evaluate --seed 2 --out " + b).code, 0);
+  ASSERT_EQ(teleomap::test::runCli("synthesize lingxi5 --samples 300 --no-evaluate --seed 3 --out " + c).code, 0);
+  EXPECT_EQ(teleomap::readTextFile(a), teleomap::readTextFile(b));
+  EXPECT_NE(teleomap::readTextFile(a), teleomap::readTextFile(c));
+  for (const auto& f : {a, b, c}) std::filesystem::remove(f);
   const auto missing = teleomap::test::runCli("synthesize no_such_robot --no-evaluate");
   EXPECT_EQ(missing.code, 2) << missing.output;
   const auto tip = teleomap::test::runCli("synthesize lingxi5 --tip no_link --no-evaluate");
