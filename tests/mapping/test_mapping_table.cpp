@@ -279,3 +279,25 @@ TEST(HabitualWorkspace, RobotFilesShareTheOperatorsRanges) {
   ASSERT_NE(q5, nullptr);
   EXPECT_NEAR(0.5 * (q5->lower + q5->upper), M_PI / 2 - 5 * M_PI / 180, 1e-3);
 }
+
+TEST(MappingTable, JumpsAcrossTheElbowConditionAreMeasuredAtLoad) {
+  // Rows that agree where the elbow passes shoulder height (q1 = 0 with the upper arm in front):
+  // no jump there; rows that differ by a constant: a warning with the size.
+  const tmap::MappingTable same = fromText(
+      "  - {master: shoulder_pitch, slave: shoulder_pitch, k: 1, condition: elbow_above_shoulder}\n"
+      "  - {master: shoulder_pitch, slave: shoulder_pitch, k: 1, condition: elbow_below_shoulder}\n");
+  EXPECT_LT(same.max_condition_jump, 1e-9);
+  const tmap::MappingTable step = fromText(
+      "  - {master: shoulder_pitch, slave: shoulder_pitch, k: 1, condition: elbow_above_shoulder}\n"
+      "  - {master: shoulder_pitch, slave: shoulder_pitch, k: 1, d: 0.3, condition: elbow_below_shoulder}\n");
+  EXPECT_NEAR(step.max_condition_jump, 0.3, 1e-9);
+  ASSERT_FALSE(step.warnings.empty());
+  EXPECT_NE(step.warnings.back().find("elbow passes shoulder height"), std::string::npos) << step.warnings.back();
+  EXPECT_NE(step.warnings.back().find("0.3 rad"), std::string::npos) << step.warnings.back();
+  // Table 1 jumps where the upper arm points straight sideways (the elbow stays at shoulder
+  // height whatever q1): measured and reported, not hidden.
+  const tmap::MappingTable t1 = tmap::loadMappingTable("lingxi5_table1", slave());
+  EXPECT_GT(t1.max_condition_jump, 0.1);
+  // A table without the condition has nothing to join.
+  EXPECT_EQ(tmap::loadMappingTable("lingxi5_synth", slave()).max_condition_jump, 0.0);
+}

@@ -58,6 +58,9 @@ struct MappingTable {
   std::vector<double> slave_offset;
   ConditionSettings condition;
   std::vector<SegmentDiscontinuity> discontinuities;
+  /// [rad] largest jump between the two elbow-condition states where the elbow passes shoulder
+  /// height (0 without a condition); above 1e-6 rad it is also a warning.
+  double max_condition_jump = 0.0;
   std::vector<std::string> warnings;       // human-readable, naming file and rows
 
   int masterNq() const { return static_cast<int>(master_joints.size()); }

@@ -7,11 +7,15 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
+#include <random>
 #include <sstream>
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
+#include "teleomap/kinematics/data.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 
 namespace teleomap::mapping {
@@ -176,6 +180,73 @@ bool compatible(Condition row, Condition state) {
   return row == Condition::None || state == Condition::None || row == state;
 }
 
+// Eq. 1 summed over the rows active in a condition state, at master angles q.
+double rowsAt(const MappingTable& t, const Eigen::VectorXd& q, Condition state, int slave) {
+  double v = 0.0;
+  for (const MappingRow& r : t.rows) {
+    if (r.slave != slave || !compatible(r.condition, state)) continue;
+    const double x = q[r.master];
+    if (r.has_range && !(x >= r.range_lower && x <= r.range_upper)) continue;
+    v += r.k * (x - r.q0) + r.d;
+  }
+  return v;
+}
+
+// Continuity across the elbow condition: on points where the operator's elbow passes shoulder
+// height (found by bisection between seeded random poses inside the table's coverage and the
+// master's limits), the rows of both states must agree. A jump there is a warning with its size
+// (Table 1 itself has one: with the upper arm straight sideways the elbow stays at shoulder
+// height whatever q1, and q1 switches from the slave shoulder to the slave elbow).
+void checkConditionContinuity(MappingTable& t, const kinematics::Model& master) {
+  if (!t.usesElbowCondition()) return;
+  const int elbow = master.linkIndex(t.condition.elbow_link);
+  const int shoulder = master.linkIndex(t.condition.shoulder_link);
+  if (elbow < 0 || shoulder < 0 || master.nq() != t.masterNq()) return;  // the mapper reports these
+  kinematics::Data d(master);
+  const auto height = [&](const Eigen::VectorXd& q) {
+    kinematics::forwardKinematics(master, d, q);
+    return d.link_pose[static_cast<size_t>(elbow)].p.z() - d.link_pose[static_cast<size_t>(shoulder)].p.z();
+  };
+  Eigen::VectorXd lo = master.lowerLimits(), hi = master.upperLimits();
+  for (int j = 0; j < t.masterNq(); ++j) {
+    lo[j] = std::max({lo[j], t.coverageLower(j), -M_PI});
+    hi[j] = std::min({hi[j], t.coverageUpper(j), M_PI});
+  }
+  std::mt19937_64 rng(20181);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto sample = [&] {
+    Eigen::VectorXd q(t.masterNq());
+    for (int j = 0; j < t.masterNq(); ++j) q[j] = lo[j] + (hi[j] - lo[j]) * u(rng);
+    return q;
+  };
+  double worst = 0.0;
+  int worst_slave = 0;
+  Eigen::VectorXd worst_q;
+  for (int n = 0; n < 400; ++n) {
+    Eigen::VectorXd a = sample(), b = sample();
+    const double ha = height(a);
+    if ((ha > 0) == (height(b) > 0)) continue;
+    for (int it = 0; it < 50; ++it) {
+      const Eigen::VectorXd m = 0.5 * (a + b);
+      ((height(m) > 0) == (ha > 0) ? a : b) = m;
+    }
+    const Eigen::VectorXd q = 0.5 * (a + b);
+    for (int i = 0; i < t.slaveNq(); ++i) {
+      const double jump = std::abs(rowsAt(t, q, Condition::ElbowAboveShoulder, i) - rowsAt(t, q, Condition::ElbowBelowShoulder, i));
+      if (jump > worst) worst = jump, worst_slave = i, worst_q = q;
+    }
+  }
+  t.max_condition_jump = worst;
+  if (worst > 1e-6) {
+    std::string pose;
+    for (Eigen::Index j = 0; j < worst_q.size(); ++j) pose += fmt::format("{}{:.3f}", j ? ", " : "", worst_q[j]);
+    t.warnings.push_back(fmt::format(
+        "{}: jump of up to {:.3g} rad on slave joint {} ({}) where the elbow passes shoulder height (elbow "
+        "condition), e.g. at master angles [{}]; the mapper's hysteresis keeps it from chattering there",
+        t.source, worst, worst_slave + 1, t.slave_joints[static_cast<size_t>(worst_slave)], pose));
+  }
+}
+
 // Segments of one master joint must tile its covered range: no overlaps, no gaps.
 void validateSegments(MappingTable& t) {
   constexpr double kTol = 1e-12;
@@ -324,11 +395,12 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}: {}", source_name, e.mark.line + 1, e.msg));
   }
-  if (master != nullptr) {
-    t.master_joints = coordinateNames(*master);
-  } else {
-    t.master_joints = coordinateNames(kinematics::loadUrdfModel(kinematics::resolveRobot(t.master_model)));
+  std::optional<kinematics::Model> loaded_master;
+  if (master == nullptr) {
+    loaded_master = kinematics::loadUrdfModel(kinematics::resolveRobot(t.master_model));
+    master = &*loaded_master;
   }
+  t.master_joints = coordinateNames(*master);
   t.slave_joints = coordinateNames(slave);
   t.slave_offset.assign(t.slave_joints.size(), 0.0);
   if (const YAML::Node off = root["slave_offset"]) {
@@ -388,6 +460,7 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
     t.rows.push_back(r);
   }
   validateSegments(t);
+  checkConditionContinuity(t, *master);
   return t;
 }
 
