@@ -32,7 +32,7 @@ void registerDemoCommand(CLI::App& app, Runner& runner) {
         results.push_back(sim::runScenario(sim::loadScenario(name)));
       }
       sim::ReportOptions ro;
-      ro.title = "teleomap demo: the paper's demonstrations, table vs baseline";
+      ro.title = "teleomap demo: the paper's demonstrations, synthesized table, Table 1 and baseline";
       sim::writeReport(results, opt->out, ro);
       printSimSummary(results);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

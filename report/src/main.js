@@ -125,7 +125,7 @@ function renderSummary(root, data, onPick) {
   }
   table.append(body);
   sec.append(el('div', { class: 'table-wrap' }, table));
-  sec.append(el('p', { class: 'muted small', text: 'Shape distance: after the best rotation, scale and translation (Procrustes) between the hand path and the end-effector path; intuitive distance: scale and translation only, so that left must stay left. Lower is more similar. Click a row to show that scenario.' }));
+  sec.append(el('p', { class: 'muted small', text: 'Direction cosine: mean cosine between the palm\'s and the tool\'s displacement over 50 ms windows in which the palm moves (1 = the tool goes where the hand goes, negative = against it); reversed windows: the share going the opposite way; intuitive distance: the paths compared with scale and translation only, so that left must stay left (0 = same path, 1 = nothing in common); shape distance: after the best rotation too (Procrustes). Mapped target first, then the command (after velocity limits and safety). n/a = undefined. Click a row to show that scenario.' }));
   root.append(sec);
   return (index) => { for (const [tr, t] of rowEls) tr.classList.toggle('current', t === index); };
 }
@@ -152,7 +152,13 @@ function metricsList(m) {
     time_per_frame_us: ['time per frame', 'µs'], min_obstacle_distance: ['min obstacle distance', 'm'],
   };
   const dl = el('dl', { class: 'metrics' });
-  for (const [k, v] of Object.entries(m)) {
+  // The JSON's keys come sorted; show what the operator feels first, in the order of `names`.
+  const order = Object.keys(names);
+  const entries = Object.entries(m).sort((a, b) => {
+    const ia = order.indexOf(a[0]), ib = order.indexOf(b[0]);
+    return (ia < 0 ? order.length : ia) - (ib < 0 ? order.length : ib);
+  });
+  for (const [k, v] of entries) {
     const [label, unit] = names[k] || [k.replaceAll('_', ' '), ''];
     dl.append(el('div', {}, el('dt', { text: label }), el('dd', { text: `${fmt(v)}${unit && v !== null ? ` ${unit}` : ''}` })));
   }
