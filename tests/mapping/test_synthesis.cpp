@@ -112,7 +112,7 @@ TEST(Synthesis, ArmsOfOtherDofCountsFromTheirUrdfAlone) {
   for (const tk::Model& slave : {arm4(), arm7()}) {
     const tmap::RobotProfile p = tmap::deriveRobotProfile(slave);
     EXPECT_TRUE(p.derived_counterparts);
-    const tmap::SynthesisResult r = tmap::synthesizeTable(teleomap::test::builtinHuman(), slave, p, operatorHabitual(), quick());
+    const tmap::SynthesisResult r = tmap::synthesizeTable(teleomap::test::builtinHuman(), slave, p, operatorHabitual());
     EXPECT_GT(r.rows, 0) << slave.name();
     // The tool follows the palm on the paper's motions (mapped target).
     for (const char* motion : {"kite", "wrist_wrestling"}) {

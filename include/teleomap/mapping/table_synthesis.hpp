@@ -33,7 +33,7 @@
 namespace teleomap::mapping {
 
 struct SynthesisOptions {
-  int samples = 2500;              // [-] fit samples of the operator's habitual workspace
+  int samples = 6000;              // [-] fit samples of the operator's habitual workspace
   int test_samples = 500;          // [-] held-out samples for the reported residuals
   std::uint64_t seed = 1;          // [-] sampling seed
   int segments = 3;                // [-] piecewise segments per master joint (1..8)

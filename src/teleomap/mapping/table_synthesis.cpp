@@ -319,6 +319,9 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   }
   double scale = o.scale > 0 ? o.scale : slave_reach / human_reach;  // auto: refined below
   TargetSolver solver(slave, prof, lower, upper, scale, human_reach, o);
+  std::vector<Vector3d> centre_candidates;
+  size_t centre_choice = 0;  // 0: the operator's centre from the shoulder, 1: the slave's mid-range tool
+  Vector3d palm_centre = Vector3d::Zero();
   {
     // The paper's habitual workspaces matched: the centre of the operator's (mean palm over the
     // habitual ranges) goes to the centre of the slave's (its tool at the middle of its ranges).
@@ -345,7 +348,13 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
     const double palm_spread = spread(palms, palm_mean), tool_spread = spread(tools, tool_mean);
     if (o.scale <= 0) scale = o.auto_scale * tool_spread / palm_spread;
     solver.setScale(scale);
-    solver.setCentres(palm_mean, solver.tool(solver.neutral()));
+    // The centre of the slave's workspace: where the operator's habitual centre lies from the
+    // shoulder, scaled, from the slave's shoulder (the two frames are aligned, REP-103), so that
+    // the slave works in front of itself whatever the midpoints of its joint ranges are.
+    // The other candidate: the slave's tool with every joint at the middle of its ranges. The one
+    // whose targets copy the scaled palm better (probe samples below) is taken.
+    centre_candidates = {solver.shoulder() + scale * palm_mean, solver.tool(solver.neutral())};
+    palm_centre = palm_mean;
   }
   solver.setReference(human.pose(VectorXd::Zero(nh)));
 
@@ -361,30 +370,57 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   std::vector<MatrixXd> dq(static_cast<size_t>(o.samples));  // d target / d q^H per fit sample
   VectorXd home_h(nh);
   for (int j = 0; j < nh; ++j) home_h[j] = 0.5 * (knots[static_cast<size_t>(j)].lo + knots[static_cast<size_t>(j)].hi);
-  const VectorXd home_s = solver.solve(human.pose(home_h), solver.neutral(), true);
   constexpr int kSteps = 8;
-  VectorXd walk(nh), warm;
-  for (int n = 0; n < total; ++n) {
-    const bool natural = o.natural_share > 0 && uni(rng) < o.natural_share;
+  const auto draw = [&](std::mt19937_64& g, VectorXd& q) {
+    const bool natural = o.natural_share > 0 && uni(g) < o.natural_share;
     for (int j = 0; j < nh; ++j) {
       const Knots& kn = knots[static_cast<size_t>(j)];
       if (natural) {
         // Around home, a quarter of the range as standard deviation, kept inside the range.
         double x;
         do {
-          x = home_h[j] + 0.25 * (kn.hi - kn.lo) * gauss(rng);
+          x = home_h[j] + 0.25 * (kn.hi - kn.lo) * gauss(g);
         } while (x < kn.lo || x > kn.hi);
-        walk[j] = x;
+        q[j] = x;
       } else {
-        walk[j] = kn.lo + (kn.hi - kn.lo) * uni(rng);
+        q[j] = kn.lo + (kn.hi - kn.lo) * uni(g);
       }
     }
-    qh[static_cast<size_t>(n)] = walk;
-    warm = home_s;
+  };
+  const auto reach = [&](const VectorXd& q_h, const VectorXd& from) {
+    VectorXd w = from;
     for (int k = 1; k <= kSteps; ++k) {
       const double f = static_cast<double>(k) / kSteps;
-      warm = solver.solveLocal(human.pose(home_h + f * (walk - home_h)), warm);
+      w = solver.solveLocal(human.pose(home_h + f * (q_h - home_h)), w);
     }
+    return w;
+  };
+  // Choose the slave's workspace centre by how well the targets copy the scaled palm there.
+  {
+    double best = 1e300;
+    Vector3d best_centre = centre_candidates.front();
+    size_t index = 0;
+    VectorXd q(nh);
+    for (const Vector3d& c : centre_candidates) {
+      solver.setCentres(palm_centre, c);
+      const VectorXd home = solver.solve(human.pose(home_h), solver.neutral(), true);
+      std::mt19937_64 probe(o.seed + 7);
+      double err = 0;
+      for (int n = 0; n < 200; ++n) {
+        draw(probe, q);
+        err += (solver.tool(reach(q, home)) - solver.goal(human.pose(q).palm)).squaredNorm();
+      }
+      if (err < best) best = err, best_centre = c, centre_choice = index;
+      ++index;
+    }
+    solver.setCentres(palm_centre, best_centre);
+  }
+  const VectorXd home_s = solver.solve(human.pose(home_h), solver.neutral(), true);
+  VectorXd walk(nh), warm;
+  for (int n = 0; n < total; ++n) {
+    draw(rng, walk);
+    qh[static_cast<size_t>(n)] = walk;
+    warm = reach(walk, home_s);
     qs[static_cast<size_t>(n)] = warm;
     if (o.progress && (n % 250 == 0 || n + 1 == total)) o.progress("targets", n + 1, total);
     warm = qs[static_cast<size_t>(n)];
@@ -586,9 +622,9 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   y += "# fitted to posture-consistent targets over the operator's habitual workspace. Regenerate\n";
   y += "# rather than edit by hand. Angles in rad.\n";
   y += fmt::format("name: {}_synth\nmaster_model: {}\nslave_model: {}\n", slave.name(), "human_right_arm", slave.name());
-  y += fmt::format("synthesis: {{samples: {}, seed: {}, segments: {}, natural: {}, scale: {:.4f}, limit_margin: {}, "
-                   "tip: {}, habitual: {}}}\n", o.samples, o.seed, K, o.natural_share, scale, o.limit_margin,
-                   prof.tip_link, habitual.name);
+  y += fmt::format("synthesis: {{samples: {}, seed: {}, segments: {}, natural: {}, scale: {:.4f}, centre: {}, "
+                   "limit_margin: {}, tip: {}, habitual: {}}}\n", o.samples, o.seed, K, o.natural_share, scale,
+                   centre_choice == 0 ? "shoulder" : "mid_range", o.limit_margin, prof.tip_link, habitual.name);
   y += "slave_offset:\n";
   for (int i = 0; i < ns; ++i) {
     y += fmt::format("  {}: {}\n", slave.coordinateName(i), num(theta[const_col[0][static_cast<size_t>(i)]]));
