@@ -23,7 +23,7 @@ foreach(stage core kinematics human metrics mapping safety sim io runtime cli e2
       set(serial SERIAL)
     endif()
     teleomap_add_test(test_${stage} SOURCES ${stage_sources} LIBS teleomap_test_support ${serial})
-    add_dependencies(test_${stage} teleomap_cli 01_stream_recording)
+    add_dependencies(test_${stage} teleomap_cli 01_stream_recording 02_alarm_receiver)
   endif()
 endforeach()
 add_subdirectory(browser)

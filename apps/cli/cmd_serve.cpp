@@ -26,6 +26,7 @@ struct ServeOptions {
   std::string listen = "127.0.0.1:47001";
   std::string send = "127.0.0.1:47002";
   bool no_send = false;
+  std::string alarms_to;  // "": no alarm datagrams
   double rate = 500.0;
   double watchdog = 0.1;
   std::string key;
@@ -58,6 +59,7 @@ void printSummary(const runtime::ControlLoop& loop, double rate) {
       fmt::print(", {} {}", s.input.by_verdict[v], runtime::toString(static_cast<runtime::Verdict>(v)));
     }
   }
+  fmt::print("\nalarm datagrams sent {}", s.alarms_sent);
   fmt::print("\ncommands sent {}, send failures {}, watchdog stops {}, log records dropped {}, "
              "limit violations {}\n",
              s.commands_sent, s.send_failures, s.watchdog_stops, s.log_dropped, s.limit_violations);
@@ -75,6 +77,8 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--listen", o->listen, "Where master datagrams arrive, HOST:PORT")->capture_default_str();
   sub->add_option("--send", o->send, "Where slave commands go, HOST:PORT")->capture_default_str();
   sub->add_flag("--no-send", o->no_send, "Send no commands (log only)");
+  sub->add_option("--alarms-to", o->alarms_to, "Where alarm events for the operator's wearable go, HOST:PORT (one "
+                                               "JSON datagram per raise or clear; docs/runtime.md); default: none");
   sub->add_option("--rate", o->rate, "Control rate [Hz], 1..1000")->capture_default_str()->check(finiteIn(1, 1000, "Hz"));
   sub->add_option("--watchdog", o->watchdog, "Stop and hold when no valid input for this long [s]")
       ->capture_default_str()
@@ -131,6 +135,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       } else {
         c.send_to = runtime::parseEndpoint(o->send, "--send");
       }
+      if (!o->alarms_to.empty()) c.alarms_to = runtime::parseEndpoint(o->alarms_to, "--alarms-to");
       if (!o->key.empty()) c.key = runtime::loadAuthKey(o->key);
       const Eigen::VectorXd lo = pipeline.master().lowerLimits(), hi = pipeline.master().upperLimits();
       c.input_limits.lower.assign(lo.data(), lo.data() + lo.size());

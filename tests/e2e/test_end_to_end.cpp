@@ -12,11 +12,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "teleomap/human/motion_source.hpp"
+#include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/udp.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/sim/serve_log.hpp"
@@ -190,3 +192,75 @@ TEST(ServeLog, MalformedLogsNameTheFileAndLine) {
 }
 
 }  // namespace
+
+// Issue 13, item 3: alarms reach the operator's wearable as datagrams (raise and clear, the place
+// on the arm, level, distance), signed when a key is set; the example receiver turns them into
+// motor actions.
+TEST(EndToEnd, AlarmDatagramsReachTheWearable) {
+  namespace tr = teleomap::runtime;
+  const fs::path dir = fs::temp_directory_path() / ("teleomap_alarms_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path key = dir / "key";
+  {
+    std::ofstream k(key);
+    k << "000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f\n";
+  }
+  fs::permissions(key, fs::perms::owner_read | fs::perms::owner_write);
+  tr::UdpSocket wearable;
+  wearable.bind({"127.0.0.1", 0});
+  const std::string cli = teleomap::test::cliPath();
+  // Table 1's kite crosses the Fig. 8(b) wall behind the base: the sensors see it, alarms follow.
+  // The slave starts where sim starts, at the mapped pose of the first frame.
+  const teleomap::sim::SimResult sim = teleomap::sim::runScenario(teleomap::sim::loadScenario("kite_wall_table1"));
+  std::string initial;
+  for (Eigen::Index k = 0; k < sim.command.front().size(); ++k) {
+    if (k > 0) initial.push_back(',');
+    initial.append(std::to_string(sim.command.front()[k]));
+  }
+  ASSERT_GT(sim.metrics.alarms, 0);
+  const pid_t server = spawn({cli, "serve", "kite", "--table", "lingxi5_table1", "--scene", "fig8b_wall", "--no-send",
+                              "--speed", "2", "--rate", "200", "--key", key.string(), "--listen", "127.0.0.1:0",
+                              "--initial-slave", initial, "--alarms-to", "127.0.0.1:" + std::to_string(wearable.boundPort())});
+  ASSERT_GT(server, 0);
+  const tr::Authenticator auth(tr::loadAuthKey(key));
+  int raised = 0, cleared = 0, bad = 0;
+  std::set<std::string> places;
+  std::array<std::uint8_t, 2048> buf{};
+  const auto t0 = std::chrono::steady_clock::now();
+  int status = 0;
+  bool done = false;
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
+    if (!done && waitpid(server, &status, WNOHANG) == server) done = true;
+    if (!wearable.waitReadable(0.2)) {
+      if (done) break;
+      continue;
+    }
+    sockaddr_in from{};
+    bool truncated = false;
+    const long n = wearable.receive(buf, from, truncated);
+    if (n <= 0) continue;
+    std::span<const std::uint8_t> payload;
+    if (!auth.verify({buf.data(), static_cast<std::size_t>(n)}, payload)) {
+      ++bad;
+      continue;
+    }
+    const auto j = nlohmann::json::parse(payload.begin(), payload.end());
+    ASSERT_EQ(j["type"], "alarm");
+    EXPECT_TRUE(j["level"] == "caution" || j["level"] == "stop") << j.dump();
+    EXPECT_GT(j["distance"].get<double>(), 0.0);
+    EXPECT_FALSE(j["site"].get<std::string>().empty());
+    places.insert(j["site"].get<std::string>());
+    (j["event"] == "raise" ? raised : cleared) += 1;
+  }
+  if (!done) {
+    kill(server, SIGTERM);
+    waitpid(server, &status, 0);
+  }
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(bad, 0);
+  EXPECT_GT(raised, 0);
+  EXPECT_GT(cleared, 0);  // the kite moves away from the wall again
+  EXPECT_FALSE(places.empty());
+  std::printf("alarm datagrams: %d raised, %d cleared, %zu places on the arm\n", raised, cleared, places.size());
+  fs::remove_all(dir);
+}

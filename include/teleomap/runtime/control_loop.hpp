@@ -27,6 +27,7 @@ struct ServeConfig {
   double stop_deceleration = 3.0;   // [rad/s^2] of the watchdog stop ramp
   Endpoint listen{"127.0.0.1", 47001};   // master angles arrive here
   std::optional<Endpoint> send_to = Endpoint{"127.0.0.1", 47002};  // slave commands go here
+  std::optional<Endpoint> alarms_to;  // alarm events for the operator's wearable go here (none by default)
   std::optional<AuthKey> key;       // pre-shared key: datagrams must carry a valid tag
   int max_datagrams_per_cycle = 512;  // drained per cycle; the rest waits for the next one
   double duration = 0.0;            // [s] 0 = until stopped
@@ -44,6 +45,7 @@ struct ServeSummary {
   CycleStats stats;
   InputCounters input;
   std::uint64_t commands_sent = 0;
+  std::uint64_t alarms_sent = 0;       // alarm datagrams to the wearable
   std::uint64_t send_failures = 0;
   std::uint64_t watchdog_stops = 0;
   std::uint64_t log_dropped = 0;
@@ -95,6 +97,8 @@ class ControlLoop {
   void drainInput(double now);
   void cycle(double now, double dt);
   void sendCommand(double now);
+  void sendAlarms(double now);
+  void sendSigned(std::size_t len, const sockaddr_in& to, std::uint64_t& sent);
   void logCycle(double now);
   void loggerMain();
 
@@ -103,6 +107,8 @@ class ControlLoop {
   UdpSocket socket_;
   std::optional<Authenticator> auth_;
   std::optional<sockaddr_in> send_addr_;
+  std::optional<sockaddr_in> alarm_addr_;
+  std::uint64_t alarm_seq_ = 0;
   InputValidator validator_;
   ServeSummary summary_;
   StateSnapshot snapshot_;

@@ -136,6 +136,7 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   stop_velocity_ = Eigen::VectorXd::Zero(n);
   if (config_.key) auth_.emplace(*config_.key);
   if (config_.send_to) send_addr_ = toSockaddr(*config_.send_to);
+  if (config_.alarms_to) alarm_addr_ = toSockaddr(*config_.alarms_to);
   if (config_.replay == nullptr) socket_.bind(config_.listen);
   log_ring_ = std::make_unique<SpscRing<CycleRecord, 1 << 14>>();
   if (!config_.log_path.empty()) {
@@ -282,7 +283,25 @@ void ControlLoop::sendCommand(double now) {
         .put(a.human_place).put("\"}");
   }
   w.put("]}");
-  const std::size_t len = w.size();
+  sendSigned(w.size(), *send_addr_, summary_.commands_sent);
+}
+
+// One datagram per alarm event, for the buzzer or LED on the operator's arm at the place that
+// matches the sensor (paper section 4; docs/runtime.md, "Alarm datagrams"). Signed like the
+// commands when a key is set; allocation-free (the fixed tx buffer).
+void ControlLoop::sendAlarms(double now) {
+  if (!alarm_addr_) return;
+  for (const AlarmNotice& a : status_.alarms) {
+    FixedWriter w(tx_);
+    w.put("{\"type\":\"alarm\",\"seq\":").num(alarm_seq_++).put(",\"t\":").num(now - start_)
+        .put(",\"event\":\"").put(a.raised ? "raise" : "clear").put("\",\"level\":\"").put(toString(a.level))
+        .put("\",\"site\":\"").put(a.human_place).put("\",\"sensor\":").num(a.sensor).put(",\"link\":\"")
+        .put(a.link).put("\",\"distance\":").num(a.distance).put("}");
+    sendSigned(w.size(), *alarm_addr_, summary_.alarms_sent);
+  }
+}
+
+void ControlLoop::sendSigned(std::size_t len, const sockaddr_in& to, std::uint64_t& sent) {
   if (len == 0) {
     ++summary_.send_failures;
     return;
@@ -292,8 +311,8 @@ void ControlLoop::sendCommand(double now) {
     const std::size_t n = auth_->sign(out, signed_tx_);
     out = std::span<const std::uint8_t>(signed_tx_.data(), n);
   }
-  if (socket_.send(out, *send_addr_)) {
-    ++summary_.commands_sent;
+  if (socket_.send(out, to)) {
+    ++sent;
   } else {
     ++summary_.send_failures;
   }
@@ -353,7 +372,7 @@ std::size_t ControlLoop::formatStatus(std::span<char> out) const {
     if (v > 0) w.put(",");
     w.put("\"").put(toString(static_cast<Verdict>(v))).put("\":").num(summary_.input.by_verdict[v]);
   }
-  w.put("},\"commands_sent\":").num(summary_.commands_sent)
+  w.put("},\"commands_sent\":").num(summary_.commands_sent).put(",\"alarms_sent\":").num(summary_.alarms_sent)
       .put(",\"send_failures\":").num(summary_.send_failures)
       .put(",\"watchdog_stops\":").num(summary_.watchdog_stops)
       .put(",\"log_dropped\":").num(summary_.log_dropped)
@@ -381,6 +400,7 @@ void ControlLoop::cycles(const std::atomic<bool>& stop) {
     drainInput(wake);
     cycle(wake, period);
     sendCommand(wake);
+    sendAlarms(wake);
     logCycle(wake);
     summary_.input = validator_.counters();
     ++summary_.stats.cycles;
