@@ -41,6 +41,15 @@ class FollowPipeline : public tr::CyclePipeline {
     ++steps;
     return {};
   }
+  // A "wall" the safety layer sees at joint 0 = guard_limit: the stop ramp may not pass it.
+  tr::PipelineStatus guard(const Eigen::VectorXd& target, double, double, Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
+    cmd = target;
+    cmd[0] = std::min(cmd[0], guard_limit.load());
+    ++guards;
+    return {};
+  }
+  std::atomic<double> guard_limit{10.0};
+  std::atomic<int> guards{0};
   std::atomic<int> engagements{0};
   std::atomic<int> steps{0};
   std::atomic<bool> clutched{false};
@@ -299,3 +308,24 @@ TEST(ControlLoop, CyclesAllocateNothing) {
 }
 
 }  // namespace
+
+// Issue 13, item 5: the watchdog's stop ramp goes through the safety layer. The slave moves at
+// 2 rad/s when the suit goes quiet; coasting at the 3 rad/s^2 stop deceleration would carry joint 0
+// 0.67 rad further, past the "wall" at 0.3 rad that the pipeline's guard enforces.
+TEST(ControlLoop, StopRampGoesThroughTheSafetyLayer) {
+  Harness h;
+  h.pipeline.guard_limit = 0.3;
+  std::uint64_t seq = 0;
+  double t = 100.0;
+  h.stream(seq, t, 0.08, 100, 0.9);  // joint 0 heads for 0.9 at 2 rad/s
+  std::this_thread::sleep_for(1200ms);  // watchdog (100 ms), then the stop ramp (2 / 3 s)
+  const std::string cmd = h.lastCommand();
+  EXPECT_NE(cmd.find("watchdog_holding"), std::string::npos) << cmd;
+  EXPECT_GT(h.pipeline.guards.load(), 0);
+  h.finish();
+  const auto q0 = cmd.find("\"q\":[");
+  ASSERT_NE(q0, std::string::npos) << cmd;
+  const double joint0 = std::stod(cmd.substr(q0 + 5));
+  EXPECT_LE(joint0, 0.3 + 1e-9) << cmd;
+  EXPECT_EQ(h.loop->summary().limit_violations, 0u);
+}

@@ -118,6 +118,7 @@ class ControlLoop {
   double last_valid_time_ = -1e300;
   std::uint64_t out_seq_ = 0;
   Eigen::VectorXd command_, previous_command_, stop_velocity_, lower_, upper_;
+  Eigen::VectorXd ramp_;  // the stop ramp's next pose, before the safety filter
   PipelineStatus status_;
   std::array<std::uint8_t, kMaxDatagram + kAuthTagBytes + 64> rx_{};
   std::array<char, 4096> tx_{};

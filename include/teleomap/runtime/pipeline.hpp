@@ -51,6 +51,14 @@ class CyclePipeline {
   /// One cycle: newest valid master angles in, slave command out.
   virtual PipelineStatus step(const human::ArmAngles& q_human, double t, double dt,
                               Eigen::Ref<Eigen::VectorXd> q_command) noexcept = 0;
+  /// The safety layer alone, on a target the loop chose itself (the watchdog's stop ramp): the
+  /// command moves towards `target` only as far as the safety filter lets it. The default (no
+  /// safety layer) takes the target as it is.
+  virtual PipelineStatus guard(const Eigen::VectorXd& target, double /*t*/, double /*dt*/,
+                               Eigen::Ref<Eigen::VectorXd> q_command) noexcept {
+    q_command = target;
+    return {};
+  }
 };
 
 }  // namespace teleomap::runtime

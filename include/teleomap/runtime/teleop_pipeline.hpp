@@ -50,6 +50,9 @@ class TeleopPipeline : public CyclePipeline {
   void setClutch(bool on) override;
   PipelineStatus step(const human::ArmAngles& q_human, double t, double dt,
                       Eigen::Ref<Eigen::VectorXd> q_command) noexcept override;
+  /// The safety filter alone on the loop's own target (the watchdog's stop ramp).
+  PipelineStatus guard(const Eigen::VectorXd& target, double t, double dt,
+                       Eigen::Ref<Eigen::VectorXd> q_command) noexcept override;
   /// Simulation only: put the slave at the mapped pose of `q_human` as if the engage ramp had
   /// already run (the table: the ramp is run to its end on this frame; the baseline: its IK
   /// solved from several guesses). `q_command` receives that pose. Not for the real-time loop.
@@ -86,6 +89,8 @@ class TeleopPipeline : public CyclePipeline {
   const std::vector<safety::Reading>& readings() const { return readings_; }
 
  private:
+  void applySafety(const Eigen::VectorXd& target, double t, double dt, Eigen::Ref<Eigen::VectorXd> q_command,
+                   PipelineStatus& status) noexcept;
   MappingKind kind_;
   kinematics::Model master_;
   kinematics::Model slave_;

@@ -134,6 +134,7 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   command_ = config_.initial_slave.cwiseMax(lower_).cwiseMin(upper_);
   previous_command_ = command_;
   stop_velocity_ = Eigen::VectorXd::Zero(n);
+  ramp_ = Eigen::VectorXd::Zero(n);
   if (config_.key) auth_.emplace(*config_.key);
   if (config_.send_to) send_addr_ = toSockaddr(*config_.send_to);
   if (config_.alarms_to) alarm_addr_ = toSockaddr(*config_.alarms_to);
@@ -237,6 +238,8 @@ void ControlLoop::cycle(double now, double dt) {
     status_ = pipeline_.step(latest_, now - start_, dt, command_);
     stop_velocity_ = (command_ - previous_command_) / dt;
   } else if (state_ == LoopState::Stopping) {
+    // The stop ramp goes through the safety filter too: coasting towards an obstacle the sensors
+    // see is slowed or stopped like any other motion (docs/runtime.md, "Watchdog").
     bool moving = false;
     const double dv = config_.stop_deceleration * dt;
     for (Eigen::Index j = 0; j < command_.size(); ++j) {
@@ -244,8 +247,10 @@ void ControlLoop::cycle(double now, double dt) {
       const double slower = std::abs(v) <= dv ? 0.0 : v - std::copysign(dv, v);
       stop_velocity_[j] = slower;
       moving = moving || slower != 0.0;
-      command_[j] = std::clamp(command_[j] + slower * dt, lower_[j], upper_[j]);
+      ramp_[j] = std::clamp(command_[j] + slower * dt, lower_[j], upper_[j]);
     }
+    status_ = pipeline_.guard(ramp_, now - start_, dt, command_);
+    for (Eigen::Index j = 0; j < command_.size(); ++j) command_[j] = std::clamp(command_[j], lower_[j], upper_[j]);
     if (!moving) state_ = LoopState::Holding;
   }
   for (Eigen::Index j = 0; j < command_.size(); ++j) {

@@ -118,12 +118,20 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
       status.clamped = true;
     }
   }
+  applySafety(target_, t, dt, q_command, status);
+  last_command_ = q_command;
+  slave_fk_current_ = false;
+  return status;
+}
+
+void TeleopPipeline::applySafety(const Eigen::VectorXd& target, double t, double dt, Eigen::Ref<Eigen::VectorXd> q_command,
+                                 PipelineStatus& status) noexcept {
   if (filter_) {
     // The sensors read at the pose the slave is in: the previous command.
     if (proximity_) {
       proximity_->readFromPoses(slaveData(), *scene_, t, readings_);
     }
-    const safety::SafetyResult& sr = filter_->update(q_command, target_, readings_, dt);
+    const safety::SafetyResult& sr = filter_->update(q_command, target, readings_, dt);
     safety_result_ = &sr;
     q_command = sr.command;
     switch (sr.status) {
@@ -151,12 +159,19 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
     }
     status.alarms = std::span<const AlarmNotice>(notices_.data(), n);
   } else {
-    q_command = target_;
+    q_command = target;
   }
+}
+
+PipelineStatus TeleopPipeline::guard(const Eigen::VectorXd& target, double t, double dt,
+                                     Eigen::Ref<Eigen::VectorXd> q_command) noexcept {
+  PipelineStatus status;
+  applySafety(target, t, dt, q_command, status);
   last_command_ = q_command;
   slave_fk_current_ = false;
   return status;
 }
+
 
 void TeleopPipeline::startEngagedAt(const human::ArmAngles& q_human, double dt, Eigen::VectorXd& q_command) {
   if (baseline_) {
