@@ -15,6 +15,7 @@
 #include <fstream>
 #include <sstream>
 #include <memory>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <string>
@@ -183,10 +184,32 @@ class PyMapper {
   void resetAnchor() { mapper_.resetAnchor(); }
   bool engaged() const { return mapper_.engaged(); }
 
-  py::tuple update(const Eigen::Ref<const Eigen::VectorXd>& q_human, double dt) {
-    checkSize("update: master angles", q_human.size(), nm_);
-    const tmap::MapResult r = mapper_.update(q_human, dt);
-    return py::make_tuple(Eigen::VectorXd(r.target), Eigen::VectorXd(r.mapped), r.status.flags);
+  // The arrays are made directly (one allocation each, a memcpy) and the input read through the
+  // buffer protocol when it is a C-contiguous float64 array: pybind11's Eigen casters cost
+  // 0.2-0.5 us per argument and per result.
+  py::tuple update(py::handle q_human, double dt) {
+    Eigen::VectorXd converted;
+    const double* q = nullptr;
+    std::optional<Float64Buffer> buf;
+    if (PyObject_CheckBuffer(q_human.ptr())) {
+      try {
+        buf.emplace("update: q_human", q_human, false);
+        checkSize("update: master angles", buf->size, nm_);
+        q = buf->data;
+      } catch (const teleomap::InputError&) {
+        buf.reset();
+      }
+    }
+    if (q == nullptr) {  // a list, a float32 or strided array: convert once
+      converted = q_human.cast<Eigen::VectorXd>();
+      checkSize("update: master angles", converted.size(), nm_);
+      q = converted.data();
+    }
+    const tmap::MapResult r = mapper_.update(Eigen::Map<const Eigen::VectorXd>(q, nm_), dt);
+    py::array_t<double> target(nq_), mapped(nq_);
+    std::memcpy(target.mutable_data(), r.target.data(), sizeof(double) * static_cast<std::size_t>(nq_));
+    std::memcpy(mapped.mutable_data(), r.mapped.data(), sizeof(double) * static_cast<std::size_t>(nq_));
+    return py::make_tuple(std::move(target), std::move(mapped), r.status.flags);
   }
 
   // The low-overhead form: the buffer protocol on C-contiguous float64 arrays, no conversion
