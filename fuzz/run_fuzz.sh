@@ -9,13 +9,16 @@ seconds="${2:-20}"
 command -v clang++ >/dev/null || { echo "clang++ not found: fuzzing skipped"; exit 77; }
 cmake -S "$here/project" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 ninja -C "$build" -j2 >/dev/null || { echo "fuzz build failed"; ninja -C "$build" -j1 | tail -40; exit 1; }
-for target in csv bvh; do
-  exe="$build/fuzz_motion_csv"; [ "$target" = bvh ] && exe="$build/fuzz_bvh"
+for target in csv bvh urdf table datagram; do
+  case "$target" in
+    csv) exe="$build/fuzz_motion_csv" ;;
+    *) exe="$build/fuzz_$target" ;;
+  esac
   work="$build/corpus_$target"
   rm -rf "$work"; mkdir -p "$work"
   cp "$here/corpus/$target"/* "$work"/
   echo "== fuzzing $target for ${seconds}s"
   # -rss_limit_mb keeps a runaway allocation a finding, not a machine stall.
-  TELEOMAP_DATA_DIR="$here/../data" "$exe" "$work" -max_total_time="$seconds" -max_len=262144 -rss_limit_mb=1024 \
+  LSAN_OPTIONS="suppressions=$here/lsan.supp" TELEOMAP_DATA_DIR="$here/../data" "$exe" "$work" -max_total_time="$seconds" -max_len=262144 -rss_limit_mb=1024 \
       -timeout=10 -print_final_stats=1 -artifact_prefix="$build/crash_${target}_" 2>&1 | tail -15
 done

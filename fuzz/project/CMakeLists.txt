@@ -1,5 +1,6 @@
 # A small separate project: the libFuzzer targets, compiled with clang (-fsanitize=fuzzer,address,
-# undefined) from only the library sources they need (core, kinematics, human, io), so that the
+# undefined) from only the library sources they need (core, kinematics, human, io, the table
+# loader and the datagram decoder), so that the
 # fuzz run in CI costs one small build, not a second build of everything.
 cmake_minimum_required(VERSION 3.22)
 project(teleomap_fuzz LANGUAGES CXX)
@@ -14,6 +15,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(fmt REQUIRED)
 find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
 file(GLOB SOURCES CONFIGURE_DEPENDS
   "${ROOT}/src/teleomap/core/*.cpp" "${ROOT}/src/teleomap/kinematics/*.cpp"
   "${ROOT}/src/teleomap/human/*.cpp" "${ROOT}/src/teleomap/io/*.cpp")
@@ -23,9 +25,15 @@ target_include_directories(teleomap_fuzzlib PUBLIC "${ROOT}/include")
 target_compile_definitions(teleomap_fuzzlib PRIVATE TELEOMAP_DEFAULT_DATA_DIR="${ROOT}/data")
 target_compile_options(teleomap_fuzzlib PRIVATE ${SAN} -fsanitize=fuzzer-no-link)
 target_link_libraries(teleomap_fuzzlib PUBLIC Eigen3::Eigen urdfdom::urdfdom_model fmt::fmt assimp::assimp)
-foreach(name fuzz_motion_csv fuzz_bvh)
+# The loaders of the configuration files and the datagram decoder (issue 15): only the sources
+# they need, so that NLopt, KDL and the rest stay out of the fuzz build.
+add_library(teleomap_fuzzlib_config STATIC "${ROOT}/src/teleomap/mapping/mapping_table.cpp"
+  "${ROOT}/src/teleomap/runtime/protocol.cpp")
+target_compile_options(teleomap_fuzzlib_config PRIVATE ${SAN} -fsanitize=fuzzer-no-link)
+target_link_libraries(teleomap_fuzzlib_config PUBLIC teleomap_fuzzlib yaml-cpp)
+foreach(name fuzz_motion_csv fuzz_bvh fuzz_urdf fuzz_table fuzz_datagram)
   add_executable(${name} "${ROOT}/fuzz/${name}.cpp")
   target_compile_options(${name} PRIVATE ${SAN} -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=address,undefined,fuzzer)
-  target_link_libraries(${name} PRIVATE teleomap_fuzzlib)
+  target_link_libraries(${name} PRIVATE teleomap_fuzzlib teleomap_fuzzlib_config)
 endforeach()
