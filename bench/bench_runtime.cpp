@@ -5,7 +5,7 @@
 
 #include <cstdlib>
 
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/protocol.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
 
@@ -21,7 +21,7 @@ const Frames& frames() {
   static const Frames f = [] {
     setenv("TELEOMAP_DATA_DIR", TELEOMAP_BENCH_DATA_DIR, 0);
     Frames out;
-    const auto clip = teleomap::human::loadMotion(std::string(TELEOMAP_BENCH_DATA_DIR) + "/mocap/cmu_13_26_direct_traffic_wave.bvh");
+    const auto clip = teleomap::io::loadMotion(std::string(TELEOMAP_BENCH_DATA_DIR) + "/mocap/cmu_13_26_direct_traffic_wave.bvh");
     char buf[512];
     for (std::size_t i = 0; i < clip.size(); ++i) {
       const std::size_t n = tr::encodeJsonAngles(i + 1, static_cast<double>(i) / 120.0, {clip.q[i].data(), 7}, buf);

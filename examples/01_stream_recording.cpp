@@ -17,7 +17,7 @@
 #include <thread>
 
 #include "teleomap/core/error.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/protocol.hpp"
@@ -59,9 +59,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    teleomap::human::MotionLoadOptions mo;
+    teleomap::io::MotionLoadOptions mo;
     mo.frame_rate_override = frame_rate;
-    const teleomap::human::MotionClip clip = teleomap::human::loadMotion(input, mo);
+    const teleomap::human::MotionClip clip = teleomap::io::loadMotion(input, mo);
     const sockaddr_in server = tr::toSockaddr(tr::parseEndpoint(to, "--to"));
     std::optional<tr::Authenticator> auth;
     if (!key_file.empty()) auth.emplace(tr::loadAuthKey(key_file));

@@ -8,13 +8,13 @@
 #include "commands.hpp"
 #include "motion_summary.hpp"
 #include "teleomap/core/error.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/io/motion_csv.hpp"
 #include "teleomap/io/skeleton_animation.hpp"
 
 namespace teleomap::cli {
 
-human::MotionLoadOptions motionLoadOptions(double rate, bool left, const std::string& joints, double stature,
+io::MotionLoadOptions motionLoadOptions(double rate, bool left, const std::string& joints, double stature,
                                            bool degrees);
 
 namespace {
@@ -49,7 +49,7 @@ void registerConvertCommand(CLI::App& app, Runner& runner) {
       std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
       if (ext != ".csv" && ext != ".bvh") throw InputError("--out " + opt->out + ": the extension must be .csv or .bvh");
       const auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
-      const human::MotionClip clip = human::loadMotion(opt->input, o);
+      const human::MotionClip clip = io::loadMotion(opt->input, o);
       if (ext == ".csv") {
         io::CsvWriteOptions w;
         w.degrees = opt->degrees;

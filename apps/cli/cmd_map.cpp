@@ -13,7 +13,7 @@
 #include "commands.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/human_arm.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/clip_runner.hpp"
 
@@ -41,9 +41,9 @@ nlohmann::json orNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 int runMap(const MapOptions& o) {
   if (o.input.empty()) throw InputError("map: no motion given (a built-in name, .bvh/.fbx or .csv file)");
-  human::MotionLoadOptions mlo;
+  io::MotionLoadOptions mlo;
   mlo.stature = o.stature;
-  const human::MotionClip clip = human::loadMotion(o.input, mlo);
+  const human::MotionClip clip = io::loadMotion(o.input, mlo);
   if (clip.size() < 2) throw InputError(fmt::format("map: {} has {} frame(s); need at least 2", o.input, clip.size()));
   const kinematics::Model master = human::loadHumanArm(o.stature);
   const auto slave_path = kinematics::resolveRobot(o.robot);

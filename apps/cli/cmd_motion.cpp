@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "motion_summary.hpp"
 #include "teleomap/core/error.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 
 namespace teleomap::cli {
 
@@ -21,9 +21,9 @@ struct MotionOptions {
 };
 }  // namespace
 
-human::MotionLoadOptions motionLoadOptions(double rate, bool left, const std::string& joints, double stature,
+io::MotionLoadOptions motionLoadOptions(double rate, bool left, const std::string& joints, double stature,
                                            bool degrees) {
-  human::MotionLoadOptions o;
+  io::MotionLoadOptions o;
   o.frame_rate_override = rate;
   o.left_arm = left;
   o.stature = stature;
@@ -57,11 +57,11 @@ void registerMotionCommand(CLI::App& app, Runner& runner) {
     runner = [opt] {
       if (opt->input.empty()) {
         fmt::print("built-in motions:\n");
-        for (const auto& n : human::builtinMotionNames()) fmt::print("  {}\n", n);
+        for (const auto& n : io::builtinMotionNames()) fmt::print("  {}\n", n);
         return 0;
       }
       const auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
-      const human::MotionClip clip = human::loadMotion(opt->input, o);
+      const human::MotionClip clip = io::loadMotion(opt->input, o);
       fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees));
       return 0;
     };

@@ -9,7 +9,7 @@
 #include "commands.hpp"
 #include "live_viewer.hpp"
 #include "teleomap/core/error.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/sim/report_writer.hpp"
@@ -137,10 +137,10 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       }
       human::MotionClip clip;
       if (o->input != "udp") {
-        human::MotionLoadOptions mo;
+        io::MotionLoadOptions mo;
         mo.frame_rate_override = o->frame_rate;
         mo.stature = o->stature;
-        clip = human::loadMotion(o->input, mo);
+        clip = io::loadMotion(o->input, mo);
         c.replay = &clip;
       }
       runtime::ControlLoop loop(c, pipeline);

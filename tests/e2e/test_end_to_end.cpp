@@ -16,7 +16,7 @@
 #include <sstream>
 #include <thread>
 
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/udp.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/sim/serve_log.hpp"
@@ -66,10 +66,10 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
 
 TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
   const fs::path clip_path = fs::path(teleomap::test::testDataDir()) / "mocap" / "cmu_141_16_wave_hello.bvh";
-  teleomap::human::MotionLoadOptions mo;
+  teleomap::io::MotionLoadOptions mo;
   mo.frame_rate_override = 60;
   teleomap::human::MotionClip clip;
-  clip = teleomap::human::loadMotion(clip_path.string(), mo);
+  clip = teleomap::io::loadMotion(clip_path.string(), mo);
   const fs::path dir = fs::temp_directory_path() / "teleomap_e2e";
   fs::remove_all(dir);
   fs::create_directories(dir);

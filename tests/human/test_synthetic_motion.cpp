@@ -3,7 +3,7 @@
 
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/human_arm.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/human/synthetic_motion.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 
@@ -138,16 +138,16 @@ TEST(SyntheticMotion, OptionsAndErrors) {
 }
 
 TEST(MotionSource, LoadsBuiltinNames) {
-  const auto names = th::builtinMotionNames();
+  const auto names = teleomap::io::builtinMotionNames();
   for (const char* n : {"wrist_wrestling", "lucky_cat", "kite"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
-    const th::MotionClip c = th::loadMotion(n);
+    const th::MotionClip c = teleomap::io::loadMotion(n);
     EXPECT_EQ(c.name, n);
     EXPECT_EQ(c.source, std::string("builtin:") + n);
     EXPECT_NO_THROW(th::validateMotionClip(c, n));
   }
-  th::MotionLoadOptions o;
+  teleomap::io::MotionLoadOptions o;
   o.frame_rate_override = 200;
-  EXPECT_EQ(th::loadMotion("kite", o).rate, 200.0);
-  EXPECT_THROW(th::loadMotion("no_such_motion"), teleomap::InputError);
+  EXPECT_EQ(teleomap::io::loadMotion("kite", o).rate, 200.0);
+  EXPECT_THROW(teleomap::io::loadMotion("no_such_motion"), teleomap::InputError);
 }

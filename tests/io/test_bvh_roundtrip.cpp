@@ -11,7 +11,7 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/arm_decomposition.hpp"
 #include "teleomap/human/human_arm.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/human/synthetic_motion.hpp"
 #include "teleomap/io/skeleton_animation.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
@@ -53,7 +53,7 @@ TEST(BvhRoundTrip, RandomPosesInsideLimitsComeBackWithin1e6Rad) {
   // Each frame separately (no continuity help): feed frames one at a time via the skeleton.
   const ti::SkeletonAnimation anim = ti::readBvhFile(path);
   ASSERT_EQ(anim.frames(), n);
-  th::MotionLoadOptions o;
+  ti::MotionLoadOptions o;
   // Frame by frame, without continuity (unrelated random poses): the angles come back exactly.
   const size_t nj = anim.joints.size();
   double worst = 0;
@@ -86,7 +86,7 @@ TEST(BvhRoundTrip, RandomPosesInsideLimitsComeBackWithin1e6Rad) {
   EXPECT_NEAR(back.rate, 100.0, 1e-6);
   std::cout << "worst round-trip error " << worst << " rad over " << n << " poses\n";
   // Through loadMotion as well.
-  const th::MotionClip via = th::loadMotion(path);
+  const th::MotionClip via = ti::loadMotion(path);
   EXPECT_NEAR((via.q[5] - clip.q[5]).cwiseAbs().maxCoeff(), 0.0, 1e-6);
   std::filesystem::remove(path);
 }
@@ -96,7 +96,7 @@ TEST(BvhRoundTrip, SyntheticMotionsIncludingTheLuckyCatGimbal) {
     const th::MotionClip clip = th::makeSyntheticMotion(name);
     const std::string path = tempPath(std::string(name) + ".bvh");
     ti::writeMotionBvh(clip, path);
-    const th::MotionClip back = th::loadMotion(path);
+    const th::MotionClip back = ti::loadMotion(path);
     ASSERT_EQ(back.size(), clip.size());
     for (size_t i = 0; i < clip.size(); ++i) {
       // The same arm: hand frames and palm points agree even where the angles are not unique.
@@ -128,7 +128,7 @@ TEST(BvhRoundTrip, LeftArmIsMirrored) {
   }
   for (auto& q : anim.rotation) mirrorQ(q);
   for (auto& t : anim.translation) t.x() = -t.x();
-  th::MotionLoadOptions o;
+  ti::MotionLoadOptions o;
   o.left_arm = true;
   const th::MotionClip back = ti::extractArmMotion(anim, o);
   ASSERT_EQ(back.size(), clip.size());
@@ -148,7 +148,7 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
    for (bool left_arm : {false, true}) {
     const ti::SkeletonAnimation anim = ti::readBvhFile(mocapDir() + "/" + file);
     ti::ExtractionReport rep;
-    th::MotionLoadOptions lo_opt;
+    ti::MotionLoadOptions lo_opt;
     lo_opt.left_arm = left_arm;
     const th::MotionClip clip = ti::extractArmMotion(anim, lo_opt, &rep);
     // The left arm is mirrored onto the right-arm model: y -> -y in the torso frame.
@@ -173,6 +173,7 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
     double worst[3] = {0, 0, 0};
     int worst_frame[3] = {-1, -1, -1};
     int representable = 0, outside = 0;
+    double worst_torso = 0;
     for (int i = 0; i < anim.frames(); ++i) {
       const th::ArmAngles& q = clip.q[static_cast<size_t>(i)];
       bool inside = true;
@@ -185,7 +186,9 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
         ++representable;
       }
       ti::globalPose(anim, i, gr, gp);
-      const Eigen::Matrix3d b = (gr[body] * rr[body].conjugate()).toRotationMatrix() * b_rest;
+      const Eigen::Matrix3d b_old = (gr[body] * rr[body].conjugate()).toRotationMatrix() * b_rest;
+      const Eigen::Matrix3d b = gr[body].toRotationMatrix() * rep.torso_offset;
+      worst_torso = std::max(worst_torso, Eigen::AngleAxisd(b_old.transpose() * b).angle());
       tk::forwardKinematics(model, data, q);
       for (int s = 0; s < 3; ++s) {
         const Eigen::Vector3d clip_dir = (gp[pts[s + 1]] - gp[pts[s]]).normalized();
@@ -203,7 +206,8 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
               << " outside; gimbal frames " << rep.gimbal_frames << ", straight-elbow frames " << rep.straight_elbow_frames
               << "; worst upper-arm " << worst[0] / kDeg << " deg (frame " << worst_frame[0] << "), forearm "
               << worst[1] / kDeg << " deg (frame " << worst_frame[1] << "), hand " << worst[2] / kDeg << " deg (frame "
-              << worst_frame[2] << ")\n";
+              << worst_frame[2] << "); torso frame vs the rest-pose Y-up one: " << worst_torso / kDeg << " deg; up " << rep.up_source
+              << ", unit " << rep.unit << ", arm " << rep.arm_length << " m; roll: " << rep.roll_reference << "\n";
     // (The left arm of 141_16 hangs with the wrist turned 38-46 deg, past q7's 30 deg, all along.)
     if (!left_arm) {
       EXPECT_GT(representable, 0);
@@ -235,12 +239,12 @@ TEST(RealClips, OurBvhParserAgreesWithAssimp) {
 
 TEST(RealClips, FrameRateOverride) {
   ASSERT_TRUE(std::filesystem::exists(mocapDir())) << "no " << mocapDir();
-  th::MotionLoadOptions o;
+  ti::MotionLoadOptions o;
   o.frame_rate_override = 60;
-  const th::MotionClip c = th::loadMotion(mocapDir() + "/cmu_141_16_wave_hello.bvh", o);
+  const th::MotionClip c = ti::loadMotion(mocapDir() + "/cmu_141_16_wave_hello.bvh", o);
   EXPECT_EQ(c.size(), 299u);
   EXPECT_EQ(c.rate, 60.0);
   EXPECT_NEAR(c.duration(), 298.0 / 60.0, 1e-9);
-  const th::MotionClip d = th::loadMotion(mocapDir() + "/cmu_141_16_wave_hello.bvh");
+  const th::MotionClip d = ti::loadMotion(mocapDir() + "/cmu_141_16_wave_hello.bvh");
   EXPECT_NEAR(d.rate, 120.0, 0.01);
 }

@@ -14,7 +14,7 @@
 
 #include "support/kdl_oracle.hpp"
 #include "teleomap/human/human_arm.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/io/skeleton_animation.hpp"
 
 namespace th = teleomap::human;
@@ -40,7 +40,7 @@ TEST(Fbx, AssimpExportedFbxReadsBackToTheSamePose) {
     ASSERT_NE(scene, nullptr) << importer.GetErrorString();
     Assimp::Exporter exporter;
     ASSERT_EQ(exporter.Export(scene, "fbxa", base + ".fbx"), AI_SUCCESS) << exporter.GetErrorString();
-    const th::MotionClip back = th::loadMotion(base + ".fbx");
+    const th::MotionClip back = ti::loadMotion(base + ".fbx");
     ASSERT_GE(back.size(), 2u);
     for (size_t i = 0; i < back.size(); ++i) {
       EXPECT_LT((back.q[i] - q).cwiseAbs().maxCoeff(), 1e-4) << "trial " << trial << " key " << i;  // FBX floats

@@ -8,7 +8,7 @@
 #include <iterator>
 
 #include "teleomap/core/error.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/human/synthetic_motion.hpp"
 #include "teleomap/io/motion_csv.hpp"
 #include "teleomap/io/skeleton_animation.hpp"
@@ -139,7 +139,7 @@ TEST(Bvh, MissingArmJointsAndExplicitNames) {
   const ti::SkeletonAnimation anim = ti::parseBvh(s, "m.bvh");
   const std::string e = errorOf([&] { ti::extractArmMotion(anim, {}); });
   EXPECT_NE(e.find("cannot find the right arm"), std::string::npos) << e;
-  th::MotionLoadOptions o;
+  ti::MotionLoadOptions o;
   o.joint_names = {"RightShoulder", "RightArm", "RElbowThing", "RightHand"};
   EXPECT_EQ(ti::extractArmMotion(anim, o).size(), anim.time.size());
   o.joint_names = {"RightShoulder", "RightArm", "Nope", "RightHand"};
@@ -152,18 +152,18 @@ TEST(MotionSource, FilesThroughLoadMotionAndBadPaths) {
   const std::string dir = std::filesystem::temp_directory_path().string();
   const std::string csv = dir + "/teleomap_ms_" + std::to_string(::getpid()) + ".csv";
   ti::writeMotionCsv(th::makeSyntheticMotion("lucky_cat"), csv);
-  th::MotionLoadOptions o;
+  ti::MotionLoadOptions o;
   o.frame_rate_override = 50;
-  const th::MotionClip c = th::loadMotion(csv, o);
+  const th::MotionClip c = ti::loadMotion(csv, o);
   EXPECT_EQ(c.rate, 50.0);
   EXPECT_NEAR(c.time[1], 0.02, 1e-15);
   std::filesystem::remove(csv);
-  EXPECT_THROW(th::loadMotion(dir + "/does_not_exist.bvh"), teleomap::InputError);
+  EXPECT_THROW(ti::loadMotion(dir + "/does_not_exist.bvh"), teleomap::InputError);
   o.frame_rate_override = -1;
-  EXPECT_THROW(th::loadMotion("kite", o), teleomap::InputError);
+  EXPECT_THROW(ti::loadMotion("kite", o), teleomap::InputError);
   const std::string junk = dir + "/teleomap_ms_" + std::to_string(::getpid()) + ".fbx";
   std::ofstream(junk) << "this is not an fbx file";
-  EXPECT_THROW(th::loadMotion(junk), teleomap::InputError);
+  EXPECT_THROW(ti::loadMotion(junk), teleomap::InputError);
   std::filesystem::remove(junk);
 }
 
@@ -218,7 +218,7 @@ TEST(Bvh, DetectsCommonJointNamingConventions) {
     const th::MotionClip back = ti::extractArmMotion(anim, {});
     EXPECT_LT((back.q[300] - clip.q[300]).cwiseAbs().maxCoeff(), 1e-6) << names[1];
   }
-  th::MotionLoadOptions bad;
+  ti::MotionLoadOptions bad;
   bad.stature = 0.5;
   EXPECT_THROW(ti::extractArmMotion(ti::parseBvh(good, "s.bvh"), bad), teleomap::InputError);
 }

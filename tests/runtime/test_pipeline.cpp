@@ -6,7 +6,7 @@
 
 #include "support/alloc_counter.hpp"
 #include "support/kdl_oracle.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/protocol.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
 
@@ -16,7 +16,7 @@ namespace {
 
 TEST(TeleopPipeline, FullCycleAllocatesNothing) {
   tr::TeleopPipeline p(tr::TeleopConfig{});
-  const auto clip = teleomap::human::loadMotion("wrist_wrestling");
+  const auto clip = teleomap::io::loadMotion("wrist_wrestling");
   Eigen::VectorXd cmd = Eigen::VectorXd::Zero(p.slaveDof());
   p.engage(cmd);
   for (int i = 0; i < 50; ++i) p.step(clip.q[0], 0, 0.002, cmd);  // warm up

@@ -24,4 +24,8 @@ struct MotionClip {
   double duration() const { return time.empty() ? 0.0 : time.back(); }
 };
 
+/// Check a clip: at least one frame, finite values, time[0] = 0 and strictly increasing, sizes
+/// consistent. Throws InputError naming `where` and the frame.
+void validateMotionClip(const MotionClip& clip, const std::string& where);
+
 }  // namespace teleomap::human

@@ -3,12 +3,12 @@
 #include <string>
 
 #include "teleomap/human/motion_clip.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 
 namespace teleomap::io {
 
 /// A .bvh (our own parser) or any skeleton animation Assimp reads (.fbx, .dae, .glb ...), to the
 /// arm angles of the right-arm model. Throws InputError naming the file and line or frame.
-human::MotionClip loadMocapMotion(const std::string& path, const human::MotionLoadOptions& options = {});
+human::MotionClip loadMocapMotion(const std::string& path, const io::MotionLoadOptions& options = {});
 
 }  // namespace teleomap::io

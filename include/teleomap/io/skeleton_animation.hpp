@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "teleomap/human/motion_clip.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 
 namespace teleomap::io {
 
@@ -48,15 +48,30 @@ std::array<int, 4> findArmJoints(const SkeletonAnimation& anim, bool left_arm,
 struct ExtractionReport {
   std::array<int, 4> joints{};  // indices of shoulder, upper arm, forearm, hand
   int hand_end = -1;            // child of the hand giving its direction (-1: none)
-  int body = -1;                // torso joint whose frame is the shoulder frame
+  int body = -1;                // torso joint whose frame carries the shoulder frame
+  int root = -1;                // the joint the up direction is measured from (the skeleton's root)
   int gimbal_frames = 0;        // frames with q1 held (upper arm within 1 deg of sideways)
   int straight_elbow_frames = 0;  // frames with q3 (partly) from the upper-arm bone's roll
+  std::string unit;             // the file's length unit, detected from the bone lengths or given
+  double metres_per_unit = 1.0;
+  double arm_length = 0.0;      // [m] upper arm + forearm of the skeleton (frame 0)
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();  // the world's up axis, file coordinates
+  std::string up_source;        // "detected (snapped to +Y)", "given", ...
+  /// The torso frame (x forward, y left, z up) in the torso joint's own frame: in frame t the
+  /// shoulder frame is B(t) = R_body(t) * torso_offset (R_body: the joint's global rotation).
+  Eigen::Matrix3d torso_offset = Eigen::Matrix3d::Identity();
+  int hinge_frames = 0;         // frames (elbow bent more than 10 deg) the elbow axis was learned from
+  std::string roll_reference;   // where the upper arm's roll (straight elbow) comes from
+  std::string wrist_reference;  // where the hand's reference orientation (q5..q7) comes from
 };
 
 /// The arm angles of every frame, and reference_hand = the palm the model (at options.stature)
-/// would have if its segments pointed where the clip's do. Assumes a rest pose with the palms
-/// down and Y up (BVH, Assimp). Throws InputError for missing joints, degenerate bones.
-human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const human::MotionLoadOptions& options,
+/// would have if its segments pointed where the clip's do. Nothing is assumed about the file's
+/// axes or joint-local frames: the torso frame comes from the hips, both shoulders and the
+/// torso joint's motion, q1..q4 from joint positions, the elbow axis from the motion; only the
+/// hand's reference orientation (q5..q7) needs the rest pose's meaning or a calibration pose
+/// (docs/motion-sources.md). Throws InputError for missing joints, degenerate bones.
+human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::MotionLoadOptions& options,
                                    ExtractionReport* report = nullptr);
 
 /// Parse BVH text (our own parser: line numbers in errors, CRLF, any rotation channel order).

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
 
 namespace teleomap::sim {
@@ -16,7 +16,7 @@ struct Scenario {
   std::string description;
   std::string source;               // the scenario file
   std::string motion;               // built-in motion name or file (resolved)
-  human::MotionLoadOptions motion_options;
+  io::MotionLoadOptions motion_options;
   runtime::TeleopConfig teleop;     // robot, mapping, table, habitual, stature
   std::string scene;                // scene file or built-in name; empty = free space
   std::string safety_yaml;          // the `safety:` block as YAML text (validated by the safety layer)

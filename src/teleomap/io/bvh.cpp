@@ -12,7 +12,7 @@
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/human/arm_decomposition.hpp"
 #include "teleomap/human/human_arm.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/io/skeleton_animation.hpp"
 
 namespace teleomap::io {

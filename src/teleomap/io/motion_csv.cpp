@@ -11,7 +11,7 @@
 
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 
 namespace teleomap::io {
 

@@ -1,14 +1,18 @@
 #include "teleomap/io/skeleton_animation.hpp"
 
+#include <Eigen/SVD>
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
+#include <charconv>
 #include <filesystem>
+#include <optional>
 
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/arm_decomposition.hpp"
 #include "teleomap/human/human_arm.hpp"
+#include "teleomap/io/motion_csv.hpp"
 #include "teleomap/kinematics/model.hpp"
 
 namespace teleomap::io {
@@ -36,6 +40,7 @@ const std::vector<std::array<const char*, 4>> kConventions = {
     {"bip01sxclavicle", "bip01sxupperarm", "bip01sxforearm", "bip01sxhand"},  // 3ds Max Biped
     {"sxcollar", "sxshldr", "sxforearm", "sxhand"},                  // Poser/Daz rCollar, rShldr
     {"Scollar", "Supperarm", "Sforearm", "Shand"},
+    {"Sshoulder", "Supperarm", "Sforearm", "Shand"},                  // Xsens MVN RightUpperArm
     {"Scollar", "Sshoulder", "Selbow", "Swrist"},                     // older BVH exports
     {"sxcollar", "sxshoulder", "sxelbow", "sxwrist"},                // SMPL R_Collar, R_Shoulder ...
     {"shoulders", "upperarms", "lowerarms", "hands"},                // ShoulderR? (s = suffix)
@@ -163,19 +168,106 @@ std::array<int, 4> findArmJoints(const SkeletonAnimation& anim, bool left, const
   return idx;
 }
 
-human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const human::MotionLoadOptions& o,
+namespace {
+
+struct UnitCandidate {
+  const char* name;
+  double metres;
+};
+// The CMU ASF unit: lengths are inches * 0.45 (the ASF header's "length 0.45").
+constexpr UnitCandidate kUnits[] = {{"m", 1.0},      {"cm", 0.01},     {"mm", 0.001},
+                                    {"in", 0.0254},  {"ft", 0.3048},   {"cmu", 0.0254 / 0.45}};
+// Upper arm + forearm of the model at 1.70 m [m]: what the unit detection expects an adult's to be.
+constexpr double kExpectedArm = (human::SegmentRatios::upper_arm + human::SegmentRatios::forearm) * 1.70;
+
+/// The joints the extraction reads, per frame (global, file coordinates).
+struct FramePose {
+  Eigen::Vector3d root, body, ua, fa, hd, end, other;
+  Eigen::Matrix3d r_body, r_ua, r_hd;
+};
+
+Eigen::Vector3d parseAxis(const std::string& s) {
+  static const std::pair<const char*, Eigen::Vector3d> kAxes[] = {
+      {"x", Eigen::Vector3d::UnitX()},   {"y", Eigen::Vector3d::UnitY()},   {"z", Eigen::Vector3d::UnitZ()},
+      {"+x", Eigen::Vector3d::UnitX()},  {"+y", Eigen::Vector3d::UnitY()},  {"+z", Eigen::Vector3d::UnitZ()},
+      {"-x", -Eigen::Vector3d::UnitX()}, {"-y", -Eigen::Vector3d::UnitY()}, {"-z", -Eigen::Vector3d::UnitZ()}};
+  for (const auto& [n, v] : kAxes) {
+    if (s == n) return v;
+  }
+  throw InputError(fmt::format("up axis '{}': give x, y, z, -x, -y or -z", s));
+}
+
+/// The rotation nearest (chordal mean) to the sum of rotations `s`.
+Eigen::Matrix3d nearestRotation(const Eigen::Matrix3d& s) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(s, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) d(2, 2) = -1;
+  return svd.matrixU() * d * svd.matrixV().transpose();
+}
+
+}  // namespace
+
+double parseLengthUnit(const std::string& u) {
+  for (const auto& c : kUnits) {
+    if (u == c.name) return c.metres;
+  }
+  if (u == "inch" || u == "inches") return 0.0254;
+  double v = 0;
+  const char* b = u.data();
+  const char* e = b + u.size();
+  auto [p, ec] = std::from_chars(b, e, v);
+  if (!u.empty() && ec == std::errc() && p == e && std::isfinite(v) && v > 0) return v;
+  throw InputError(fmt::format("units '{}': give m, cm, mm, in, ft, cmu or a positive number of metres per file unit", u));
+}
+
+human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::MotionLoadOptions& o,
                                    ExtractionReport* report) {
   if (anim.frames() < 1) throw InputError(anim.source + ": the animation has no frames");
   const size_t nj = anim.joints.size();
   if (anim.rotation.size() != nj * anim.time.size() || anim.translation.size() != nj * anim.time.size()) {
     throw InputError(anim.source + ": inconsistent animation data");
   }
+  if (!std::isfinite(o.stature) || o.stature < 1.0 || o.stature > 2.5) {
+    throw InputError(fmt::format("stature {} m is outside [1.0, 2.5] m", o.stature));
+  }
+  const int n = anim.frames();
+  if (o.calibration_frame < -1 || o.calibration_frame >= n) {
+    throw InputError(fmt::format("{}: calibration frame {} is not in the clip (frames 0..{})", anim.source,
+                                 o.calibration_frame, n - 1));
+  }
+  const bool calibrated = o.calibration_frame >= 0;
+  const std::string pose = o.calibration_pose.empty() ? std::string("tpose") : o.calibration_pose;
+  if (!calibrated && !o.calibration_pose.empty()) {
+    throw InputError("--calibration-pose needs --calibration-frame (the frame in which the operator holds it)");
+  }
+  std::optional<human::ArmAngles> file_pose;
+  if (calibrated && pose != "tpose" && pose != "npose") {
+    const human::MotionClip c = readMotionCsv(pose);  // names the file and line on errors
+    file_pose = c.q.front();
+  }
+
   ExtractionReport rep;
   rep.joints = findArmJoints(anim, o.left_arm, o.joint_names);
   const size_t sh = static_cast<size_t>(rep.joints[0]), ua = static_cast<size_t>(rep.joints[1]),
                fa = static_cast<size_t>(rep.joints[2]), hd = static_cast<size_t>(rep.joints[3]);
   rep.body = anim.joints[sh].parent >= 0 ? anim.joints[sh].parent : static_cast<int>(sh);
   const size_t body = static_cast<size_t>(rep.body);
+  // The hips: the nearest joint above the torso joint where the legs branch off (three or more
+  // child joints: spine and two legs), else the root. Not simply the root: an FBX root may be a
+  // node at the world origin that the walking subject leaves behind.
+  {
+    std::vector<int> children(nj, 0);
+    for (size_t j = 0; j < nj; ++j) {
+      if (anim.joints[j].parent >= 0 && !anim.joints[j].end_site) ++children[static_cast<size_t>(anim.joints[j].parent)];
+    }
+    rep.root = 0;
+    for (int j = anim.joints[body].parent; j >= 0; j = anim.joints[static_cast<size_t>(j)].parent) {
+      if (children[static_cast<size_t>(j)] >= 3) {
+        rep.root = j;
+        break;
+      }
+    }
+  }
   // The hand's direction: a finger-like child, else its first child (BVH End Site included).
   {
     int first = -1, finger = -1;
@@ -193,7 +285,7 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const human::M
   std::vector<Eigen::Vector3d> rp, gp;
   globalPose(anim, -1, rr, rp);
   // A finger base may sit on the wrist (CMU RightFingerBase, offset 0): go down to the first
-  // joint away from it.
+  // joint away from it. (A zero offset is zero in every pose.)
   const double scale = std::max(1e-6, (rp[hd] - rp[fa]).norm());
   for (int guard = 0; rep.hand_end >= 0 && guard < 100; ++guard) {
     if ((rp[static_cast<size_t>(rep.hand_end)] - rp[hd]).norm() > 1e-6 * scale) break;
@@ -203,59 +295,182 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const human::M
     }
     rep.hand_end = next;
   }
-
-  // The shoulder frame in the rest pose: up = file +Y; left = from this arm's upper-arm joint to
-  // the other one's (or away from the arm); forward = left x up.
-  const Eigen::Vector3d up(0, 1, 0);
-  Eigen::Vector3d left_dir;
   int other = -1;
   try {
     other = findArmJoints(anim, !o.left_arm, {})[1];
   } catch (const InputError&) {
     other = -1;
   }
-  if (other >= 0) {
-    left_dir = rp[static_cast<size_t>(other)] - rp[ua];
-    if (o.left_arm) left_dir = -left_dir;
+
+  // Pass 1: the joints the extraction needs, in every frame (world positions and rotations are
+  // what every rig of the same motion shares; joint-local frames and the rest pose are not).
+  std::vector<FramePose> fp(static_cast<size_t>(n));
+  auto capture = [&](FramePose& f) {
+    f.root = gp[static_cast<size_t>(rep.root)];
+    f.body = gp[body];
+    f.ua = gp[ua];
+    f.fa = gp[fa];
+    f.hd = gp[hd];
+    f.end = rep.hand_end >= 0 ? gp[static_cast<size_t>(rep.hand_end)] : gp[hd];
+    f.other = other >= 0 ? gp[static_cast<size_t>(other)] : gp[body];
+    f.r_body = gr[body].toRotationMatrix();
+    f.r_ua = gr[ua].toRotationMatrix();
+    f.r_hd = gr[hd].toRotationMatrix();
+  };
+  for (int i = 0; i < n; ++i) {
+    globalPose(anim, i, gr, gp);
+    capture(fp[static_cast<size_t>(i)]);
+  }
+  FramePose rest;
+  gr = rr;
+  gp = rp;
+  capture(rest);
+
+  // Units from the bone lengths: the candidate that makes the arm closest to an adult's.
+  const double arm_units = (fp[0].fa - fp[0].ua).norm() + (fp[0].hd - fp[0].fa).norm();
+  if (!(arm_units > 0) || !std::isfinite(arm_units)) {
+    throw InputError(fmt::format("{}: the arm ('{}' to '{}') has zero length", anim.source, anim.joints[ua].name,
+                                 anim.joints[hd].name));
+  }
+  if (!o.units.empty()) {
+    rep.metres_per_unit = parseLengthUnit(o.units);
+    rep.unit = o.units + " (given)";
   } else {
-    left_dir = rp[body] - rp[ua];
-    if (o.left_arm) left_dir = -left_dir;
+    double best = 1e300;
+    for (const auto& c : kUnits) {
+      const double err = std::abs(std::log(arm_units * c.metres / kExpectedArm));
+      if (err < best) {
+        best = err;
+        rep.metres_per_unit = c.metres;
+        rep.unit = c.name;
+      }
+    }
+    if (best > std::log(1.6)) {  // no common unit gives a human arm: say so, scale to an adult's
+      rep.metres_per_unit = kExpectedArm / arm_units;
+      rep.unit = fmt::format("unknown ({:.4g} m per unit, assuming an adult's arm; set --units)", rep.metres_per_unit);
+    }
   }
-  left_dir -= left_dir.dot(up) * up;
-  if (left_dir.norm() < 1e-9 * std::max(1.0, rp[ua].norm())) {
-    throw InputError(anim.source + ": cannot tell left from right in the rest pose (the shoulders coincide)");
+  rep.arm_length = arm_units * rep.metres_per_unit;
+  const double tiny = 1e-6 * arm_units;
+
+  // Up: from the hips (the root) to the shoulders, averaged over the clip, snapped to the nearest
+  // file axis when within 30 deg (exporters are Y-up or Z-up; a subject leans, the world does not).
+  if (!o.up_axis.empty()) {
+    rep.up = parseAxis(o.up_axis);
+    rep.up_source = "given";
+  } else {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const FramePose& f : fp) {
+      const Eigen::Vector3d top = other >= 0 ? Eigen::Vector3d(0.5 * (f.ua + f.other)) : f.body;
+      const Eigen::Vector3d s = top - f.root;
+      if (s.norm() > 0.05 * arm_units) sum += s.normalized();
+    }
+    if (!(sum.norm() > 0.5)) {
+      throw InputError(fmt::format("{}: cannot tell up from the skeleton (no root joint below the shoulders, "
+                                   "or it moves about them); give the up axis (--up-axis)", anim.source));
+    }
+    rep.up = sum.normalized();
+    Eigen::Index k = 0;
+    rep.up.cwiseAbs().maxCoeff(&k);
+    if (std::abs(rep.up[k]) > std::cos(30.0 * M_PI / 180.0)) {
+      const double sign = rep.up[k] > 0 ? 1.0 : -1.0;
+      rep.up = sign * Eigen::Vector3d::Unit(k);
+      rep.up_source = fmt::format("detected, {}{}", sign > 0 ? "+" : "-", "XYZ"[k]);
+    } else {
+      rep.up_source = "detected, not along a file axis";
+    }
   }
-  left_dir.normalize();
-  Eigen::Matrix3d b_rest;
-  b_rest.col(0) = left_dir.cross(up);
-  b_rest.col(1) = left_dir;
-  b_rest.col(2) = up;
+  const Eigen::Vector3d up = rep.up;
+
+  // The torso frame: z = up, y = from this arm's upper-arm joint to the other one's (left; or
+  // away from the arm without the other one), x = y x z; carried by the torso joint (a subject
+  // who bends or turns does not move the arm angles): B(t) = R_body(t) L, with L the best fit
+  // over the clip.
+  Eigen::Matrix3d fit = Eigen::Matrix3d::Zero();
+  for (const FramePose& f : fp) {
+    Eigen::Vector3d left = other >= 0 ? Eigen::Vector3d(f.other - f.ua) : Eigen::Vector3d(f.body - f.ua);
+    if (o.left_arm) left = -left;
+    left -= left.dot(up) * up;
+    if (left.norm() < tiny) continue;
+    left.normalize();
+    Eigen::Matrix3d b;
+    b << left.cross(up), left, up;
+    fit += f.r_body.transpose() * b;
+  }
+  if (!(fit.norm() > 1e-9)) {
+    throw InputError(anim.source + ": cannot tell left from right (the shoulders coincide, or lie along the up axis)");
+  }
+  rep.torso_offset = nearestRotation(fit);
   const Eigen::Matrix3d mirror = o.left_arm ? Eigen::Vector3d(1, -1, 1).asDiagonal().toDenseMatrix()
                                             : Eigen::Matrix3d::Identity();
-  auto toBodyRest = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return mirror * b_rest.transpose() * v; };
-  auto bone = [&](const std::vector<Eigen::Vector3d>& p, size_t a, size_t b, const char* what) {
-    const Eigen::Vector3d d = p[b] - p[a];
-    if (!(d.norm() > 1e-9)) {
-      throw InputError(fmt::format("{}: the {} bone ('{}' to '{}') has zero length", anim.source, what,
-                                   anim.joints[a].name, anim.joints[b].name));
-    }
-    return d;
+  auto torso = [&](const FramePose& f) -> Eigen::Matrix3d { return f.r_body * rep.torso_offset; };
+  // Mirrored torso coordinates of a world vector, and back.
+  auto toBody = [&](const Eigen::Matrix3d& b, const Eigen::Vector3d& v) -> Eigen::Vector3d {
+    return mirror * b.transpose() * v;
   };
-  // Rest-pose assumptions (docs/motion-sources.md): the elbow pit faces forward, as in the
-  // anatomical position and in a T-pose reached by abduction (so positive elbow flexion moves the
-  // forearm forward); the palm faces down in a T-pose (back of the hand up), or towards the thigh
-  // when the arm hangs.
+  auto checkBone = [&](const Eigen::Vector3d& d, size_t a, size_t b, const char* what, int frame) {
+    if (!d.allFinite() || !(d.norm() > tiny)) {
+      throw InputError(frame < 0 ? fmt::format("{}: the {} bone ('{}' to '{}') has zero length", anim.source, what,
+                                               anim.joints[a].name, anim.joints[b].name)
+                                 : fmt::format("{}: frame {}: degenerate arm (zero or non-finite {} bone)",
+                                               anim.source, frame, what));
+    }
+  };
+  checkBone(rest.fa - rest.ua, ua, fa, "upper-arm", -1);
+  checkBone(rest.hd - rest.fa, fa, hd, "forearm", -1);
   const Eigen::Vector3d fwd(1, 0, 0), upb(0, 0, 1), outward(0, -1, 0);
-  const Eigen::Matrix3d f_ua_rest = restFrame(toBodyRest(bone(rp, ua, fa, "upper-arm")), fwd, upb);
-  const Eigen::Matrix3d f_hd_rest =
-      restFrame(rep.hand_end >= 0 && (rp[static_cast<size_t>(rep.hand_end)] - rp[hd]).norm() > 1e-9
-                    ? toBodyRest(rp[static_cast<size_t>(rep.hand_end)] - rp[hd])
-                    : toBodyRest(bone(rp, fa, hd, "forearm")),
-                upb, outward);
+  const FramePose* cal = calibrated ? &fp[static_cast<size_t>(o.calibration_frame)] : nullptr;
+  const std::string cal_name = calibrated ? fmt::format("calibration frame {} ({})", o.calibration_frame,
+                                                        file_pose ? "angles from " + pose : pose)
+                                          : std::string();
 
-  if (!std::isfinite(o.stature) || o.stature < 1.0 || o.stature > 2.5) {
-    throw InputError(fmt::format("stature {} m is outside [1.0, 2.5] m", o.stature));
+  // The elbow axis in the upper-arm joint's own frame, learned from the frames with a bent
+  // elbow (u x f); it gives the upper arm's roll where the elbow is too straight to show it.
+  // Without such frames: the elbow pit faces forward in the calibration pose, else in the rest pose.
+  // Each frame weighs from 0 at 10 deg of flexion to 1 at 20 deg (and back near 180): a smooth
+  // weight, so that a rig of the same motion rounding differently learns the same axis.
+  Eigen::Vector3d hinge = Eigen::Vector3d::Zero();
+  const double s_lo = std::sin(10.0 * M_PI / 180.0), s_hi = std::sin(20.0 * M_PI / 180.0);
+  for (const FramePose& f : fp) {
+    const Eigen::Matrix3d b = torso(f);
+    const Eigen::Vector3d u = toBody(b, f.fa - f.ua), w = toBody(b, f.hd - f.fa);
+    const Eigen::Vector3d axis = u.cross(w);
+    const double s = axis.norm() / (u.norm() * w.norm());
+    const double weight = std::clamp((s - s_lo) / (s_hi - s_lo), 0.0, 1.0);
+    if (!(weight > 0)) continue;
+    hinge += weight * (f.r_ua.transpose() * b * mirror * axis.normalized());
+    ++rep.hinge_frames;
   }
+  if (rep.hinge_frames > 0 && hinge.norm() > 1e-3) {
+    hinge.normalize();
+    rep.roll_reference = fmt::format("elbow axis learned from {} frames", rep.hinge_frames);
+  } else {
+    const FramePose& f = cal ? *cal : rest;
+    const Eigen::Matrix3d b = torso(f);
+    const Eigen::Vector3d z_hint = file_pose ? Eigen::Vector3d(human::upperArmFrame((*file_pose)[0], (*file_pose)[1],
+                                                                                    (*file_pose)[2]).col(2))
+                                             : fwd;
+    const Eigen::Matrix3d fr = restFrame(toBody(b, f.fa - f.ua), z_hint, upb);
+    hinge = f.r_ua.transpose() * b * mirror * Eigen::Vector3d(-fr.col(1));  // y = minus the flexion axis
+    rep.roll_reference = cal ? cal_name + ", elbow pit forward" : std::string("rest pose, elbow pit forward");
+  }
+  auto upperArmFrameOf = [&](const FramePose& f, const Eigen::Matrix3d& b, const Eigen::Vector3d& u) {
+    const Eigen::Vector3d x = u.normalized();
+    Eigen::Vector3d y = -toBody(b, f.r_ua * hinge);
+    y -= y.dot(x) * x;
+    Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+    if (y.norm() < 1e-9) return std::optional<Eigen::Matrix3d>();  // axis along the bone: no roll
+    y.normalize();
+    m.col(0) = x;
+    m.col(1) = y;
+    m.col(2) = x.cross(y);
+    return std::optional<Eigen::Matrix3d>(m);
+  };
+  auto handDir = [&](const FramePose& f, const Eigen::Matrix3d& b) -> Eigen::Vector3d {
+    const Eigen::Vector3d e = f.end - f.hd;
+    return e.norm() > tiny ? toBody(b, e) : toBody(b, f.hd - f.fa);
+  };
+
   // The joint limits do not depend on the stature: read them once (also keeps fuzzing fast).
   static const std::pair<human::ArmAngles, human::ArmAngles> kLimits = [] {
     const kinematics::Model m = human::loadHumanArm();
@@ -263,6 +478,35 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const human::M
   }();
   const human::ArmAngles& lo = kLimits.first;
   const human::ArmAngles& hi = kLimits.second;
+
+  // The hand's reference: the hand joint's own frame K such that the model's hand frame is
+  // M B^T R_hand K M. Known at the calibration frame (the posture says where the palm faces),
+  // else in the rest pose (palm down when the arm points sideways, towards the thigh when it
+  // hangs).
+  Eigen::Matrix3d hand_ref;
+  {
+    const FramePose& f = cal ? *cal : rest;
+    const Eigen::Matrix3d b = torso(f);
+    Eigen::Matrix3d target;
+    if (file_pose) {
+      human::ArmSegments seg;
+      seg.upper_arm = toBody(b, f.fa - f.ua);
+      seg.forearm = toBody(b, f.hd - f.fa);
+      seg.upper_arm_frame = upperArmFrameOf(f, b, seg.upper_arm);
+      human::ArmAngles q = human::decomposeArm(seg, nullptr, lo, hi);
+      for (int k = 4; k < 7; ++k) q[k] = (*file_pose)[k];
+      target = human::handFrame(q);
+      // Keep the measured hand direction; the posture gives the roll about it.
+      target = restFrame(handDir(f, b), target.col(2), target.col(1));
+    } else if (cal && pose == "npose") {
+      target = restFrame(handDir(f, b), outward, upb);
+    } else {
+      target = restFrame(handDir(f, b), upb, outward);
+    }
+    hand_ref = f.r_hd.transpose() * b * mirror * target * mirror;
+    rep.wrist_reference = cal ? cal_name : std::string("rest pose, palm down (towards the thigh when hanging)");
+  }
+
   const double l1 = human::SegmentRatios::upper_arm * o.stature, l2 = human::SegmentRatios::forearm * o.stature,
                lp = 0.5 * human::SegmentRatios::hand * o.stature;
 
@@ -271,32 +515,24 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const human::M
   clip.name = std::filesystem::path(anim.source).stem().string();
   const double dt = o.frame_rate_override > 0 ? 1.0 / o.frame_rate_override : 0.0;
   clip.rate = o.frame_rate_override > 0 ? o.frame_rate_override : anim.rate;
-  const int n = anim.frames();
   clip.time.reserve(static_cast<size_t>(n));
   clip.q.reserve(static_cast<size_t>(n));
   clip.reference_hand.reserve(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
-    globalPose(anim, i, gr, gp);
-    // Body frame now; rotations relative to the rest pose, in (mirrored) body coordinates.
-    const Eigen::Matrix3d b = (gr[body] * rr[body].conjugate()).toRotationMatrix() * b_rest;
-    const Eigen::Matrix3d to_body = mirror * b.transpose();
-    auto relative = [&](size_t j) -> Eigen::Matrix3d {
-      return to_body * (gr[j] * rr[j].conjugate()).toRotationMatrix() * b_rest * mirror;
-    };
+    const FramePose& f = fp[static_cast<size_t>(i)];
+    const Eigen::Matrix3d b = torso(f);
     human::ArmSegments seg;
-    seg.upper_arm = to_body * (gp[fa] - gp[ua]);
-    seg.forearm = to_body * (gp[hd] - gp[fa]);
-    if (!seg.upper_arm.allFinite() || !seg.forearm.allFinite() || seg.upper_arm.norm() < 1e-12 ||
-        seg.forearm.norm() < 1e-12) {
-      throw InputError(fmt::format("{}: frame {}: degenerate arm (zero or non-finite bone)", anim.source, i));
-    }
-    seg.upper_arm_frame = relative(ua) * f_ua_rest;
-    Eigen::Matrix3d hand = relative(hd) * f_hd_rest;
+    seg.upper_arm = toBody(b, f.fa - f.ua);
+    seg.forearm = toBody(b, f.hd - f.fa);
+    checkBone(seg.upper_arm, ua, fa, "upper-arm", i);
+    checkBone(seg.forearm, fa, hd, "forearm", i);
+    seg.upper_arm_frame = upperArmFrameOf(f, b, seg.upper_arm);
+    Eigen::Matrix3d hand = mirror * b.transpose() * f.r_hd * hand_ref * mirror;
     if (rep.hand_end >= 0) {
       // x exactly towards the hand's end point (through any finger-base joints), the roll from
       // the hand bone.
-      const Eigen::Vector3d x = to_body * (gp[static_cast<size_t>(rep.hand_end)] - gp[hd]);
-      if (x.norm() > 1e-12 && x.allFinite()) {
+      const Eigen::Vector3d x = toBody(b, f.end - f.hd);
+      if (x.norm() > tiny && x.allFinite()) {
         const Eigen::Vector3d xn = x.normalized();
         Eigen::Vector3d z = hand.col(2) - hand.col(2).dot(xn) * xn;
         if (z.norm() < 1e-6) z = hand.col(1).cross(xn);

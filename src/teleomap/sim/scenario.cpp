@@ -91,7 +91,7 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
   s.motion = resolveRelative(get<std::string>(root, "motion", "", ctx), ctx);
   {
     std::error_code ec;
-    const auto names = human::builtinMotionNames();
+    const auto names = io::builtinMotionNames();
     if (!std::filesystem::is_regular_file(s.motion, ec) &&
         std::find(names.begin(), names.end(), s.motion) == names.end()) {
       std::string list;

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "teleomap/core/error.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/sim/proximity.hpp"
 
@@ -28,7 +28,7 @@ void recordArmPoses(SimResult& r, const kinematics::Data& master,
 SimResult runScenario(const Scenario& scenario) {
   SimResult r;
   r.scenario = scenario;
-  const human::MotionClip clip = human::loadMotion(scenario.motion, scenario.motion_options);
+  const human::MotionClip clip = io::loadMotion(scenario.motion, scenario.motion_options);
   r.motion_source = clip.source;
   runtime::TeleopPipeline pipeline(scenario.teleop);
   const kinematics::Model& slave = pipeline.slave();

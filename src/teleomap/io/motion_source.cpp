@@ -1,4 +1,4 @@
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 
 #include <fmt/core.h>
 
@@ -12,7 +12,10 @@
 #include "teleomap/io/mocap_import.hpp"
 #include "teleomap/io/motion_csv.hpp"
 
-namespace teleomap::human {
+namespace teleomap::io {
+
+using human::MotionClip;
+using human::validateMotionClip;
 
 namespace {
 const std::vector<std::string> kFileExtensions{".bvh", ".csv", ".fbx"};
@@ -24,34 +27,11 @@ std::string lower(std::string s) {
 }  // namespace
 
 std::vector<std::string> builtinMotionNames() {
-  std::vector<std::string> names = syntheticMotionNames();
+  std::vector<std::string> names = human::syntheticMotionNames();
   for (const auto& n : builtinNames("motions", kFileExtensions)) names.push_back(n);
   std::sort(names.begin(), names.end());
   names.erase(std::unique(names.begin(), names.end()), names.end());
   return names;
-}
-
-void validateMotionClip(const MotionClip& clip, const std::string& where) {
-  if (clip.q.empty()) throw InputError(where + ": the motion has no frames");
-  if (clip.time.size() != clip.q.size()) {
-    throw InputError(fmt::format("{}: {} timestamps for {} frames", where, clip.time.size(), clip.q.size()));
-  }
-  if (!clip.reference_hand.empty() && clip.reference_hand.size() != clip.q.size()) {
-    throw InputError(fmt::format("{}: {} reference hand points for {} frames", where,
-                                 clip.reference_hand.size(), clip.q.size()));
-  }
-  if (!std::isfinite(clip.rate) || clip.rate < 0) throw InputError(where + ": the frame rate is not a finite positive number");
-  if (clip.time.front() != 0.0) throw InputError(where + ": frame 0: time must be 0");
-  for (size_t i = 0; i < clip.q.size(); ++i) {
-    if (!clip.q[i].allFinite()) throw InputError(fmt::format("{}: frame {}: an angle is not finite", where, i));
-    if (!std::isfinite(clip.time[i])) throw InputError(fmt::format("{}: frame {}: time is not finite", where, i));
-    if (i > 0 && !(clip.time[i] > clip.time[i - 1])) {
-      throw InputError(fmt::format("{}: frame {}: time does not increase", where, i));
-    }
-    if (!clip.reference_hand.empty() && !clip.reference_hand[i].allFinite()) {
-      throw InputError(fmt::format("{}: frame {}: the reference hand point is not finite", where, i));
-    }
-  }
 }
 
 MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& options) {
@@ -59,13 +39,13 @@ MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& 
     throw InputError(fmt::format("frame-rate override must be a positive number of Hz (0 = from the file), got {}",
                                  options.frame_rate_override));
   }
-  const auto synth = syntheticMotionNames();
+  const auto synth = human::syntheticMotionNames();
   if (std::find(synth.begin(), synth.end(), name_or_path) != synth.end() &&
       !std::filesystem::exists(name_or_path)) {
-    SyntheticOptions so;
+    human::SyntheticOptions so;
     so.stature = options.stature;
     if (options.frame_rate_override > 0) so.rate = options.frame_rate_override;
-    MotionClip clip = makeSyntheticMotion(name_or_path, so);
+    MotionClip clip = human::makeSyntheticMotion(name_or_path, so);
     if (options.left_arm) {
       throw InputError(name_or_path + ": --left-arm applies to recordings, not to built-in motions");
     }
@@ -88,19 +68,19 @@ MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& 
   MotionClip clip;
   if (ext == ".csv") {
     if (options.left_arm) throw InputError(path.string() + ": --left-arm applies to recordings, not to angle tables");
-    io::CsvReadOptions co;
+    CsvReadOptions co;
     co.degrees = options.degrees;
-    clip = io::readMotionCsv(path.string(), co);
+    clip = readMotionCsv(path.string(), co);
     if (options.frame_rate_override > 0) {
       // The file's frames are taken as evenly spaced at the given rate.
       clip.rate = options.frame_rate_override;
       for (size_t i = 0; i < clip.time.size(); ++i) clip.time[i] = static_cast<double>(i) / clip.rate;
     }
   } else {
-    clip = io::loadMocapMotion(path.string(), options);
+    clip = loadMocapMotion(path.string(), options);
   }
   validateMotionClip(clip, path.string());
   return clip;
 }
 
-}  // namespace teleomap::human
+}  // namespace teleomap::io

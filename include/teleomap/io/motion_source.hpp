@@ -1,0 +1,50 @@
+#pragma once
+// One entry point for every motion source: built-in synthetic motions by name, recordings
+// (.bvh via our own parser, .fbx/.dae/... via Assimp) and angle tables (.csv). It lives in io/
+// because it reads files; human/ (the arm model, the decomposition, the synthetic motions) does
+// not depend on io/.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "teleomap/human/motion_clip.hpp"
+
+namespace teleomap::io {
+
+struct MotionLoadOptions {
+  double frame_rate_override = 0;  // [Hz], 0 = from the file
+  bool left_arm = false;           // mirror a left arm onto the right-arm model
+  /// The four skeleton joints: shoulder (clavicle), upper arm, forearm, hand; empty = detect
+  /// (CMU RightShoulder/RightArm/RightForeArm/RightHand, Mixamo mixamorig:Right*, *_R / *_L
+  /// UpperArm/LowerArm/Hand, rshldr/rforearm/rhand, Xsens RightUpperArm ...). With left_arm the
+  /// left-side names.
+  std::array<std::string, 4> joint_names{};
+  double stature = 1.70;  // [m] operator stature: the model's segment lengths for reference_hand
+  bool degrees = false;   // CSV only: values in degrees when the header does not say (it should)
+  /// Recordings: the file's length unit: "" = detect from the bone lengths; m, cm, mm, in, ft,
+  /// cmu (the CMU ASF unit, 1/0.45 in = 56.4 mm), or a number of metres per file unit.
+  std::string units;
+  /// Recordings: the world's up axis: "" = detect from the skeleton (hips to shoulders, snapped
+  /// to a file axis within 30 deg); x, y, z, -x, -y, -z.
+  std::string up_axis;
+  /// Recordings: the frame in which the operator holds `calibration_pose` (-1: none; then the
+  /// forearm-roll and wrist references come from the skeleton's rest pose).
+  int calibration_frame = -1;
+  /// tpose (arms out sideways, palms down), npose (arms hanging, palms towards the thighs), or a
+  /// motion CSV whose first frame holds the seven angles of the posture. "" = tpose when a
+  /// calibration frame is given.
+  std::string calibration_pose;
+};
+
+/// Built-in motion names (the synthetic motions and data/motions/*.{bvh,csv}), sorted.
+std::vector<std::string> builtinMotionNames();
+
+/// Load a motion from a built-in name or a file. Throws InputError naming the file and the line
+/// or frame for anything unusable (see docs/motion-sources.md).
+human::MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& options = {});
+
+/// Metres per file unit for a --units value ("m", "cm", "mm", "in", "ft", "cmu" or a positive
+/// number of metres per unit). Throws InputError for anything else.
+double parseLengthUnit(const std::string& units);
+
+}  // namespace teleomap::io
