@@ -1,9 +1,11 @@
 // teleomap motion [NAME_OR_FILE] [--rate HZ] [--left-arm] [--joints A,B,C,D] [--stature M] [--deg]
+//                 [--units U] [--up-axis A] [--calibration-frame N] [--calibration-pose tpose|npose|FILE]
 #include <fmt/core.h>
 
 #include <memory>
 
 #include "commands.hpp"
+#include "import_options.hpp"
 #include "motion_summary.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/io/motion_source.hpp"
@@ -18,6 +20,7 @@ struct MotionOptions {
   std::string joints;
   double stature = 1.70;
   bool degrees = false;
+  ImportFlags import;
 };
 }  // namespace
 
@@ -51,6 +54,7 @@ void registerMotionCommand(CLI::App& app, Runner& runner) {
   sub->add_flag("--left-arm", opt->left, "Read the left arm of a recording, mirrored onto the right-arm model");
   sub->add_option("--joints", opt->joints, "The four skeleton joints shoulder,upperarm,forearm,hand "
                                             "(default: detect common names)");
+  addImportOptions(sub, opt->import);
   sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70)");
   sub->add_flag("--deg", opt->degrees, "Print angles in degrees; bare qK columns of a CSV are degrees");
   sub->callback([opt, &runner] {
@@ -60,9 +64,11 @@ void registerMotionCommand(CLI::App& app, Runner& runner) {
         for (const auto& n : io::builtinMotionNames()) fmt::print("  {}\n", n);
         return 0;
       }
-      const auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
-      const human::MotionClip clip = io::loadMotion(opt->input, o);
-      fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees));
+      auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
+      applyImportOptions(opt->import, o);
+      io::ExtractionReport rep;
+      const human::MotionClip clip = io::loadMotion(opt->input, o, &rep);
+      fmt::print("{}{}", summarizeMotion(clip, opt->stature, opt->degrees), describeImport(rep));
       return 0;
     };
   });

@@ -7,6 +7,7 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "import_options.hpp"
 #include "live_viewer.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/io/motion_source.hpp"
@@ -43,6 +44,7 @@ struct ServeOptions {
   std::string initial;
   std::string scene;
   bool no_safety = false;
+  ImportFlags import;  // a replayed recording
 };
 
 void printSummary(const runtime::ControlLoop& loop, double rate) {
@@ -86,6 +88,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--mapping", o->mapping, "table or baseline")->capture_default_str();
   sub->add_option("--table", o->table, "Mapping table file or name (default: <robot>_table1)");
   sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str();
+  addImportOptions(sub, o->import);
   sub->add_option("--range-margin", o->margin, "Accepted excess over the master joint limits [rad]")->capture_default_str();
   sub->add_option("--max-age", o->max_age, "Datagrams later than this beyond the fastest are stale [s]")->capture_default_str();
   sub->add_option("--initial-slave", o->initial, "The slave's pose at start, comma-separated [rad] "
@@ -140,6 +143,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
         io::MotionLoadOptions mo;
         mo.frame_rate_override = o->frame_rate;
         mo.stature = o->stature;
+        applyImportOptions(o->import, mo);
         clip = io::loadMotion(o->input, mo);
         c.replay = &clip;
       }

@@ -11,6 +11,8 @@
 
 namespace teleomap::io {
 
+struct ExtractionReport;
+
 struct MotionLoadOptions {
   double frame_rate_override = 0;  // [Hz], 0 = from the file
   bool left_arm = false;           // mirror a left arm onto the right-arm model
@@ -41,7 +43,10 @@ std::vector<std::string> builtinMotionNames();
 
 /// Load a motion from a built-in name or a file. Throws InputError naming the file and the line
 /// or frame for anything unusable (see docs/motion-sources.md).
-human::MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& options = {});
+/// For a recording, `report` (when given) receives how the skeleton was read (joints, unit, up
+/// axis, references; skeleton_animation.hpp); it is left untouched for other sources.
+human::MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& options = {},
+                             ExtractionReport* report = nullptr);
 
 /// Metres per file unit for a --units value ("m", "cm", "mm", "in", "ft", "cmu" or a positive
 /// number of metres per unit). Throws InputError for anything else.

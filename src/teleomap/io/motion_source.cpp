@@ -20,6 +20,16 @@ using human::validateMotionClip;
 namespace {
 const std::vector<std::string> kFileExtensions{".bvh", ".csv", ".fbx"};
 
+/// The first option given that only a skeleton recording can use, or "".
+std::string recordingOnlyOption(const MotionLoadOptions& o) {
+  if (o.left_arm) return "--left-arm";
+  if (!o.units.empty()) return "--units";
+  if (!o.up_axis.empty()) return "--up-axis";
+  if (o.calibration_frame >= 0) return "--calibration-frame";
+  if (!o.calibration_pose.empty()) return "--calibration-pose";
+  return "";
+}
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
@@ -34,7 +44,7 @@ std::vector<std::string> builtinMotionNames() {
   return names;
 }
 
-MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& options) {
+MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& options, ExtractionReport* report) {
   if (!std::isfinite(options.frame_rate_override) || options.frame_rate_override < 0) {
     throw InputError(fmt::format("frame-rate override must be a positive number of Hz (0 = from the file), got {}",
                                  options.frame_rate_override));
@@ -46,8 +56,8 @@ MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& 
     so.stature = options.stature;
     if (options.frame_rate_override > 0) so.rate = options.frame_rate_override;
     MotionClip clip = human::makeSyntheticMotion(name_or_path, so);
-    if (options.left_arm) {
-      throw InputError(name_or_path + ": --left-arm applies to recordings, not to built-in motions");
+    if (const std::string opt = recordingOnlyOption(options); !opt.empty()) {
+      throw InputError(name_or_path + ": " + opt + " applies to recordings, not to built-in motions");
     }
     return clip;
   }
@@ -67,7 +77,9 @@ MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& 
   const std::string ext = lower(path.extension().string());
   MotionClip clip;
   if (ext == ".csv") {
-    if (options.left_arm) throw InputError(path.string() + ": --left-arm applies to recordings, not to angle tables");
+    if (const std::string opt = recordingOnlyOption(options); !opt.empty()) {
+      throw InputError(path.string() + ": " + opt + " applies to recordings, not to angle tables");
+    }
     CsvReadOptions co;
     co.degrees = options.degrees;
     clip = readMotionCsv(path.string(), co);
@@ -77,7 +89,7 @@ MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& 
       for (size_t i = 0; i < clip.time.size(); ++i) clip.time[i] = static_cast<double>(i) / clip.rate;
     }
   } else {
-    clip = loadMocapMotion(path.string(), options);
+    clip = loadMocapMotion(path.string(), options, report);
   }
   validateMotionClip(clip, path.string());
   return clip;

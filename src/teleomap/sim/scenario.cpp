@@ -101,11 +101,21 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
   }
 
   if (const YAML::Node mo = root["motion_options"]) {
-    checkKeys(mo, {"frame_rate", "left_arm", "joint_names", "degrees"}, "motion_options", ctx);
+    checkKeys(mo, {"frame_rate", "left_arm", "joint_names", "degrees", "units", "up_axis", "calibration_frame",
+                   "calibration_pose"}, "motion_options", ctx);
     s.motion_options.frame_rate_override = getNumber(mo, "frame_rate", 0.0, ctx);
     if (s.motion_options.frame_rate_override < 0) ctx.fail("motion_options.frame_rate", "must be positive");
     s.motion_options.left_arm = get<bool>(mo, "left_arm", false, ctx);
     s.motion_options.degrees = get<bool>(mo, "degrees", false, ctx);
+    // The skeleton-import options (docs/motion-sources.md); checked when the motion is loaded.
+    s.motion_options.units = get<std::string>(mo, "units", "", ctx);
+    s.motion_options.up_axis = get<std::string>(mo, "up_axis", "", ctx);
+    const double cal = getNumber(mo, "calibration_frame", -1.0, ctx);
+    if (cal != std::floor(cal) || cal < -1 || cal > 1e9) ctx.fail("motion_options.calibration_frame", "a frame number");
+    s.motion_options.calibration_frame = static_cast<int>(cal);
+    const std::string pose = get<std::string>(mo, "calibration_pose", "", ctx);
+    s.motion_options.calibration_pose =
+        (pose.empty() || pose == "tpose" || pose == "npose") ? pose : resolveRelative(pose, ctx);
     if (const YAML::Node jn = mo["joint_names"]) {
       if (!jn.IsSequence() || jn.size() != 4) {
         ctx.fail("motion_options.joint_names", "four names: shoulder, upper arm, forearm, hand");

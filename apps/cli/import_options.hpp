@@ -1,0 +1,28 @@
+#pragma once
+// The skeleton-import options every verb that reads a recording shares: --units, --up-axis,
+// --calibration-frame, --calibration-pose (docs/motion-sources.md), and the lines describing how
+// a skeleton was read.
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+
+#include "teleomap/io/motion_source.hpp"
+#include "teleomap/io/skeleton_animation.hpp"
+
+namespace teleomap::cli {
+
+struct ImportFlags {
+  std::string units;
+  std::string up_axis;
+  int calibration_frame = -1;
+  std::string calibration_pose;
+};
+
+/// Adds the four options to `sub`; `flags` must outlive the parse (hold it in the verb's options).
+void addImportOptions(CLI::App* sub, ImportFlags& flags);
+/// Copies them into `o`.
+void applyImportOptions(const ImportFlags& flags, io::MotionLoadOptions& o);
+/// "skeleton: ..." lines for a summary (unit, arm length, up axis, torso joint, references).
+std::string describeImport(const io::ExtractionReport& rep);
+
+}  // namespace teleomap::cli
