@@ -208,6 +208,12 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
               << worst[1] / kDeg << " deg (frame " << worst_frame[1] << "), hand " << worst[2] / kDeg << " deg (frame "
               << worst_frame[2] << "); torso frame vs the rest-pose Y-up one: " << worst_torso / kDeg << " deg; up " << rep.up_source
               << ", unit " << rep.unit << ", arm " << rep.arm_length << " m; roll: " << rep.roll_reference << "\n";
+    // The torso frame found without assumptions is the one the CMU skeleton's conventions give
+    // (Y up, upright in the rest pose) up to the chest's lean in the clip.
+    EXPECT_LT(worst_torso, 10 * kDeg) << file;
+    EXPECT_EQ(rep.up, Eigen::Vector3d::UnitY()) << file;
+    EXPECT_EQ(rep.unit, "cmu") << file;
+    EXPECT_GT(rep.hinge_frames, anim.frames() / 2) << file;
     // (The left arm of 141_16 hangs with the wrist turned 38-46 deg, past q7's 30 deg, all along.)
     if (!left_arm) {
       EXPECT_GT(representable, 0);

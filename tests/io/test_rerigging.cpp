@@ -212,8 +212,9 @@ TEST(Rerigging, SameWorldMotionGivesTheSameAnglesOnEveryFrame) {
     oc.calibration_frame = static_cast<int>(rng() % static_cast<unsigned long long>(count));
     const int which = static_cast<int>(rng() % 3);
     oc.calibration_pose = which == 0 ? "tpose" : which == 1 ? "npose" : pose_file;
+    ti::ExtractionReport r1c;
     const th::MotionClip ac = ti::extractArmMotion(orig, oc);
-    const th::MotionClip bc = ti::extractArmMotion(moved, oc);
+    const th::MotionClip bc = ti::extractArmMotion(moved, oc, &r1c);
     // The upper arm's roll at a straight elbow comes from the elbow axis learned from the
     // motion; a window without a bent elbow takes it from the rest pose (not invariant), or the
     // calibration pose.
@@ -221,12 +222,10 @@ TEST(Rerigging, SameWorldMotionGivesTheSameAnglesOnEveryFrame) {
     EXPECT_EQ(r0.hinge_frames, r1.hinge_frames) << what;
     for (size_t i = 0; i < a.size(); ++i) {
       for (int j = 0; j < 4; ++j) {
-        const double d = learned ? angleDiff(a.q[i][j], b.q[i][j]) : angleDiff(ac.q[i][j], bc.q[i][j]);
-        worst14 = std::max(worst14, d);
+        const double d = learned ? angleDiff(a.q[i][j], b.q[i][j]) : 0.0, dc = angleDiff(ac.q[i][j], bc.q[i][j]);
+        worst14 = std::max({worst14, d, dc});
         ASSERT_LT(d, 1e-6) << what << " frame " << i << " q" << j + 1;
-        if (learned) {
-          ASSERT_LT(angleDiff(ac.q[i][j], a.q[i][j]), 1e-9) << what << ": the calibration moved q" << j + 1;
-        }
+        ASSERT_LT(dc, 1e-6) << what << " calibrated at frame " << oc.calibration_frame << ", frame " << i << " q" << j + 1;
       }
       for (int j = 4; j < 7; ++j) {
         const double d = angleDiff(ac.q[i][j], bc.q[i][j]);
@@ -238,7 +237,7 @@ TEST(Rerigging, SameWorldMotionGivesTheSameAnglesOnEveryFrame) {
     frames += static_cast<int>(a.size());
     // The general check: the model points where the generated skeleton points.
     const auto e = teleomap::test::skeletonDirectionErrors(moved, b, r1, o.left_arm);
-    const auto ec = teleomap::test::skeletonDirectionErrors(moved, bc, r1, o.left_arm);
+    const auto ec = teleomap::test::skeletonDirectionErrors(moved, bc, r1c, o.left_arm);
     for (int s = 0; s < 3; ++s) {
       worst_dir = std::max({worst_dir, e.worst[static_cast<size_t>(s)], ec.worst[static_cast<size_t>(s)]});
       EXPECT_LT(e.worst[static_cast<size_t>(s)], 3 * kDeg) << what << " segment " << s;

@@ -59,6 +59,7 @@ struct ExtractionReport {
   std::string up_source;        // "detected (snapped to +Y)", "given", ...
   /// The torso frame (x forward, y left, z up) in the torso joint's own frame: in frame t the
   /// shoulder frame is B(t) = R_body(t) * torso_offset (R_body: the joint's global rotation).
+  /// Fitted so that B is upright on average over the clip, or in the calibration frame.
   Eigen::Matrix3d torso_offset = Eigen::Matrix3d::Identity();
   int hinge_frames = 0;         // frames (elbow bent more than 10 deg) the elbow axis was learned from
   std::string roll_reference;   // where the upper arm's roll (straight elbow) comes from

@@ -385,9 +385,12 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
   // The torso frame: z = up, y = from this arm's upper-arm joint to the other one's (left; or
   // away from the arm without the other one), x = y x z; carried by the torso joint (a subject
   // who bends or turns does not move the arm angles): B(t) = R_body(t) L, with L the best fit
-  // over the clip.
+  // over the clip (upright on average), or at the calibration frame (the operator stands upright
+  // in the calibration pose).
   Eigen::Matrix3d fit = Eigen::Matrix3d::Zero();
-  for (const FramePose& f : fp) {
+  for (size_t i = 0; i < fp.size(); ++i) {
+    if (calibrated && static_cast<int>(i) != o.calibration_frame) continue;
+    const FramePose& f = fp[i];
     Eigen::Vector3d left = other >= 0 ? Eigen::Vector3d(f.other - f.ua) : Eigen::Vector3d(f.body - f.ua);
     if (o.left_arm) left = -left;
     left -= left.dot(up) * up;
@@ -398,7 +401,8 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
     fit += f.r_body.transpose() * b;
   }
   if (!(fit.norm() > 1e-9)) {
-    throw InputError(anim.source + ": cannot tell left from right (the shoulders coincide, or lie along the up axis)");
+    throw InputError(anim.source + (calibrated ? fmt::format(": frame {}", o.calibration_frame) : std::string()) +
+                     ": cannot tell left from right (the shoulders coincide, or lie along the up axis)");
   }
   rep.torso_offset = nearestRotation(fit);
   const Eigen::Matrix3d mirror = o.left_arm ? Eigen::Vector3d(1, -1, 1).asDiagonal().toDenseMatrix()
