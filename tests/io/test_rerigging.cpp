@@ -13,6 +13,7 @@
 #include <random>
 
 #include "io/skeleton_checks.hpp"
+#include "support/cli_runner.hpp"
 #include "support/kdl_oracle.hpp"
 #include "support/paths.hpp"
 #include "teleomap/core/error.hpp"
@@ -293,4 +294,43 @@ TEST(Rerigging, CalibrationPoseErrorsAndUnits) {
   EXPECT_THROW(ti::extractArmMotion(a, up), teleomap::InputError);
   up.up_axis = "y";
   EXPECT_NO_THROW(ti::extractArmMotion(a, up));
+}
+
+TEST(Rerigging, CommandLineReadsAZUpRigLikeTheOriginal) {
+  // As a user would: a re-rigged file on disk, `motion` says what it detected, `convert` with the
+  // same calibration pose gives the original's angles; bad options exit with 2 and say why.
+  std::mt19937_64 rng(teleomap::test::testSeed(5));
+  const ti::SkeletonAnimation& orig = shippedClip(1);
+  Rig rig;
+  std::string text;
+  do {  // a Z-up variant (the generator picks the up axis at random)
+    text = rerig(orig, rng, rig);
+  } while (rig.description[0] != 'Z');
+  const std::string moved = tempPath("rerigged.bvh");
+  const std::string original = teleomap::test::testDataDir() + "/mocap/" + kClips[1];
+  std::ofstream(moved) << text;
+  const auto summary = teleomap::test::runCli("motion " + moved);
+  ASSERT_EQ(summary.code, 0) << summary.output;
+  EXPECT_NE(summary.output.find("unit " + rig.unit + " "), std::string::npos) << summary.output;
+  EXPECT_NE(summary.output.find("up detected, +Z"), std::string::npos) << summary.output;
+  const std::string a = tempPath("a.csv"), b = tempPath("b.csv");
+  const std::string cal = " --calibration-frame 30 --calibration-pose npose";
+  ASSERT_EQ(teleomap::test::runCli("convert " + original + " --out " + a + cal).code, 0);
+  ASSERT_EQ(teleomap::test::runCli("convert " + moved + " --out " + b + cal).code, 0);
+  const th::MotionClip ca = ti::readMotionCsv(a), cb = ti::readMotionCsv(b);
+  ASSERT_EQ(ca.size(), cb.size());
+  for (size_t i = 0; i < ca.size(); ++i) {
+    for (int j = 0; j < 7; ++j) EXPECT_LT(angleDiff(ca.q[i][j], cb.q[i][j]), 1e-6) << "frame " << i << " q" << j + 1;
+  }
+  const auto bad_frame = teleomap::test::runCli("motion " + moved + " --calibration-frame 299");
+  EXPECT_EQ(bad_frame.code, 2);
+  EXPECT_NE(bad_frame.output.find("calibration frame 299 is not in the clip (frames 0..298)"), std::string::npos)
+      << bad_frame.output;
+  const auto bad_unit = teleomap::test::runCli("motion " + moved + " --units parsec");
+  EXPECT_EQ(bad_unit.code, 2);
+  EXPECT_NE(bad_unit.output.find("units 'parsec'"), std::string::npos) << bad_unit.output;
+  const auto bad_source = teleomap::test::runCli("motion kite --calibration-frame 0");
+  EXPECT_EQ(bad_source.code, 2);
+  EXPECT_NE(bad_source.output.find("--calibration-frame applies to recordings"), std::string::npos) << bad_source.output;
+  for (const auto& p : {moved, a, b}) std::filesystem::remove(p);
 }
