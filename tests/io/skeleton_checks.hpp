@@ -35,7 +35,9 @@ inline DirectionErrors skeletonDirectionErrors(const io::SkeletonAnimation& anim
   DirectionErrors e;
   for (int i = 0; i < anim.frames(); ++i) {
     io::globalPose(anim, i, gr, gp);
-    const Eigen::Matrix3d b = gr[static_cast<size_t>(rep.body)].toRotationMatrix() * rep.torso_offset;
+    // (For a mirrored file the importer worked in the reflected world S p, S R S.)
+    const Eigen::Matrix3d& refl = rep.reflection;
+    const Eigen::Matrix3d b = refl * (refl * gr[static_cast<size_t>(rep.body)].toRotationMatrix() * refl) * rep.torso_offset;
     e.torso_up_error = std::max(e.torso_up_error, std::acos(std::clamp(b.col(2).dot(rep.up), -1.0, 1.0)));
     kinematics::forwardKinematics(model, data, clip.q[static_cast<size_t>(i)]);
     for (int s = 0; s < 3; ++s) {

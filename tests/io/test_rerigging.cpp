@@ -1,6 +1,7 @@
 // Re-rigging invariance: the shipped CMU clips rewritten with the same world motion but another
 // rig (random joint-local frames, hence a random rest pose; Z-up or Y-up with a random heading;
-// m, cm, mm or inches; random rotation channel orders; Mixamo, Xsens, Unreal or SMPL joint names)
+// one in four left-handed; m, cm, mm or inches; random rotation channel orders; Mixamo, Xsens,
+// Unreal or SMPL joint names)
 // must give the same q1..q4 on every frame, and the same q5..q7 once both use the same calibration
 // pose. Every clip, shipped or generated, must also point where its skeleton points.
 #include <gtest/gtest.h>
@@ -54,6 +55,7 @@ ti::SkeletonAnimation window(const ti::SkeletonAnimation& a, int first, int coun
 struct Rig {
   std::string description;
   std::string unit;  // the --units value the importer should detect
+  bool mirrored = false;
 };
 
 /// Vendor-style names of the CMU arm joints (clavicle, upper arm, forearm, hand).
@@ -79,8 +81,9 @@ std::string vendorName(const std::string& vendor, const std::array<std::string, 
 }
 
 /// The same world motion with another rig, as BVH text: joint j's global rotation becomes
-/// W G_j C_j (C_j random: the joint's local axes, so also the rest pose, change), positions
-/// s W p_j, rotation channels in a random order per joint, 17 significant digits.
+/// M W G_j M C_j (C_j random: the joint's local axes, so also the rest pose, change; M a
+/// reflection for a left-handed file, else I), positions s M W p_j, rotation channels in a
+/// random order per joint, 17 significant digits.
 std::string rerig(const ti::SkeletonAnimation& a, std::mt19937_64& rng, Rig& rig) {
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   auto randomRotation = [&]() {
@@ -100,7 +103,12 @@ std::string rerig(const ti::SkeletonAnimation& a, std::mt19937_64& rng, Rig& rig
   const double s = (0.0254 / 0.45) / unit.second;  // CMU units -> the new unit
   rig.unit = unit.first;
   const auto& vendor = kVendors[std::uniform_int_distribution<size_t>(0, kVendors.size() - 1)(rng)];
-  rig.description = fmt::format("{}-up, {}, {} names", z_up ? "Z" : "Y", unit.first, vendor.first);
+  // One in four left-handed: the world reflected (x -> -x after W); joint frames S G S stay proper.
+  rig.mirrored = std::uniform_int_distribution<int>(0, 3)(rng) == 0;
+  const Eigen::Matrix3d m = rig.mirrored ? Eigen::Vector3d(-1, 1, 1).asDiagonal().toDenseMatrix()
+                                         : Eigen::Matrix3d::Identity();
+  rig.description = fmt::format("{}-up, {}, {} names{}", z_up ? "Z" : "Y", unit.first, vendor.first,
+                                rig.mirrored ? ", left-handed" : "");
   std::vector<Eigen::Matrix3d> c(nj);
   std::vector<std::array<int, 3>> order(nj);
   for (size_t j = 0; j < nj; ++j) {
@@ -125,7 +133,7 @@ std::string rerig(const ti::SkeletonAnimation& a, std::mt19937_64& rng, Rig& rig
     const std::string ind(static_cast<size_t>(depth), '\t');
     const Eigen::Vector3d off =
         j == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(s * c[static_cast<size_t>(a.joints[j].parent)].transpose() *
-                                                           a.joints[j].rest_translation);
+                                                           m * a.joints[j].rest_translation);
     if (a.joints[j].end_site) {
       h += ind + "End Site\n" + ind + "{\n" + ind + fmt::format("\tOFFSET {:.17g} {:.17g} {:.17g}\n", off.x(), off.y(), off.z()) +
            ind + "}\n";
@@ -146,11 +154,11 @@ std::string rerig(const ti::SkeletonAnimation& a, std::mt19937_64& rng, Rig& rig
       const Eigen::Matrix3d r = a.rotation[static_cast<size_t>(i) * nj + j].toRotationMatrix();
       Eigen::Matrix3d r_new;
       if (j == 0) {
-        const Eigen::Vector3d p = s * w * a.translation[static_cast<size_t>(i) * nj];
+        const Eigen::Vector3d p = s * m * w * a.translation[static_cast<size_t>(i) * nj];
         line += fmt::format("{:.17g} {:.17g} {:.17g} ", p.z(), p.x(), p.y());
-        r_new = w * r * c[0];
+        r_new = m * w * r * m * c[0];
       } else {
-        r_new = c[static_cast<size_t>(a.joints[j].parent)].transpose() * r * c[j];
+        r_new = c[static_cast<size_t>(a.joints[j].parent)].transpose() * m * r * m * c[j];
       }
       const Eigen::Vector3d e = r_new.eulerAngles(order[j][0], order[j][1], order[j][2]);
       line += fmt::format("{:.17g} {:.17g} {:.17g} ", e[0] / kDeg, e[1] / kDeg, e[2] / kDeg);
@@ -187,7 +195,7 @@ TEST(Rerigging, SameWorldMotionGivesTheSameAnglesOnEveryFrame) {
     ti::writeMotionCsv(p, pose_file);
   }
   double worst14 = 0, worst57 = 0, worst_dir = 0;
-  int frames = 0;
+  int frames = 0, left_handed = 0;
   for (int v = 0; v < variants; ++v) {
     const int k = static_cast<int>(rng() % 3);
     const ti::SkeletonAnimation& full = shippedClip(k);
@@ -208,6 +216,8 @@ TEST(Rerigging, SameWorldMotionGivesTheSameAnglesOnEveryFrame) {
     ASSERT_EQ(a.size(), b.size()) << what;
     EXPECT_EQ(r1.unit, rig.unit) << what;  // the unit detected from the bone lengths
     EXPECT_EQ(r0.unit, "cmu") << what;
+    EXPECT_EQ(r1.mirrored, rig.mirrored) << what;  // the toes point backwards in a left-handed file
+    EXPECT_FALSE(r0.mirrored) << what;
     // Same calibration pose on both: tpose, npose or the file, at a random frame.
     ti::MotionLoadOptions oc = o;
     oc.calibration_frame = static_cast<int>(rng() % static_cast<unsigned long long>(count));
@@ -236,6 +246,7 @@ TEST(Rerigging, SameWorldMotionGivesTheSameAnglesOnEveryFrame) {
       }
     }
     frames += static_cast<int>(a.size());
+    left_handed += rig.mirrored;
     // The general check: the model points where the generated skeleton points.
     const auto e = teleomap::test::skeletonDirectionErrors(moved, b, r1, o.left_arm);
     const auto ec = teleomap::test::skeletonDirectionErrors(moved, bc, r1c, o.left_arm);
@@ -248,7 +259,7 @@ TEST(Rerigging, SameWorldMotionGivesTheSameAnglesOnEveryFrame) {
         << what;
   }
   std::filesystem::remove(pose_file);
-  std::cout << variants << " re-rigged variants, " << frames << " frames: worst q1..q4 difference " << worst14
+  std::cout << variants << " re-rigged variants (" << left_handed << " left-handed), " << frames << " frames: worst q1..q4 difference " << worst14
             << " rad, q5..q7 (same calibration) " << worst57 << " rad; worst segment direction error "
             << worst_dir / kDeg << " deg\n";
 }

@@ -56,7 +56,13 @@ struct ExtractionReport {
   double metres_per_unit = 1.0;
   double arm_length = 0.0;      // [m] upper arm + forearm of the skeleton (frame 0)
   Eigen::Vector3d up = Eigen::Vector3d::UnitY();  // the world's up axis, file coordinates
-  std::string up_source;        // "detected (snapped to +Y)", "given", ...
+  std::string up_source;        // "detected, +Y", "given", ...
+  /// The file's axes are left-handed (the toes point backwards in the torso frame): positions and
+  /// rotations were reflected through the sagittal plane before reading the arm. torso_offset is
+  /// then the reflected frame's: in the file's world the shoulder frame's axes are
+  /// reflection * (reflection R_body(t) reflection) * torso_offset.
+  bool mirrored = false;
+  Eigen::Matrix3d reflection = Eigen::Matrix3d::Identity();
   /// The torso frame (x forward, y left, z up) in the torso joint's own frame: in frame t the
   /// shoulder frame is B(t) = R_body(t) * torso_offset (R_body: the joint's global rotation).
   /// Fitted so that B is upright on average over the clip, or in the calibration frame.

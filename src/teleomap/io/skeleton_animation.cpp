@@ -183,6 +183,7 @@ constexpr double kExpectedArm = (human::SegmentRatios::upper_arm + human::Segmen
 /// The joints the extraction reads, per frame (global, file coordinates).
 struct FramePose {
   Eigen::Vector3d root, body, ua, fa, hd, end, other;
+  Eigen::Vector3d toes = Eigen::Vector3d::Zero();  // sum of the foot -> toe directions
   Eigen::Matrix3d r_body, r_ua, r_hd;
 };
 
@@ -317,9 +318,25 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
     f.r_ua = gr[ua].toRotationMatrix();
     f.r_hd = gr[hd].toRotationMatrix();
   };
+  // Toes (foot -> toe joints, "toe" or "ball" in the name) point forward: the one cue to a
+  // mirrored (left-handed) file, which positions and shoulders alone cannot tell.
+  std::vector<std::pair<size_t, size_t>> toes;
+  for (size_t j = 0; j < nj; ++j) {
+    const std::string nm = normalizeName(anim.joints[j].name);
+    if (!anim.joints[j].end_site && anim.joints[j].parent >= 0 &&
+        (nm.find("toe") != std::string::npos || nm.find("ball") != std::string::npos)) {
+      toes.emplace_back(static_cast<size_t>(anim.joints[j].parent), j);
+    }
+  }
   for (int i = 0; i < n; ++i) {
     globalPose(anim, i, gr, gp);
-    capture(fp[static_cast<size_t>(i)]);
+    FramePose& f = fp[static_cast<size_t>(i)];
+    capture(f);
+    f.toes.setZero();
+    for (const auto& [foot, toe] : toes) {
+      const Eigen::Vector3d d = gp[toe] - gp[foot];
+      if (d.norm() > 0) f.toes += d.normalized();
+    }
   }
   FramePose rest;
   gr = rr;
@@ -381,6 +398,36 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
     }
   }
   const Eigen::Vector3d up = rep.up;
+
+  // Handedness: the toes point forward (left x up) in every frame of a right-handed file; in a
+  // left-handed one the subject seems to face backwards: reflect it through a vertical plane
+  // (positions S p, rotations S R S: proper again) so that its right arm is read as one.
+  {
+    double score = 0, weight = 0;
+    for (const FramePose& f : fp) {
+      Eigen::Vector3d left = other >= 0 ? Eigen::Vector3d(f.other - f.ua) : Eigen::Vector3d(f.body - f.ua);
+      if (o.left_arm) left = -left;
+      left -= left.dot(up) * up;
+      const Eigen::Vector3d toe = f.toes - f.toes.dot(up) * up;
+      if (left.norm() < tiny || toe.norm() < 1e-9) continue;
+      score += toe.dot(left.normalized().cross(up));
+      weight += toe.norm();
+    }
+    if (weight > 0.3 * static_cast<double>(toes.size() * fp.size()) && score < -0.5 * weight) {
+      rep.mirrored = true;
+      Eigen::Index k = 0;
+      up.cwiseAbs().minCoeff(&k);
+      const Eigen::Vector3d h = up.cross(Eigen::Vector3d::Unit(k)).normalized();
+      const Eigen::Matrix3d s = Eigen::Matrix3d::Identity() - 2.0 * h * h.transpose();
+      rep.reflection = s;
+      auto reflect = [&](FramePose& f) {
+        for (Eigen::Vector3d* p : {&f.root, &f.body, &f.ua, &f.fa, &f.hd, &f.end, &f.other}) *p = s * *p;
+        for (Eigen::Matrix3d* r : {&f.r_body, &f.r_ua, &f.r_hd}) *r = s * *r * s;
+      };
+      for (FramePose& f : fp) reflect(f);
+      reflect(rest);
+    }
+  }
 
   // The torso frame: z = up, y = from this arm's upper-arm joint to the other one's (left; or
   // away from the arm without the other one), x = y x z; carried by the torso joint (a subject
