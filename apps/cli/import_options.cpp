@@ -26,12 +26,14 @@ void applyImportOptions(const ImportFlags& f, io::MotionLoadOptions& o) {
 
 std::string describeImport(const io::ExtractionReport& r) {
   if (r.unit.empty()) return "";
-  return fmt::format(
+  std::string out = fmt::format(
       "  skeleton: unit {} ({:.4g} m), arm {:.3f} m, up {} ({:+.3f} {:+.3f} {:+.3f}){}; gimbal frames {}, "
       "straight-elbow frames {}\n  forearm roll at a straight elbow: {}\n  wrist reference (q5..q7): {}\n",
       r.unit, r.metres_per_unit, r.arm_length, r.up_source, r.up.x(), r.up.y(), r.up.z(),
       r.mirrored ? ", left-handed axes (toes point backwards): read mirrored" : "", r.gimbal_frames,
       r.straight_elbow_frames, r.roll_reference, r.wrist_reference);
+  for (const auto& w : r.warnings) out += "  warning: " + w + "\n";
+  return out;
 }
 
 }  // namespace teleomap::cli

@@ -280,6 +280,31 @@ TEST(Rerigging, WithoutACalibrationTheWristReferenceFollowsTheRestPose) {
   EXPECT_GT(d57, 1e-3);
 }
 
+TEST(Rerigging, AnUnknownRestPoseNamesTheFlagItNeeds) {
+  // The CMU rest pose is a T-pose: no warning. Random rigs (fixed seed: their rest poses are
+  // random, and a T-pose among them would be luck) say that q5..q7 need a calibration pose, and
+  // stop saying so when given one.
+  for (int k = 0; k < 3; ++k) {
+    ti::ExtractionReport rep;
+    ti::extractArmMotion(shippedClip(k), {}, &rep);
+    EXPECT_TRUE(rep.warnings.empty()) << kClips[k] << ": " << rep.warnings.front();
+  }
+  std::mt19937_64 rng(31);
+  int warned = 0;
+  for (int v = 0; v < 20; ++v) {
+    Rig rig;
+    const ti::SkeletonAnimation moved = ti::parseBvh(rerig(window(shippedClip(1), 0, 30), rng, rig), "variant.bvh");
+    ti::ExtractionReport rep, rep_cal;
+    ti::extractArmMotion(moved, {}, &rep);
+    warned += !rep.warnings.empty() && rep.warnings.front().find("--calibration-frame") != std::string::npos;
+    ti::MotionLoadOptions o;
+    o.calibration_frame = 0;
+    ti::extractArmMotion(moved, o, &rep_cal);
+    EXPECT_TRUE(rep_cal.warnings.empty()) << rig.description;
+  }
+  EXPECT_GE(warned, 18);
+}
+
 TEST(Rerigging, CalibrationPoseErrorsAndUnits) {
   const ti::SkeletonAnimation a = window(shippedClip(1), 0, 10);
   ti::MotionLoadOptions o;

@@ -70,6 +70,8 @@ struct ExtractionReport {
   int hinge_frames = 0;         // frames (elbow bent more than 10 deg) the elbow axis was learned from
   std::string roll_reference;   // where the upper arm's roll (straight elbow) comes from
   std::string wrist_reference;  // where the hand's reference orientation (q5..q7) comes from
+  /// What the import could not tell, and the option that fixes it (printed by `teleomap motion`).
+  std::vector<std::string> warnings;
 };
 
 /// The arm angles of every frame, and reference_hand = the palm the model (at options.stature)

@@ -557,6 +557,27 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
     hand_ref = f.r_hd.transpose() * b * mirror * target * mirror;
     rep.wrist_reference = cal ? cal_name : std::string("rest pose, palm down (towards the thigh when hanging)");
   }
+  // Name the flag a rig needs: the rest pose is a known posture only if its arm is straight and
+  // points sideways (T-pose, A-pose) or hangs (N-pose); anything else makes the rest-pose wrist
+  // reference (and, without a bent elbow in the clip, the roll reference) a guess.
+  if (!cal) {
+    const Eigen::Matrix3d b = torso(rest);
+    const Eigen::Vector3d u = toBody(b, rest.fa - rest.ua).normalized(), w = toBody(b, rest.hd - rest.fa).normalized();
+    const double sideways = std::acos(std::clamp(-u.y(), -1.0, 1.0)), hanging = std::acos(std::clamp(-u.z(), -1.0, 1.0));
+    const double elbow = std::acos(std::clamp(u.dot(w), -1.0, 1.0));
+    const bool known = elbow < 20.0 * M_PI / 180.0 && (sideways < 50.0 * M_PI / 180.0 || hanging < 30.0 * M_PI / 180.0);
+    if (!known) {
+      rep.warnings.push_back(fmt::format(
+          "the rest pose is not a T-, A- or N-pose (upper arm {:.0f} deg from sideways, {:.0f} deg from hanging, "
+          "elbow bent {:.0f} deg): q5..q7 need a calibration pose (--calibration-frame N --calibration-pose "
+          "tpose|npose|FILE)", sideways * 180 / M_PI, hanging * 180 / M_PI, elbow * 180 / M_PI));
+      if (rep.hinge_frames == 0) {
+        rep.warnings.push_back("the elbow never bends in the clip: the upper arm's roll at a straight elbow (q3) "
+                               "needs a calibration pose too");
+      }
+    }
+  }
+  if (rep.unit.rfind("unknown", 0) == 0) rep.warnings.push_back("the length unit is " + rep.unit);
 
   const double l1 = human::SegmentRatios::upper_arm * o.stature, l2 = human::SegmentRatios::forearm * o.stature,
                lp = 0.5 * human::SegmentRatios::hand * o.stature;
