@@ -56,6 +56,7 @@ void registerConvertCommand(CLI::App& app, Runner& runner) {
       applyImportOptions(opt->import, o);
       io::ExtractionReport rep;
       const human::MotionClip clip = io::loadMotion(opt->input, o, &rep);
+      saveCalibrationIfAsked(opt->import, rep, opt->input, o);
       if (ext == ".csv") {
         io::CsvWriteOptions w;
         w.degrees = opt->degrees;

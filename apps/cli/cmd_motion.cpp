@@ -68,6 +68,7 @@ void registerMotionCommand(CLI::App& app, Runner& runner) {
       applyImportOptions(opt->import, o);
       io::ExtractionReport rep;
       const human::MotionClip clip = io::loadMotion(opt->input, o, &rep);
+      saveCalibrationIfAsked(opt->import, rep, opt->input, o);
       fmt::print("{}{}", summarizeMotion(clip, opt->stature, opt->degrees), describeImport(rep));
       return 0;
     };

@@ -144,7 +144,9 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
         mo.frame_rate_override = o->frame_rate;
         mo.stature = o->stature;
         applyImportOptions(o->import, mo);
-        clip = io::loadMotion(o->input, mo);
+        io::ExtractionReport rep;
+        clip = io::loadMotion(o->input, mo, &rep);
+        saveCalibrationIfAsked(o->import, rep, o->input, mo);
         c.replay = &clip;
       }
       runtime::ControlLoop loop(c, pipeline);

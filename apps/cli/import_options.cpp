@@ -2,6 +2,9 @@
 
 #include <fmt/core.h>
 
+#include "teleomap/core/error.hpp"
+#include "teleomap/io/calibration.hpp"
+
 namespace teleomap::cli {
 
 void addImportOptions(CLI::App* sub, ImportFlags& f) {
@@ -15,6 +18,24 @@ void addImportOptions(CLI::App* sub, ImportFlags& f) {
   sub->add_option("--calibration-pose", f.calibration_pose,
                   "Recordings: tpose (arms sideways, palms down), npose (arms hanging, palms to the thighs) or a "
                   "motion CSV whose first frame holds the posture's angles (default tpose)");
+  sub->add_option("--calibration", f.calibration_file,
+                  "Recordings: a calibration saved from another take of the same rig (--save-calibration), "
+                  "instead of a calibration frame");
+  sub->add_option("--save-calibration", f.save_calibration,
+                  "Recordings: write the calibration this import used (JSON) for other takes of the same rig");
+}
+
+void saveCalibrationIfAsked(const ImportFlags& f, const io::ExtractionReport& rep, const std::string& input,
+                            const io::MotionLoadOptions& o) {
+  if (f.save_calibration.empty()) return;
+  if (rep.unit.empty()) throw InputError(input + ": --save-calibration applies to recordings");
+  const std::string source =
+      o.calibration_frame >= 0
+          ? fmt::format("{}, calibration frame {} ({})", input, o.calibration_frame,
+                        o.calibration_pose.empty() ? std::string("tpose") : o.calibration_pose)
+          : (o.calibration_file.empty() ? input + ", rest pose" : o.calibration_file);
+  io::writeCalibration(io::calibrationFromReport(rep, source, o.left_arm), f.save_calibration);
+  fmt::print("wrote {}\n", f.save_calibration);
 }
 
 void applyImportOptions(const ImportFlags& f, io::MotionLoadOptions& o) {
@@ -22,6 +43,7 @@ void applyImportOptions(const ImportFlags& f, io::MotionLoadOptions& o) {
   o.up_axis = f.up_axis;
   o.calibration_frame = f.calibration_frame;
   o.calibration_pose = f.calibration_pose;
+  o.calibration_file = f.calibration_file;
 }
 
 std::string describeImport(const io::ExtractionReport& r) {

@@ -16,12 +16,17 @@ struct ImportFlags {
   std::string up_axis;
   int calibration_frame = -1;
   std::string calibration_pose;
+  std::string calibration_file;  // --calibration FILE: a saved calibration of the same rig
+  std::string save_calibration;  // --save-calibration FILE
 };
 
 /// Adds the four options to `sub`; `flags` must outlive the parse (hold it in the verb's options).
 void addImportOptions(CLI::App* sub, ImportFlags& flags);
 /// Copies them into `o`.
 void applyImportOptions(const ImportFlags& flags, io::MotionLoadOptions& o);
+/// Writes the calibration the import used when --save-calibration was given (recordings only).
+void saveCalibrationIfAsked(const ImportFlags& flags, const io::ExtractionReport& rep, const std::string& input,
+                            const io::MotionLoadOptions& o);
 /// "skeleton: ..." lines for a summary (unit, arm length, up axis, torso joint, references).
 std::string describeImport(const io::ExtractionReport& rep);
 

@@ -18,6 +18,7 @@
 #include "support/kdl_oracle.hpp"
 #include "support/paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/io/calibration.hpp"
 #include "teleomap/io/motion_csv.hpp"
 #include "teleomap/io/skeleton_animation.hpp"
 
@@ -303,6 +304,71 @@ TEST(Rerigging, AnUnknownRestPoseNamesTheFlagItNeeds) {
     EXPECT_TRUE(rep_cal.warnings.empty()) << rig.description;
   }
   EXPECT_GE(warned, 18);
+}
+
+TEST(Rerigging, ASavedCalibrationReadsAnotherTakeOfTheSameRig) {
+  // Calibrate on one take (frames 0..149, T-pose reference at frame 20), save, read another take
+  // (frames 150..298) of the same rig with the file: the same as calibrating there would fix,
+  // and the same on the original and the re-rigged skeleton.
+  std::mt19937_64 rng(teleomap::test::testSeed(12));
+  const ti::SkeletonAnimation& full = shippedClip(1);
+  Rig rig;
+  const ti::SkeletonAnimation moved_full = ti::parseBvh(rerig(full, rng, rig), "variant.bvh");
+  const std::string file_a = tempPath("cal_a.json"), file_b = tempPath("cal_b.json");
+  th::MotionClip take2[2];
+  int side = 0;
+  for (const ti::SkeletonAnimation* rigged : {&full, &moved_full}) {
+    const std::string& file = side == 0 ? file_a : file_b;
+    const ti::SkeletonAnimation take1 = window(*rigged, 0, 150);
+    ti::MotionLoadOptions oc;
+    oc.calibration_frame = 20;
+    ti::ExtractionReport rep;
+    const th::MotionClip calibrated = ti::extractArmMotion(take1, oc, &rep);
+    ti::writeCalibration(ti::calibrationFromReport(rep, "take 1", false), file);
+    // The file reproduces the calibrated import of the take it was made from.
+    ti::MotionLoadOptions of;
+    of.calibration_file = file;
+    ti::ExtractionReport rep_f;
+    const th::MotionClip again = ti::extractArmMotion(take1, of, &rep_f);
+    EXPECT_TRUE(rep_f.warnings.empty());
+    for (size_t i = 0; i < again.size(); ++i) {
+      for (int j = 0; j < 7; ++j) ASSERT_LT(angleDiff(again.q[i][j], calibrated.q[i][j]), 1e-9) << rig.description << " " << i;
+    }
+    take2[side] = ti::extractArmMotion(window(*rigged, 150, full.frames() - 150), of);
+    ++side;
+  }
+  for (size_t i = 0; i < take2[0].size(); ++i) {
+    for (int j = 0; j < 7; ++j) EXPECT_LT(angleDiff(take2[0].q[i][j], take2[1].q[i][j]), 1e-6) << rig.description << " frame " << i;
+  }
+  // A calibration of another rig (other joint names), or a damaged file, is refused by name.
+  ti::SkeletonCalibration c = ti::readCalibration(file_a);
+  c.joints[1] = "RightUpperArm";
+  ti::writeCalibration(c, file_b);
+  ti::MotionLoadOptions of;
+  of.calibration_file = file_b;
+  try {
+    ti::extractArmMotion(full, of);
+    ADD_FAILURE() << "accepted a calibration of another rig";
+  } catch (const teleomap::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("joints.upper_arm: made for 'RightUpperArm'"), std::string::npos) << e.what();
+  }
+  std::string text = ti::calibrationToJson(ti::readCalibration(file_a));
+  text.replace(text.find("\"torso_offset\""), 14, "\"torso_offsex\"");
+  EXPECT_THROW(ti::calibrationFromJson(text, "bad.json"), teleomap::InputError);
+  c = ti::readCalibration(file_a);
+  c.hand_reference(0, 0) += 0.1;
+  try {
+    ti::calibrationFromJson(ti::calibrationToJson(c), "bad.json");
+    ADD_FAILURE() << "accepted a non-rotation";
+  } catch (const teleomap::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json: hand_reference: not a rotation matrix"), std::string::npos) << e.what();
+  }
+  ti::MotionLoadOptions both = of;
+  both.calibration_file = file_a;
+  both.calibration_frame = 0;
+  EXPECT_THROW(ti::extractArmMotion(full, both), teleomap::InputError);
+  std::filesystem::remove(file_a);
+  std::filesystem::remove(file_b);
 }
 
 TEST(Rerigging, CalibrationPoseErrorsAndUnits) {

@@ -36,6 +36,9 @@ struct MotionLoadOptions {
   /// motion CSV whose first frame holds the seven angles of the posture. "" = tpose when a
   /// calibration frame is given.
   std::string calibration_pose;
+  /// Recordings: a skeleton calibration saved from another take of the same rig
+  /// (io/calibration.hpp; `--calibration FILE`), instead of a calibration frame.
+  std::string calibration_file;
 };
 
 /// Built-in motion names (the synthetic motions and data/motions/*.{bvh,csv}), sorted.

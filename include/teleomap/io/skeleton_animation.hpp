@@ -70,6 +70,13 @@ struct ExtractionReport {
   int hinge_frames = 0;         // frames (elbow bent more than 10 deg) the elbow axis was learned from
   std::string roll_reference;   // where the upper arm's roll (straight elbow) comes from
   std::string wrist_reference;  // where the hand's reference orientation (q5..q7) comes from
+  /// The references used, in the joints' own axes (what a calibration file holds, calibration.hpp):
+  /// the elbow axis in the upper-arm joint's, the hand reference K in the hand joint's (the
+  /// model's hand frame is M B^T R_hand K M, M the left-arm mirror).
+  Eigen::Vector3d elbow_axis = Eigen::Vector3d::UnitZ();
+  Eigen::Matrix3d hand_reference = Eigen::Matrix3d::Identity();
+  std::array<std::string, 4> joint_names;  // shoulder, upper arm, forearm, hand
+  std::string body_name;                   // the torso joint
   /// What the import could not tell, and the option that fixes it (printed by `teleomap motion`).
   std::vector<std::string> warnings;
 };

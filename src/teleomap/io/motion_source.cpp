@@ -27,6 +27,7 @@ std::string recordingOnlyOption(const MotionLoadOptions& o) {
   if (!o.up_axis.empty()) return "--up-axis";
   if (o.calibration_frame >= 0) return "--calibration-frame";
   if (!o.calibration_pose.empty()) return "--calibration-pose";
+  if (!o.calibration_file.empty()) return "--calibration";
   return "";
 }
 

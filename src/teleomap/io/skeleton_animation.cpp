@@ -12,6 +12,7 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/arm_decomposition.hpp"
 #include "teleomap/human/human_arm.hpp"
+#include "teleomap/io/calibration.hpp"
 #include "teleomap/io/motion_csv.hpp"
 #include "teleomap/kinematics/model.hpp"
 
@@ -253,6 +254,28 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
                fa = static_cast<size_t>(rep.joints[2]), hd = static_cast<size_t>(rep.joints[3]);
   rep.body = anim.joints[sh].parent >= 0 ? anim.joints[sh].parent : static_cast<int>(sh);
   const size_t body = static_cast<size_t>(rep.body);
+  for (size_t k = 0; k < 4; ++k) rep.joint_names[k] = anim.joints[static_cast<size_t>(rep.joints[k])].name;
+  rep.body_name = anim.joints[body].name;
+  // A saved calibration of the same rig replaces everything the import would otherwise find.
+  std::optional<SkeletonCalibration> saved;
+  if (!o.calibration_file.empty()) {
+    if (calibrated) throw InputError("give either a calibration file or a calibration frame, not both");
+    saved = readCalibration(o.calibration_file);
+    const std::array<std::string, 5> mine = {rep.joint_names[0], rep.joint_names[1], rep.joint_names[2],
+                                             rep.joint_names[3], rep.body_name};
+    const std::array<std::string, 5> theirs = {saved->joints[0], saved->joints[1], saved->joints[2], saved->joints[3],
+                                               saved->body};
+    static const char* kRoles[5] = {"shoulder", "upper_arm", "forearm", "hand", "torso"};
+    for (size_t k = 0; k < 5; ++k) {
+      if (mine[k] != theirs[k]) {
+        throw InputError(fmt::format("{}: joints.{}: made for '{}', but {} has '{}' (another rig?)", o.calibration_file,
+                                     kRoles[k], theirs[k], anim.source, mine[k]));
+      }
+    }
+    if (saved->left_arm != o.left_arm) {
+      throw InputError(fmt::format("{}: left_arm: made for the {} arm", o.calibration_file, saved->left_arm ? "left" : "right"));
+    }
+  }
   // The hips: the nearest joint above the torso joint where the legs branch off (three or more
   // child joints: spine and two legs), else the root. Not simply the root: an FBX root may be a
   // node at the world origin that the walking subject leaves behind.
@@ -372,7 +395,10 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
 
   // Up: from the hips (the root) to the shoulders, averaged over the clip, snapped to the nearest
   // file axis when within 30 deg (exporters are Y-up or Z-up; a subject leans, the world does not).
-  if (!o.up_axis.empty()) {
+  if (saved) {
+    rep.up = saved->up;
+    rep.up_source = "from " + o.calibration_file;
+  } else if (!o.up_axis.empty()) {
     rep.up = parseAxis(o.up_axis);
     rep.up_source = "given";
   } else {
@@ -413,12 +439,12 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
       score += toe.dot(left.normalized().cross(up));
       weight += toe.norm();
     }
-    if (weight > 0.3 * static_cast<double>(toes.size() * fp.size()) && score < -0.5 * weight) {
+    if (saved ? saved->mirrored : weight > 0.3 * static_cast<double>(toes.size() * fp.size()) && score < -0.5 * weight) {
       rep.mirrored = true;
       Eigen::Index k = 0;
       up.cwiseAbs().minCoeff(&k);
       const Eigen::Vector3d h = up.cross(Eigen::Vector3d::Unit(k)).normalized();
-      const Eigen::Matrix3d s = Eigen::Matrix3d::Identity() - 2.0 * h * h.transpose();
+      const Eigen::Matrix3d s = saved ? saved->reflection : Eigen::Matrix3d(Eigen::Matrix3d::Identity() - 2.0 * h * h.transpose());
       rep.reflection = s;
       auto reflect = [&](FramePose& f) {
         for (Eigen::Vector3d* p : {&f.root, &f.body, &f.ua, &f.fa, &f.hd, &f.end, &f.other}) *p = s * *p;
@@ -435,7 +461,7 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
   // over the clip (upright on average), or at the calibration frame (the operator stands upright
   // in the calibration pose).
   Eigen::Matrix3d fit = Eigen::Matrix3d::Zero();
-  for (size_t i = 0; i < fp.size(); ++i) {
+  for (size_t i = 0; i < fp.size() && !saved; ++i) {
     if (calibrated && static_cast<int>(i) != o.calibration_frame) continue;
     const FramePose& f = fp[i];
     Eigen::Vector3d left = other >= 0 ? Eigen::Vector3d(f.other - f.ua) : Eigen::Vector3d(f.body - f.ua);
@@ -447,11 +473,11 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
     b << left.cross(up), left, up;
     fit += f.r_body.transpose() * b;
   }
-  if (!(fit.norm() > 1e-9)) {
+  if (!saved && !(fit.norm() > 1e-9)) {
     throw InputError(anim.source + (calibrated ? fmt::format(": frame {}", o.calibration_frame) : std::string()) +
                      ": cannot tell left from right (the shoulders coincide, or lie along the up axis)");
   }
-  rep.torso_offset = nearestRotation(fit);
+  rep.torso_offset = saved ? saved->torso_offset : nearestRotation(fit);
   const Eigen::Matrix3d mirror = o.left_arm ? Eigen::Vector3d(1, -1, 1).asDiagonal().toDenseMatrix()
                                             : Eigen::Matrix3d::Identity();
   auto torso = [&](const FramePose& f) -> Eigen::Matrix3d { return f.r_body * rep.torso_offset; };
@@ -483,6 +509,7 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
   Eigen::Vector3d hinge = Eigen::Vector3d::Zero();
   const double s_lo = std::sin(10.0 * M_PI / 180.0), s_hi = std::sin(20.0 * M_PI / 180.0);
   for (const FramePose& f : fp) {
+    if (saved) break;
     const Eigen::Matrix3d b = torso(f);
     const Eigen::Vector3d u = toBody(b, f.fa - f.ua), w = toBody(b, f.hd - f.fa);
     const Eigen::Vector3d axis = u.cross(w);
@@ -492,7 +519,10 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
     hinge += weight * (f.r_ua.transpose() * b * mirror * axis.normalized());
     ++rep.hinge_frames;
   }
-  if (rep.hinge_frames > 0 && hinge.norm() > 1e-3) {
+  if (saved) {
+    hinge = saved->elbow_axis;
+    rep.roll_reference = "elbow axis from " + o.calibration_file;
+  } else if (rep.hinge_frames > 0 && hinge.norm() > 1e-3) {
     hinge.normalize();
     rep.roll_reference = fmt::format("elbow axis learned from {} frames", rep.hinge_frames);
   } else {
@@ -535,7 +565,10 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
   // else in the rest pose (palm down when the arm points sideways, towards the thigh when it
   // hangs).
   Eigen::Matrix3d hand_ref;
-  {
+  if (saved) {
+    hand_ref = saved->hand_reference;
+    rep.wrist_reference = fmt::format("{} (made from {})", o.calibration_file, saved->source);
+  } else {
     const FramePose& f = cal ? *cal : rest;
     const Eigen::Matrix3d b = torso(f);
     Eigen::Matrix3d target;
@@ -560,7 +593,7 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
   // Name the flag a rig needs: the rest pose is a known posture only if its arm is straight and
   // points sideways (T-pose, A-pose) or hangs (N-pose); anything else makes the rest-pose wrist
   // reference (and, without a bent elbow in the clip, the roll reference) a guess.
-  if (!cal) {
+  if (!cal && !saved) {
     const Eigen::Matrix3d b = torso(rest);
     const Eigen::Vector3d u = toBody(b, rest.fa - rest.ua).normalized(), w = toBody(b, rest.hd - rest.fa).normalized();
     const double sideways = std::acos(std::clamp(-u.y(), -1.0, 1.0)), hanging = std::acos(std::clamp(-u.z(), -1.0, 1.0));
@@ -625,6 +658,8 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
     clip.reference_hand.push_back(l1 * seg.upper_arm.normalized() + l2 * seg.forearm.normalized() +
                                   lp * seg.hand_frame->col(0));
   }
+  rep.elbow_axis = hinge;
+  rep.hand_reference = hand_ref;
   if (report) *report = rep;
   return clip;
 }

@@ -102,7 +102,7 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
 
   if (const YAML::Node mo = root["motion_options"]) {
     checkKeys(mo, {"frame_rate", "left_arm", "joint_names", "degrees", "units", "up_axis", "calibration_frame",
-                   "calibration_pose"}, "motion_options", ctx);
+                   "calibration_pose", "calibration"}, "motion_options", ctx);
     s.motion_options.frame_rate_override = getNumber(mo, "frame_rate", 0.0, ctx);
     if (s.motion_options.frame_rate_override < 0) ctx.fail("motion_options.frame_rate", "must be positive");
     s.motion_options.left_arm = get<bool>(mo, "left_arm", false, ctx);
@@ -116,6 +116,8 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
     const std::string pose = get<std::string>(mo, "calibration_pose", "", ctx);
     s.motion_options.calibration_pose =
         (pose.empty() || pose == "tpose" || pose == "npose") ? pose : resolveRelative(pose, ctx);
+    const std::string cal_file = get<std::string>(mo, "calibration", "", ctx);
+    s.motion_options.calibration_file = cal_file.empty() ? cal_file : resolveRelative(cal_file, ctx);
     if (const YAML::Node jn = mo["joint_names"]) {
       if (!jn.IsSequence() || jn.size() != 4) {
         ctx.fail("motion_options.joint_names", "four names: shoulder, upper arm, forearm, hand");

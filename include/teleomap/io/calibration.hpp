@@ -1,0 +1,38 @@
+#pragma once
+// A skeleton calibration as a small file: the references the import fixed for one rig (the
+// torso frame in the torso joint's axes, the elbow axis in the upper-arm joint's axes, the hand
+// reference in the hand joint's axes, the up axis and the handedness). Saved from a calibration
+// take (`--save-calibration`), it reads any other take of the same rig the same way
+// (`--calibration FILE`), without a calibration pose in it.
+#include <Eigen/Core>
+#include <array>
+#include <string>
+
+#include "teleomap/io/skeleton_animation.hpp"
+
+namespace teleomap::io {
+
+struct SkeletonCalibration {
+  std::string source;                  // what it was made from, e.g. "take1.bvh, calibration frame 0 (tpose)"
+  std::array<std::string, 4> joints;   // shoulder, upper arm, forearm, hand
+  std::string body;                    // the torso joint
+  bool left_arm = false;
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  bool mirrored = false;
+  Eigen::Matrix3d reflection = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d torso_offset = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d elbow_axis = Eigen::Vector3d::UnitZ();
+  Eigen::Matrix3d hand_reference = Eigen::Matrix3d::Identity();
+};
+
+/// The calibration an import used (from its report).
+SkeletonCalibration calibrationFromReport(const ExtractionReport& report, const std::string& source, bool left_arm);
+
+/// JSON text and file. Reading checks every field (rotations orthonormal, axes unit length) and
+/// throws InputError naming the file and the field.
+std::string calibrationToJson(const SkeletonCalibration& c);
+void writeCalibration(const SkeletonCalibration& c, const std::string& path);
+SkeletonCalibration readCalibration(const std::string& path);
+SkeletonCalibration calibrationFromJson(const std::string& text, const std::string& source_name);
+
+}  // namespace teleomap::io
