@@ -7,6 +7,7 @@
 #include <fstream>
 #include <random>
 
+#include "io/skeleton_checks.hpp"
 #include "support/kdl_oracle.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/arm_decomposition.hpp"
@@ -141,9 +142,7 @@ TEST(BvhRoundTrip, LeftArmIsMirrored) {
 TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
   ASSERT_TRUE(std::filesystem::exists(mocapDir())) << "no " << mocapDir();
   const tk::Model model = th::loadHumanArm();
-  tk::Data data(model);
   const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
-  const int il[4] = {0, model.linkIndex("elbow_link"), model.linkIndex("wrist_link"), model.linkIndex("palm")};
   for (const char* file : {"cmu_13_26_direct_traffic_wave.bvh", "cmu_141_16_wave_hello.bvh", "cmu_16_11_walk_veer_left.bvh"}) {
    for (bool left_arm : {false, true}) {
     const ti::SkeletonAnimation anim = ti::readBvhFile(mocapDir() + "/" + file);
@@ -151,12 +150,23 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
     ti::MotionLoadOptions lo_opt;
     lo_opt.left_arm = left_arm;
     const th::MotionClip clip = ti::extractArmMotion(anim, lo_opt, &rep);
-    // The left arm is mirrored onto the right-arm model: y -> -y in the torso frame.
-    const Eigen::Matrix3d mirror = left_arm ? Eigen::Vector3d(1, -1, 1).asDiagonal().toDenseMatrix()
-                                            : Eigen::Matrix3d::Identity();
     ASSERT_EQ(static_cast<int>(clip.size()), anim.frames());
-    // The clip's directions, in the world frame of the file; the model's, rotated into it by the
-    // torso frame computed here independently of the importer.
+    // The general check (io/skeleton_checks.hpp): the model's FK of the angles, rotated into the
+    // file's world by the importer's torso frame, against the clip's own joint positions. The
+    // angles are not clamped, so it holds outside the limits too.
+    const auto e = teleomap::test::skeletonDirectionErrors(anim, clip, rep, left_arm);
+    for (size_t s = 0; s < 3; ++s) {
+      EXPECT_LT(e.worst[s], 3.0 * kDeg) << file << (left_arm ? " left" : "") << " segment " << s << " frame " << e.worst_frame[s];
+    }
+    int representable = 0;
+    for (const th::ArmAngles& q : clip.q) {
+      bool inside = true;
+      for (int k = 0; k < 7; ++k) inside = inside && q[k] >= lo[k] && q[k] <= hi[k];
+      representable += inside;
+    }
+    // The torso frame found without assumptions is the one the CMU skeleton's conventions give
+    // (Y up, upright in the rest pose, the CMU rest rotations being the identity) up to the
+    // chest's mean lean in the clip.
     std::vector<Eigen::Quaterniond> rr, gr;
     std::vector<Eigen::Vector3d> rp, gp;
     ti::globalPose(anim, -1, rr, rp);
@@ -168,53 +178,27 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
     left = (left - left.dot(up) * up).normalized();
     Eigen::Matrix3d b_rest;
     b_rest << left.cross(up), left, up;
-    const size_t pts[4] = {ua, static_cast<size_t>(rep.joints[2]), static_cast<size_t>(rep.joints[3]),
-                           static_cast<size_t>(rep.hand_end)};
-    double worst[3] = {0, 0, 0};
-    int worst_frame[3] = {-1, -1, -1};
-    int representable = 0, outside = 0;
     double worst_torso = 0;
     for (int i = 0; i < anim.frames(); ++i) {
-      const th::ArmAngles& q = clip.q[static_cast<size_t>(i)];
-      bool inside = true;
-      for (int k = 0; k < 7; ++k) inside = inside && q[k] >= lo[k] && q[k] <= hi[k];
-      // Angles are not clamped, so the model (ignoring its limits) must follow every frame; the
-      // frames outside the limits are the ones a real arm of the model could not take.
-      if (!inside) {
-        ++outside;
-      } else {
-        ++representable;
-      }
       ti::globalPose(anim, i, gr, gp);
       const Eigen::Matrix3d b_old = (gr[body] * rr[body].conjugate()).toRotationMatrix() * b_rest;
       const Eigen::Matrix3d b = gr[body].toRotationMatrix() * rep.torso_offset;
       worst_torso = std::max(worst_torso, Eigen::AngleAxisd(b_old.transpose() * b).angle());
-      tk::forwardKinematics(model, data, q);
-      for (int s = 0; s < 3; ++s) {
-        const Eigen::Vector3d clip_dir = (gp[pts[s + 1]] - gp[pts[s]]).normalized();
-        const Eigen::Vector3d model_dir =
-            b * mirror * (data.link_pose[static_cast<size_t>(il[s + 1])].p - data.link_pose[static_cast<size_t>(il[s])].p).normalized();
-        const double err = std::acos(std::clamp(clip_dir.dot(model_dir), -1.0, 1.0));
-        if (err > worst[s]) {
-          worst[s] = err;
-          worst_frame[s] = i;
-        }
-        EXPECT_LT(err, 3.0 * kDeg) << file << (left_arm ? " left" : "") << " frame " << i << " segment " << s;
-      }
     }
-    std::cout << file << (left_arm ? " (left arm)" : "") << ": " << anim.frames() << " frames, " << representable << " inside the limits, " << outside
-              << " outside; gimbal frames " << rep.gimbal_frames << ", straight-elbow frames " << rep.straight_elbow_frames
-              << "; worst upper-arm " << worst[0] / kDeg << " deg (frame " << worst_frame[0] << "), forearm "
-              << worst[1] / kDeg << " deg (frame " << worst_frame[1] << "), hand " << worst[2] / kDeg << " deg (frame "
-              << worst_frame[2] << "); torso frame vs the rest-pose Y-up one: " << worst_torso / kDeg << " deg; up " << rep.up_source
-              << ", unit " << rep.unit << ", arm " << rep.arm_length << " m; roll: " << rep.roll_reference << "\n";
-    // The torso frame found without assumptions is the one the CMU skeleton's conventions give
-    // (Y up, upright in the rest pose) up to the chest's lean in the clip.
     EXPECT_LT(worst_torso, 10 * kDeg) << file;
     EXPECT_EQ(rep.up, Eigen::Vector3d::UnitY()) << file;
     EXPECT_EQ(rep.unit, "cmu") << file;
+    EXPECT_FALSE(rep.mirrored) << file;
     EXPECT_GT(rep.hinge_frames, anim.frames() / 2) << file;
-    // (The left arm of 141_16 hangs with the wrist turned 38-46 deg, past q7's 30 deg, all along.)
+    std::cout << file << (left_arm ? " (left arm)" : "") << ": " << anim.frames() << " frames, " << representable
+              << " inside the limits; gimbal frames " << rep.gimbal_frames << ", straight-elbow frames "
+              << rep.straight_elbow_frames << "; worst upper-arm " << e.worst[0] / kDeg << " deg (frame "
+              << e.worst_frame[0] << "), forearm " << e.worst[1] / kDeg << " deg (frame " << e.worst_frame[1]
+              << "), hand " << e.worst[2] / kDeg << " deg (frame " << e.worst_frame[2]
+              << "); torso frame vs the rest-pose Y-up one: " << worst_torso / kDeg
+              << " deg, its z from the vertical up to " << e.torso_up_error / kDeg << " deg (the chest leans); up " << rep.up_source
+              << ", unit " << rep.unit << ", arm " << rep.arm_length << " m; roll: " << rep.roll_reference << "\n";
+    // (The left arm of 141_16 hangs with the wrist turned past q7's 30 deg, all along.)
     if (!left_arm) {
       EXPECT_GT(representable, 0);
     }
