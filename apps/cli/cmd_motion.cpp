@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "import_options.hpp"
 #include "motion_summary.hpp"
@@ -21,6 +22,10 @@ struct MotionOptions {
   double stature = 1.70;
   bool degrees = false;
   ImportFlags import;
+  // The mapping whose habitual clamp the summary counts against (the defaults of `map`).
+  std::string robot = "lingxi5";
+  std::string table = "lingxi5_table1";
+  std::string habitual = "lingxi5_habitual";
 };
 }  // namespace
 
@@ -50,13 +55,18 @@ void registerMotionCommand(CLI::App& app, Runner& runner) {
   CLI::App* sub = app.add_subcommand(
       "motion", "List the built-in motions, or summarise one motion (built-in name, .bvh, .fbx or .csv file).");
   sub->add_option("INPUT", opt->input, "Built-in motion name or file (default: list the built-in motions)");
-  sub->add_option("--rate", opt->rate, "Frame-rate override [Hz] (default 0: from the file; built-in motions: 100)");
+  sub->add_option("--rate", opt->rate, "Frame-rate override [Hz] (default 0: from the file; built-in motions: 100)")
+      ->check(finiteIn(0, human::kMaxFrameRate, "Hz"));
   sub->add_flag("--left-arm", opt->left, "Read the left arm of a recording, mirrored onto the right-arm model");
   sub->add_option("--joints", opt->joints, "The four skeleton joints shoulder,upperarm,forearm,hand "
                                             "(default: detect common names)");
   addImportOptions(sub, opt->import);
-  sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70)");
+  sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70)")->check(finiteIn(1.0, 2.5, "m"));
   sub->add_flag("--deg", opt->degrees, "Print angles in degrees; bare qK columns of a CSV are degrees");
+  sub->add_option("--robot", opt->robot, "Slave of the mapping whose habitual clamp is counted")->capture_default_str();
+  sub->add_option("--table", opt->table, "Mapping table (file or built-in name)")->capture_default_str();
+  sub->add_option("--habitual", opt->habitual, "Habitual workspace (file or built-in name; 'none': the "
+                                               "table's ranges only)")->capture_default_str();
   sub->callback([opt, &runner] {
     runner = [opt] {
       if (opt->input.empty()) {
@@ -69,7 +79,9 @@ void registerMotionCommand(CLI::App& app, Runner& runner) {
       io::ExtractionReport rep;
       const human::MotionClip clip = io::loadMotion(opt->input, o, &rep);
       saveCalibrationIfAsked(opt->import, rep, opt->input, o);
-      fmt::print("{}{}", summarizeMotion(clip, opt->stature, opt->degrees), describeImport(rep));
+      fmt::print("{}{}", summarizeMotion(clip, opt->stature, opt->degrees,
+                                         mapperMasterClamp(opt->stature, opt->robot, opt->table, opt->habitual)),
+                 describeImport(rep));
       return 0;
     };
   });

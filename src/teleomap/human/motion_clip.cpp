@@ -18,6 +18,10 @@ void validateMotionClip(const MotionClip& clip, const std::string& where) {
                                  clip.reference_hand.size(), clip.q.size()));
   }
   if (!std::isfinite(clip.rate) || clip.rate < 0) throw InputError(where + ": the frame rate is not a finite positive number");
+  if (clip.rate > kMaxFrameRate) {
+    throw InputError(fmt::format("{}: frame rate {:.6g} Hz is above {:.0f} Hz (frame time too short)", where,
+                                 clip.rate, kMaxFrameRate));
+  }
   if (clip.time.front() != 0.0) throw InputError(where + ": frame 0: time must be 0");
   for (size_t i = 0; i < clip.q.size(); ++i) {
     if (!clip.q[i].allFinite()) throw InputError(fmt::format("{}: frame {}: an angle is not finite", where, i));

@@ -46,9 +46,10 @@ std::vector<std::string> builtinMotionNames() {
 }
 
 MotionClip loadMotion(const std::string& name_or_path, const MotionLoadOptions& options, ExtractionReport* report) {
-  if (!std::isfinite(options.frame_rate_override) || options.frame_rate_override < 0) {
-    throw InputError(fmt::format("frame-rate override must be a positive number of Hz (0 = from the file), got {}",
-                                 options.frame_rate_override));
+  if (!std::isfinite(options.frame_rate_override) || options.frame_rate_override < 0 ||
+      options.frame_rate_override > human::kMaxFrameRate) {
+    throw InputError(fmt::format("frame-rate override must be a number of Hz in [0, {:.0f}] (0 = from the file), got {}",
+                                 human::kMaxFrameRate, options.frame_rate_override));
   }
   const auto synth = human::syntheticMotionNames();
   if (std::find(synth.begin(), synth.end(), name_or_path) != synth.end() &&
