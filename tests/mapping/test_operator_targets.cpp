@@ -6,7 +6,7 @@
 
 #include "support/models.hpp"
 #include "support/paths.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/clip_runner.hpp"
 
@@ -57,7 +57,7 @@ tmap::ClipRun run(const std::string& robot, const std::string& motion, const std
   o.robot = robot;
   o.table = table;
   o.timing_repeat = 1;
-  return tmap::runClip(teleomap::human::loadMotion(motionPath(motion)), teleomap::test::builtinHuman(), slave, o);
+  return tmap::runClip(teleomap::io::loadMotion(motionPath(motion)), teleomap::test::builtinHuman(), slave, o);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include "support/paths.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/clip_runner.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
@@ -82,7 +82,7 @@ double mappedCosine(const tk::Model& slave, const std::string& table_yaml, const
   ro.habitual = "operator_habitual";
   ro.tip_link = p.tip_link;
   ro.timing_repeat = 1;
-  const auto clip = teleomap::human::loadMotion(motion);
+  const auto clip = teleomap::io::loadMotion(motion);
   const tmap::ClipRun run = tmap::runClip(clip, teleomap::test::builtinHuman(), slave, ro);
   std::filesystem::remove(path);
   return run.metrics.mapped.direction.mean_cosine.value_or(-2.0);
