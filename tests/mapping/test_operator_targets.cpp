@@ -29,26 +29,29 @@ std::string motionPath(const std::string& m) {
 }
 
 // The issue's targets: cosine >= 0.8, reversed <= 5 %, intuitive <= 0.35 (CMU 13_26: >= 0.6,
-// <= 15 %). Rows marked false fall short today; their numbers are today's floor.
+// <= 15 %). Rows marked false fall short today; their numbers are today's floor. (Issue 12 moved
+// the CMU 16_11 floors and lingxi5's 13_26 intuitive floor: the importer's shoulder frame is now
+// upright on average over the clip instead of upright in the skeleton's rest pose, 5.9 deg apart
+// on the walk; docs/motion-sources.md, "What changed".)
 const Target kTargets[] = {
     {"lingxi5", "wrist_wrestling", 0.80, 0.05, 0.35, true},
     {"lingxi5", "lucky_cat", 0.80, 0.05, 0.43, false},
     {"lingxi5", "kite", 0.80, 0.05, 0.35, true},
-    {"lingxi5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.38, false},
+    {"lingxi5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.39, false},
     {"lingxi5", "cmu_141_16_wave_hello", 0.60, 0.12, 0.43, false},
-    {"lingxi5", "cmu_16_11_walk_veer_left", 0.73, 0.05, 0.54, false},
+    {"lingxi5", "cmu_16_11_walk_veer_left", 0.70, 0.06, 0.58, false},
     {"ur5", "wrist_wrestling", 0.80, 0.05, 0.40, false},
     {"ur5", "lucky_cat", 0.80, 0.05, 0.47, false},
     {"ur5", "kite", 0.80, 0.05, 0.35, true},
     {"ur5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.45, false},
     {"ur5", "cmu_141_16_wave_hello", 0.49, 0.16, 0.50, false},
-    {"ur5", "cmu_16_11_walk_veer_left", 0.72, 0.05, 0.59, false},
+    {"ur5", "cmu_16_11_walk_veer_left", 0.67, 0.05, 0.65, false},
     {"jaco2", "wrist_wrestling", 0.80, 0.05, 0.35, true},
     {"jaco2", "lucky_cat", 0.80, 0.05, 0.50, false},
     {"jaco2", "kite", 0.80, 0.05, 0.41, false},
     {"jaco2", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.39, false},
     {"jaco2", "cmu_141_16_wave_hello", 0.53, 0.14, 0.49, false},
-    {"jaco2", "cmu_16_11_walk_veer_left", 0.64, 0.12, 0.58, false},
+    {"jaco2", "cmu_16_11_walk_veer_left", 0.60, 0.12, 0.66, false},
 };
 
 tmap::ClipRun run(const std::string& robot, const std::string& motion, const std::string& table = "") {
