@@ -21,6 +21,7 @@
 #include "teleomap/io/calibration.hpp"
 #include "teleomap/io/motion_csv.hpp"
 #include "teleomap/io/skeleton_animation.hpp"
+#include "teleomap/sim/scenario.hpp"
 
 namespace th = teleomap::human;
 namespace ti = teleomap::io;
@@ -435,4 +436,25 @@ TEST(Rerigging, CommandLineReadsAZUpRigLikeTheOriginal) {
   EXPECT_EQ(bad_source.code, 2);
   EXPECT_NE(bad_source.output.find("--calibration-frame applies to recordings"), std::string::npos) << bad_source.output;
   for (const auto& p : {moved, a, b}) std::filesystem::remove(p);
+}
+
+TEST(Rerigging, ScenarioMotionOptionsCarryTheImportOptions) {
+  const std::string clip = teleomap::test::testDataDir() + "/mocap/" + kClips[1];
+  const auto s = teleomap::sim::loadScenarioFromString(
+      "motion: " + clip + "\nmotion_options: {units: cm, up_axis: y, calibration_frame: 3, calibration_pose: npose}\n",
+      "import.yaml", std::filesystem::temp_directory_path());
+  EXPECT_EQ(s.motion_options.units, "cm");
+  EXPECT_EQ(s.motion_options.up_axis, "y");
+  EXPECT_EQ(s.motion_options.calibration_frame, 3);
+  EXPECT_EQ(s.motion_options.calibration_pose, "npose");
+  for (const char* bad : {"units: furlong", "up_axis: w", "calibration_frame: 1.5"}) {
+    try {
+      teleomap::sim::loadScenarioFromString("motion: " + clip + "\nmotion_options: {" + std::string(bad) + "}\n",
+                                            "import.yaml", std::filesystem::temp_directory_path());
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const teleomap::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("import.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("motion_options."), std::string::npos) << e.what();
+    }
+  }
 }

@@ -115,6 +115,18 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
     // The skeleton-import options (docs/motion-sources.md); checked when the motion is loaded.
     s.motion_options.units = get<std::string>(mo, "units", "", ctx);
     s.motion_options.up_axis = get<std::string>(mo, "up_axis", "", ctx);
+    if (!s.motion_options.units.empty()) {
+      try {
+        io::parseLengthUnit(s.motion_options.units);
+      } catch (const InputError& e) {
+        ctx.fail("motion_options.units", e.what());
+      }
+    }
+    static const std::vector<std::string> kAxes = {"x", "y", "z", "+x", "+y", "+z", "-x", "-y", "-z"};
+    if (!s.motion_options.up_axis.empty() &&
+        std::find(kAxes.begin(), kAxes.end(), s.motion_options.up_axis) == kAxes.end()) {
+      ctx.fail("motion_options.up_axis", "x, y, z, -x, -y or -z");
+    }
     const double cal = getNumber(mo, "calibration_frame", -1.0, ctx);
     if (cal != std::floor(cal) || cal < -1 || cal > 1e9) ctx.fail("motion_options.calibration_frame", "a frame number");
     s.motion_options.calibration_frame = static_cast<int>(cal);
