@@ -70,19 +70,27 @@ class Lexer {
   }
   double toNumber(const Token& t, const char* what) const {
     double v = 0;
-    const char* b = t.text.data();
-    const char* e = b + t.text.size();
-    if (b != e && *b == '+') ++b;
-    auto [p, ec] = std::from_chars(b, e, v);
-    if (ec != std::errc() || p != e) {
-      throw InputError(fmt::format("{}:{}: {}: '{}' is not a number", src_, t.line, what, clip(t.text)));
-    }
+    if (!parse(t, v)) throw InputError(fmt::format("{}:{}: {}: '{}' is not a number", src_, t.line, what, clip(t.text)));
     if (!std::isfinite(v)) throw InputError(fmt::format("{}:{}: {}: value is not finite", src_, t.line, what));
+    return v;
+  }
+  /// A channel value of frame `frame`: the message is only formatted on an error (this runs
+  /// for every value of the file).
+  double frameValue(const Token& t, size_t frame) const {
+    double v = 0;
+    if (!parse(t, v) || !std::isfinite(v)) return toNumber(t, fmt::format("frame {}", frame).c_str());
     return v;
   }
   size_t line() const { return line_; }
   const std::string& src() const { return src_; }
   static std::string clip(std::string_view s) { return std::string(s.substr(0, 40)); }
+  static bool parse(const Token& t, double& v) {
+    const char* b = t.text.data();
+    const char* e = b + t.text.size();
+    if (b != e && *b == '+') ++b;
+    auto [p, ec] = std::from_chars(b, e, v);
+    return ec == std::errc() && p == e;
+  }
 
  private:
   static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
@@ -209,7 +217,7 @@ SkeletonAnimation parseBvh(const std::string& text, const std::string& src) {
           throw InputError(fmt::format("{}:{}: the file ends in frame {} of {} (truncated?)", src, lx.line(), i, frames));
         }
         const Token vt = lx.next("a channel value");
-        const double v = lx.toNumber(vt, fmt::format("frame {}", i).c_str());
+        const double v = lx.frameValue(vt, i);
         switch (c) {
           case Channel::Xpos: p.x() += v; break;
           case Channel::Ypos: p.y() += v; break;
