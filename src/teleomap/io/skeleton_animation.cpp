@@ -347,7 +347,8 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
   for (size_t j = 0; j < nj; ++j) {
     const std::string nm = normalizeName(anim.joints[j].name);
     if (!anim.joints[j].end_site && anim.joints[j].parent >= 0 &&
-        (nm.find("toe") != std::string::npos || nm.find("ball") != std::string::npos)) {
+        (nm.find("toe") != std::string::npos || nm.find("ball") != std::string::npos) &&
+        nm.find("eye") == std::string::npos) {  // not a face rig's eyeball
       toes.emplace_back(static_cast<size_t>(anim.joints[j].parent), j);
     }
   }
@@ -403,12 +404,16 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
     rep.up_source = "given";
   } else {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int used = 0;
     for (const FramePose& f : fp) {
       const Eigen::Vector3d top = other >= 0 ? Eigen::Vector3d(0.5 * (f.ua + f.other)) : f.body;
       const Eigen::Vector3d s = top - f.root;
-      if (s.norm() > 0.05 * arm_units) sum += s.normalized();
+      if (s.norm() > 0.05 * arm_units) {
+        sum += s.normalized();
+        ++used;
+      }
     }
-    if (!(sum.norm() > 0.5)) {
+    if (used == 0 || !(sum.norm() > 0.5 * used)) {
       throw InputError(fmt::format("{}: cannot tell up from the skeleton (no root joint below the shoulders, "
                                    "or it moves about them); give the up axis (--up-axis)", anim.source));
     }
