@@ -24,7 +24,7 @@
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/human_arm.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
@@ -112,7 +112,7 @@ struct PyMotion {
 PyMotion loadMotion(const std::string& name_or_path, double rate, bool left_arm,
                     std::optional<std::array<std::string, 4>> joints, double stature,
                     bool degrees) {
-  th::MotionLoadOptions o;
+  teleomap::io::MotionLoadOptions o;
   o.frame_rate_override = rate;
   o.left_arm = left_arm;
   if (joints) o.joint_names = *joints;
@@ -121,7 +121,7 @@ PyMotion loadMotion(const std::string& name_or_path, double rate, bool left_arm,
   th::MotionClip clip;
   {
     py::gil_scoped_release release;  // BVH/FBX decoding can take a while
-    clip = th::loadMotion(name_or_path, o);
+    clip = teleomap::io::loadMotion(name_or_path, o);
   }
   PyMotion m;
   m.name = clip.name;
@@ -572,7 +572,7 @@ PYBIND11_MODULE(teleomap, m) {
         "file's (0: keep); left_arm mirrors a left arm; joints names the four skeleton joints "
         "(shoulder, upper arm, forearm, hand; None: detect); stature [m]; degrees: CSV values in "
         "degrees when the header does not say.");
-  m.def("builtin_motions", &th::builtinMotionNames, "The built-in motion names.");
+  m.def("builtin_motions", &teleomap::io::builtinMotionNames, "The built-in motion names.");
 
   // ---- mapping
   py::class_<tmap::MappingTable>(m, "MappingTable", "Rows of Eq. 1 (paper Table 1).")
