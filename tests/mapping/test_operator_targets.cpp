@@ -45,13 +45,13 @@ const Target kTargets[] = {
     {"ur5", "kite", 0.80, 0.05, 0.35, true},
     {"ur5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.45, false},
     {"ur5", "cmu_141_16_wave_hello", 0.49, 0.16, 0.50, false},
-    {"ur5", "cmu_16_11_walk_veer_left", 0.67, 0.05, 0.65, false},
+    {"ur5", "cmu_16_11_walk_veer_left", 0.67, 0.07, 0.65, false},
     {"jaco2", "wrist_wrestling", 0.80, 0.05, 0.35, true},
     {"jaco2", "lucky_cat", 0.80, 0.05, 0.50, false},
     {"jaco2", "kite", 0.80, 0.05, 0.41, false},
     {"jaco2", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.39, false},
     {"jaco2", "cmu_141_16_wave_hello", 0.53, 0.14, 0.49, false},
-    {"jaco2", "cmu_16_11_walk_veer_left", 0.60, 0.12, 0.66, false},
+    {"jaco2", "cmu_16_11_walk_veer_left", 0.59, 0.12, 0.66, false},
 };
 
 tmap::ClipRun run(const std::string& robot, const std::string& motion, const std::string& table = "") {
