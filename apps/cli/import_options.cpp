@@ -21,6 +21,9 @@ void addImportOptions(CLI::App* sub, ImportFlags& f) {
   sub->add_option("--calibration", f.calibration_file,
                   "Recordings: a calibration saved from another take of the same rig (--save-calibration), "
                   "instead of a calibration frame");
+  sub->add_option("--torso-reference", f.torso_reference,
+                  "Recordings: the shoulder frame is upright on average over the clip (clip, default) or in the "
+                  "skeleton's rest pose (rest: the earlier importer's frame, for skeletons that stand upright at rest)");
   sub->add_option("--save-calibration", f.save_calibration,
                   "Recordings: write the calibration this import used (JSON) for other takes of the same rig");
 }
@@ -44,6 +47,7 @@ void applyImportOptions(const ImportFlags& f, io::MotionLoadOptions& o) {
   o.calibration_frame = f.calibration_frame;
   o.calibration_pose = f.calibration_pose;
   o.calibration_file = f.calibration_file;
+  o.torso_reference = f.torso_reference;
 }
 
 std::string describeImport(const io::ExtractionReport& r) {

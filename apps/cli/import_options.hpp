@@ -18,6 +18,7 @@ struct ImportFlags {
   std::string calibration_pose;
   std::string calibration_file;  // --calibration FILE: a saved calibration of the same rig
   std::string save_calibration;  // --save-calibration FILE
+  std::string torso_reference;   // --torso-reference clip|rest
 };
 
 /// Adds the four options to `sub`; `flags` must outlive the parse (hold it in the verb's options).

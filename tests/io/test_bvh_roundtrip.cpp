@@ -186,6 +186,12 @@ TEST(RealClips, ModelDirectionsMatchTheSkeletonOnEveryFrame) {
       worst_torso = std::max(worst_torso, Eigen::AngleAxisd(b_old.transpose() * b).angle());
     }
     EXPECT_LT(worst_torso, 10 * kDeg) << file;
+    // The opt-in torso_reference "rest" is exactly that old frame (and so the old q1..q4).
+    ti::MotionLoadOptions rest_opt = lo_opt;
+    rest_opt.torso_reference = "rest";
+    ti::ExtractionReport rep_rest;
+    ti::extractArmMotion(anim, rest_opt, &rep_rest);
+    EXPECT_LT((rep_rest.torso_offset - rr[body].toRotationMatrix().transpose() * b_rest).norm(), 1e-9) << file;
     EXPECT_EQ(rep.up, Eigen::Vector3d::UnitY()) << file;
     EXPECT_EQ(rep.unit, "cmu") << file;
     EXPECT_FALSE(rep.mirrored) << file;

@@ -29,10 +29,7 @@ std::string motionPath(const std::string& m) {
 }
 
 // The issue's targets: cosine >= 0.8, reversed <= 5 %, intuitive <= 0.35 (CMU 13_26: >= 0.6,
-// <= 15 %). Rows marked false fall short today; their numbers are today's floor. (Issue 12 moved
-// the CMU 16_11 floors and lingxi5's 13_26 intuitive floor: the importer's shoulder frame is now
-// upright on average over the clip instead of upright in the skeleton's rest pose, 5.9 deg apart
-// on the walk; docs/motion-sources.md, "What changed".)
+// <= 15 %). Rows marked false fall short today; their numbers are today's floor.
 const Target kTargets[] = {
     {"lingxi5", "wrist_wrestling", 0.80, 0.05, 0.35, true},
     {"lingxi5", "lucky_cat", 0.80, 0.05, 0.35, true},
@@ -60,7 +57,11 @@ tmap::ClipRun run(const std::string& robot, const std::string& motion, const std
   o.robot = robot;
   o.table = table;
   o.timing_repeat = 1;
-  return tmap::runClip(teleomap::io::loadMotion(motionPath(motion)), teleomap::test::builtinHuman(), slave, o);
+  // The floors of the CMU rows were measured with the shoulder frame upright in the CMU rest
+  // pose (the importer before issue 12); this test measures the mapping, so it keeps that frame.
+  teleomap::io::MotionLoadOptions mo;
+  if (motion.rfind("cmu_", 0) == 0) mo.torso_reference = "rest";
+  return tmap::runClip(teleomap::io::loadMotion(motionPath(motion), mo), teleomap::test::builtinHuman(), slave, o);
 }
 
 }  // namespace

@@ -36,6 +36,11 @@ struct MotionLoadOptions {
   /// motion CSV whose first frame holds the seven angles of the posture. "" = tpose when a
   /// calibration frame is given.
   std::string calibration_pose;
+  /// Recordings: where the shoulder frame is upright: "" or "clip" = on average over the clip (or
+  /// in the calibration frame); "rest" = in the skeleton's rest pose, as the importer did before
+  /// it was convention-free: right only for skeletons whose rest pose stands upright (CMU), and
+  /// not invariant to re-rigging; it reproduces the earlier angles of such clips.
+  std::string torso_reference;
   /// Recordings: a skeleton calibration saved from another take of the same rig
   /// (io/calibration.hpp; `--calibration FILE`), instead of a calibration frame.
   std::string calibration_file;

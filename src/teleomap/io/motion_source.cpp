@@ -28,6 +28,7 @@ std::string recordingOnlyOption(const MotionLoadOptions& o) {
   if (o.calibration_frame >= 0) return "--calibration-frame";
   if (!o.calibration_pose.empty()) return "--calibration-pose";
   if (!o.calibration_file.empty()) return "--calibration";
+  if (!o.torso_reference.empty()) return "--torso-reference";
   return "";
 }
 

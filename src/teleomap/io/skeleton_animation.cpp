@@ -466,9 +466,15 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
   // over the clip (upright on average), or at the calibration frame (the operator stands upright
   // in the calibration pose).
   Eigen::Matrix3d fit = Eigen::Matrix3d::Zero();
-  for (size_t i = 0; i < fp.size() && !saved; ++i) {
-    if (calibrated && static_cast<int>(i) != o.calibration_frame) continue;
-    const FramePose& f = fp[i];
+  // torso_reference "rest" (opt-in, for skeletons whose rest pose stands upright, e.g. CMU):
+  // upright in the rest pose instead, as the importer did before it was convention-free.
+  const bool rest_upright = o.torso_reference == "rest";
+  if (!o.torso_reference.empty() && o.torso_reference != "clip" && !rest_upright) {
+    throw InputError(fmt::format("torso reference '{}': give clip or rest", o.torso_reference));
+  }
+  for (size_t i = 0; i < (rest_upright ? 1 : fp.size()) && !saved; ++i) {
+    if (!rest_upright && calibrated && static_cast<int>(i) != o.calibration_frame) continue;
+    const FramePose& f = rest_upright ? rest : fp[i];
     Eigen::Vector3d left = other >= 0 ? Eigen::Vector3d(f.other - f.ua) : Eigen::Vector3d(f.body - f.ua);
     if (o.left_arm) left = -left;
     left -= left.dot(up) * up;

@@ -107,7 +107,7 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
 
   if (const YAML::Node mo = root["motion_options"]) {
     checkKeys(mo, {"frame_rate", "left_arm", "joint_names", "degrees", "units", "up_axis", "calibration_frame",
-                   "calibration_pose", "calibration"}, "motion_options", ctx);
+                   "calibration_pose", "calibration", "torso_reference"}, "motion_options", ctx);
     s.motion_options.frame_rate_override = getNumber(mo, "frame_rate", 0.0, ctx);
     if (s.motion_options.frame_rate_override < 0) ctx.fail("motion_options.frame_rate", "must be positive");
     s.motion_options.left_arm = get<bool>(mo, "left_arm", false, ctx);
@@ -115,6 +115,11 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
     // The skeleton-import options (docs/motion-sources.md); checked when the motion is loaded.
     s.motion_options.units = get<std::string>(mo, "units", "", ctx);
     s.motion_options.up_axis = get<std::string>(mo, "up_axis", "", ctx);
+    s.motion_options.torso_reference = get<std::string>(mo, "torso_reference", "", ctx);
+    if (!s.motion_options.torso_reference.empty() && s.motion_options.torso_reference != "clip" &&
+        s.motion_options.torso_reference != "rest") {
+      ctx.fail("motion_options.torso_reference", "clip or rest");
+    }
     if (!s.motion_options.units.empty()) {
       try {
         io::parseLengthUnit(s.motion_options.units);
