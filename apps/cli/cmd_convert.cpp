@@ -1,4 +1,5 @@
 // teleomap convert INPUT --out PATH(.csv|.bvh) [--rate HZ] [--left-arm] [--joints A,B,C,D] [--deg]
+//                  [--units U] [--up-axis A] [--calibration-frame N] [--calibration-pose tpose|npose|FILE]
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -7,15 +8,16 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "import_options.hpp"
 #include "motion_summary.hpp"
 #include "teleomap/core/error.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/io/motion_csv.hpp"
 #include "teleomap/io/skeleton_animation.hpp"
 
 namespace teleomap::cli {
 
-human::MotionLoadOptions motionLoadOptions(double rate, bool left, const std::string& joints, double stature,
+io::MotionLoadOptions motionLoadOptions(double rate, bool left, const std::string& joints, double stature,
                                            bool degrees);
 
 namespace {
@@ -27,6 +29,7 @@ struct ConvertOptions {
   std::string joints;
   double stature = 1.70;
   bool degrees = false;
+  ImportFlags import;
   // The mapping whose habitual clamp the summary counts against (the defaults of `map`).
   std::string robot = "lingxi5";
   std::string table;     // "": the robot profile's default, as `map`
@@ -46,6 +49,7 @@ void registerConvertCommand(CLI::App& app, Runner& runner) {
   sub->add_flag("--left-arm", opt->left, "Read the left arm, mirrored onto the right-arm model");
   sub->add_option("--joints", opt->joints, "The four skeleton joints shoulder,upperarm,forearm,hand "
                                             "(default: detect common names)");
+  addImportOptions(sub, opt->import);
   sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70): model lengths, BVH skeleton")->check(finiteIn(1.0, 2.5, "m"));
   sub->add_flag("--deg", opt->degrees, "CSV output in degrees (q*_deg columns); bare qK input columns are degrees; "
                                        "summary in degrees");
@@ -58,10 +62,13 @@ void registerConvertCommand(CLI::App& app, Runner& runner) {
       std::string ext = std::filesystem::path(opt->out).extension().string();
       std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
       if (ext != ".csv" && ext != ".bvh") throw InputError("--out " + opt->out + ": the extension must be .csv or .bvh");
-      const auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
-      const human::MotionClip clip = human::loadMotion(opt->input, o);
+      auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
+      applyImportOptions(opt->import, o);
+      io::ExtractionReport rep;
+      const human::MotionClip clip = io::loadMotion(opt->input, o, &rep);
       // Before writing: a bad --robot/--table/--habitual leaves no file behind.
       const MasterClamp clamp = mapperMasterClamp(opt->stature, opt->robot, opt->table, opt->habitual);
+      saveCalibrationIfAsked(opt->import, rep, opt->input, o);
       if (ext == ".csv") {
         io::CsvWriteOptions w;
         w.degrees = opt->degrees;
@@ -71,7 +78,7 @@ void registerConvertCommand(CLI::App& app, Runner& runner) {
         w.stature = opt->stature;
         io::writeMotionBvh(clip, opt->out, w);
       }
-      fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees, clamp));
+      fmt::print("{}{}", summarizeMotion(clip, opt->stature, opt->degrees, clamp), describeImport(rep));
       fmt::print("wrote {}\n", opt->out);
       return 0;
     };

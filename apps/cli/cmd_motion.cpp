@@ -1,13 +1,15 @@
 // teleomap motion [NAME_OR_FILE] [--rate HZ] [--left-arm] [--joints A,B,C,D] [--stature M] [--deg]
+//                 [--units U] [--up-axis A] [--calibration-frame N] [--calibration-pose tpose|npose|FILE]
 #include <fmt/core.h>
 
 #include <memory>
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "import_options.hpp"
 #include "motion_summary.hpp"
 #include "teleomap/core/error.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 
 namespace teleomap::cli {
 
@@ -19,6 +21,7 @@ struct MotionOptions {
   std::string joints;
   double stature = 1.70;
   bool degrees = false;
+  ImportFlags import;
   // The mapping whose habitual clamp the summary counts against (the defaults of `map`).
   std::string robot = "lingxi5";
   std::string table;     // "": the robot profile's default, as `map`
@@ -26,9 +29,9 @@ struct MotionOptions {
 };
 }  // namespace
 
-human::MotionLoadOptions motionLoadOptions(double rate, bool left, const std::string& joints, double stature,
+io::MotionLoadOptions motionLoadOptions(double rate, bool left, const std::string& joints, double stature,
                                            bool degrees) {
-  human::MotionLoadOptions o;
+  io::MotionLoadOptions o;
   o.frame_rate_override = rate;
   o.left_arm = left;
   o.stature = stature;
@@ -57,6 +60,7 @@ void registerMotionCommand(CLI::App& app, Runner& runner) {
   sub->add_flag("--left-arm", opt->left, "Read the left arm of a recording, mirrored onto the right-arm model");
   sub->add_option("--joints", opt->joints, "The four skeleton joints shoulder,upperarm,forearm,hand "
                                             "(default: detect common names)");
+  addImportOptions(sub, opt->import);
   sub->add_option("--stature", opt->stature, "Operator stature [m] (default 1.70)")->check(finiteIn(1.0, 2.5, "m"));
   sub->add_flag("--deg", opt->degrees, "Print angles in degrees; bare qK columns of a CSV are degrees");
   sub->add_option("--robot", opt->robot, "Slave of the mapping whose habitual clamp is counted")->capture_default_str();
@@ -67,13 +71,17 @@ void registerMotionCommand(CLI::App& app, Runner& runner) {
     runner = [opt] {
       if (opt->input.empty()) {
         fmt::print("built-in motions:\n");
-        for (const auto& n : human::builtinMotionNames()) fmt::print("  {}\n", n);
+        for (const auto& n : io::builtinMotionNames()) fmt::print("  {}\n", n);
         return 0;
       }
-      const auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
-      const human::MotionClip clip = human::loadMotion(opt->input, o);
-      fmt::print("{}", summarizeMotion(clip, opt->stature, opt->degrees,
-                                         mapperMasterClamp(opt->stature, opt->robot, opt->table, opt->habitual)));
+      auto o = motionLoadOptions(opt->rate, opt->left, opt->joints, opt->stature, opt->degrees);
+      applyImportOptions(opt->import, o);
+      io::ExtractionReport rep;
+      const human::MotionClip clip = io::loadMotion(opt->input, o, &rep);
+      saveCalibrationIfAsked(opt->import, rep, opt->input, o);
+      fmt::print("{}{}", summarizeMotion(clip, opt->stature, opt->degrees,
+                                         mapperMasterClamp(opt->stature, opt->robot, opt->table, opt->habitual)),
+                 describeImport(rep));
       return 0;
     };
   });

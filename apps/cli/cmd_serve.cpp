@@ -7,9 +7,10 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "import_options.hpp"
 #include "live_viewer.hpp"
 #include "teleomap/core/error.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/sim/report_writer.hpp"
@@ -44,6 +45,7 @@ struct ServeOptions {
   std::string initial;
   std::string scene;
   bool no_safety = false;
+  ImportFlags import;  // a replayed recording
 };
 
 void printSummary(const runtime::ControlLoop& loop, double rate) {
@@ -94,6 +96,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--mapping", o->mapping, "table or baseline")->capture_default_str();
   sub->add_option("--table", o->table, "Mapping table file or name (default: <robot>_table1)");
   sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str()->check(finiteIn(1.0, 2.5, "m"));
+  addImportOptions(sub, o->import);
   sub->add_option("--range-margin", o->margin, "Accepted excess over the master joint limits [rad]")
       ->capture_default_str()
       ->check(finiteIn(0, M_PI, "rad"));
@@ -151,10 +154,13 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       }
       human::MotionClip clip;
       if (o->input != "udp") {
-        human::MotionLoadOptions mo;
+        io::MotionLoadOptions mo;
         mo.frame_rate_override = o->frame_rate;
         mo.stature = o->stature;
-        clip = human::loadMotion(o->input, mo);
+        applyImportOptions(o->import, mo);
+        io::ExtractionReport rep;
+        clip = io::loadMotion(o->input, mo, &rep);
+        saveCalibrationIfAsked(o->import, rep, o->input, mo);
         c.replay = &clip;
       }
       runtime::ControlLoop loop(c, pipeline);

@@ -15,7 +15,7 @@
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/human_arm.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/clip_runner.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
@@ -96,7 +96,7 @@ int runSynthesize(const SynthesizeCliOptions& o) {
   std::vector<std::string> motions(std::begin(kJudgedMotions), std::end(kJudgedMotions));
   for (const auto& n : builtinNames("mocap", {".bvh"})) motions.push_back((dataDir() / "mocap" / (n + ".bvh")).string());
   for (const auto& name : motions) {
-    const human::MotionClip clip = human::loadMotion(name);
+    const human::MotionClip clip = io::loadMotion(name);
     mapping::ClipRunOptions ro;
     ro.robot = o.robot;
     ro.table = out.string();

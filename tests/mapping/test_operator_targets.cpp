@@ -6,7 +6,7 @@
 
 #include "support/models.hpp"
 #include "support/paths.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/clip_runner.hpp"
 
@@ -57,7 +57,11 @@ tmap::ClipRun run(const std::string& robot, const std::string& motion, const std
   o.robot = robot;
   o.table = table;
   o.timing_repeat = 1;
-  return tmap::runClip(teleomap::human::loadMotion(motionPath(motion)), teleomap::test::builtinHuman(), slave, o);
+  // The floors of the CMU rows were measured with the shoulder frame upright in the CMU rest
+  // pose (the importer before issue 12); this test measures the mapping, so it keeps that frame.
+  teleomap::io::MotionLoadOptions mo;
+  if (motion.rfind("cmu_", 0) == 0) mo.torso_reference = "rest";
+  return tmap::runClip(teleomap::io::loadMotion(motionPath(motion), mo), teleomap::test::builtinHuman(), slave, o);
 }
 
 }  // namespace

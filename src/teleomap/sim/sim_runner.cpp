@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "teleomap/core/error.hpp"
-#include "teleomap/human/motion_source.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/metrics/metrics_json.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
@@ -67,7 +67,7 @@ void computeRunMetrics(SimResult& r, const kinematics::Model& slave, const mappi
 SimResult runScenario(const Scenario& scenario) {
   SimResult r;
   r.scenario = scenario;
-  const human::MotionClip clip = human::loadMotion(scenario.motion, scenario.motion_options);
+  const human::MotionClip clip = io::loadMotion(scenario.motion, scenario.motion_options);
   r.motion_source = clip.source;
   // The cap holds whatever sets the length: `duration`, or the motion itself (a long or
   // mis-timed recording) when duration is 0.

@@ -5,7 +5,7 @@
 #include <teleomap/core/data_paths.hpp>
 #include <teleomap/core/error.hpp>
 #include <teleomap/human/human_arm.hpp>
-#include <teleomap/human/motion_source.hpp>
+#include <teleomap/io/motion_source.hpp>
 #include <teleomap/kinematics/forward_kinematics.hpp>
 #include <teleomap/kinematics/urdf_loader.hpp>
 #include <teleomap/mapping/clip_runner.hpp>
@@ -19,7 +19,7 @@ namespace tl = teleomap;
 int main() {
   try {
     std::cout << "data " << tl::dataDir().string() << "\n";
-    const tl::human::MotionClip clip = tl::human::loadMotion("kite");
+    const tl::human::MotionClip clip = tl::io::loadMotion("kite");
     const tl::kinematics::Model master = tl::human::loadHumanArm();
     const tl::kinematics::Model slave =
         tl::kinematics::loadUrdfModel(tl::kinematics::resolveRobot("lingxi5"));
@@ -46,7 +46,7 @@ int main() {
     }
     // Bad input is an InputError naming the problem, across the installed library too.
     try {
-      (void)tl::human::loadMotion("no_such_motion");
+      (void)tl::io::loadMotion("no_such_motion");
       ok = false;
     } catch (const tl::InputError& e) {
       std::cout << "error " << e.what() << "\n";

@@ -1,0 +1,65 @@
+#include "import_options.hpp"
+
+#include <fmt/core.h>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/io/calibration.hpp"
+
+namespace teleomap::cli {
+
+void addImportOptions(CLI::App* sub, ImportFlags& f) {
+  sub->add_option("--units", f.units, "Recordings: the file's length unit, m, cm, mm, in, ft, cmu, or metres per unit "
+                                      "(default: detected from the bone lengths)");
+  sub->add_option("--up-axis", f.up_axis, "Recordings: the world's up axis x, y, z, -x, -y, -z "
+                                          "(default: detected, hips to shoulders)");
+  sub->add_option("--calibration-frame", f.calibration_frame,
+                  "Recordings: frame in which the operator holds the calibration pose; it fixes the forearm-roll "
+                  "and wrist references (default: none, the skeleton's rest pose)");
+  sub->add_option("--calibration-pose", f.calibration_pose,
+                  "Recordings: tpose (arms sideways, palms down), npose (arms hanging, palms to the thighs) or a "
+                  "motion CSV whose first frame holds the posture's angles (default tpose)");
+  sub->add_option("--calibration", f.calibration_file,
+                  "Recordings: a calibration saved from another take of the same rig (--save-calibration), "
+                  "instead of a calibration frame");
+  sub->add_option("--torso-reference", f.torso_reference,
+                  "Recordings: the shoulder frame is upright on average over the clip (clip, default) or in the "
+                  "skeleton's rest pose (rest: the earlier importer's frame, for skeletons that stand upright at rest)");
+  sub->add_option("--save-calibration", f.save_calibration,
+                  "Recordings: write the calibration this import used (JSON) for other takes of the same rig");
+}
+
+void saveCalibrationIfAsked(const ImportFlags& f, const io::ExtractionReport& rep, const std::string& input,
+                            const io::MotionLoadOptions& o) {
+  if (f.save_calibration.empty()) return;
+  if (rep.unit.empty()) throw InputError(input + ": --save-calibration applies to recordings");
+  const std::string source =
+      o.calibration_frame >= 0
+          ? fmt::format("{}, calibration frame {} ({})", input, o.calibration_frame,
+                        o.calibration_pose.empty() ? std::string("tpose") : o.calibration_pose)
+          : (o.calibration_file.empty() ? input + ", rest pose" : o.calibration_file);
+  io::writeCalibration(io::calibrationFromReport(rep, source, o.left_arm), f.save_calibration);
+  fmt::print("wrote {}\n", f.save_calibration);
+}
+
+void applyImportOptions(const ImportFlags& f, io::MotionLoadOptions& o) {
+  o.units = f.units;
+  o.up_axis = f.up_axis;
+  o.calibration_frame = f.calibration_frame;
+  o.calibration_pose = f.calibration_pose;
+  o.calibration_file = f.calibration_file;
+  o.torso_reference = f.torso_reference;
+}
+
+std::string describeImport(const io::ExtractionReport& r) {
+  if (r.unit.empty()) return "";
+  std::string out = fmt::format(
+      "  skeleton: unit {} ({:.4g} m), arm {:.3f} m, up {} ({:+.3f} {:+.3f} {:+.3f}){}; gimbal frames {}, "
+      "straight-elbow frames {}\n  forearm roll at a straight elbow: {}\n  wrist reference (q5..q7): {}\n",
+      r.unit, r.metres_per_unit, r.arm_length, r.up_source, r.up.x(), r.up.y(), r.up.z(),
+      r.mirrored ? ", left-handed axes (toes point backwards): read mirrored" : "", r.gimbal_frames,
+      r.straight_elbow_frames, r.roll_reference, r.wrist_reference);
+  for (const auto& w : r.warnings) out += "  warning: " + w + "\n";
+  return out;
+}
+
+}  // namespace teleomap::cli
