@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "import_options.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/io/motion_source.hpp"
@@ -37,6 +38,7 @@ struct MapOptions {
   double scale = 0.0;
   int repeat = 20;
   bool quiet = false;
+  ImportFlags import;  // how a recording is read (--units, --up-axis, calibration; docs/motion-sources.md)
 };
 
 nlohmann::json orNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
@@ -44,6 +46,7 @@ nlohmann::json orNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 int runMap(const MapOptions& o) {
   if (o.input.empty()) throw InputError("map: no motion given (a built-in name, .bvh/.fbx or .csv file)");
   io::MotionLoadOptions mlo;
+  applyImportOptions(o.import, mlo);
   mlo.stature = o.stature;
   const human::MotionClip clip = io::loadMotion(o.input, mlo);
   if (clip.size() < 2) throw InputError(fmt::format("map: {} has {} frame(s); need at least 2", o.input, clip.size()));
@@ -142,7 +145,7 @@ int runMap(const MapOptions& o) {
       return f.similarity.valid ? fmt::format("{:.3f}", f.similarity.intuitive_distance) : std::string("n/a");
     };
     fmt::print("  what the operator feels      mapped target   command\n");
-    fmt::print("  direction cosine             {:>13}   {:>7}   (palm vs tool over 5-sample windows; 1 = same way)\n",
+    fmt::print("  direction cosine             {:>13}   {:>7}   (palm vs tool over 50 ms windows; 1 = same way)\n",
                metrics::formatMaybe(mm.mapped.direction.mean_cosine), metrics::formatMaybe(mm.commanded.direction.mean_cosine));
     fmt::print("  reversed windows [%]         {:>13}   {:>7}\n", metrics::formatMaybe(mm.mapped.direction.reversed_share, 1, 100),
                metrics::formatMaybe(mm.commanded.direction.reversed_share, 1, 100));
@@ -201,6 +204,7 @@ void registerMapCommand(CLI::App& app, Runner& runner) {
                                        "or zero (engage ramp from the zero pose)")->capture_default_str();
   sub->add_option("--repeat", o->repeat, "Passes over the clip for the mean time per frame")->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No summary on stdout");
+  addImportOptions(sub, o->import);
   sub->callback([o, &runner] {
     runner = [o] {
       if (o->start != "mapped" && o->start != "zero") throw InputError("map: --start must be mapped or zero");

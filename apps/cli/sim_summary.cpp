@@ -32,7 +32,7 @@ void printSimSummary(const std::vector<sim::SimResult>& results) {
                m.ik_failures,
                metrics::formatMaybe(run.timing.samples > 0 ? metrics::Maybe(run.timing.mean) : std::nullopt, 2, 1e6));
   }
-  fmt::print("dir. cos: mean cosine of palm vs tool displacement over 5-sample windows in which the palm moves "
+  fmt::print("dir. cos: mean cosine of palm vs tool displacement over 50 ms windows (5 samples at 100 Hz) in which the palm moves "
              "(1 = same direction); rev.: share of those windows going the opposite way; intuitive distance: "
              "paths compared with scale and translation only (0 = same path, 1 = nothing in common); "
              "n/a = undefined.\n");

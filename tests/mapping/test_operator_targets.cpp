@@ -34,21 +34,21 @@ const Target kTargets[] = {
     {"lingxi5", "wrist_wrestling", 0.80, 0.05, 0.35, true},
     {"lingxi5", "lucky_cat", 0.80, 0.05, 0.35, true},
     {"lingxi5", "kite", 0.80, 0.05, 0.35, true},
-    {"lingxi5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.38, false},
-    {"lingxi5", "cmu_141_16_wave_hello", 0.60, 0.13, 0.43, false},
-    {"lingxi5", "cmu_16_11_walk_veer_left", 0.74, 0.05, 0.55, false},
+    {"lingxi5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.41, false},
+    {"lingxi5", "cmu_141_16_wave_hello", 0.55, 0.17, 0.41, false},
+    {"lingxi5", "cmu_16_11_walk_veer_left", 0.69, 0.05, 0.62, false},
     {"ur5", "wrist_wrestling", 0.80, 0.05, 0.38, false},
     {"ur5", "lucky_cat", 0.80, 0.05, 0.40, false},
     {"ur5", "kite", 0.80, 0.05, 0.35, true},
-    {"ur5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.39, false},
-    {"ur5", "cmu_141_16_wave_hello", 0.65, 0.05, 0.43, false},
-    {"ur5", "cmu_16_11_walk_veer_left", 0.80, 0.05, 0.43, false},
+    {"ur5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.43, false},
+    {"ur5", "cmu_141_16_wave_hello", 0.65, 0.08, 0.38, false},
+    {"ur5", "cmu_16_11_walk_veer_left", 0.80, 0.05, 0.46, false},
     {"jaco2", "wrist_wrestling", 0.80, 0.05, 0.35, true},
     {"jaco2", "lucky_cat", 0.80, 0.05, 0.35, true},
     {"jaco2", "kite", 0.80, 0.05, 0.35, true},
-    {"jaco2", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.39, false},
-    {"jaco2", "cmu_141_16_wave_hello", 0.63, 0.08, 0.42, false},
-    {"jaco2", "cmu_16_11_walk_veer_left", 0.59, 0.16, 0.47, false},
+    {"jaco2", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.43, false},
+    {"jaco2", "cmu_141_16_wave_hello", 0.63, 0.05, 0.35, false},
+    {"jaco2", "cmu_16_11_walk_veer_left", 0.40, 0.25, 0.69, false},
 };
 
 tmap::ClipRun run(const std::string& robot, const std::string& motion, const std::string& table = "") {
@@ -57,11 +57,8 @@ tmap::ClipRun run(const std::string& robot, const std::string& motion, const std
   o.robot = robot;
   o.table = table;
   o.timing_repeat = 1;
-  // The floors of the CMU rows were measured with the shoulder frame upright in the CMU rest
-  // pose (the importer before issue 12); this test measures the mapping, so it keeps that frame.
-  teleomap::io::MotionLoadOptions mo;
-  if (motion.rfind("cmu_", 0) == 0) mo.torso_reference = "rest";
-  return tmap::runClip(teleomap::io::loadMotion(motionPath(motion), mo), teleomap::test::builtinHuman(), slave, o);
+  // The clips as every user imports them: the default, convention-free import (docs/motion-sources.md).
+  return tmap::runClip(teleomap::io::loadMotion(motionPath(motion)), teleomap::test::builtinHuman(), slave, o);
 }
 
 }  // namespace
