@@ -14,12 +14,13 @@ set_source_files_properties(support/paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "TELEOMAP_TEST_DATA_DIR=\"${TELEOMAP_DATA_DIR}\";TELEOMAP_CLI_PATH=\"$<TARGET_FILE:teleomap_cli>\"")
 
 # One test program per pipeline stage folder: tests/<stage>/*.cpp.
-# e2e: processes talking over loopback at real time; its tests run alone.
+# e2e and runtime: loops running at real time over loopback (they count commands per second); their
+# tests run alone, so that a loaded machine does not starve them.
 foreach(stage core kinematics human metrics mapping safety sim io runtime cli e2e)
   file(GLOB stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp")
   if(stage_sources)
     set(serial "")
-    if(stage STREQUAL "e2e")
+    if(stage STREQUAL "e2e" OR stage STREQUAL "runtime")
       set(serial SERIAL)
     endif()
     teleomap_add_test(test_${stage} SOURCES ${stage_sources} LIBS teleomap_test_support ${serial})
