@@ -12,6 +12,7 @@
 #include "teleomap/mapping/habitual_workspace.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
+#include "teleomap/mapping/robot_profile.hpp"
 
 namespace tmap = teleomap::mapping;
 namespace tk = teleomap::kinematics;
@@ -300,4 +301,33 @@ TEST(MappingTable, JumpsAcrossTheElbowConditionAreMeasuredAtLoad) {
   EXPECT_GT(t1.max_condition_jump, 0.1);
   // A table without the condition has nothing to join.
   EXPECT_EQ(tmap::loadMappingTable("lingxi5_synth", slave()).max_condition_jump, 0.0);
+}
+
+TEST(HabitualWorkspace, FromTextReferencesAndRefusals) {
+  const tmap::HabitualWorkspace h = tmap::loadHabitualWorkspaceFromString(
+      "master: operator_habitual\nslave:\n  base_yaw: {range: [-1, 1]}\n", "mine.yaml", &human(), &slave());
+  EXPECT_EQ(h.master.size(), 7u);
+  EXPECT_EQ(h.slave.size(), 1u);
+  // A reference to a file that is itself a reference is refused (no chains, no cycles).
+  EXPECT_THROW(tmap::loadHabitualWorkspaceFromString("master: lingxi5_habitual\n", "chain.yaml", &human()),
+               teleomap::InputError);
+  EXPECT_THROW(tmap::loadHabitualWorkspaceFromString("- 1\n- 2\n", "list.yaml"), teleomap::InputError);
+  EXPECT_THROW(tmap::loadHabitualWorkspaceFromString("slave:\n  no_joint: {range: [0, 1]}\n", "x.yaml", &human(), &slave()),
+               teleomap::InputError);
+}
+
+TEST(RobotProfile, FromTextNamesFileLineAndKey) {
+  try {
+    tmap::loadRobotProfileFromString("tip: tool_link\ntabel: lingxi5_synth\n", "arm.profile.yaml", slave());
+    FAIL() << "unknown key accepted";
+  } catch (const teleomap::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("arm.profile.yaml:2"), std::string::npos) << m;
+    EXPECT_NE(m.find("'tabel'"), std::string::npos) << m;
+  }
+  EXPECT_THROW(tmap::loadRobotProfileFromString("upper_arm: [no_link, forearm_link]\n", "a.yaml", slave()), teleomap::InputError);
+  EXPECT_THROW(tmap::loadRobotProfileFromString("forearm: [forearm_link]\n", "a.yaml", slave()), teleomap::InputError);
+  const tmap::RobotProfile p = tmap::loadRobotProfileFromString("tip: wrist_link\n", "a.yaml", slave());
+  EXPECT_EQ(p.tip_link, "wrist_link");
+  EXPECT_TRUE(p.derived_counterparts);  // the counterparts not declared come from the URDF
 }

@@ -32,6 +32,11 @@ HabitualWorkspace loadHabitualWorkspace(const std::string& name_or_path,
                                         const kinematics::Model* master = nullptr,
                                         const kinematics::Model* slave = nullptr);
 
+/// The same from YAML text; `source_name` names it in messages (a `master: NAME` reference is
+/// still resolved as a file or built-in name).
+HabitualWorkspace loadHabitualWorkspaceFromString(const std::string& yaml, const std::string& source_name,
+                                                  const kinematics::Model* master = nullptr,
+                                                  const kinematics::Model* slave = nullptr);
 /// One row of Eq. 1 derived from a pair of ranges: the master range [a, b] maps linearly onto the
 /// slave range [c, e] (or onto [e, c] when `reversed`): k = (e - c) / (b - a), q0 = a, d = c
 /// (k < 0 and d = e when reversed). So q^R = k (q^H - q0) + d sends a -> c and b -> e.

@@ -33,6 +33,10 @@ struct RobotProfile {
 /// or a malformed value.
 RobotProfile loadRobotProfile(const std::string& robot, const kinematics::Model& model);
 
+/// The same from YAML text; `source` names it in messages.
+RobotProfile loadRobotProfileFromString(const std::string& yaml, const std::string& source,
+                                        const kinematics::Model& model);
+
 /// Counterparts and tip from the URDF alone: the tip is the last link; the shoulder is the
 /// origin of the first joint whose axis is not parallel to the first joint's; elbow and wrist
 /// are the joint origins that split the remaining chain length closest to the operator's

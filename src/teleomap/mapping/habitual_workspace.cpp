@@ -4,11 +4,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/core/file_io.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
 
 namespace teleomap::mapping {
@@ -53,27 +55,30 @@ std::vector<JointRange> readSide(const YAML::Node& side, const std::string& file
 const JointRange* HabitualWorkspace::masterRange(const std::string& joint) const { return find(master, joint); }
 const JointRange* HabitualWorkspace::slaveRange(const std::string& joint) const { return find(slave, joint); }
 
-HabitualWorkspace loadHabitualWorkspace(const std::string& name_or_path, const kinematics::Model* master,
-                                        const kinematics::Model* slave) {
-  const auto path = resolveDataFile(name_or_path, "tables", {".yaml", ".yml"});
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open");
+namespace {
+HabitualWorkspace fromYaml(const std::string& yaml, const std::string& source, const std::string& stem,
+                           const kinematics::Model* master, const kinematics::Model* slave, int depth) {
   YAML::Node root;
   try {
-    root = YAML::Load(in);
+    root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}:{}: malformed YAML: {}", path.string(), e.mark.line + 1, e.msg));
+    throw InputError(fmt::format("{}:{}: malformed YAML: {}", source, e.mark.line + 1, e.msg));
   }
+  if (!root.IsMap()) throw InputError(source + ": a habitual workspace must be a YAML map with 'master' and/or 'slave'");
   HabitualWorkspace h;
-  h.source = path.string();
+  h.source = source;
   try {
-    h.name = root["name"] ? root["name"].as<std::string>() : path.stem().string();
+    h.name = root["name"] ? root["name"].as<std::string>() : stem;
     // `master: NAME` takes the operator's ranges from another habitual file (one list of the
-    // operator's ranges shared by every robot's file).
+    // operator's ranges shared by every robot's file); one level of reference only.
     if (root["master"] && root["master"].IsScalar()) {
       const std::string ref = root["master"].Scalar();
-      if (ref == path.stem().string()) throw InputError(fmt::format("{}: 'master: {}' refers to itself", h.source, ref));
-      h.master = loadHabitualWorkspace(ref, master, nullptr).master;
+      if (ref == stem || depth > 0) {
+        throw InputError(fmt::format("{}: 'master: {}': a reference must name a file with the ranges themselves", source, ref));
+      }
+      const auto path = resolveDataFile(ref, "tables", {".yaml", ".yml"});
+      h.master = fromYaml(readTextFile(path, "habitual workspace"), path.string(), path.stem().string(), master,
+                          nullptr, depth + 1).master;
     } else {
       h.master = readSide(root["master"], h.source, "master", master);
     }
@@ -85,6 +90,18 @@ HabitualWorkspace loadHabitualWorkspace(const std::string& name_or_path, const k
     throw InputError(h.source + ": a habitual workspace needs 'master' and/or 'slave' joint ranges");
   }
   return h;
+}
+}  // namespace
+
+HabitualWorkspace loadHabitualWorkspace(const std::string& name_or_path, const kinematics::Model* master,
+                                        const kinematics::Model* slave) {
+  const auto path = resolveDataFile(name_or_path, "tables", {".yaml", ".yml"});
+  return fromYaml(readTextFile(path, "habitual workspace"), path.string(), path.stem().string(), master, slave, 0);
+}
+
+HabitualWorkspace loadHabitualWorkspaceFromString(const std::string& yaml, const std::string& source_name,
+                                                  const kinematics::Model* master, const kinematics::Model* slave) {
+  return fromYaml(yaml, source_name, std::filesystem::path(source_name).stem().string(), master, slave, 0);
 }
 
 Calibration calibrateRow(double a, double b, double c, double e, bool reversed) {

@@ -105,10 +105,13 @@ RobotProfile loadRobotProfile(const std::string& robot, const kinematics::Model&
   file.replace_extension(".profile.yaml");
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return deriveRobotProfile(model);
-  const std::string src = file.string();
+  return loadRobotProfileFromString(readTextFile(file, "robot profile"), file.string(), model);
+}
+
+RobotProfile loadRobotProfileFromString(const std::string& yaml, const std::string& src, const kinematics::Model& model) {
   YAML::Node root;
   try {
-    root = YAML::Load(readTextFile(file, "robot profile"));
+    root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}: malformed YAML: {}", src, e.mark.line + 1, e.msg));
   }
