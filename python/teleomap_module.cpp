@@ -112,13 +112,21 @@ struct PyMotion {
 
 PyMotion loadMotion(const std::string& name_or_path, double rate, bool left_arm,
                     std::optional<std::array<std::string, 4>> joints, double stature,
-                    bool degrees) {
+                    bool degrees, const std::string& units, const std::string& up_axis,
+                    int calibration_frame, const std::string& calibration_pose,
+                    const std::string& torso_reference, const std::string& calibration_file) {
   teleomap::io::MotionLoadOptions o;
   o.frame_rate_override = rate;
   o.left_arm = left_arm;
   if (joints) o.joint_names = *joints;
   o.stature = stature;
   o.degrees = degrees;
+  o.units = units;
+  o.up_axis = up_axis;
+  o.calibration_frame = calibration_frame;
+  o.calibration_pose = calibration_pose;
+  o.torso_reference = torso_reference;
+  o.calibration_file = calibration_file;
   th::MotionClip clip;
   {
     py::gil_scoped_release release;  // BVH/FBX decoding can take a while
@@ -590,11 +598,17 @@ PYBIND11_MODULE(teleomap, m) {
       .def("__len__", [](const PyMotion& mo) { return mo.time.shape(0); });
   m.def("load_motion", &loadMotion, py::arg("name_or_path"), py::arg("rate") = 0.0,
         py::arg("left_arm") = false, py::arg("joints") = std::nullopt,
-        py::arg("stature") = th::kDefaultStature, py::arg("degrees") = false,
+        py::arg("stature") = th::kDefaultStature, py::arg("degrees") = false, py::arg("units") = "",
+        py::arg("up_axis") = "", py::arg("calibration_frame") = -1, py::arg("calibration_pose") = "",
+        py::arg("torso_reference") = "", py::arg("calibration_file") = "",
         "A built-in motion name or a BVH/FBX/CSV file to a Motion. rate [Hz] overrides the "
         "file's (0: keep); left_arm mirrors a left arm; joints names the four skeleton joints "
         "(shoulder, upper arm, forearm, hand; None: detect); stature [m]; degrees: CSV values in "
-        "degrees when the header does not say.");
+        "degrees when the header does not say. Recordings (the CLI's import options, "
+        "docs/motion-sources.md): units ('' = detect; m, cm, mm, in, ft, cmu or metres per unit), "
+        "up_axis ('' = detect; x, y, z, -x, -y, -z), calibration_frame (-1: none) with "
+        "calibration_pose (tpose, npose or a CSV), torso_reference ('' = the clip; rest), "
+        "calibration_file (a saved calibration of the same rig).");
   m.def("builtin_motions", &teleomap::io::builtinMotionNames, "The built-in motion names.");
 
   // ---- mapping

@@ -79,6 +79,21 @@ def test_motion_builtin_and_csv_agree(tmp_path):
     assert "kite" in teleomap.builtin_motions()
 
 
+def test_motion_import_options_as_the_cli(tmp_path):
+    clip = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "mocap", "cmu_16_11_walk_veer_left.bvh")
+    default = teleomap.load_motion(clip)
+    # The CMU unit is what the importer detects: naming it changes nothing.
+    np.testing.assert_array_equal(teleomap.load_motion(clip, units="cmu").q, default.q)
+    # The earlier torso frame (upright in the rest pose) moves the angles by degrees, as the CLI's.
+    rest = teleomap.load_motion(clip, torso_reference="rest")
+    assert np.abs(rest.q - default.q).max() > 0.01
+    out = cli("convert", clip, "--torso-reference", "rest", "--out", str(tmp_path / "rest.csv"))
+    assert out.returncode == 0, out.stderr
+    np.testing.assert_allclose(teleomap.load_motion(str(tmp_path / "rest.csv")).q, rest.q, rtol=0, atol=1e-8)
+    with pytest.raises(teleomap.InputError, match="units"):
+        teleomap.load_motion(clip, units="furlongs")
+
+
 def read_slave_csv(path, nq):
     with open(path) as f:
         rows = list(csv.reader(f))
