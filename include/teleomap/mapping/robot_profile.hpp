@@ -14,6 +14,7 @@
 #include <string>
 
 #include "teleomap/kinematics/model.hpp"
+#include "teleomap/metrics/operator_metrics.hpp"
 
 namespace teleomap::mapping {
 
@@ -32,6 +33,9 @@ struct RobotProfile {
 /// Throws InputError naming the file and key for unknown keys, links absent from the model,
 /// or a malformed value.
 RobotProfile loadRobotProfile(const std::string& robot, const kinematics::Model& model);
+
+/// The profile's counterpart links as indices into `model`, for the posture metrics.
+metrics::Counterparts counterpartLinks(const RobotProfile& profile, const kinematics::Model& model);
 
 /// The same from YAML text; `source` names it in messages.
 RobotProfile loadRobotProfileFromString(const std::string& yaml, const std::string& source,

@@ -3,12 +3,14 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/human/human_arm.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 
@@ -140,49 +142,47 @@ ClipRun runClip(const human::MotionClip& clip, const kinematics::Model& master,
                                                                                        : "ChainIkSolverPos_LMA");
   }
 
+  // One pass of forward kinematics: the palm and tool paths and every link origin, for the
+  // operator-felt metrics on the goal (mapped) and the command (target).
   kinematics::Data md(master), sd(slave);
   run.hand.resize(n);
   run.ee.resize(n);
   run.ee_goal.resize(n);
+  std::vector<std::vector<Eigen::Vector3d>> hp(n), tp(n), gp(n);
+  const auto origins = [](const kinematics::Data& d, std::vector<Eigen::Vector3d>& out) {
+    out.reserve(d.link_pose.size());
+    for (const auto& pose : d.link_pose) out.push_back(pose.p);
+  };
   for (size_t i = 0; i < n; ++i) {
     kinematics::forwardKinematics(master, md, clip.q[i]);
-    run.hand[i] = md.link_pose[static_cast<size_t>(hand)].p;
+    origins(md, hp[i]);
+    run.hand[i] = hp[i][static_cast<size_t>(hand)];
     kinematics::forwardKinematics(slave, sd, run.target[i]);
-    run.ee[i] = sd.link_pose[static_cast<size_t>(tip)].p;
+    origins(sd, tp[i]);
+    run.ee[i] = tp[i][static_cast<size_t>(tip)];
     kinematics::forwardKinematics(slave, sd, run.goal[i]);
-    run.ee_goal[i] = sd.link_pose[static_cast<size_t>(tip)].p;
+    origins(sd, gp[i]);
+    run.ee_goal[i] = gp[i][static_cast<size_t>(tip)];
   }
   run.profile = profile;
-  {
-    // Operator-felt metrics on the goal (mapped) and the command (target).
-    const metrics::Counterparts cs{slave.linkIndex(profile.upper_arm_from), slave.linkIndex(profile.upper_arm_to),
-                                   slave.linkIndex(profile.forearm_from), slave.linkIndex(profile.forearm_to)};
-    const metrics::Counterparts ch{master.linkIndex("shoulder"), master.linkIndex("elbow_link"),
-                                   master.linkIndex("elbow_link"), master.linkIndex("wrist_link")};
-    std::vector<std::vector<Eigen::Vector3d>> hp(n), tp(n), gp(n);
-    for (size_t i = 0; i < n; ++i) {
-      kinematics::forwardKinematics(master, md, clip.q[i]);
-      for (const auto& pose : md.link_pose) hp[i].push_back(pose.p);
-      kinematics::forwardKinematics(slave, sd, run.target[i]);
-      for (const auto& pose : sd.link_pose) tp[i].push_back(pose.p);
-      kinematics::forwardKinematics(slave, sd, run.goal[i]);
-      for (const auto& pose : sd.link_pose) gp[i].push_back(pose.p);
-    }
-    const metrics::ArmDirections human = metrics::armDirections(hp, ch);
-    metrics::RunMetrics& m = run.metrics;
-    m.frames = static_cast<int>(n);
-    m.mapped = metrics::pathFeel(run.hand, run.ee_goal, clip.time, human, metrics::armDirections(gp, cs));
-    m.commanded = metrics::pathFeel(run.hand, run.ee, clip.time, human, metrics::armDirections(tp, cs));
-    m.clamped_share = metrics::share(c.outside_habitual, m.frames);
-    m.position_limited_share = metrics::share(c.at_position_limit, m.frames);
-    m.velocity_limited_share = metrics::share(c.velocity_limited, m.frames);
-    m.smoothness = metrics::jointSmoothness(run.target, clip.time);
-    m.timing = metrics::timingStats(run.frame_time);
-  }
-  run.similarity = metrics::pathSimilarity(run.hand, run.ee);
-  run.similarity_goal = metrics::pathSimilarity(run.hand, run.ee_goal);
-  run.smoothness = metrics::jointSmoothness(run.target, clip.time);
-  run.timing = metrics::timingStats(run.frame_time);
+  const metrics::Counterparts cs = counterpartLinks(profile, slave);
+  const std::array<int, human::kDrawPoints> draw = human::drawLinkIndices(master);  // shoulder, elbow, wrist, palm
+  const metrics::Counterparts ch{draw[0], draw[1], draw[1], draw[2]};
+  const metrics::ArmDirections human_dirs = metrics::armDirections(hp, ch);
+  metrics::RunMetrics& m = run.metrics;
+  m.frames = static_cast<int>(n);
+  m.mapped = metrics::pathFeel(run.hand, run.ee_goal, clip.time, human_dirs, metrics::armDirections(gp, cs));
+  m.commanded = metrics::pathFeel(run.hand, run.ee, clip.time, human_dirs, metrics::armDirections(tp, cs));
+  m.clamped_share = metrics::share(c.outside_habitual, m.frames);
+  m.position_limited_share = metrics::share(c.at_position_limit, m.frames);
+  m.velocity_limited_share = metrics::share(c.velocity_limited, m.frames);
+  m.smoothness = metrics::jointSmoothness(run.target, clip.time);
+  m.timing = metrics::timingStats(run.frame_time);
+  // The older fields are the same numbers, kept for the map CLI's JSON.
+  run.similarity = m.commanded.similarity;
+  run.similarity_goal = m.mapped.similarity;
+  run.smoothness = m.smoothness;
+  run.timing = m.timing;
   return run;
 }
 

@@ -99,6 +99,11 @@ RobotProfile deriveRobotProfile(const kinematics::Model& model, const std::strin
   return p;
 }
 
+metrics::Counterparts counterpartLinks(const RobotProfile& p, const kinematics::Model& model) {
+  return {model.linkIndex(p.upper_arm_from), model.linkIndex(p.upper_arm_to), model.linkIndex(p.forearm_from),
+          model.linkIndex(p.forearm_to)};
+}
+
 RobotProfile loadRobotProfile(const std::string& robot, const kinematics::Model& model) {
   const fs::path urdf = kinematics::resolveRobot(robot);
   fs::path file = urdf;

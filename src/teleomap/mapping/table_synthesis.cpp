@@ -124,15 +124,14 @@ class TargetSolver {
   }
 
   // Best of a warm start and the neutral start.
-  VectorXd solve(const HumanPose& h, const VectorXd& warm, bool orient, double* best_cost = nullptr) {
+  VectorXd solve(const HumanPose& h, const VectorXd& warm, bool orient) {
     // The warm start keeps neighbouring targets on one branch; the neutral start is taken only
     // when it is clearly better (a warm start stuck in a poor local minimum).
     VectorXd best = warm.cwiseMax(lower_).cwiseMin(upper_);
     double bc = run(best, h, warm, orient);
     VectorXd q = neutral_;
     const double c = run(q, h, warm, orient);
-    if (c < 0.7 * bc) bc = c, best = q;
-    if (best_cost != nullptr) *best_cost = bc;
+    if (c < 0.7 * bc) best = q;
     return best;
   }
 
@@ -395,7 +394,9 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
     }
     return w;
   };
-  // Choose the slave's workspace centre by how well the targets copy the scaled palm there.
+  // Choose the slave's workspace centre by how well the targets copy the scaled palm there; the
+  // chosen centre's home target is the start of every continuation below.
+  VectorXd home_s;
   {
     double best = 1e300;
     Vector3d best_centre = centre_candidates.front();
@@ -410,12 +411,11 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
         draw(probe, q);
         err += (solver.tool(reach(q, home)) - solver.goal(human.pose(q).palm)).squaredNorm();
       }
-      if (err < best) best = err, best_centre = c, centre_choice = index;
+      if (err < best) best = err, best_centre = c, centre_choice = index, home_s = home;
       ++index;
     }
     solver.setCentres(palm_centre, best_centre);
   }
-  const VectorXd home_s = solver.solve(human.pose(home_h), solver.neutral(), true);
   VectorXd walk(nh), warm;
   for (int n = 0; n < total; ++n) {
     draw(rng, walk);

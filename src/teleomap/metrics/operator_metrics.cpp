@@ -9,13 +9,40 @@ namespace teleomap::metrics {
 
 namespace {
 
-double pathSizeRatio(const std::vector<Eigen::Vector3d>& palm, const std::vector<Eigen::Vector3d>& tool) {
-  const PathSimilarity s = pathSimilarity(palm, tool);
+double pathSizeRatio(const PathSimilarity& s) {
   return s.hand_rms_size > 1e-12 && s.robot_rms_size > 0 ? s.robot_rms_size / s.hand_rms_size : 1.0;
 }
 
 bool usable(const std::vector<Eigen::Vector3d>& palm, const std::vector<Eigen::Vector3d>& tool, int window) {
   return window >= 1 && palm.size() == tool.size() && palm.size() > static_cast<size_t>(window);
+}
+
+Maybe freezeWithRatio(const std::vector<Eigen::Vector3d>& palm, const std::vector<Eigen::Vector3d>& tool,
+                      const std::vector<double>& time, const FeelOptions& o, double ratio) {
+  if (!usable(palm, tool, o.window) || time.size() != palm.size()) return std::nullopt;
+  const auto w = static_cast<size_t>(o.window);
+  int counted = 0;
+  double longest = 0.0;
+  bool in_run = false;
+  double run_start = 0.0;
+  for (size_t i = 0; i + w < palm.size(); ++i) {
+    const double np = (palm[i + w] - palm[i]).norm();
+    if (!(np >= o.min_palm_motion)) {
+      in_run = false;  // the palm rests: not a freeze
+      continue;
+    }
+    ++counted;
+    const double nt = (tool[i + w] - tool[i]).norm();
+    if (nt < o.freeze_ratio * ratio * np) {
+      if (!in_run) run_start = time[i];
+      in_run = true;
+      longest = std::max(longest, time[i + w] - run_start);
+    } else {
+      in_run = false;
+    }
+  }
+  if (counted == 0) return std::nullopt;
+  return longest;
 }
 
 }  // namespace
@@ -46,31 +73,7 @@ DirectionAgreement directionAgreement(const std::vector<Eigen::Vector3d>& palm,
 
 Maybe longestFreeze(const std::vector<Eigen::Vector3d>& palm, const std::vector<Eigen::Vector3d>& tool,
                     const std::vector<double>& time, const FeelOptions& o) {
-  if (!usable(palm, tool, o.window) || time.size() != palm.size()) return std::nullopt;
-  const auto w = static_cast<size_t>(o.window);
-  const double ratio = pathSizeRatio(palm, tool);
-  int counted = 0;
-  double longest = 0.0;
-  bool in_run = false;
-  double run_start = 0.0;
-  for (size_t i = 0; i + w < palm.size(); ++i) {
-    const double np = (palm[i + w] - palm[i]).norm();
-    if (!(np >= o.min_palm_motion)) {
-      in_run = false;  // the palm rests: not a freeze
-      continue;
-    }
-    ++counted;
-    const double nt = (tool[i + w] - tool[i]).norm();
-    if (nt < o.freeze_ratio * ratio * np) {
-      if (!in_run) run_start = time[i];
-      in_run = true;
-      longest = std::max(longest, time[i + w] - run_start);
-    } else {
-      in_run = false;
-    }
-  }
-  if (counted == 0) return std::nullopt;
-  return longest;
+  return freezeWithRatio(palm, tool, time, o, pathSizeRatio(pathSimilarity(palm, tool)));
 }
 
 Maybe velocityLag(const std::vector<Eigen::Vector3d>& palm, const std::vector<Eigen::Vector3d>& tool,
@@ -153,7 +156,7 @@ PathFeel pathFeel(const std::vector<Eigen::Vector3d>& palm, const std::vector<Ei
   f.similarity = pathSimilarity(palm, tool);
   f.posture.upper_arm = directionError(human.upper_arm, slave.upper_arm);
   f.posture.forearm = directionError(human.forearm, slave.forearm);
-  f.longest_freeze = longestFreeze(palm, tool, time, o);
+  f.longest_freeze = freezeWithRatio(palm, tool, time, o, pathSizeRatio(f.similarity));
   f.lag = velocityLag(palm, tool, time, o);
   return f;
 }

@@ -32,8 +32,7 @@ void recordArmPoses(SimResult& r, const kinematics::Data& master,
 void computeRunMetrics(SimResult& r, const kinematics::Model& slave, const mapping::RobotProfile& profile,
                        const std::vector<double>& cycle_seconds) {
   const int tool = slave.linkIndex(profile.tip_link);
-  metrics::Counterparts c{slave.linkIndex(profile.upper_arm_from), slave.linkIndex(profile.upper_arm_to),
-                          slave.linkIndex(profile.forearm_from), slave.linkIndex(profile.forearm_to)};
+  const metrics::Counterparts c = mapping::counterpartLinks(profile, slave);
   // The operator's segments from the drawn points (shoulder, elbow, wrist, palm).
   metrics::ArmDirections human;
   for (const auto& p : r.human_points) {
