@@ -10,6 +10,7 @@
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "../core/yaml_text.hpp"
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
 
@@ -58,12 +59,7 @@ const JointRange* HabitualWorkspace::slaveRange(const std::string& joint) const 
 namespace {
 HabitualWorkspace fromYaml(const std::string& yaml, const std::string& source, const std::string& stem,
                            const kinematics::Model* master, const kinematics::Model* slave, int depth) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}:{}: malformed YAML: {}", source, e.mark.line + 1, e.msg));
-  }
+  YAML::Node root = parseYamlText(yaml, source);
   if (!root.IsMap()) throw InputError(source + ": a habitual workspace must be a YAML map with 'master' and/or 'slave'");
   HabitualWorkspace h;
   h.source = source;

@@ -13,6 +13,7 @@
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "../core/yaml_text.hpp"
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
@@ -348,12 +349,7 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
                                         const kinematics::Model& slave,
                                         const kinematics::Model* master) {
   Ctx ctx{source_name};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}:{}: malformed YAML: {}", source_name, e.mark.line + 1, e.msg));
-  }
+  YAML::Node root = parseYamlText(yaml, source_name);
   if (!root.IsMap()) throw InputError(source_name + ": a mapping table must be a YAML map with 'rows'");
   MappingTable t;
   t.source = source_name;

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "teleomap/core/error.hpp"
+#include "../core/yaml_text.hpp"
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
@@ -114,12 +115,7 @@ RobotProfile loadRobotProfile(const std::string& robot, const kinematics::Model&
 }
 
 RobotProfile loadRobotProfileFromString(const std::string& yaml, const std::string& src, const kinematics::Model& model) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}:{}: malformed YAML: {}", src, e.mark.line + 1, e.msg));
-  }
+  YAML::Node root = parseYamlText(yaml, src);
   if (!root.IsMap()) throw InputError(src + ": a robot profile must be a YAML map");
   RobotProfile p;
   p.robot = model.name();

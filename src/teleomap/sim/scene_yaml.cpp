@@ -10,6 +10,7 @@
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "../core/yaml_text.hpp"
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/sim/scene.hpp"
 
@@ -127,12 +128,7 @@ std::filesystem::path resolveScene(const std::string& name_or_path) {
 
 Scene loadSceneFromString(const std::string& yaml, const std::string& source_name) {
   const Ctx c{source_name};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source_name + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
+  YAML::Node root = parseYamlText(yaml, source_name);
   if (!root.IsMap()) throw InputError(source_name + ": expected a mapping with 'obstacles'");
   Scene scene;
   for (const auto& kv : root) {
