@@ -131,7 +131,7 @@ void registerSynthesizeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--segments", o->synth.segments, "Piecewise segments per master joint")
       ->capture_default_str()->check(CLI::Range(1, 8));
   sub->add_option("--seed", o->seed, "Sampling seed (the result is deterministic for a seed)")->capture_default_str();
-  sub->add_option("--scale", o->synth.scale, "Palm -> tool scale (0 = 0.85 x slave reach / operator reach)")
+  sub->add_option("--scale", o->synth.scale, "Palm -> tool scale (0 = automatic: --auto-scale x the spread of the slave's tool over its ranges / the spread of the operator's palm)")
       ->capture_default_str();
   sub->add_option("--margin", o->synth.limit_margin, "Targets kept this far inside the position limits [rad]")
       ->capture_default_str();
@@ -140,6 +140,20 @@ void registerSynthesizeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--natural", o->synth.natural_share, "Share of samples drawn around the middle of the habitual "
                                                      "ranges (normal, sd = range / 4); the rest uniform")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--auto-scale", o->synth.auto_scale, "Share of the slave's tool spread the automatic scale uses")
+      ->capture_default_str();
+  sub->add_option("--posture-weight", o->synth.posture_weight,
+                  "Weight of upper-arm and forearm alignment with the operator's in the targets")->capture_default_str();
+  sub->add_option("--orientation-weight", o->synth.orientation_weight,
+                  "Weight of the tool pointing and rolling as the hand does in the targets")->capture_default_str();
+  sub->add_option("--joint-weight", o->synth.joint_weight,
+                  "Joint-space share of the fit, in (0, 1); the rest is tool position")->capture_default_str();
+  sub->add_option("--derivative-weight", o->synth.derivative_weight,
+                  "Weight of the tool's response to each operator joint (its direction of motion) in the fit")
+      ->capture_default_str();
+  sub->add_flag("--condition", o->synth.use_condition,
+                "Two sets of rows, elbow above / below the shoulder (the paper's condition), joined where the "
+                "elbow passes shoulder height by a penalty (the jump left is reported when the table loads)");
   sub->add_flag("!--no-evaluate", o->evaluate, "Skip the metrics on the shipped motions");
   sub->callback([o, &runner] { runner = [o] { return runSynthesize(*o); }; });
 }

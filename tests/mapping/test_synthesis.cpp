@@ -1,3 +1,4 @@
+#include <algorithm>
 // Table synthesis (issue 11): deterministic, loadable tables for any serial arm, clear errors for
 // arms that cannot take one, and the operator-felt metrics of the shipped tables on the shipped
 // motions (none of which the fit uses).
@@ -191,6 +192,29 @@ TEST(Synthesis, CliWritesTheTableAndRefusesBadRobots) {
   EXPECT_EQ(tip.code, 2) << tip.output;
   const auto few = teleomap::test::runCli("synthesize lingxi5 --samples 10 --no-evaluate");
   EXPECT_EQ(few.code, 2) << few.output;
+  // The tuning options are checked like the others, and each names itself.
+  for (const std::string bad : {"--auto-scale 0", "--auto-scale nan", "--posture-weight -1", "--orientation-weight inf",
+                                "--joint-weight 1", "--joint-weight 0", "--derivative-weight -0.5"}) {
+    const auto r = teleomap::test::runCli("synthesize lingxi5 --samples 300 --no-evaluate --out " + a + " " + bad);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
+    const std::string name = bad.substr(2, bad.find(' ') - 2);
+    std::string words = name;
+    std::replace(words.begin(), words.end(), '-', ' ');
+    EXPECT_NE(r.output.find(words), std::string::npos) << bad << ": " << r.output;
+  }
+  // --condition: the paper's two states, elbow above / below the shoulder, in the table it writes.
+  ASSERT_EQ(teleomap::test::runCli("synthesize lingxi5 --samples 400 --no-evaluate --condition --out " + a).code, 0);
+  const tk::Model lx = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
+  const tmap::MappingTable t = tmap::loadMappingTable(a, lx);
+  EXPECT_TRUE(t.usesElbowCondition());
+  // Joined where the elbow passes shoulder height by a penalty (an additive table cannot match two
+  // functions on that curved boundary exactly): the jump left is small against Table 1's 5.07 rad,
+  // and the loader reports it.
+  EXPECT_LT(t.max_condition_jump, 0.2);
+  ASSERT_GT(t.max_condition_jump, 1e-6);
+  ASSERT_FALSE(t.warnings.empty());
+  EXPECT_NE(t.warnings.front().find("elbow passes shoulder height"), std::string::npos) << t.warnings.front();
+  std::filesystem::remove(a);
 }
 
 // The shipped tables are what `teleomap synthesize` writes with its defaults.

@@ -265,8 +265,12 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   if (o.segments < 1 || o.segments > 8) throw InputError(fmt::format("segments: {} is outside [1, 8]", o.segments));
   for (const auto& [name, v] : {std::pair{"limit margin", o.limit_margin}, {"scale", o.scale},
                                 {"min contribution", o.min_contribution}, {"posture weight", o.posture_weight},
-                                {"orientation weight", o.orientation_weight}, {"smoothness", o.smoothness}}) {
+                                {"orientation weight", o.orientation_weight}, {"smoothness", o.smoothness},
+                                {"derivative weight", o.derivative_weight}, {"continuity weight", o.continuity_weight}}) {
     if (!std::isfinite(v) || v < 0) throw InputError(fmt::format("{}: {} must be a finite number >= 0", name, v));
+  }
+  if (!std::isfinite(o.auto_scale) || o.auto_scale <= 0) {
+    throw InputError(fmt::format("auto scale: {} must be a finite number > 0", o.auto_scale));
   }
   if (!std::isfinite(o.joint_weight) || o.joint_weight <= 0 || o.joint_weight >= 1) {
     throw InputError(fmt::format("joint weight: {} must be in (0, 1)", o.joint_weight));
