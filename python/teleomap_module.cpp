@@ -284,7 +284,8 @@ class PyMapper {
 py::dict synthesizeTable(const std::string& robot, const std::string& tip,
                          const std::string& habitual_name, int samples, int segments,
                          std::uint64_t seed, double scale, double margin, double min_contribution,
-                         double natural_share) {
+                         double natural_share, bool keep_samples,
+                         const std::vector<Eigen::MatrixXd>& probe_paths) {
   tmap::SynthesisResult res;
   {
     py::gil_scoped_release release;  // seconds for thousands of samples
@@ -305,6 +306,11 @@ py::dict synthesizeTable(const std::string& robot, const std::string& tip,
     o.limit_margin = margin;
     o.min_contribution = min_contribution;
     o.natural_share = natural_share;
+    o.keep_samples = keep_samples;
+    for (const Eigen::MatrixXd& path : probe_paths) {
+      auto& p = o.probe_paths.emplace_back();
+      for (Eigen::Index r = 0; r < path.rows(); ++r) p.push_back(path.row(r).transpose());
+    }
     res = tmap::synthesizeTable(master, slave, profile, habitual, o);
   }
   py::dict d;
@@ -317,6 +323,18 @@ py::dict synthesizeTable(const std::string& robot, const std::string& tip,
   d["scale"] = res.scale;
   d["rows"] = res.rows;
   d["samples"] = res.samples;
+  const auto stack = [](const std::vector<Eigen::VectorXd>& v) {
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(v.size()), v.empty() ? 0 : v.front().size());
+    for (size_t i = 0; i < v.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
+    return m;
+  };
+  if (keep_samples) {
+    d["sample_master"] = stack(res.sample_master);
+    d["sample_slave"] = stack(res.sample_slave);
+  }
+  py::list probes;
+  for (const auto& p : res.probe_targets) probes.append(stack(p));
+  d["probe_targets"] = probes;
   return d;
 }
 
@@ -631,14 +649,18 @@ PYBIND11_MODULE(teleomap, m) {
         py::arg("habitual") = "", py::arg("samples") = 2500, py::arg("segments") = 3,
         py::arg("seed") = 1, py::arg("scale") = 0.0, py::arg("margin") = 0.05,
         py::arg("min_contribution") = 0.03, py::arg("natural_share") = 1.0,
+        py::arg("keep_samples") = false, py::arg("probe_paths") = std::vector<Eigen::MatrixXd>{},
         "A mapping table for any serial arm, as `teleomap synthesize ROBOT` writes it "
         "(docs/mapping.md, Table synthesis): robot a URDF or built-in name; tip link ('' = the "
         "profile's); habitual workspace ('' = the robot's own, else operator_habitual); samples; "
         "segments per master joint; seed; scale palm -> tool (0 = automatic); margin [rad] inside "
         "the limits; min_contribution [rad]; natural_share of the samples drawn around the "
-        "middle of the habitual ranges (the rest uniform). Returns {yaml, slave_joints, residual_rms [rad], "
+        "middle of the habitual ranges (the rest uniform); keep_samples: also return the fit samples "
+        "and their targets; probe_paths: (N, 7) operator paths [rad] whose targets to return (for "
+        "studies of the table form). Returns {yaml, slave_joints, residual_rms [rad], "
         "residual_max [rad], tool_error_rms [m], target_tool_error_rms [m], scale, rows, "
-        "samples}. The GIL is released.");
+        "samples, probe_targets (one (N, nq) array per probe path), and with keep_samples "
+        "sample_master (S, 7) and sample_slave (S, nq)}. The GIL is released.");
   py::class_<tmap::HabitualWorkspace>(m, "HabitualWorkspace", "Joint ranges the operator uses.")
       .def_readonly("name", &tmap::HabitualWorkspace::name)
       .def_readonly("source", &tmap::HabitualWorkspace::source);

@@ -130,6 +130,12 @@ void registerSynthesizeCommand(CLI::App& app, Runner& runner) {
       ->capture_default_str()->check(CLI::Range(50, 200000));
   sub->add_option("--segments", o->synth.segments, "Piecewise segments per master joint")
       ->capture_default_str()->check(CLI::Range(1, 8));
+  sub->add_option("--pair-segments", o->synth.pair_segments,
+                  "Grid per joint of the pairwise terms (rows of one master joint weighted by another's angle); "
+                  "0 = an additive table")
+      ->capture_default_str()->check(CLI::Range(0, 4));
+  sub->add_option("--pair-ridge", o->synth.pair_ridge, "Penalty on the pairwise terms' values (per sample)")
+      ->capture_default_str();
   sub->add_option("--seed", o->seed, "Sampling seed (the result is deterministic for a seed)")->capture_default_str();
   sub->add_option("--scale", o->synth.scale, "Palm -> tool scale (0 = automatic: --auto-scale x the spread of the slave's tool over its ranges / the spread of the operator's palm)")
       ->capture_default_str();

@@ -106,6 +106,8 @@ class JointGroupMapper {
     double k, d, q0, lo, hi;
     bool has_range, top_inclusive;
     Condition condition;
+    int weight_master = -1;  // -1: weight 1
+    double w_lo = 0, w_peak = 0, w_hi = 0;
     int group_end = 0;  // one past the last row of this row's (master joint, segment) group
   };
   MappingTable table_;

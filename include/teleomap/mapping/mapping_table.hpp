@@ -1,8 +1,11 @@
 #pragma once
 // A joint-group mapping table (paper section 3, Eq. 1, Table 1): rows of
-//   q^R_slave += k * (q^H_master - q0) + d      [rad]
-// with an optional condition (elbow above/below the shoulder) and an optional range of the
-// master joint that selects a piecewise segment. Loaded from YAML and validated as a whole; any
+//   q^R_slave += w * (k * (q^H_master - q0) + d)      [rad]
+// with an optional condition (elbow above/below the shoulder), an optional range of the master
+// joint that selects a piecewise segment, and an optional weight w in [0, 1] that another master
+// joint sets (a hat: 0 at lo, 1 at peak, 0 at hi; w = 1 without one). The weight is the
+// paper's elbow condition made continuous: a row's gain fades in and out as the arm's posture
+// changes (the effect of upper-arm roll on the hand depends on the shoulder pitch), with no jump. Loaded from YAML and validated as a whole; any
 // number of master and slave joints (nothing assumes 7 or 5).
 #include <string>
 #include <vector>
@@ -25,6 +28,10 @@ struct MappingRow {
   bool has_range = false;
   double range_lower = 0.0;  // [rad] segment of the master joint (when has_range)
   double range_upper = 0.0;  // [rad]
+  int weight_master = -1;    // master joint whose angle sets the weight (-1: none, w = 1)
+  double weight_lo = 0.0;    // [rad] hat: w = 0 at lo (w = 1 below lo when lo == peak)
+  double weight_peak = 0.0;  // [rad] w = 1
+  double weight_hi = 0.0;    // [rad] w = 0 at hi (w = 1 above hi when hi == peak)
   std::string motion;        // the operator motion's name, for messages
   int source_row = 0;        // 1-based row number in the file
   int source_line = 0;       // 1-based line in the file
@@ -85,6 +92,15 @@ MappingTable loadMappingTable(const std::string& name_or_path, const kinematics:
 MappingTable loadMappingTableFromString(const std::string& yaml, const std::string& source_name,
                                         const kinematics::Model& slave,
                                         const kinematics::Model* master = nullptr);
+
+/// The weight of a row at master angles q (1 without a weight).
+double rowWeight(const MappingRow& r, const double* q) noexcept;
+/// A hat weight: 0 at lo, 1 at peak, 0 at hi, linear between; a half hat (lo == peak or
+/// peak == hi) stays 1 beyond its peak. Inline: the mapper calls it per weighted row per cycle.
+inline double hatWeight(double x, double lo, double peak, double hi) noexcept {
+  if (x <= peak) return peak > lo ? (x <= lo ? 0.0 : (x - lo) / (peak - lo)) : 1.0;
+  return hi > peak ? (x >= hi ? 0.0 : (hi - x) / (hi - peak)) : 1.0;
+}
 
 /// "0.785", "-pi/4", "3*pi/4", "pi": a YAML scalar to radians; false when not a number.
 bool parseAngle(const std::string& text, double& value);

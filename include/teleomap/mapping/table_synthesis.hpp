@@ -16,7 +16,10 @@
 //    (joint errors weighted by the Jacobian at the target), the tool's response to each operator
 //    joint against the target's (finite differences; this is what makes the tool move the way
 //    the palm moves), a small joint-space share and a smoothness term across segments.
-//    Continuity across segments holds by construction (hat basis). With use_condition, separate
+//    Plus, for every pair of master joints (a, b), a bilinear function on a coarser grid
+//    (pair_segments per joint): the interaction an additive table cannot express (the effect of
+//    upper-arm roll on the hand depends on the shoulder pitch), written as rows of master a
+//    weighted by hats of master b. Continuity across segments holds by construction (hat basis). With use_condition, separate
 //    functions for the elbow above / below the shoulder, joined by a continuity term on the
 //    boundary (off by default: it did not improve the metrics).
 // 4. Drop master -> slave pairs whose effect stays below min_contribution and refit: fewer rows.
@@ -37,6 +40,9 @@ struct SynthesisOptions {
   int test_samples = 500;          // [-] held-out samples for the reported residuals
   std::uint64_t seed = 1;          // [-] sampling seed
   int segments = 3;                // [-] piecewise segments per master joint (1..8)
+  int pair_segments = 2;           // [-] grid of the pairwise terms per joint (0 = none: additive, 1..4)
+  double pair_ridge = 1e-3;        // [-] penalty on the pairwise values, per sample (they are many: keeps
+                                   //     the fit from following the sampling noise)
   double limit_margin = 0.05;      // [rad] targets kept this far inside the slave's position limits
   double scale = 0.0;              // [-] palm -> tool scale; 0: auto_scale x the ratio of the spreads of the
                                    //     slave's tool (over its habitual ranges) and the operator's palm
@@ -52,6 +58,11 @@ struct SynthesisOptions {
   bool use_condition = false;      // separate functions with the elbow above / below the shoulder
   double continuity_weight = 100.0;  // [-] agreement of the two where the elbow passes shoulder height        // [-] penalty on slope changes between segments
   std::function<void(const std::string& stage, int done, int total)> progress;  // optional
+  // For studies of the table form (scripts/studies): keep the fit samples and their targets, and
+  // compute the targets along given operator paths (continuation from home to the first pose,
+  // then each pose warm-started from the last, as a slave driven by the targets would move).
+  bool keep_samples = false;
+  std::vector<std::vector<Eigen::VectorXd>> probe_paths;  // [rad] operator poses
 };
 
 struct SynthesisResult {
@@ -64,6 +75,8 @@ struct SynthesisResult {
   double scale = 0.0;                    // [-] the palm -> tool scale used
   int rows = 0;
   int samples = 0;
+  std::vector<Eigen::VectorXd> sample_master, sample_slave;  // with keep_samples: q^H and its target
+  std::vector<std::vector<Eigen::VectorXd>> probe_targets;   // per probe path, the target per pose
 };
 
 /// Throws InputError for a slave that cannot take a table: fewer than 2 movable joints before

@@ -60,7 +60,8 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
     }
   }
   for (const MappingRow& r : table_.rows) {
-    Row row{r.master, r.slave, r.k, r.d, r.q0, r.range_lower, r.range_upper, r.has_range, false, r.condition};
+    Row row{r.master, r.slave, r.k, r.d, r.q0, r.range_lower, r.range_upper, r.has_range, false, r.condition,
+            r.weight_master, r.weight_lo, r.weight_peak, r.weight_hi};
     row.top_inclusive = r.has_range && r.range_upper >= table_.coverageUpper(r.master);
     rows_.push_back(row);
   }
@@ -69,7 +70,8 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   std::stable_sort(rows_.begin(), rows_.end(), [](const Row& a, const Row& b) {
     if (a.master != b.master) return a.master < b.master;
     if (a.has_range != b.has_range) return !a.has_range;
-    return a.has_range && a.lo < b.lo;
+    if (!a.has_range) return false;
+    return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi;  // weighted rows may use other segments
   });
   for (size_t i = 0; i < rows_.size();) {
     size_t e = i + 1;
@@ -192,7 +194,8 @@ void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool
     for (; i < g.group_end; ++i) {
       const Row& r = rows[i];
       if (r.condition != Condition::None && r.condition != state) continue;
-      o[r.slave] += r.k * (x - r.q0) + r.d;
+      const double v = r.k * (x - r.q0) + r.d;
+      o[r.slave] += r.weight_master < 0 ? v : v * hatWeight(x_of[r.weight_master], r.w_lo, r.w_peak, r.w_hi);
     }
   }
 }

@@ -188,9 +188,14 @@ double rowsAt(const MappingTable& t, const Eigen::VectorXd& q, Condition state, 
     if (r.slave != slave || !compatible(r.condition, state)) continue;
     const double x = q[r.master];
     if (r.has_range && !(x >= r.range_lower && x <= r.range_upper)) continue;
-    v += r.k * (x - r.q0) + r.d;
+    v += rowWeight(r, q.data()) * (r.k * (x - r.q0) + r.d);
   }
   return v;
+}
+
+bool sameWeight(const MappingRow& a, const MappingRow& b) {
+  return a.weight_master == b.weight_master &&
+         (a.weight_master < 0 || (a.weight_lo == b.weight_lo && a.weight_peak == b.weight_peak && a.weight_hi == b.weight_hi));
 }
 
 // Continuity across the elbow condition: on points where the operator's elbow passes shoulder
@@ -255,11 +260,20 @@ void validateSegments(MappingTable& t) {
   // warning with its size, above 0.01 rad (0.57 deg, a visible jerk of the slave) an error.
   constexpr double kWarnSegmentJump = 1e-6;
   constexpr double kMaxSegmentJump = 0.01;
+  // Rows with one weight (or none) form one piecewise function of their master joint: its
+  // segments tile the range; rows with another weight are another function.
+  std::vector<const MappingRow*> weight_groups;  // one representative per distinct weight
+  for (const auto& r : t.rows) {
+    if (std::none_of(weight_groups.begin(), weight_groups.end(), [&](const MappingRow* g) { return sameWeight(*g, r); })) {
+      weight_groups.push_back(&r);
+    }
+  }
+  for (const MappingRow* group : weight_groups)
   for (int j = 0; j < t.masterNq(); ++j) {
     std::vector<const MappingRow*> ranged;
     const MappingRow* unranged = nullptr;
     for (const auto& r : t.rows) {
-      if (r.master != j) continue;
+      if (r.master != j || !sameWeight(r, *group)) continue;
       (r.has_range ? ranged.push_back(&r) : void(unranged = &r));
     }
     if (ranged.empty()) continue;
@@ -418,10 +432,10 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
     if (!row.IsMap()) throw InputError(at + ": a row must be a map {master, slave, k, d, q0, ...}");
     for (const auto& kv : row) {
       const std::string key = kv.first.Scalar();
-      static const char* known[] = {"motion", "master", "slave", "k", "d", "q0", "condition", "range"};
+      static const char* known[] = {"motion", "master", "slave", "k", "d", "q0", "condition", "range", "weight"};
       if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; })) {
         throw InputError(fmt::format("{}: unknown key '{}' (known: motion, master, slave, k, d, q0, "
-                                     "condition, range)", at, key));
+                                     "condition, range, weight)", at, key));
       }
     }
     MappingRow r;
@@ -450,6 +464,27 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
           throw InputError(fmt::format("{}: empty or reversed range [{}, {}]", at, r.range_lower, r.range_upper));
         }
       }
+      if (const YAML::Node w = row["weight"]) {
+        // weight: {master: JOINT, hat: [lo, peak, hi]}
+        if (!w.IsMap() || !w["master"] || !w["hat"] || w.size() != 2) {
+          throw InputError(fmt::format("{}: weight must be {{master: JOINT, hat: [lo, peak, hi]}}", at));
+        }
+        r.weight_master = jointOf(ctx, w["master"], t.master_joints, "master", fmt::format("row {} weight", n));
+        const YAML::Node hat = w["hat"];
+        if (!hat.IsSequence() || hat.size() != 3) {
+          throw InputError(fmt::format("{}: weight.hat must be [lo, peak, hi] in rad", at));
+        }
+        r.weight_lo = angleOf(ctx, hat[0], fmt::format("row {} weight lo", n));
+        r.weight_peak = angleOf(ctx, hat[1], fmt::format("row {} weight peak", n));
+        r.weight_hi = angleOf(ctx, hat[2], fmt::format("row {} weight hi", n));
+        if (!(r.weight_lo <= r.weight_peak && r.weight_peak <= r.weight_hi && r.weight_lo < r.weight_hi)) {
+          throw InputError(fmt::format("{}: weight.hat [{}, {}, {}] must have lo <= peak <= hi and lo < hi", at,
+                                       r.weight_lo, r.weight_peak, r.weight_hi));
+        }
+        if (r.weight_master == r.master) {
+          throw InputError(fmt::format("{}: weight.master is the row's own master joint; use segments (range) for that", at));
+        }
+      }
     } catch (const YAML::Exception& e) {
       throw InputError(fmt::format("{}: {}", at, e.msg));
     }
@@ -458,6 +493,10 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
   validateSegments(t);
   checkConditionContinuity(t, *master);
   return t;
+}
+
+double rowWeight(const MappingRow& r, const double* q) noexcept {
+  return r.weight_master < 0 ? 1.0 : hatWeight(q[r.weight_master], r.weight_lo, r.weight_peak, r.weight_hi);
 }
 
 MappingTable loadMappingTable(const std::string& name_or_path, const kinematics::Model& slave) {

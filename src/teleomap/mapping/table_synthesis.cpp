@@ -263,10 +263,12 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   if (o.test_samples < 1 || o.test_samples > 200000) throw InputError(fmt::format("test samples: {} is outside [1, 200000]", o.test_samples));
   if (!(o.natural_share >= 0 && o.natural_share <= 1)) throw InputError(fmt::format("natural share: {} is outside [0, 1]", o.natural_share));
   if (o.segments < 1 || o.segments > 8) throw InputError(fmt::format("segments: {} is outside [1, 8]", o.segments));
+  if (o.pair_segments < 0 || o.pair_segments > 4) throw InputError(fmt::format("pair segments: {} is outside [0, 4]", o.pair_segments));
   for (const auto& [name, v] : {std::pair{"limit margin", o.limit_margin}, {"scale", o.scale},
                                 {"min contribution", o.min_contribution}, {"posture weight", o.posture_weight},
                                 {"orientation weight", o.orientation_weight}, {"smoothness", o.smoothness},
-                                {"derivative weight", o.derivative_weight}, {"continuity weight", o.continuity_weight}}) {
+                                {"derivative weight", o.derivative_weight}, {"continuity weight", o.continuity_weight},
+                                {"pair ridge", o.pair_ridge}}) {
     if (!std::isfinite(v) || v < 0) throw InputError(fmt::format("{}: {} must be a finite number >= 0", name, v));
   }
   if (!std::isfinite(o.auto_scale) || o.auto_scale <= 0) {
@@ -309,6 +311,18 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
     if (!(lo < hi)) throw InputError(fmt::format("operator joint '{}': empty habitual range", jt.name));
     knots[static_cast<size_t>(j)] = {lo, hi, o.segments};
   }
+
+  // Pairwise terms: (a, b) with a < b, on a grid of pair_segments per joint.
+  const int K2 = o.pair_segments;
+  std::vector<std::pair<int, int>> pairs;
+  if (K2 > 0) {
+    for (int a = 0; a < nh; ++a) {
+      for (int b = a + 1; b < nh; ++b) pairs.emplace_back(a, b);
+    }
+  }
+  const int np = static_cast<int>(pairs.size());
+  std::vector<Knots> knots2(static_cast<size_t>(nh));
+  for (int j = 0; j < nh; ++j) knots2[static_cast<size_t>(j)] = {knots[static_cast<size_t>(j)].lo, knots[static_cast<size_t>(j)].hi, std::max(K2, 1)};
 
   HumanFeatures human(master);
   const double human_reach = human.reach();
@@ -474,10 +488,23 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   // [state][i][j] column of v_ij1, -1 when inactive; [state][i] column of the constant.
   std::vector<std::vector<std::vector<Eigen::Index>>> offset;
   std::vector<std::vector<Eigen::Index>> const_col(static_cast<size_t>(S), std::vector<Eigen::Index>(static_cast<size_t>(ns)));
+  // [state][i][p] column of the pair's K2 x K2 values (row-major: a's knot, then b's), -1 when inactive.
+  std::vector<std::vector<std::vector<bool>>> pair_active(
+      static_cast<size_t>(S), std::vector<std::vector<bool>>(static_cast<size_t>(ns), std::vector<bool>(static_cast<size_t>(np), true)));
+  std::vector<std::vector<std::vector<Eigen::Index>>> pair_offset;
+  const auto hatsOf = [&](int j, double x, Eigen::Matrix<double, 1, 4>& w) {
+    w.setZero();
+    knots2[static_cast<size_t>(j)].weights(x, w, 0);
+  };
+  const auto slopesOf = [&](int j, double x, Eigen::Matrix<double, 1, 4>& w) {
+    w.setZero();
+    knots2[static_cast<size_t>(j)].slope(x, w, 0, 1.0);
+  };
   VectorXd theta;
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> jac(static_cast<size_t>(o.samples));
   for (int n = 0; n < o.samples; ++n) jac[static_cast<size_t>(n)] = solver.toolJacobian(qs[static_cast<size_t>(n)]) / solver.length();
   const double wt = std::sqrt(1.0 - o.joint_weight), wj = std::sqrt(o.joint_weight);
+  Eigen::Matrix<double, 1, 4> wa, wb, sa;
   const auto fillValue = [&](const VectorXd& q_h, int st, MatrixXd& A) {
     A.setZero();
     for (int i = 0; i < ns; ++i) {
@@ -485,6 +512,15 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
       for (int j = 0; j < nh; ++j) {
         const Eigen::Index c = offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)];
         if (c >= 0) knots[static_cast<size_t>(j)].weights(q_h[j], A.row(i), c);
+      }
+      for (int p = 0; p < np; ++p) {
+        const Eigen::Index c = pair_offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(p)];
+        if (c < 0) continue;
+        hatsOf(pairs[static_cast<size_t>(p)].first, q_h[pairs[static_cast<size_t>(p)].first], wa);
+        hatsOf(pairs[static_cast<size_t>(p)].second, q_h[pairs[static_cast<size_t>(p)].second], wb);
+        for (int m = 0; m < K2; ++m) {
+          for (int n = 0; n < K2; ++n) A(i, c + m * K2 + n) += wa[m] * wb[n];
+        }
       }
     }
   };
@@ -498,6 +534,8 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   for (int pass = 0;; ++pass) {
     offset.assign(static_cast<size_t>(S), std::vector<std::vector<Eigen::Index>>(
                                               static_cast<size_t>(ns), std::vector<Eigen::Index>(static_cast<size_t>(nh), -1)));
+    pair_offset.assign(static_cast<size_t>(S), std::vector<std::vector<Eigen::Index>>(
+                                                   static_cast<size_t>(ns), std::vector<Eigen::Index>(static_cast<size_t>(np), -1)));
     Eigen::Index cols = 0;
     for (int st = 0; st < S; ++st) {
       for (int i = 0; i < ns; ++i) {
@@ -506,6 +544,12 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
           if (active[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)]) {
             offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)] = cols;
             cols += K;
+          }
+        }
+        for (int p = 0; p < np; ++p) {
+          if (pair_active[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(p)]) {
+            pair_offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(p)] = cols;
+            cols += K2 * K2;
           }
         }
       }
@@ -522,7 +566,7 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
       B.bottomRows(ns) = wj * A;
       y.head(3) = wt * J * qs[static_cast<size_t>(n)];
       y.tail(ns) = wj * qs[static_cast<size_t>(n)];
-      normal.noalias() += B.transpose() * B;
+      normal.selfadjointView<Eigen::Lower>().rankUpdate(B.transpose());  // lower half: LDLT reads only it
       rhs.noalias() += B.transpose() * y;
       if (o.derivative_weight > 0) {
         // The tool's response to each operator joint: J (dq^R/dq^H_j) against the target's.
@@ -532,15 +576,27 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
           const Knots& kn = knots[static_cast<size_t>(j)];
           const double w = std::sqrt(o.derivative_weight) * (kn.hi - kn.lo);
           G.setZero();
+          const VectorXd& x = qh[static_cast<size_t>(n)];
           for (int i = 0; i < ns; ++i) {
             const Eigen::Index c = offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(j)];
-            if (c >= 0) kn.slope(qh[static_cast<size_t>(n)][j], G.row(i), c, 1.0);
+            if (c >= 0) kn.slope(x[j], G.row(i), c, 1.0);
+            for (int p = 0; p < np; ++p) {
+              const auto [a, b] = pairs[static_cast<size_t>(p)];
+              const Eigen::Index cp = pair_offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(p)];
+              if (cp < 0 || (a != j && b != j)) continue;
+              // d/dx_j of the bilinear term: the slope along j times the hat weights along the other.
+              if (a == j) slopesOf(a, x[a], sa), hatsOf(b, x[b], wb);
+              else hatsOf(a, x[a], sa), slopesOf(b, x[b], wb);
+              for (int m = 0; m < K2; ++m) {
+                for (int q = 0; q < K2; ++q) G(i, cp + m * K2 + q) += sa[m] * wb[q];
+              }
+            }
           }
           Bd.topRows(3) = w * wt * J * G;
           Bd.bottomRows(ns) = w * wj * G;
           yd.head(3) = w * wt * J * D.col(j);
           yd.tail(ns) = w * wj * D.col(j);
-          normal.noalias() += Bd.transpose() * Bd;
+          normal.selfadjointView<Eigen::Lower>().rankUpdate(Bd.transpose());
           rhs.noalias() += Bd.transpose() * yd;
         }
       }
@@ -548,12 +604,12 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
     // Continuity across the condition: both states give the same slave pose on the boundary.
     if (S == 2 && !boundary.empty()) {
       MatrixXd A1(ns, cols);
-      const double wb = o.continuity_weight * static_cast<double>(o.samples) / static_cast<double>(boundary.size());
+      const double w_boundary = o.continuity_weight * static_cast<double>(o.samples) / static_cast<double>(boundary.size());
       for (const VectorXd& qb : boundary) {
         fillValue(qb, 0, A);
         fillValue(qb, 1, A1);
         const MatrixXd Dd = A - A1;
-        normal.noalias() += wb * Dd.transpose() * Dd;
+        normal.noalias() += w_boundary * Dd.transpose() * Dd;
       }
     }
     // Smoothness: second differences of the knot values (v_0 = 0), scaled to the sample count.
@@ -574,6 +630,15 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
       }
     }
     normal.diagonal().array() += 1e-6 * o.samples;  // conditioning: knots no sample reaches
+    for (int st = 0; st < S; ++st) {
+      for (int i = 0; i < ns; ++i) {
+        for (int p = 0; p < np; ++p) {
+          const Eigen::Index c = pair_offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(p)];
+          if (c < 0) continue;
+          for (int m = 0; m < K2 * K2; ++m) normal(c + m, c + m) += o.pair_ridge * o.samples;
+        }
+      }
+    }
     theta = normal.ldlt().solve(rhs);
     // Drop master -> slave pairs whose effect stays small; stop when nothing changes.
     bool changed = false;
@@ -589,13 +654,36 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
             changed = true;
           }
         }
+        for (int p = 0; p < np; ++p) {
+          const Eigen::Index c = pair_offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(p)];
+          if (c < 0) continue;
+          double lo = 0, hi = 0;
+          for (int m = 0; m < K2 * K2; ++m) lo = std::min(lo, theta[c + m]), hi = std::max(hi, theta[c + m]);
+          if (hi - lo < o.min_contribution) {
+            pair_active[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(p)] = false;
+            changed = true;
+          }
+        }
       }
     }
-    if (o.progress) o.progress("fit", pass + 1, S * ns * nh);
+    if (o.progress) o.progress("fit", pass + 1, S * ns * (nh + np));
     if (!changed) break;
   }
 
   SynthesisResult res;
+  if (o.keep_samples) {
+    res.sample_master.assign(qh.begin(), qh.begin() + o.samples);
+    res.sample_slave.assign(qs.begin(), qs.begin() + o.samples);
+  }
+  for (const auto& path : o.probe_paths) {
+    std::vector<VectorXd>& out_path = res.probe_targets.emplace_back();
+    VectorXd w;
+    for (const VectorXd& q_h : path) {
+      if (q_h.size() != nh) throw InputError(fmt::format("probe pose: {} angles, the operator has {}", q_h.size(), nh));
+      w = out_path.empty() ? reach(q_h, home_s) : solver.solveLocal(human.pose(q_h), w);
+      out_path.push_back(w);
+    }
+  }
   res.scale = scale;
   res.samples = o.samples;
   for (int k = 0; k < ns; ++k) res.slave_joints.push_back(slave.coordinateName(k));
@@ -627,8 +715,8 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   y += "# rather than edit by hand. Angles in rad.\n";
   y += fmt::format("name: {}_synth\nmaster_model: {}\nslave_model: {}\n", slave.name(), "human_right_arm", slave.name());
   y += fmt::format("synthesis: {{samples: {}, seed: {}, segments: {}, natural: {}, scale: {:.4f}, centre: {}, "
-                   "limit_margin: {}, tip: {}, habitual: {}}}\n", o.samples, o.seed, K, o.natural_share, scale,
-                   centre_choice == 0 ? "shoulder" : "mid_range", o.limit_margin, prof.tip_link, habitual.name);
+                   "pair_segments: {}, limit_margin: {}, tip: {}, habitual: {}}}\n", o.samples, o.seed, K, o.natural_share, scale,
+                   centre_choice == 0 ? "shoulder" : "mid_range", K2, o.limit_margin, prof.tip_link, habitual.name);
   y += "slave_offset:\n";
   for (int i = 0; i < ns; ++i) {
     y += fmt::format("  {}: {}\n", slave.coordinateName(i), num(theta[const_col[0][static_cast<size_t>(i)]]));
@@ -655,6 +743,27 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
           ++res.rows;
         }
         shift = 0.0;
+      }
+      for (int p = 0; p < np; ++p) {
+        const Eigen::Index c = pair_offset[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(p)];
+        if (c < 0) continue;
+        const auto [a, b] = pairs[static_cast<size_t>(p)];
+        const Knots& ka = knots2[static_cast<size_t>(a)];
+        const Knots& kb = knots2[static_cast<size_t>(b)];
+        // value at (a's knot m, b's knot n), m, n = 1..K2; 0 on the lower knot of either.
+        const auto v = [&](int m, int n) { return m == 0 || n == 0 ? 0.0 : theta[c + (m - 1) * K2 + (n - 1)]; };
+        for (int nb = 1; nb <= K2; ++nb) {
+          const std::string hat = fmt::format("[{}, {}, {}]", num(kb.at(nb - 1)), num(kb.at(nb)), num(kb.at(std::min(nb + 1, K2))));
+          for (int m = 0; m < K2; ++m) {
+            const std::string a0 = num(ka.at(m)), b0 = num(ka.at(m + 1));
+            const double k = (v(m + 1, nb) - v(m, nb)) / (std::stod(b0) - std::stod(a0));
+            y += fmt::format("  - {{motion: \"{} x {} -> {}\", master: {}, slave: {}, k: {}, d: {}, q0: {}, range: [{}, {}], "
+                             "weight: {{master: {}, hat: {}}}{}}}\n",
+                             master.coordinateName(a), master.coordinateName(b), slave.coordinateName(i), master.coordinateName(a),
+                             slave.coordinateName(i), num(k), num(v(m, nb)), a0, a0, b0, master.coordinateName(b), hat, cond);
+            ++res.rows;
+          }
+        }
       }
       if (shift != 0.0) {
         // No active pair in this state: its constant still needs a row (on the first master joint).
