@@ -8,6 +8,11 @@
 // compact form instead of JSON), --key FILE (sign every datagram), --listen PORT (receive the
 // commands and save them with --commands FILE), --hold-first S (send the first frame for S
 // seconds first, as an operator holds still while the slave's engage ramp runs).
+//
+// It opens a session first (hello, welcome: docs/runtime.md, "Sessions and replay") and numbers
+// its datagrams from 1 in that session, so it can be run again and again against one server. With
+// a key the session is required (exit 1 if the server does not answer); without one, a server
+// that does not know sessions (an older teleomap) is streamed to without one after 1 s.
 #include <fmt/core.h>
 
 #include <chrono>
@@ -21,6 +26,7 @@
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/protocol.hpp"
+#include "teleomap/runtime/session.hpp"
 #include "teleomap/runtime/udp.hpp"
 
 namespace tr = teleomap::runtime;
@@ -63,9 +69,17 @@ int main(int argc, char** argv) {
     mo.frame_rate_override = frame_rate;
     const teleomap::human::MotionClip clip = teleomap::io::loadMotion(input, mo);
     const sockaddr_in server = tr::toSockaddr(tr::parseEndpoint(to, "--to"));
-    std::optional<tr::Authenticator> auth;
-    if (!key_file.empty()) auth.emplace(tr::loadAuthKey(key_file));
+    std::optional<tr::AuthKey> key;
+    if (!key_file.empty()) key = tr::loadAuthKey(key_file);
     tr::UdpSocket sock;
+    tr::SessionClient session(key);
+    if (!session.handshake(sock, server, key ? 5.0 : 1.0)) {
+      if (key) {
+        fmt::print(stderr, "error: no welcome from {} (is teleomap serve running with the same key?)\n", to);
+        return 1;
+      }
+      fmt::print("no welcome from {}: streaming without a session\n", to);
+    }
     std::optional<tr::UdpSocket> rx;
     std::ofstream commands;
     if (listen_port >= 0) {
@@ -96,15 +110,11 @@ int main(int argc, char** argv) {
         std::this_thread::sleep_until(start + std::chrono::duration<double>(clip.time[frame] / speed));
       }
       const double t = tr::monotonicSeconds();  // the suit's clock
-      std::size_t n = binary
-          ? tr::encodeBinaryAngles(f + 1, t, {clip.q[frame].data(), 7}, buf)
-          : tr::encodeJsonAngles(f + 1, t, {clip.q[frame].data(), 7}, {reinterpret_cast<char*>(buf), sizeof buf});
-      const std::uint8_t* out = buf;
-      if (auth) {
-        n = auth->sign({buf, n}, sig);
-        out = sig;
-      }
-      sock.send({out, n}, server);
+      const std::uint64_t seq = session.nextSeq();
+      const std::size_t n = binary
+          ? tr::encodeBinaryAngles(seq, t, {clip.q[frame].data(), 7}, buf)
+          : tr::encodeJsonAngles(seq, t, {clip.q[frame].data(), 7}, {reinterpret_cast<char*>(buf), sizeof buf});
+      sock.send({sig, session.seal({buf, n}, sig)}, server);
       drain();
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(300));

@@ -1,5 +1,6 @@
-// libFuzzer target: the operator-datagram decoder (JSON and binary forms) must return a decode
-// error or a message with finite, counted angles, never crash or read out of bounds.
+// libFuzzer target: the operator-datagram decoder (JSON and binary forms, control and session
+// handshake messages) must return a decode error or a consistent message (finite, counted angles;
+// control and handshake messages without angles), never crash or read out of bounds.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -9,8 +10,18 @@
 #include "teleomap/runtime/protocol.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  teleomap::runtime::InputMessage m;
-  const auto e = teleomap::runtime::decodeInput(std::span<const std::uint8_t>(data, size), m);
-  if (e == teleomap::runtime::DecodeError::None && m.count > teleomap::runtime::kMaxAngles) std::abort();
+  namespace tr = teleomap::runtime;
+  tr::InputMessage m;
+  const auto e = tr::decodeInput(std::span<const std::uint8_t>(data, size), m);
+  if (e != tr::DecodeError::None) return 0;
+  if (m.count > tr::kMaxAngles) std::abort();
+  if (m.kind == tr::MessageKind::Angles) {
+    if (m.count == 0 || !m.has_seq || !std::isfinite(m.t)) std::abort();
+    for (std::size_t i = 0; i < m.count; ++i) {
+      if (!std::isfinite(m.q[i])) std::abort();
+    }
+  } else if (m.count != 0) {
+    std::abort();  // control and handshake messages carry no angles
+  }
   return 0;
 }

@@ -45,6 +45,10 @@ struct ServeOptions {
   std::string initial;
   std::string scene;
   bool no_safety = false;
+  std::string robot_listen;   // "": no robot stream
+  double robot_timeout = 0.1;
+  std::string on_robot_loss = "hold";
+  double robot_max_age = 0.05;
   ImportFlags import;  // a replayed recording
 };
 
@@ -62,6 +66,15 @@ void printSummary(const runtime::ControlLoop& loop, double rate) {
     }
   }
   fmt::print("\nalarm datagrams sent {}", s.alarms_sent);
+  if (loop.robotPort() != 0) {
+    fmt::print("\nrobot stream: {} accepted, {} readings, {} sessions, {} losses", s.robot.accepted(), s.robot_readings,
+               s.robot_sessions, s.robot_losses);
+    for (std::size_t v = 1; v < runtime::kVerdictCount; ++v) {
+      if (s.robot.by_verdict[v] > 0) {
+        fmt::print(", {} {}", s.robot.by_verdict[v], runtime::toString(static_cast<runtime::Verdict>(v)));
+      }
+    }
+  }
   fmt::print("\ncommands sent {}, send failures {}, watchdog stops {}, log records dropped {}, "
              "limit violations {}\n",
              s.commands_sent, s.send_failures, s.watchdog_stops, s.log_dropped, s.limit_violations);
@@ -107,6 +120,17 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
                                                  "(default: all zero); the engage ramp starts there");
   sub->add_option("--scene", o->scene, "Simulate the proximity sensors against this scene (file or built-in)");
   sub->add_flag("--no-safety", o->no_safety, "Run without the safety layer (mapping only)");
+  sub->add_option("--robot-listen", o->robot_listen, "Where the robot's state and proximity readings arrive, HOST:PORT "
+                                                     "(docs/runtime.md, 'Robot stream'); default: none");
+  sub->add_option("--robot-timeout", o->robot_timeout, "The robot stream is lost (and a reading void) after this long "
+                                                       "without a valid robot datagram [s]")
+      ->capture_default_str()
+      ->check(finiteIn(1e-3, 10, "s"));
+  sub->add_option("--on-robot-loss", o->on_robot_loss, "hold (the command stays) or stop (the watchdog's stop ramp)")
+      ->capture_default_str();
+  sub->add_option("--robot-max-age", o->robot_max_age, "Robot datagrams later than this beyond the fastest are stale [s]")
+      ->capture_default_str()
+      ->check(finiteIn(1e-4, 10, "s"));
   sub->add_option("--viewer", o->viewer, "Serve the live 3D view on http://127.0.0.1:PORT/index.html (0 = any free port)")
       ->check(finiteIn(0, 65535));
   sub->callback([o, &runner] {
@@ -140,6 +164,16 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       }
       if (!o->alarms_to.empty()) c.alarms_to = runtime::parseEndpoint(o->alarms_to, "--alarms-to");
       if (!o->key.empty()) c.key = runtime::loadAuthKey(o->key);
+      if (!o->robot_listen.empty()) c.robot_listen = runtime::parseEndpoint(o->robot_listen, "--robot-listen");
+      c.robot_timeout = o->robot_timeout;
+      c.robot_max_age = o->robot_max_age;
+      if (o->on_robot_loss == "hold") {
+        c.on_robot_loss = runtime::RobotLossPolicy::Hold;
+      } else if (o->on_robot_loss == "stop") {
+        c.on_robot_loss = runtime::RobotLossPolicy::Stop;
+      } else {
+        throw InputError("--on-robot-loss: '" + o->on_robot_loss + "' is neither hold nor stop");
+      }
       const Eigen::VectorXd lo = pipeline.master().lowerLimits(), hi = pipeline.master().upperLimits();
       c.input_limits.lower.assign(lo.data(), lo.data() + lo.size());
       c.input_limits.upper.assign(hi.data(), hi.data() + hi.size());
@@ -178,6 +212,9 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       } else {
         fmt::print("listening on {}:{} at {} Hz{}\n", c.listen.host, loop.listenPort(), o->rate,
                    c.key ? ", authenticated" : "");
+      }
+      if (c.robot_listen) {
+        fmt::print("robot stream on {}:{} (on loss: {})\n", c.robot_listen->host, loop.robotPort(), o->on_robot_loss);
       }
       std::fflush(stdout);
       loop.run(g_stop);

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <thread>
@@ -13,6 +14,7 @@
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/protocol.hpp"
+#include "teleomap/runtime/session.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
 #include "support/alloc_counter.hpp"
 #include <filesystem>
@@ -176,31 +178,240 @@ TEST(ControlLoop, RejectsAndCountsBadDatagramsAndAnswersStatus) {
   EXPECT_EQ(h.loop->summary().limit_violations, 0u);
 }
 
-TEST(ControlLoop, WithKeyOnlyAuthenticatedFreshDatagramsCount) {
+// A suit with a session (docs/runtime.md, "Sessions and replay"): every datagram it sends is
+// kept, as an eavesdropper on the network would record it.
+struct SessionSender {
+  tr::SessionClient client;
+  tr::UdpSocket socket;
+  std::vector<std::vector<std::uint8_t>> recorded;
+  explicit SessionSender(std::optional<tr::AuthKey> key) : client(key) {}
+  bool open(const sockaddr_in& server) {
+    // The hello as sent is recorded too (handshake() sends it; rebuild one the same way).
+    std::uint8_t hello[256];
+    const std::size_t n = client.hello(hello);
+    recorded.emplace_back(hello, hello + n);
+    socket.send({hello, n}, server);
+    if (socket.waitReadable(1.0)) {
+      std::uint8_t rx[2048];
+      sockaddr_in from{};
+      bool trunc = false;
+      const long got = socket.receive(rx, from, trunc);
+      if (got > 0 && client.acceptWelcome({rx, static_cast<std::size_t>(got)})) return true;
+    }
+    return client.handshake(socket, server, 2.0);
+  }
+  void sendText(const std::string& text, const sockaddr_in& server) {
+    std::uint8_t buf[2048];
+    const std::size_t n = client.seal({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}, buf);
+    recorded.emplace_back(buf, buf + n);
+    socket.send({buf, n}, server);
+  }
+  void sendAngles(double a, const sockaddr_in& server) {
+    char json[512];
+    const double q[7] = {a, 0, 0, 0, 0, 0, 0};
+    const std::size_t n = tr::encodeJsonAngles(client.nextSeq(), tr::monotonicSeconds(), q, json);
+    sendText(std::string(json, n), server);
+  }
+  void sendControl(const std::string& type, const sockaddr_in& server) {
+    sendText("{\"type\":\"" + type + "\",\"seq\":" + std::to_string(client.nextSeq()) + "}", server);
+  }
+  // Replies waiting on the socket, as received (tags included).
+  std::vector<std::string> replies(double wait = 0.2) {
+    std::vector<std::string> out;
+    std::uint8_t rx[8192];
+    sockaddr_in from{};
+    bool trunc = false;
+    const double until = tr::monotonicSeconds() + wait;
+    while (tr::monotonicSeconds() < until) {
+      if (!socket.waitReadable(until - tr::monotonicSeconds())) break;
+      long n;
+      while ((n = socket.receive(rx, from, trunc)) >= 0) out.emplace_back(reinterpret_cast<char*>(rx), static_cast<size_t>(n));
+    }
+    return out;
+  }
+};
+
+std::uint64_t verdicts(const tr::ServeSummary& s, tr::Verdict v) { return s.input.by_verdict[static_cast<size_t>(v)]; }
+
+tr::AuthKey testKey() {
   tr::AuthKey key{};
   key.fill(0x5a);
+  return key;
+}
+
+TEST(Sessions, OnlyDatagramsOfTheSessionCount) {
+  const tr::AuthKey key = testKey();
   Harness h(key);
-  const tr::Authenticator auth(key);
-  auto sendSigned = [&](std::uint64_t seq, double t) {
-    char json[512];
-    const double q[7] = {0.2, 0, 0, 0, 0, 0, 0};
-    const std::size_t n = tr::encodeJsonAngles(seq, t, q, json);
-    std::uint8_t buf[600];
-    const std::size_t m = auth.sign({reinterpret_cast<const std::uint8_t*>(json), n}, buf);
-    h.sender.send({buf, m}, h.server);
-  };
+  SessionSender suit(key);
+  ASSERT_TRUE(suit.open(h.server));
   for (int i = 1; i <= 20; ++i) {
-    sendSigned(static_cast<std::uint64_t>(i), tr::monotonicSeconds());
+    suit.sendAngles(0.2, h.server);
     std::this_thread::sleep_for(5ms);
   }
-  sendSigned(5, tr::monotonicSeconds());        // replayed: valid tag, old sequence number
+  h.sender.send(suit.recorded[5], h.server);     // replayed: valid tag, old sequence number
   h.sendAngles(21, tr::monotonicSeconds(), 0.2);  // no tag
+  // A legacy sender: tagged with the pre-shared key itself, not the session's key.
+  const tr::Authenticator psk(key);
+  char json[512];
+  const double q[7] = {0.2, 0, 0, 0, 0, 0, 0};
+  const std::size_t n = tr::encodeJsonAngles(1000, tr::monotonicSeconds(), q, json);
+  std::uint8_t legacy[600];
+  const std::size_t m = psk.sign({reinterpret_cast<const std::uint8_t*>(json), n}, legacy);
+  h.sender.send({legacy, m}, h.server);
   std::this_thread::sleep_for(50ms);
   h.finish();
-  const auto& in = h.loop->summary().input;
-  EXPECT_EQ(in.accepted(), 20u);
-  EXPECT_EQ(in.by_verdict[static_cast<size_t>(tr::Verdict::BadAuth)], 1u);
-  EXPECT_EQ(in.by_verdict[static_cast<size_t>(tr::Verdict::OutOfOrder)], 1u);
+  const auto& s = h.loop->summary();
+  EXPECT_EQ(s.input.accepted(), 20u);
+  EXPECT_EQ(verdicts(s, tr::Verdict::BadAuth), 1u);
+  EXPECT_EQ(verdicts(s, tr::Verdict::OutOfOrder), 1u);
+  EXPECT_EQ(verdicts(s, tr::Verdict::NoSession), 1u);
+  EXPECT_EQ(s.sessions, 1u);
+}
+
+// Issue 13: "a captured signed clutch can be replayed at will (tried: three replays, three
+// answers)". Control messages carry the session's sequence numbers now.
+TEST(Sessions, ReplayedSignedControlMessagesAreRefused) {
+  const tr::AuthKey key = testKey();
+  Harness h(key);
+  SessionSender suit(key);
+  ASSERT_TRUE(suit.open(h.server));
+  suit.sendAngles(0.1, h.server);
+  suit.sendControl("status", h.server);
+  const std::vector<std::uint8_t> status_request = suit.recorded.back();
+  EXPECT_EQ(suit.replies().size(), 1u);
+  for (int i = 0; i < 3; ++i) h.sender.send(status_request, h.server);  // from anywhere
+  for (int i = 0; i < 3; ++i) suit.socket.send(status_request, h.server);  // or from the suit's port
+  EXPECT_EQ(suit.replies().size(), 0u) << "a replayed status request was answered";
+  suit.sendControl("clutch", h.server);
+  const std::vector<std::uint8_t> clutch = suit.recorded.back();
+  std::this_thread::sleep_for(30ms);
+  EXPECT_TRUE(h.pipeline.clutched.load());
+  suit.sendControl("unclutch", h.server);
+  std::this_thread::sleep_for(30ms);
+  EXPECT_FALSE(h.pipeline.clutched.load());
+  for (int i = 0; i < 3; ++i) h.sender.send(clutch, h.server);
+  std::this_thread::sleep_for(50ms);
+  EXPECT_FALSE(h.pipeline.clutched.load()) << "a replayed clutch was obeyed";
+  // Without a sequence number a control message is refused when a key is set.
+  suit.sendText(R"({"type":"clutch"})", h.server);
+  std::this_thread::sleep_for(30ms);
+  EXPECT_FALSE(h.pipeline.clutched.load());
+  h.finish();
+  const auto& s = h.loop->summary();
+  EXPECT_EQ(s.status_requests, 1u);
+  EXPECT_EQ(verdicts(s, tr::Verdict::Duplicate) + verdicts(s, tr::Verdict::OutOfOrder), 9u);
+  EXPECT_EQ(verdicts(s, tr::Verdict::Malformed), 1u);
+}
+
+// Issue 13: "a recorded session is accepted again after a server restart".
+TEST(Sessions, RecordedSessionIsRefusedAfterServerRestart) {
+  const tr::AuthKey key = testKey();
+  SessionSender suit(key);
+  {
+    Harness first(key);
+    ASSERT_TRUE(suit.open(first.server));
+    for (int i = 0; i < 30; ++i) {
+      suit.sendAngles(0.3, first.server);
+      std::this_thread::sleep_for(3ms);
+    }
+    suit.sendControl("clutch", first.server);
+    std::this_thread::sleep_for(30ms);
+    first.finish();
+    EXPECT_EQ(first.loop->summary().input.accepted(), 31u);
+  }
+  Harness second(key);  // the server restarted
+  tr::UdpSocket attacker;
+  for (const auto& d : suit.recorded) {
+    attacker.send(d, second.server);  // the recorded hello too: its welcome names a new session
+    std::this_thread::sleep_for(2ms);
+  }
+  std::this_thread::sleep_for(50ms);
+  second.finish();
+  const auto& s = second.loop->summary();
+  EXPECT_EQ(s.input.accepted(), 0u);
+  EXPECT_EQ(verdicts(s, tr::Verdict::BadAuth), suit.recorded.size() - 1);  // all but the hello
+  EXPECT_EQ(second.pipeline.steps.load(), 0);
+  EXPECT_FALSE(second.pipeline.clutched.load());
+  EXPECT_EQ(s.sessions, 0u);  // the replayed hello's session never verified anything
+}
+
+// Issue 13: "a sender that restarts from seq 1 is locked out for good".
+TEST(Sessions, RestartedSenderStartsANewSessionFromSeqOne) {
+  const tr::AuthKey key = testKey();
+  Harness h(key);
+  SessionSender before(key);
+  ASSERT_TRUE(before.open(h.server));
+  for (int i = 0; i < 30; ++i) {
+    before.sendAngles(0.2, h.server);
+    std::this_thread::sleep_for(3ms);
+  }
+  SessionSender after(key);  // the suit's program restarted: sequence numbers from 1 again
+  ASSERT_TRUE(after.open(h.server));
+  for (int i = 0; i < 30; ++i) {
+    after.sendAngles(0.2, h.server);
+    std::this_thread::sleep_for(3ms);
+  }
+  before.sendAngles(0.2, h.server);  // the old session is over
+  std::this_thread::sleep_for(50ms);
+  h.finish();
+  const auto& s = h.loop->summary();
+  EXPECT_EQ(s.input.accepted(), 60u);
+  EXPECT_EQ(verdicts(s, tr::Verdict::OutOfOrder), 0u);
+  EXPECT_EQ(verdicts(s, tr::Verdict::BadAuth), 1u);
+  EXPECT_EQ(s.sessions, 2u);
+}
+
+// A replayed hello opens only a pending session: the operator's session goes on.
+TEST(Sessions, ReplayedHelloDoesNotCutOffTheOperator) {
+  const tr::AuthKey key = testKey();
+  Harness h(key);
+  SessionSender suit(key);
+  ASSERT_TRUE(suit.open(h.server));
+  tr::UdpSocket attacker;
+  for (int i = 0; i < 30; ++i) {
+    suit.sendAngles(0.2, h.server);
+    if (i % 5 == 0) attacker.send(suit.recorded.front(), h.server);
+    std::this_thread::sleep_for(3ms);
+  }
+  std::this_thread::sleep_for(50ms);
+  h.finish();
+  EXPECT_EQ(h.loop->summary().input.accepted(), 30u);
+  EXPECT_EQ(h.loop->summary().sessions, 1u);
+}
+
+// Issue 13: "status replies are not signed". The reply is tagged with the session key and echoes
+// the request's sequence number; an unsigned or altered reply, or one from another session, is
+// refused by the sender.
+TEST(Sessions, StatusRepliesAreSignedAndEchoTheRequest) {
+  const tr::AuthKey key = testKey();
+  Harness h(key);
+  SessionSender suit(key);
+  ASSERT_TRUE(suit.open(h.server));
+  suit.sendControl("status", h.server);
+  const std::uint64_t asked = suit.client.nextSeq() - 1;  // the request's number
+  const auto replies = suit.replies();
+  ASSERT_EQ(replies.size(), 1u);
+  const std::string& reply = replies[0];
+  std::span<const std::uint8_t> payload;
+  const auto bytes = [](const std::string& s) {
+    return std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
+  };
+  ASSERT_TRUE(suit.client.open(bytes(reply), payload));
+  const std::string text(reinterpret_cast<const char*>(payload.data()), payload.size());
+  EXPECT_NE(text.find("\"seq\":" + std::to_string(asked) + ","), std::string::npos) << text;
+  // Unsigned: the bare JSON a forger would send.
+  EXPECT_FALSE(suit.client.open(bytes(text), payload));
+  std::string altered = reply;
+  altered[10] ^= 1;
+  EXPECT_FALSE(suit.client.open(bytes(altered), payload));
+  SessionSender other(key);  // a reply from another session (e.g. recorded earlier)
+  ASSERT_TRUE(other.open(h.server));
+  EXPECT_FALSE(other.client.open(bytes(reply), payload));
+  // Signed with the pre-shared key instead of the session key: refused as well.
+  const tr::Authenticator psk(key);
+  std::uint8_t psk_signed[4200];
+  const std::size_t n = psk.sign(bytes(text), psk_signed);
+  EXPECT_FALSE(suit.client.open({psk_signed, n}, payload));
 }
 
 TEST(ControlLoop, FloodAndGarbageDoNotStopTheLoop) {
@@ -272,19 +483,28 @@ TEST(ControlLoop, CyclesAllocateNothing) {
   c.input_limits.lower.assign(7, -3.0);
   c.input_limits.upper.assign(7, 3.0);
   c.log_path = (std::filesystem::temp_directory_path() / "teleomap_alloc_log.csv").string();
+  c.key = testKey();  // the session's handshake and tags run in the cycle too
   tr::ControlLoop loop(c, pipeline);
   const sockaddr_in server = tr::toSockaddr({"127.0.0.1", loop.listenPort()});
   std::atomic<bool> stop{false};
+  std::atomic<bool> handshaken{false};
   std::thread sender([&] {
     tr::UdpSocket s;
+    tr::SessionClient client(testKey());
+    handshaken = client.handshake(s, server, 2.0);
     char buf[512];
+    std::uint8_t sealed[600];
+    auto sendSealed = [&](std::size_t n) {
+      const std::size_t m = client.seal({reinterpret_cast<const std::uint8_t*>(buf), n}, sealed);
+      s.send({sealed, m}, server);
+    };
     for (std::uint64_t i = 1; i <= 60; ++i) {
       const double q[7] = {0.1, 0.2, 0.3, 1.0 + 0.001 * static_cast<double>(i), 0, 0, 0};
-      const std::size_t n = tr::encodeJsonAngles(i, tr::monotonicSeconds(), q, buf);
-      s.send({reinterpret_cast<const std::uint8_t*>(buf), n}, server);
+      sendSealed(tr::encodeJsonAngles(client.nextSeq(), tr::monotonicSeconds(), q, buf));
       if (i == 30) {
-        const std::string req = R"({"type":"status"})";
-        s.send({reinterpret_cast<const std::uint8_t*>(req.data()), req.size()}, server);
+        const std::string req = "{\"type\":\"status\",\"seq\":" + std::to_string(client.nextSeq()) + "}";
+        std::memcpy(buf, req.data(), req.size());
+        sendSealed(req.size());
       }
       std::this_thread::sleep_for(5ms);
     }
@@ -301,6 +521,8 @@ TEST(ControlLoop, CyclesAllocateNothing) {
   loop.finish();
   sender.join();
   EXPECT_EQ(allocations, 0u);
+  EXPECT_TRUE(handshaken.load());
+  EXPECT_EQ(loop.summary().sessions, 1u);
   EXPECT_GT(loop.summary().input.accepted(), 40u);
   EXPECT_EQ(loop.summary().watchdog_stops, 1u);
   EXPECT_EQ(loop.summary().status_requests, 1u);

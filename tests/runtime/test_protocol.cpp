@@ -13,6 +13,7 @@
 #include "teleomap/runtime/cycle_stats.hpp"
 #include "teleomap/runtime/input_validator.hpp"
 #include "teleomap/runtime/protocol.hpp"
+#include "teleomap/runtime/session.hpp"
 
 namespace tr = teleomap::runtime;
 
@@ -43,6 +44,71 @@ TEST(Protocol, ControlMessages) {
   EXPECT_EQ(m.kind, tr::MessageKind::StatusRequest);
   ASSERT_EQ(decode(R"({"type":"clutch","seq":3})", m), tr::DecodeError::None);
   EXPECT_EQ(m.kind, tr::MessageKind::Clutch);
+  EXPECT_TRUE(m.has_seq);
+  EXPECT_EQ(m.seq, 3u);
+  ASSERT_EQ(decode(R"({"type":"status"})", m), tr::DecodeError::None);
+  EXPECT_FALSE(m.has_seq);  // the validator refuses it when a key is set
+  EXPECT_EQ(decode(R"({"type":"clutch","seq":3,"q":[1]})", m), tr::DecodeError::Malformed);
+}
+
+TEST(Protocol, SessionHandshakeMessages) {
+  tr::InputMessage m;
+  ASSERT_EQ(decode(R"({"type":"hello","nonce":"00112233445566778899aabbccddeeFF"})", m), tr::DecodeError::None);
+  EXPECT_EQ(m.kind, tr::MessageKind::Hello);
+  EXPECT_EQ(m.nonce[0], 0x00);
+  EXPECT_EQ(m.nonce[1], 0x11);
+  EXPECT_EQ(m.nonce[15], 0xff);
+  ASSERT_EQ(decode(R"({"type":"welcome","nonce":"00112233445566778899aabbccddeeff","session":"0102030405060708090a0b0c0d0e0f10"})", m),
+            tr::DecodeError::None);
+  EXPECT_EQ(m.kind, tr::MessageKind::Welcome);
+  EXPECT_EQ(m.session[15], 0x10);
+  EXPECT_EQ(decode(R"({"type":"hello"})", m), tr::DecodeError::Malformed);                       // no nonce
+  EXPECT_EQ(decode(R"({"type":"hello","nonce":"0011"})", m), tr::DecodeError::Malformed);        // short
+  EXPECT_EQ(decode(R"({"type":"hello","nonce":"zz112233445566778899aabbccddeeff"})", m), tr::DecodeError::Malformed);
+  EXPECT_EQ(decode(R"({"type":"welcome","nonce":"00112233445566778899aabbccddeeff"})", m), tr::DecodeError::Malformed);
+  EXPECT_EQ(decode(R"({"type":"status","nonce":"00112233445566778899aabbccddeeff"})", m), tr::DecodeError::Malformed);
+}
+
+TEST(Sessions, KeysDifferPerSessionAndNeedThePreSharedKey) {
+  tr::AuthKey psk{}, other{};
+  psk.fill(1);
+  other.fill(2);
+  tr::Nonce a{}, b{}, id{};
+  a[0] = 1;
+  b[0] = 2;
+  id[3] = 9;
+  EXPECT_EQ(tr::deriveSessionKey(psk, a, id), tr::deriveSessionKey(psk, a, id));
+  EXPECT_NE(tr::deriveSessionKey(psk, a, id), tr::deriveSessionKey(psk, b, id));
+  EXPECT_NE(tr::deriveSessionKey(psk, a, id), tr::deriveSessionKey(other, a, id));
+  EXPECT_NE(tr::deriveSessionKey(psk, a, id), psk);
+  // A client accepts only the welcome that answers its own hello, tagged with the key.
+  tr::SessionServer server(psk);
+  tr::SessionClient client(psk);
+  std::uint8_t hello[256], welcome[256];
+  const std::size_t nh = client.hello(hello);
+  tr::InputMessage m;
+  std::span<const std::uint8_t> payload;
+  ASSERT_EQ(server.verify({hello, nh}, payload), tr::TagKey::Psk);
+  ASSERT_EQ(tr::decodeInput(payload, m), tr::DecodeError::None);
+  const std::size_t nw = server.welcome(m.nonce, welcome);
+  tr::SessionClient stranger(psk);
+  stranger.hello(hello);
+  EXPECT_FALSE(stranger.acceptWelcome({welcome, nw}));  // another hello's
+  tr::SessionClient keyless(other);
+  EXPECT_FALSE(keyless.acceptWelcome({welcome, nw}));
+  std::uint8_t altered[256];
+  std::memcpy(altered, welcome, nw);
+  altered[40] ^= 1;
+  EXPECT_FALSE(client.acceptWelcome({altered, nw}));
+  ASSERT_TRUE(client.acceptWelcome({welcome, nw}));
+  EXPECT_FALSE(server.established());  // pending until its first datagram
+  const std::string text = R"({"type":"status","seq":1})";
+  std::uint8_t sealed[256];
+  const std::size_t ns = client.seal(bytesOf(text), sealed);
+  EXPECT_EQ(server.verify({sealed, ns}, payload), tr::TagKey::Pending);
+  EXPECT_TRUE(server.established());
+  EXPECT_EQ(server.verify({sealed, ns}, payload), tr::TagKey::Current);
+  EXPECT_EQ(server.sessions(), 1u);
 }
 
 TEST(Protocol, BadJsonIsRejectedWithAReason) {

@@ -16,10 +16,18 @@
 #include "teleomap/runtime/cycle_stats.hpp"
 #include "teleomap/runtime/input_validator.hpp"
 #include "teleomap/runtime/pipeline.hpp"
+#include "teleomap/runtime/robot_protocol.hpp"
+#include "teleomap/runtime/session.hpp"
 #include "teleomap/runtime/spsc_ring.hpp"
 #include "teleomap/runtime/udp.hpp"
 
 namespace teleomap::runtime {
+
+/// What the loop does when the robot stream goes stale or is lost (docs/runtime.md, "Robot stream").
+enum class RobotLossPolicy : std::uint8_t {
+  Hold,  // the command stays where it is: the arm's own controller stops it there
+  Stop,  // the command decelerates like the watchdog's stop ramp (through the safety filter)
+};
 
 struct ServeConfig {
   double rate = 500.0;              // [Hz] control rate, 1..1000
@@ -36,9 +44,16 @@ struct ServeConfig {
   std::string log_path;             // CSV of every cycle; empty = none
   const human::MotionClip* replay = nullptr;  // replay instead of UDP input (not owned)
   double replay_speed = 1.0;        // replay time scale
+  // The robot stream (measured pose and proximity readings in): none by default.
+  std::optional<Endpoint> robot_listen;
+  double robot_timeout = 0.1;       // [s] no valid robot datagram for this long: the stream is lost;
+                                    //     a reading older than this is no reading
+  RobotLossPolicy on_robot_loss = RobotLossPolicy::Hold;
+  double robot_max_age = 0.05;      // [s] robot datagrams later than this beyond the fastest are stale
+  double robot_margin = 0.2;        // [rad] measured positions beyond the slave's limits by more are refused
 };
 
-enum class LoopState : std::uint8_t { Waiting, Active, Stopping, Holding };
+enum class LoopState : std::uint8_t { Waiting, Active, Stopping, Holding, RobotStopping, RobotHolding };
 std::string_view toString(LoopState s);
 
 struct ServeSummary {
@@ -50,7 +65,12 @@ struct ServeSummary {
   std::uint64_t watchdog_stops = 0;
   std::uint64_t log_dropped = 0;
   std::uint64_t status_requests = 0;
+  std::uint64_t sessions = 0;          // operator sessions opened (docs/runtime.md, "Sessions")
   std::uint64_t limit_violations = 0;  // commands outside the slave limits: must stay 0
+  InputCounters robot;                 // robot datagrams by verdict
+  std::uint64_t robot_losses = 0;      // times the robot stream was lost while active
+  std::uint64_t robot_sessions = 0;
+  std::uint64_t robot_readings = 0;    // proximity readings received
 };
 
 /// One cycle as logged (fixed size, so the ring between loop and logger never allocates).
@@ -80,6 +100,8 @@ class ControlLoop {
   ControlLoop(ServeConfig config, CyclePipeline& pipeline);
   ~ControlLoop();
   std::uint16_t listenPort() const;
+  /// The robot stream's port (0 without one).
+  std::uint16_t robotPort() const;
   /// Runs until `stop` is set or the duration has passed. Summary and log flushed on return.
   /// The same as start(); cycles(stop); finish().
   void run(const std::atomic<bool>& stop);
@@ -90,15 +112,20 @@ class ControlLoop {
   void finish();
   const ServeSummary& summary() const { return summary_; }
   const StateSnapshot& snapshot() const { return snapshot_; }
-  /// Format the summary / status as one JSON object into `out`; returns its length.
-  std::size_t formatStatus(std::span<char> out) const;
+  /// Format the summary / status as one JSON object into `out`; returns its length. A reply to a
+  /// status request echoes the request's sequence number (`reply_to`), so that the sender can
+  /// tell it from a replayed older reply.
+  std::size_t formatStatus(std::span<char> out, std::optional<std::uint64_t> reply_to = std::nullopt) const;
 
  private:
   void drainInput(double now);
+  void drainRobot(double now);
+  void prepareFeedback(double now);
   void cycle(double now, double dt);
   void sendCommand(double now);
   void sendAlarms(double now);
-  void sendSigned(std::size_t len, const sockaddr_in& to, std::uint64_t& sent);
+  enum class Signer : std::uint8_t { Psk, Operator, Robot };
+  void sendSigned(std::size_t len, const sockaddr_in& to, std::uint64_t& sent, Signer signer = Signer::Psk);
   void logCycle(double now);
   void loggerMain();
 
@@ -106,6 +133,7 @@ class ControlLoop {
   CyclePipeline& pipeline_;
   UdpSocket socket_;
   std::optional<Authenticator> auth_;
+  SessionServer session_;  // the operator's stream
   std::optional<sockaddr_in> send_addr_;
   std::optional<sockaddr_in> alarm_addr_;
   std::uint64_t alarm_seq_ = 0;
@@ -128,6 +156,17 @@ class ControlLoop {
   std::unique_ptr<SpscRing<CycleRecord, 1 << 14>> log_ring_;
   std::atomic<bool> logger_stop_{false};
   std::thread logger_;
+  // The robot stream.
+  UdpSocket robot_socket_;
+  std::optional<SessionServer> robot_session_;
+  std::optional<InputValidator> robot_validator_;
+  RobotMessage robot_msg_;
+  std::array<std::uint8_t, kMaxRobotDatagram + kAuthTagBytes + 64> robot_rx_{};
+  Eigen::VectorXd measured_;
+  double measured_time_ = -1e300, robot_last_valid_ = -1e300;
+  bool have_readings_ = false, robot_ok_ = false;
+  std::vector<safety::Reading> robot_readings_, feed_readings_;
+  std::vector<double> reading_time_;
 };
 
 double monotonicSeconds();

@@ -20,6 +20,7 @@ enum class Verdict : std::uint8_t {
   Duplicate,    // sequence number already accepted
   OutOfOrder,   // sequence number older than the newest accepted
   Stale,        // arrived later than max_age after it was sent (see docs/runtime.md)
+  NoSession,    // with a key: tagged with the pre-shared key but not a hello (no session opened)
   Count_
 };
 inline constexpr std::size_t kVerdictCount = static_cast<std::size_t>(Verdict::Count_);
@@ -45,6 +46,18 @@ class InputValidator {
   /// Judge a decoded angles message received at `receive_time` [s, monotonic]. Updates the
   /// sequence and clock-offset state only when accepted. No allocation.
   Verdict check(const InputMessage& message, double receive_time);
+  /// Judge a control message (status, clutch, unclutch): its sequence number shares the
+  /// sequence of the angles, so a replayed control message is a duplicate or out of order.
+  /// Without a sequence number: Malformed when `require_seq`, else accepted without touching
+  /// the sequence state (unkeyed legacy senders). No allocation.
+  Verdict checkSequence(const InputMessage& message, bool require_seq);
+  /// Sequence and staleness only, no count or range (the robot's readings-only datagrams).
+  Verdict checkTimed(const InputMessage& message, double receive_time);
+  /// A new session: its sequence numbers and clock start afresh.
+  void resetSession() {
+    have_seq_ = false;
+    have_offset_ = false;
+  }
   /// Count a verdict reached elsewhere (decode or authentication failure).
   void count(Verdict v) { ++counters_.by_verdict[static_cast<std::size_t>(v)]; }
   const InputCounters& counters() const { return counters_; }

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "teleomap/human/motion_clip.hpp"
+#include "teleomap/safety/sensor_rig.hpp"
 
 namespace teleomap::runtime {
 
@@ -48,6 +49,13 @@ class CyclePipeline {
   /// Clutch: while on, the slave holds; on release the mapping re-anchors q^H_0 so there is no
   /// jump.
   virtual void setClutch(bool on) = 0;
+  /// Number of proximity sensors (the ids of the robot stream's readings: the rig's indices).
+  virtual int numSensors() const { return 0; }
+  /// Robot feedback for the following step()/guard() calls (docs/runtime.md, "Robot stream"):
+  /// the measured pose (empty: none; the safety layer then senses at the previous command) and
+  /// one reading per sensor (empty: the pipeline's own, simulated or none). Not copied: the spans
+  /// must stay valid until the next call. No allocation.
+  virtual void setFeedback(std::span<const double> /*measured_q*/, std::span<const safety::Reading> /*readings*/) {}
   /// One cycle: newest valid master angles in, slave command out.
   virtual PipelineStatus step(const human::ArmAngles& q_human, double t, double dt,
                               Eigen::Ref<Eigen::VectorXd> q_command) noexcept = 0;

@@ -15,15 +15,19 @@ inline constexpr std::size_t kAuthTagBytes = 32;      // crypto_auth (HMAC-SHA-5
 inline constexpr std::array<char, 4> kBinaryMagic{'T', 'M', 'A', '1'};
 inline constexpr std::size_t kBinaryHeaderBytes = 24;  // magic, version, count, flags, seq, t
 
-enum class MessageKind : std::uint8_t { Angles, StatusRequest, Clutch, Unclutch };
+// Hello: a sender opens a session; Welcome: the server's answer (docs/runtime.md, "Sessions").
+enum class MessageKind : std::uint8_t { Angles, StatusRequest, Clutch, Unclutch, Hello, Welcome };
 
 /// One decoded input datagram.
 struct InputMessage {
   MessageKind kind = MessageKind::Angles;
   std::uint64_t seq = 0;               // sender's sequence number, strictly increasing
+  bool has_seq = false;                // control messages without a key may omit it (legacy)
   double t = 0.0;                      // [s] sender's timestamp
   std::uint8_t count = 0;              // number of angles
   std::array<double, kMaxAngles> q{};  // [rad] (degrees in the datagram are converted)
+  std::array<std::uint8_t, 16> nonce{};    // hello, welcome: the sender's nonce
+  std::array<std::uint8_t, 16> session{};  // welcome: the server's session id
 };
 
 enum class DecodeError : std::uint8_t {
@@ -41,7 +45,8 @@ enum class DecodeError : std::uint8_t {
 std::string_view toString(DecodeError e);
 
 /// Decode a JSON datagram {"seq":N,"t":S,"q":[...],"units":"rad"|"deg","type":"angles"} or
-/// {"type":"status"|"clutch"|"unclutch","seq":N} or the binary form (docs/runtime.md).
+/// {"type":"status"|"clutch"|"unclutch","seq":N}, {"type":"hello","nonce":HEX32},
+/// {"type":"welcome","nonce":HEX32,"session":HEX32} or the binary form (docs/runtime.md).
 /// `bytes` excludes any authentication tag.
 DecodeError decodeInput(std::span<const std::uint8_t> bytes, InputMessage& out);
 

@@ -48,6 +48,8 @@ class TeleopPipeline : public CyclePipeline {
   const Eigen::VectorXd& slaveUpper() const override { return upper_; }
   void engage(const Eigen::VectorXd& q_slave) override;
   void setClutch(bool on) override;
+  int numSensors() const override { return filter_ ? filter_->rig().numSensors() : 0; }
+  void setFeedback(std::span<const double> measured_q, std::span<const safety::Reading> readings) override;
   PipelineStatus step(const human::ArmAngles& q_human, double t, double dt,
                       Eigen::Ref<Eigen::VectorXd> q_command) noexcept override;
   /// The safety filter alone on the loop's own target (the watchdog's stop ramp).
@@ -116,6 +118,8 @@ class TeleopPipeline : public CyclePipeline {
   std::vector<std::string> sensor_places_;  // per sensor, for alarm notices
   std::vector<AlarmNotice> notices_;
   const safety::SafetyResult* safety_result_ = nullptr;
+  std::span<const double> measured_;              // robot feedback (setFeedback), may be empty
+  std::span<const safety::Reading> real_readings_;
 };
 
 }  // namespace teleomap::runtime

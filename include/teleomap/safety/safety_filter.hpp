@@ -89,6 +89,13 @@ class SafetyFilter {
                              const Eigen::Ref<const Eigen::VectorXd>& target,
                              std::span<const Reading> readings, double dt);
 
+  /// The slave's measured pose (robot feedback): the sensors' points and Jacobians of the next
+  /// updates are taken there instead of at previous_command (the increments still start from
+  /// previous_command). Ignored when its size is wrong or a value is not finite. No allocation.
+  void setSensingPose(const Eigen::Ref<const Eigen::VectorXd>& q);
+  /// Back to the sensing pose = previous_command.
+  void clearSensingPose() { use_sensing_ = false; }
+
   const SensorRig& rig() const { return rig_; }
   const SafetyConfig& config() const { return config_; }
   const kinematics::Model& model() const { return model_; }
@@ -119,6 +126,8 @@ class SafetyFilter {
   std::vector<Zone> level_;
   std::vector<AlarmEvent> events_;
   bool has_prev_target_ = false;
+  Eigen::VectorXd sensing_;  // measured pose, when use_sensing_
+  bool use_sensing_ = false;
   double time_ = 0.0;
   SafetyResult result_;
 };

@@ -27,6 +27,8 @@ std::string_view toString(LoopState s) {
     case LoopState::Active: return "active";
     case LoopState::Stopping: return "watchdog_stopping";
     case LoopState::Holding: return "watchdog_holding";
+    case LoopState::RobotStopping: return "robot_lost_stopping";
+    case LoopState::RobotHolding: return "robot_lost_holding";
   }
   return "unknown";
 }
@@ -104,7 +106,7 @@ bool StateSnapshot::read(CycleRecord& r) const {
 }
 
 ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
-    : config_(std::move(config)), pipeline_(pipeline), validator_(config_.input_limits) {
+    : config_(std::move(config)), pipeline_(pipeline), session_(config_.key), validator_(config_.input_limits) {
   if (!(config_.rate >= 1.0 && config_.rate <= 1000.0)) {
     throw InputError("--rate: " + std::to_string(config_.rate) + " Hz is outside [1, 1000] Hz");
   }
@@ -139,6 +141,31 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   if (config_.send_to) send_addr_ = toSockaddr(*config_.send_to);
   if (config_.alarms_to) alarm_addr_ = toSockaddr(*config_.alarms_to);
   if (config_.replay == nullptr) socket_.bind(config_.listen);
+  if (config_.robot_listen) {
+    if (!(config_.robot_timeout > 0.0 && config_.robot_timeout <= 10.0)) {
+      throw InputError("--robot-timeout: must be in (0, 10] s");
+    }
+    if (!(config_.robot_max_age > 0.0 && std::isfinite(config_.robot_max_age))) {
+      throw InputError("--robot-max-age: must be a finite time > 0 [s]");
+    }
+    if (!(config_.robot_margin >= 0.0 && std::isfinite(config_.robot_margin))) {
+      throw InputError("robot margin: must be a finite angle >= 0 [rad]");
+    }
+    if (n > static_cast<int>(kMaxRobotJoints)) throw InputError("robot stream: the slave has more than 16 joints");
+    InputLimits rl;
+    rl.lower.assign(lower_.data(), lower_.data() + n);
+    rl.upper.assign(upper_.data(), upper_.data() + n);
+    rl.margin = config_.robot_margin;
+    rl.max_age = config_.robot_max_age;
+    robot_validator_.emplace(rl);
+    robot_session_.emplace(config_.key);
+    robot_socket_.bind(*config_.robot_listen);
+    measured_ = command_;
+    const auto ns = static_cast<std::size_t>(std::max(0, pipeline_.numSensors()));
+    robot_readings_.assign(ns, safety::Reading{});
+    feed_readings_.assign(ns, safety::Reading{});
+    reading_time_.assign(ns, -1e300);
+  }
   log_ring_ = std::make_unique<SpscRing<CycleRecord, 1 << 14>>();
   if (!config_.log_path.empty()) {
     std::ofstream probe(config_.log_path);
@@ -152,6 +179,99 @@ ControlLoop::~ControlLoop() {
 }
 
 std::uint16_t ControlLoop::listenPort() const { return socket_.boundPort(); }
+
+std::uint16_t ControlLoop::robotPort() const { return config_.robot_listen ? robot_socket_.boundPort() : 0; }
+
+// The robot stream (docs/runtime.md, "Robot stream"): the same sessions and checks as the
+// operator's stream; an accepted datagram updates the measured pose and the readings it carries.
+void ControlLoop::drainRobot(double now) {
+  if (!robot_session_) return;
+  InputValidator& v = *robot_validator_;
+  for (int i = 0; i < config_.max_datagrams_per_cycle; ++i) {
+    sockaddr_in from{};
+    bool truncated = false;
+    const long n = robot_socket_.receive(robot_rx_, from, truncated);
+    if (n < 0) break;
+    if (truncated || static_cast<std::size_t>(n) > kMaxRobotDatagram + (robot_session_->keyed() ? kAuthTagBytes : 0)) {
+      v.count(Verdict::Malformed);
+      continue;
+    }
+    std::span<const std::uint8_t> payload(robot_rx_.data(), static_cast<std::size_t>(n));
+    const TagKey tag = robot_session_->verify(payload, payload);
+    if (tag == TagKey::None) {
+      v.count(Verdict::BadAuth);
+      continue;
+    }
+    if (tag == TagKey::Pending) v.resetSession();
+    RobotMessage& m = robot_msg_;
+    const DecodeError err = decodeRobotState(payload, m);
+    if (err != DecodeError::None) {
+      v.count(err == DecodeError::NotFinite ? Verdict::NotFinite : Verdict::Malformed);
+      continue;
+    }
+    if (m.kind == RobotMessageKind::Hello) {
+      if (tag != TagKey::Psk && tag != TagKey::Unkeyed) {
+        v.count(Verdict::Malformed);
+        continue;
+      }
+      Nonce nonce{};
+      std::memcpy(nonce.data(), m.nonce.data(), nonce.size());
+      const std::size_t len = robot_session_->welcome(nonce, signed_tx_);
+      if (len > 0) robot_socket_.send({signed_tx_.data(), len}, from);
+      if (tag == TagKey::Unkeyed) v.resetSession();
+      summary_.robot_sessions = robot_session_->sessions();
+      continue;
+    }
+    summary_.robot_sessions = robot_session_->sessions();
+    if (tag == TagKey::Psk) {
+      v.count(Verdict::NoSession);
+      continue;
+    }
+    if (static_cast<std::size_t>(m.first_sensor) + m.n_sensors > robot_readings_.size()) {
+      v.count(Verdict::OutOfRange);  // a sensor id the rig does not have
+      continue;
+    }
+    InputMessage im;
+    im.seq = m.seq;
+    im.has_seq = true;
+    im.t = m.t;
+    im.count = m.nq;
+    std::copy(m.q.begin(), m.q.begin() + m.nq, im.q.begin());
+    const Verdict verdict = m.nq > 0 ? v.check(im, now) : v.checkTimed(im, now);
+    if (verdict != Verdict::Accepted) continue;
+    robot_last_valid_ = now;
+    if (m.nq > 0) {
+      for (Eigen::Index j = 0; j < measured_.size(); ++j) measured_[j] = m.q[static_cast<std::size_t>(j)];
+      measured_time_ = now;
+      if (state_ == LoopState::Waiting) {
+        // Teleoperation starts where the arm is, not where the configuration says it is.
+        command_ = measured_.cwiseMax(lower_).cwiseMin(upper_);
+        previous_command_ = command_;
+      }
+    }
+    for (std::size_t k = 0; k < m.n_sensors; ++k) {
+      const std::size_t id = m.first_sensor + k;
+      robot_readings_[id] = safety::Reading{m.distance[k], true};
+      reading_time_[id] = now;
+    }
+    summary_.robot_readings += m.n_sensors;
+    have_readings_ = have_readings_ || m.n_sensors > 0;
+  }
+}
+
+// The feedback the pipeline sees this cycle: only what is younger than the robot timeout.
+void ControlLoop::prepareFeedback(double now) {
+  if (!robot_session_) return;
+  robot_ok_ = now - robot_last_valid_ <= config_.robot_timeout;
+  for (std::size_t i = 0; i < feed_readings_.size(); ++i) {
+    feed_readings_[i] = now - reading_time_[i] <= config_.robot_timeout ? robot_readings_[i]
+                                                                        : safety::Reading{safety::Reading::kNothing, false};
+  }
+  const bool pose_fresh = now - measured_time_ <= config_.robot_timeout;
+  pipeline_.setFeedback(pose_fresh ? std::span<const double>(measured_.data(), static_cast<std::size_t>(measured_.size()))
+                                   : std::span<const double>{},
+                        have_readings_ ? std::span<const safety::Reading>(feed_readings_) : std::span<const safety::Reading>{});
+}
 
 void ControlLoop::drainInput(double now) {
   if (config_.replay != nullptr) {
@@ -180,25 +300,55 @@ void ControlLoop::drainInput(double now) {
       continue;
     }
     std::span<const std::uint8_t> payload(rx_.data(), static_cast<std::size_t>(n));
-    if (auth_ && !auth_->verify(payload, payload)) {
+    const TagKey tag = session_.verify(payload, payload);
+    if (tag == TagKey::None) {
       validator_.count(Verdict::BadAuth);
       continue;
     }
+    if (tag == TagKey::Pending) validator_.resetSession();  // a new session's first datagram
     InputMessage msg;
     const DecodeError err = decodeInput(payload, msg);
     if (err != DecodeError::None) {
       validator_.count(err == DecodeError::NotFinite ? Verdict::NotFinite : Verdict::Malformed);
       continue;
     }
+    if (msg.kind == MessageKind::Hello) {
+      if (tag != TagKey::Psk && tag != TagKey::Unkeyed) {
+        validator_.count(Verdict::Malformed);  // hellos are tagged with the pre-shared key
+        continue;
+      }
+      const std::size_t len = session_.welcome(msg.nonce, signed_tx_);
+      if (len > 0) socket_.send({signed_tx_.data(), len}, from);
+      if (tag == TagKey::Unkeyed) validator_.resetSession();  // without a key a hello starts it
+      summary_.sessions = session_.sessions();
+      continue;
+    }
+    summary_.sessions = session_.sessions();
+    if (tag == TagKey::Psk) {
+      validator_.count(Verdict::NoSession);  // a legacy sender, or a replay of one
+      continue;
+    }
+    const bool keyed = session_.keyed();
     switch (msg.kind) {
       case MessageKind::StatusRequest: {
+        if (validator_.checkSequence(msg, keyed) != Verdict::Accepted) break;
         ++summary_.status_requests;
-        const std::size_t len = formatStatus(tx_);
-        if (len > 0) socket_.send({reinterpret_cast<const std::uint8_t*>(tx_.data()), len}, from);
+        summary_.input = validator_.counters();
+        const std::size_t len = formatStatus(tx_, msg.has_seq ? std::optional<std::uint64_t>(msg.seq) : std::nullopt);
+        std::uint64_t replies = 0;
+        sendSigned(len, from, replies, Signer::Operator);
         break;
       }
-      case MessageKind::Clutch: pipeline_.setClutch(true); break;
-      case MessageKind::Unclutch: pipeline_.setClutch(false); break;
+      case MessageKind::Clutch:
+      case MessageKind::Unclutch:
+        if (validator_.checkSequence(msg, keyed) == Verdict::Accepted) {
+          pipeline_.setClutch(msg.kind == MessageKind::Clutch);
+        }
+        break;
+      case MessageKind::Hello:
+      case MessageKind::Welcome:
+        validator_.count(Verdict::Malformed);  // a welcome is the server's, never the sender's
+        break;
       case MessageKind::Angles:
         if (validator_.check(msg, now) == Verdict::Accepted) {
           for (int k = 0; k < 7 && k < msg.count; ++k) latest_[k] = msg.q[static_cast<std::size_t>(k)];
@@ -214,30 +364,39 @@ void ControlLoop::cycle(double now, double dt) {
   previous_command_ = command_;
   status_ = PipelineStatus{};
   const bool quiet = now - last_valid_time_ > config_.watchdog_timeout;
+  const bool robot_lost = robot_session_.has_value() && !robot_ok_;
   switch (state_) {
     case LoopState::Waiting:
     case LoopState::Holding:
-      if (fresh_ && !quiet) {
+      if (fresh_ && !quiet && !robot_lost) {
         pipeline_.engage(command_);  // recovery always starts with a fresh engage ramp
         state_ = LoopState::Active;
       }
+      break;
+    case LoopState::RobotHolding:
+    case LoopState::RobotStopping:
+      // The robot is back: on as after a watchdog stop (fresh input re-engages).
+      if (!robot_lost) state_ = state_ == LoopState::RobotHolding ? LoopState::Holding : LoopState::Stopping;
       break;
     case LoopState::Active:
     case LoopState::Stopping:
       break;
   }
-  if (state_ == LoopState::Active && quiet) {
+  if (state_ == LoopState::Active && robot_lost) {
+    ++summary_.robot_losses;
+    state_ = config_.on_robot_loss == RobotLossPolicy::Stop ? LoopState::RobotStopping : LoopState::RobotHolding;
+  } else if (state_ == LoopState::Active && quiet) {
     state_ = LoopState::Stopping;
     ++summary_.watchdog_stops;
     validator_.resetClock();
-  } else if (state_ == LoopState::Stopping && fresh_ && !quiet) {
+  } else if (state_ == LoopState::Stopping && fresh_ && !quiet && !robot_lost) {
     pipeline_.engage(command_);
     state_ = LoopState::Active;
   }
   if (state_ == LoopState::Active) {
     status_ = pipeline_.step(latest_, now - start_, dt, command_);
     stop_velocity_ = (command_ - previous_command_) / dt;
-  } else if (state_ == LoopState::Stopping) {
+  } else if (state_ == LoopState::Stopping || state_ == LoopState::RobotStopping) {
     // The stop ramp goes through the safety filter too: coasting towards an obstacle the sensors
     // see is slowed or stopped like any other motion (docs/runtime.md, "Watchdog").
     bool moving = false;
@@ -251,7 +410,7 @@ void ControlLoop::cycle(double now, double dt) {
     }
     status_ = pipeline_.guard(ramp_, now - start_, dt, command_);
     for (Eigen::Index j = 0; j < command_.size(); ++j) command_[j] = std::clamp(command_[j], lower_[j], upper_[j]);
-    if (!moving) state_ = LoopState::Holding;
+    if (!moving) state_ = state_ == LoopState::RobotStopping ? LoopState::RobotHolding : LoopState::Holding;
   }
   for (Eigen::Index j = 0; j < command_.size(); ++j) {
     if (!(command_[j] >= lower_[j] && command_[j] <= upper_[j])) ++summary_.limit_violations;
@@ -288,7 +447,7 @@ void ControlLoop::sendCommand(double now) {
         .put(a.human_place).put("\"}");
   }
   w.put("]}");
-  sendSigned(w.size(), *send_addr_, summary_.commands_sent);
+  sendSigned(w.size(), *send_addr_, summary_.commands_sent, Signer::Robot);
 }
 
 // One datagram per alarm event, for the buzzer or LED on the operator's arm at the place that
@@ -306,13 +465,19 @@ void ControlLoop::sendAlarms(double now) {
   }
 }
 
-void ControlLoop::sendSigned(std::size_t len, const sockaddr_in& to, std::uint64_t& sent) {
+void ControlLoop::sendSigned(std::size_t len, const sockaddr_in& to, std::uint64_t& sent, Signer signer) {
   if (len == 0) {
     ++summary_.send_failures;
     return;
   }
   std::span<const std::uint8_t> out(reinterpret_cast<const std::uint8_t*>(tx_.data()), len);
-  if (auth_) {
+  if (signer == Signer::Operator) {
+    const std::size_t n = session_.sign(out, signed_tx_);
+    out = std::span<const std::uint8_t>(signed_tx_.data(), n);
+  } else if (signer == Signer::Robot && robot_session_ && robot_session_->established()) {
+    const std::size_t n = robot_session_->sign(out, signed_tx_);  // the robot's session key
+    out = std::span<const std::uint8_t>(signed_tx_.data(), n);
+  } else if (auth_) {
     const std::size_t n = auth_->sign(out, signed_tx_);
     out = std::span<const std::uint8_t>(signed_tx_.data(), n);
   }
@@ -363,10 +528,12 @@ void ControlLoop::loggerMain() {
   drain();
 }
 
-std::size_t ControlLoop::formatStatus(std::span<char> out) const {
+std::size_t ControlLoop::formatStatus(std::span<char> out, std::optional<std::uint64_t> reply_to) const {
   FixedWriter w(out);
   const CycleStats& s = summary_.stats;
-  w.put("{\"type\":\"status\",\"state\":\"").put(toString(state_)).put("\",\"rate_hz\":").num(config_.rate)
+  w.put("{\"type\":\"status\",");
+  if (reply_to) w.put("\"seq\":").num(*reply_to).put(",");
+  w.put("\"state\":\"").put(toString(state_)).put("\",\"rate_hz\":").num(config_.rate)
       .put(",\"cycles\":").num(s.cycles).put(",\"overruns\":").num(s.overruns)
       .put(",\"compute_us\":{\"p50\":").num(s.compute.percentile(0.5) * 1e6)
       .put(",\"p99\":").num(s.compute.percentile(0.99) * 1e6).put(",\"max\":").num(s.compute.max() * 1e6)
@@ -380,8 +547,19 @@ std::size_t ControlLoop::formatStatus(std::span<char> out) const {
   w.put("},\"commands_sent\":").num(summary_.commands_sent).put(",\"alarms_sent\":").num(summary_.alarms_sent)
       .put(",\"send_failures\":").num(summary_.send_failures)
       .put(",\"watchdog_stops\":").num(summary_.watchdog_stops)
-      .put(",\"log_dropped\":").num(summary_.log_dropped)
-      .put(",\"limit_violations\":").num(summary_.limit_violations).put("}");
+      .put(",\"log_dropped\":").num(summary_.log_dropped).put(",\"sessions\":").num(summary_.sessions)
+      .put(",\"limit_violations\":").num(summary_.limit_violations);
+  if (robot_session_) {
+    w.put(",\"robot\":{\"link\":\"").put(robot_ok_ ? "ok" : (robot_last_valid_ < -1e299 ? "waiting" : "lost"))
+        .put("\",\"losses\":").num(summary_.robot_losses).put(",\"sessions\":").num(summary_.robot_sessions)
+        .put(",\"readings\":").num(summary_.robot_readings).put(",\"input\":{");
+    for (std::size_t v = 0; v < kVerdictCount; ++v) {
+      if (v > 0) w.put(",");
+      w.put("\"").put(toString(static_cast<Verdict>(v))).put("\":").num(summary_.robot.by_verdict[v]);
+    }
+    w.put("}}");
+  }
+  w.put("}");
   return w.size();
 }
 
@@ -403,11 +581,14 @@ void ControlLoop::cycles(const std::atomic<bool>& stop) {
     const double wake = monotonicSeconds();
     summary_.stats.jitter.record(std::abs(wake - scheduled));
     drainInput(wake);
+    drainRobot(wake);
+    prepareFeedback(wake);
     cycle(wake, period);
     sendCommand(wake);
     sendAlarms(wake);
     logCycle(wake);
     summary_.input = validator_.counters();
+    if (robot_validator_) summary_.robot = robot_validator_->counters();
     ++summary_.stats.cycles;
     const double done = monotonicSeconds();
     summary_.stats.compute.record(done - wake);
@@ -429,6 +610,7 @@ void ControlLoop::finish() {
   logger_stop_ = true;
   if (logger_.joinable()) logger_.join();
   summary_.input = validator_.counters();
+  if (robot_validator_) summary_.robot = robot_validator_->counters();
 }
 
 }  // namespace teleomap::runtime

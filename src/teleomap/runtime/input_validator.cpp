@@ -17,6 +17,7 @@ std::string_view toString(Verdict v) {
     case Verdict::Duplicate: return "duplicate";
     case Verdict::OutOfOrder: return "out_of_order";
     case Verdict::Stale: return "stale";
+    case Verdict::NoSession: return "no_session";
     case Verdict::Count_: break;
   }
   return "unknown";
@@ -67,6 +68,43 @@ Verdict InputValidator::check(const InputMessage& m, double receive_time) {
     }
   }
   if (v == Verdict::Accepted) {
+    have_seq_ = true;
+    last_seq_ = m.seq;
+  }
+  count(v);
+  return v;
+}
+
+Verdict InputValidator::checkTimed(const InputMessage& m, double receive_time) {
+  Verdict v = std::isfinite(m.t) ? Verdict::Accepted : Verdict::NotFinite;
+  if (v == Verdict::Accepted && have_seq_) {
+    if (m.seq == last_seq_) {
+      v = Verdict::Duplicate;
+    } else if (m.seq < last_seq_) {
+      v = Verdict::OutOfOrder;
+    }
+  }
+  const double offset = receive_time - m.t;
+  if (v == Verdict::Accepted && have_offset_ && offset - min_offset_ > limits_.max_age) v = Verdict::Stale;
+  if (v == Verdict::Accepted) {
+    min_offset_ = have_offset_ ? std::min(min_offset_, offset) : offset;
+    have_offset_ = true;
+    have_seq_ = true;
+    last_seq_ = m.seq;
+  }
+  count(v);
+  return v;
+}
+
+Verdict InputValidator::checkSequence(const InputMessage& m, bool require_seq) {
+  Verdict v = Verdict::Accepted;
+  if (!m.has_seq) {
+    v = require_seq ? Verdict::Malformed : Verdict::Accepted;
+  } else if (have_seq_ && m.seq == last_seq_) {
+    v = Verdict::Duplicate;
+  } else if (have_seq_ && m.seq < last_seq_) {
+    v = Verdict::OutOfOrder;
+  } else {
     have_seq_ = true;
     last_seq_ = m.seq;
   }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "json_cursor.hpp"
+
 namespace teleomap::runtime {
 
 std::string_view toString(DecodeError e) {
@@ -23,71 +25,15 @@ std::string_view toString(DecodeError e) {
 
 namespace {
 
-// A strict parser for the one flat JSON object of the input protocol. It never allocates: the
-// general-purpose JSON libraries do, and this runs in the control cycle.
-class JsonCursor {
- public:
-  JsonCursor(const char* begin, const char* end) : p_(begin), end_(end) {}
-
-  void skipSpace() {
-    while (p_ < end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\n' || *p_ == '\r')) ++p_;
-  }
-  bool consume(char c) {
-    skipSpace();
-    if (p_ < end_ && *p_ == c) {
-      ++p_;
-      return true;
-    }
-    return false;
-  }
-  bool peek(char c) {
-    skipSpace();
-    return p_ < end_ && *p_ == c;
-  }
-  // A string without escapes (our keys and values have none); returns its view.
-  bool string(std::string_view& out) {
-    if (!consume('"')) return false;
-    const char* start = p_;
-    while (p_ < end_ && *p_ != '"') {
-      if (*p_ == '\\' || static_cast<unsigned char>(*p_) < 0x20) return false;
-      ++p_;
-    }
-    if (p_ >= end_) return false;
-    out = std::string_view(start, static_cast<std::size_t>(p_ - start));
-    ++p_;
-    return true;
-  }
-  bool number(double& out) {
-    skipSpace();
-    const char* start = p_;
-    while (p_ < end_ && (std::strchr("+-.0123456789eE", *p_) != nullptr) && *p_ != '\0') ++p_;
-    if (p_ == start) return false;
-    const auto res = std::from_chars(start, p_, out);
-    return res.ec == std::errc() && res.ptr == p_;
-  }
-  bool unsignedInteger(std::uint64_t& out) {
-    skipSpace();
-    const char* start = p_;
-    while (p_ < end_ && *p_ >= '0' && *p_ <= '9') ++p_;
-    if (p_ == start) return false;
-    const auto res = std::from_chars(start, p_, out);
-    return res.ec == std::errc() && res.ptr == p_;
-  }
-  bool atEnd() {
-    skipSpace();
-    return p_ == end_;
-  }
-
- private:
-  const char* p_;
-  const char* end_;
-};
+using detail::hexBytes;
+using detail::JsonCursor;
 
 DecodeError decodeJson(std::span<const std::uint8_t> bytes, InputMessage& out) {
   const char* begin = reinterpret_cast<const char*>(bytes.data());
   JsonCursor c(begin, begin + bytes.size());
   out = InputMessage{};
   bool have_seq = false, have_t = false, have_q = false, have_units = false, have_type = false;
+  bool have_nonce = false, have_session = false;
   bool degrees = false;
   bool not_finite = false;
   if (!c.consume('{')) return DecodeError::Malformed;
@@ -98,6 +44,7 @@ DecodeError decodeJson(std::span<const std::uint8_t> bytes, InputMessage& out) {
       if (key == "seq") {
         if (have_seq || !c.unsignedInteger(out.seq)) return DecodeError::Malformed;
         have_seq = true;
+        out.has_seq = true;
       } else if (key == "t") {
         if (have_t || !c.number(out.t)) return DecodeError::Malformed;
         not_finite = not_finite || !std::isfinite(out.t);
@@ -135,10 +82,21 @@ DecodeError decodeJson(std::span<const std::uint8_t> bytes, InputMessage& out) {
           out.kind = MessageKind::Clutch;
         } else if (type == "unclutch") {
           out.kind = MessageKind::Unclutch;
+        } else if (type == "hello") {
+          out.kind = MessageKind::Hello;
+        } else if (type == "welcome") {
+          out.kind = MessageKind::Welcome;
         } else {
           return DecodeError::Malformed;
         }
         have_type = true;
+      } else if (key == "nonce" || key == "session") {
+        std::string_view hex;
+        bool& have = key == "nonce" ? have_nonce : have_session;
+        if (have || !c.string(hex) || !hexBytes(hex, key == "nonce" ? out.nonce : out.session)) {
+          return DecodeError::Malformed;
+        }
+        have = true;
       } else {
         return DecodeError::Malformed;
       }
@@ -149,6 +107,12 @@ DecodeError decodeJson(std::span<const std::uint8_t> bytes, InputMessage& out) {
   if (out.kind == MessageKind::Angles && (!have_seq || !have_t || !have_q || out.count == 0)) {
     return DecodeError::Malformed;
   }
+  // Handshake messages carry exactly their nonces; nothing else carries them.
+  const bool nonces_ok = out.kind == MessageKind::Hello     ? have_nonce && !have_session
+                         : out.kind == MessageKind::Welcome ? have_nonce && have_session
+                                                            : !have_nonce && !have_session;
+  if (!nonces_ok) return DecodeError::Malformed;
+  if (out.kind != MessageKind::Angles && (have_q || have_units)) return DecodeError::Malformed;  // angles only in angles
   if (not_finite) return DecodeError::NotFinite;
   if (degrees) {
     for (std::size_t i = 0; i < out.count; ++i) out.q[i] *= M_PI / 180.0;
@@ -180,6 +144,7 @@ DecodeError decodeBinary(std::span<const std::uint8_t> bytes, InputMessage& out)
   if (bytes.size() > kBinaryHeaderBytes + 8u * count) return DecodeError::Malformed;
   out.kind = MessageKind::Angles;
   out.seq = readLittle<std::uint64_t>(bytes.data() + 8);
+  out.has_seq = true;
   out.t = readLittle<double>(bytes.data() + 16);
   out.count = count;
   bool finite = std::isfinite(out.t);

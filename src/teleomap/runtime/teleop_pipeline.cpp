@@ -1,5 +1,6 @@
 #include "teleomap/runtime/teleop_pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -91,6 +92,11 @@ void TeleopPipeline::setClutch(bool on) {
   }
 }
 
+void TeleopPipeline::setFeedback(std::span<const double> measured_q, std::span<const safety::Reading> readings) {
+  measured_ = measured_q;
+  real_readings_ = readings;
+}
+
 PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, double dt,
                                     Eigen::Ref<Eigen::VectorXd> q_command) noexcept {
   PipelineStatus status;
@@ -127,9 +133,23 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
 void TeleopPipeline::applySafety(const Eigen::VectorXd& target, double t, double dt, Eigen::Ref<Eigen::VectorXd> q_command,
                                  PipelineStatus& status) noexcept {
   if (filter_) {
-    // The sensors read at the pose the slave is in: the previous command.
-    if (proximity_) {
-      proximity_->readFromPoses(slaveData(), *scene_, t, readings_);
+    // The sensors read at the pose the slave is in: the measured one when the robot reports it,
+    // else the previous command. Real readings, when the robot sends them, replace the simulated.
+    const bool measured = measured_.size() == static_cast<std::size_t>(slave_.nq());
+    if (measured) {
+      filter_->setSensingPose(Eigen::Map<const Eigen::VectorXd>(measured_.data(), slave_.nq()));
+    } else {
+      filter_->clearSensingPose();
+    }
+    const bool real = real_readings_.size() == readings_.size() && !readings_.empty();
+    if (real) {
+      std::copy(real_readings_.begin(), real_readings_.end(), readings_.begin());
+    } else if (proximity_) {
+      if (measured) {
+        proximity_->read(Eigen::Map<const Eigen::VectorXd>(measured_.data(), slave_.nq()), *scene_, t, readings_);
+      } else {
+        proximity_->readFromPoses(slaveData(), *scene_, t, readings_);
+      }
     }
     const safety::SafetyResult& sr = filter_->update(q_command, target, readings_, dt);
     safety_result_ = &sr;

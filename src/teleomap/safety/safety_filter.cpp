@@ -54,6 +54,7 @@ SafetyFilter::SafetyFilter(const kinematics::Model& model, SensorRig rig, const 
       throw InputError("safety filter: sensor " + s.name + " is on a link the model does not have");
   lower_ = model.lowerLimits();
   upper_ = model.upperLimits();
+  sensing_ = Eigen::VectorXd::Zero(nq);
   vmax_ = model.velocityLimits();
   for (int j = 0; j < nq; ++j) {
     if (!std::isfinite(vmax_[j]) || !(vmax_[j] > 0.0)) vmax_[j] = config_.default_velocity;
@@ -126,6 +127,11 @@ void SafetyFilter::limitScales(int n_active, const Eigen::MatrixXd& contrib, con
   }
 }
 
+void SafetyFilter::setSensingPose(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  use_sensing_ = q.size() == model_.nq() && q.allFinite();
+  if (use_sensing_) sensing_ = q;  // same size every time: no reallocation after the first
+}
+
 const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>& prev,
                                          const Eigen::Ref<const Eigen::VectorXd>& target,
                                          std::span<const Reading> readings, double dt) {
@@ -191,7 +197,11 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
 
   // 2. Readings -> distances, approach speeds, alarms; the sensors inside the caution distance
   //    get their Eq. 2 terms at the slave's current pose.
-  kinematics::forwardKinematics(model_, data_, prev);
+  if (use_sensing_) {
+    kinematics::forwardKinematics(model_, data_, sensing_);
+  } else {
+    kinematics::forwardKinematics(model_, data_, prev);
+  }
   int n_active = 0, n_active_c = 0;  // Eq. 2 constraints on u and on c
   const bool keep_all = config_.selection == JointSelection::Uniform;
   Zone worst = Zone::Free;
