@@ -238,7 +238,11 @@ std::size_t encodeRobotStateBinary(const RobotMessage& m, std::span<std::uint8_t
   if (vel) {
     for (std::size_t j = 0; j < m.nq; ++j, p += 8) writeLe<double>(p, m.qd[j]);
   }
-  for (std::size_t i = 0; i < m.n_sensors; ++i, p += 4) writeLe<float>(p, static_cast<float>(m.distance[i]));
+  for (std::size_t i = 0; i < m.n_sensors; ++i, p += 4) {
+    const double d = m.distance[i];  // beyond float's range (a cast would be undefined): nothing in range
+    writeLe<float>(p, d > static_cast<double>(std::numeric_limits<float>::max()) ? std::numeric_limits<float>::infinity()
+                                                                                 : static_cast<float>(d));
+  }
   return size;
 }
 
