@@ -102,6 +102,7 @@ TEST(RobotProtocol, DamageIsRejectedWithAReason) {
   EXPECT_EQ(dec(""), tr::DecodeError::Empty);
   EXPECT_EQ(dec("xyz"), tr::DecodeError::BadMagic);
   EXPECT_EQ(dec(R"({"seq":1,"t":0})"), tr::DecodeError::Malformed);                        // nothing in it
+  EXPECT_EQ(dec(R"({"seq":3,"t":1.,"prox":[ ]})"), tr::DecodeError::Malformed);            // nor here (fuzz_robot_datagram)
   EXPECT_EQ(dec(R"({"seq":1,"q":[0]})"), tr::DecodeError::Malformed);                      // no t
   EXPECT_EQ(dec(R"({"seq":1,"t":0,"q":[0,1],"qd":[0]})"), tr::DecodeError::Malformed);     // qd count
   EXPECT_EQ(dec(R"({"seq":1,"t":0,"prox":[-0.1]})"), tr::DecodeError::NotFinite);          // negative distance
@@ -331,8 +332,11 @@ TEST(RobotStream, LossStopsWithTheStopRamp) {
     std::this_thread::sleep_for(2ms);
   }
   EXPECT_TRUE(saw_stopping);
-  std::this_thread::sleep_for(900ms);  // 2 rad/s at 3 rad/s^2: at rest after 0.67 s
-  EXPECT_NE(h.lastCommand().find("robot_lost_holding"), std::string::npos);
+  // 2 rad/s at 3 rad/s^2: at rest after 0.67 s of cycles (longer in wall time when cycles are
+  // skipped on a loaded machine: the ramp counts periods).
+  std::this_thread::sleep_for(1500ms);
+  const std::string last = h.lastCommand();
+  EXPECT_NE(last.find("robot_lost_holding"), std::string::npos) << last;
   h.finish();
   EXPECT_EQ(h.loop->summary().robot_losses, 1u);
 }

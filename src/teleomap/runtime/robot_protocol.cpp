@@ -109,6 +109,7 @@ DecodeError decodeJson(std::span<const std::uint8_t> bytes, RobotMessage& out) {
   }
   if (have_nonce || !have_seq || !have_t || (!have_q && !have_prox)) return DecodeError::Malformed;
   if (have_q && out.nq == 0) return DecodeError::Malformed;
+  if (out.nq == 0 && out.n_sensors == 0) return DecodeError::Malformed;  // "prox":[] alone says nothing (fuzz finding)
   if (have_qd && nqd != out.nq) return DecodeError::Malformed;  // one velocity per position
   if (static_cast<std::size_t>(from) + out.n_sensors > kMaxSensors) return DecodeError::Malformed;
   out.has_velocity = have_qd;
