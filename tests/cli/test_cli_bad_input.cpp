@@ -224,6 +224,21 @@ TEST(BadInput, ServeOptionsChecked) {
   expectUsageError("serve still --no-send --listen 127.0.0.1:70000", {"--listen"});
   expectUsageError("serve still --send 127.0.0.1:65536", {"--send"});
   expectUsageError("serve still --no-send --initial-slave 0,0,0,0,nan", {"--initial-slave", "item 5"});
+  expectUsageError("serve still --no-send --robot-listen 127.0.0.1:70000", {"--robot-listen"});
+  expectUsageError("serve still --no-send --robot-timeout nan", {"--robot-timeout"});
+  expectUsageError("serve still --no-send --robot-timeout 0", {"--robot-timeout"});
+  expectUsageError("serve still --no-send --robot-max-age -1", {"--robot-max-age"});
+  expectUsageError("serve still --no-send --on-robot-loss coast", {"--on-robot-loss", "coast"});
+}
+
+TEST(BadInput, RobotSimOptionsChecked) {
+  expectUsageError("robot-sim --tracking bang-bang", {"--tracking", "bang-bang"});
+  expectUsageError("robot-sim --rate nan", {"--rate"});
+  expectUsageError("robot-sim --time-constant 0", {"--time-constant"});
+  expectUsageError("robot-sim --delay -1", {"--delay"});
+  expectUsageError("robot-sim --server 127.0.0.1:65536", {"--server"});
+  expectUsageError("robot-sim --initial 0,0,0", {"--initial", "5 joints"});
+  expectUsageError("robot-sim --scene no_such_scene.yaml", {"no_such_scene"});
 }
 
 // GET `path` from 127.0.0.1:port; the status line and the body.
