@@ -36,6 +36,8 @@
 #include "teleomap/mapping/table_synthesis.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/protocol.hpp"
+#include "teleomap/runtime/robot_protocol.hpp"
+#include "teleomap/runtime/session.hpp"
 #include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/safety/safety_filter.hpp"
 #include "teleomap/safety/sensor_rig.hpp"
@@ -349,7 +351,7 @@ py::dict decodeInput(const py::bytes& datagram) {
   if (e != tr::DecodeError::None) {
     throw teleomap::InputError("decode_input: " + std::string(tr::toString(e)));
   }
-  static constexpr const char* kKinds[] = {"angles", "status", "clutch", "unclutch"};
+  static constexpr const char* kKinds[] = {"angles", "status", "clutch", "unclutch", "hello", "welcome"};
   py::dict d;
   d["type"] = kKinds[static_cast<int>(msg.kind)];
   d["seq"] = msg.seq;
@@ -357,6 +359,43 @@ py::dict decodeInput(const py::bytes& datagram) {
   d["q"] = std::vector<double>(msg.q.begin(), msg.q.begin() + msg.count);
   return d;
 }
+
+// The sender's side of a session (docs/runtime.md, "Sessions and replay"): hello, welcome, then
+// every datagram sealed with the session key and numbered from 1.
+class PySessionClient {
+ public:
+  explicit PySessionClient(const py::object& key) : client_(toOptionalKey(key)) {}
+  py::bytes hello() {
+    std::array<std::uint8_t, 256> buf{};
+    const std::size_t n = client_.hello(buf);
+    return py::bytes(reinterpret_cast<const char*>(buf.data()), n);
+  }
+  bool acceptWelcome(const py::bytes& datagram) { return client_.acceptWelcome(bytesOf(datagram)); }
+  bool established() const { return client_.established(); }
+  std::uint64_t nextSeq() { return client_.nextSeq(); }
+  py::bytes seal(const py::bytes& payload) const {
+    std::array<std::uint8_t, tr::kMaxRobotDatagram + tr::kAuthTagBytes> buf{};
+    const std::size_t n = client_.seal(bytesOf(payload), buf);
+    if (n == 0) throw teleomap::InputError("seal: the payload is larger than 4096 bytes");
+    return py::bytes(reinterpret_cast<const char*>(buf.data()), n);
+  }
+  py::object open(const py::bytes& datagram) const {
+    std::span<const std::uint8_t> payload;
+    if (!client_.open(bytesOf(datagram), payload)) return py::none();
+    return py::bytes(reinterpret_cast<const char*>(payload.data()), payload.size());
+  }
+
+ private:
+  static std::optional<tr::AuthKey> toOptionalKey(const py::object& key) {
+    if (key.is_none()) return std::nullopt;
+    const auto b = bytesOf(key.cast<py::bytes>());
+    tr::AuthKey k{};
+    if (b.size() != k.size()) throw teleomap::InputError("SessionClient: expected 32 key bytes, got " + std::to_string(b.size()));
+    std::copy(b.begin(), b.end(), k.begin());
+    return k;
+  }
+  tr::SessionClient client_;
+};
 
 class PyAuthenticator {
  public:
@@ -835,6 +874,18 @@ PYBIND11_MODULE(teleomap, m) {
           const tr::AuthKey k = tr::loadAuthKey(path);
           return py::bytes(reinterpret_cast<const char*>(k.data()), k.size());
         }, py::arg("path"), "A key file of 64 hexadecimal characters to its 32 bytes.");
+  py::class_<PySessionClient>(m, "SessionClient",
+                              "The sender's side of a serve session: send hello(), pass the answer to "
+                              "accept_welcome(), then seal() every datagram numbered with next_seq().")
+      .def(py::init<const py::object&>(), py::arg("key") = py::none(), "key: the 32 pre-shared bytes, or None")
+      .def("hello", &PySessionClient::hello, "A new hello datagram (a fresh nonce), tagged with the key.")
+      .def("accept_welcome", &PySessionClient::acceptWelcome, py::arg("datagram"),
+           "True when the datagram is the valid welcome answering the last hello.")
+      .def_property_readonly("established", &PySessionClient::established)
+      .def("next_seq", &PySessionClient::nextSeq, "The session's next sequence number (1, 2, ...).")
+      .def("seal", &PySessionClient::seal, py::arg("payload"), "payload + its tag under the session key.")
+      .def("open", &PySessionClient::open, py::arg("datagram"),
+           "The payload of a datagram from serve tagged with the session key, else None.");
   py::class_<PyAuthenticator>(m, "Authenticator",
                               "Pre-shared-key datagram authentication (libsodium crypto_auth).")
       .def(py::init<const py::bytes&>(), py::arg("key"))

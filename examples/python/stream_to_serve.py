@@ -4,7 +4,8 @@ back (a robot driver's side). Start the server first, e.g.
     build/apps/teleomap serve udp --listen 127.0.0.1:47001 --send 127.0.0.1:47002 [--key KEY]
     PYTHONPATH=build/python python3 examples/python/stream_to_serve.py kite [--key KEY]
 
-Datagrams: binary angles (docs/runtime.md), signed when --key names the shared key file.
+Datagrams: binary angles (docs/runtime.md) in a session (hello, welcome; numbered from 1), tagged
+with the session key when --key names the shared key file.
 """
 import argparse
 import json
@@ -13,6 +14,23 @@ import sys
 import time
 
 import teleomap
+
+
+def open_session(sock, server, key, timeout=5.0):
+    """Hello until a valid welcome arrives (every 100 ms, up to `timeout` s)."""
+    session = teleomap.SessionClient(key)
+    sock.settimeout(0.1)
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        sock.sendto(session.hello(), server)
+        try:
+            while not session.accept_welcome(sock.recv(65536)):
+                pass
+            sock.settimeout(None)
+            return session
+        except socket.timeout:
+            continue
+    raise teleomap.InputError(f"no welcome from {server[0]}:{server[1]} (is serve running with the same key?)")
 
 
 def main():
@@ -25,10 +43,14 @@ def main():
     a = ap.parse_args()
 
     motion = teleomap.load_motion(a.motion)
-    auth = teleomap.Authenticator(teleomap.load_auth_key(a.key)) if a.key else None
+    key = teleomap.load_auth_key(a.key) if a.key else None
     host, port = a.server.rsplit(":", 1)
     chost, cport = a.commands.rsplit(":", 1)
     tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    session = open_session(tx, (host, int(port)), key)
+    # Commands go to the robot, tagged with the robot's session key (or the pre-shared key when
+    # no robot stream is open): this side, a stand-in for the robot's driver, checks the latter.
+    auth = teleomap.Authenticator(key) if key else None
     rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     rx.bind((chost, int(cport)))
     rx.setblocking(False)
@@ -41,8 +63,8 @@ def main():
         if now > duration:
             break
         while i < len(motion) and motion.time[i] <= now:  # the frames that are due
-            datagram = teleomap.encode_angles(i + 1, now, motion.q[i].tolist())
-            tx.sendto(auth.sign(datagram) if auth else datagram, (host, int(port)))
+            datagram = teleomap.encode_angles(session.next_seq(), now, motion.q[i].tolist())
+            tx.sendto(session.seal(datagram), (host, int(port)))
             i += 1
         try:
             while True:

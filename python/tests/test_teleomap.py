@@ -327,13 +327,28 @@ def test_python_suit_bridge_drives_serve(tmp_path):
     motion = teleomap.load_motion("kite")
     slave = teleomap.load_robot("lingxi5")
     commands = []
+    session = teleomap.SessionClient(bytes.fromhex(key_hex))
     try:
         time.sleep(0.5)  # serve binds its socket
+        tx.settimeout(1.0)
+        tx.sendto(session.hello(), ("127.0.0.1", listen_port))
+        welcome = tx.recv(65536)
+        assert not teleomap.SessionClient(bytes.fromhex(key_hex)).accept_welcome(welcome)  # not its hello
+        assert session.accept_welcome(welcome) and session.established
+        hello = teleomap.decode_input(auth.verify(teleomap.SessionClient(bytes.fromhex(key_hex)).hello()))
+        assert hello["type"] == "hello"
         t0 = time.monotonic()
         for i in range(250):
             q = motion.q[i % len(motion)].tolist()
-            tx.sendto(auth.sign(teleomap.encode_angles(i + 1, time.monotonic() - t0, q)),
+            tx.sendto(session.seal(teleomap.encode_angles(session.next_seq(), time.monotonic() - t0, q)),
                       ("127.0.0.1", listen_port))
+            if i == 120:  # a status request: the reply is tagged with the session key, echoes its seq
+                seq = session.next_seq()
+                tx.sendto(session.seal(json.dumps({"type": "status", "seq": seq}).encode()), ("127.0.0.1", listen_port))
+                reply = tx.recv(65536)
+                assert auth.verify(reply) is None  # not the pre-shared key's tag
+                status = json.loads(session.open(reply))
+                assert status["type"] == "status" and status["seq"] == seq
             if i == 100:  # an unsigned datagram is refused
                 tx.sendto(teleomap.encode_angles(10_000, 0.0, q), ("127.0.0.1", listen_port))
             deadline = t0 + (i + 1) * 0.01
