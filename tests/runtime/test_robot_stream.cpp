@@ -8,6 +8,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 #include <mutex>
 #include <random>
 #include <string>
@@ -403,6 +406,63 @@ TEST(RobotStream, BadRobotDatagramsAreCountedAndIgnored) {
   EXPECT_EQ(at(tr::Verdict::NoSession), 1u);
   EXPECT_EQ(at(tr::Verdict::Duplicate), 2u);
   EXPECT_EQ(h.loop->summary().robot_sessions, 1u);
+}
+
+// Issue 13's load target: 20,000 datagrams/s on each stream with garbage mixed in: the loop keeps
+// cycling, no command leaves the limits, nothing is lost from the log.
+TEST(RobotStream, FloodOnBothStreamsWithGarbage) {
+  SpyPipeline pipeline;
+  tr::UdpSocket commands;
+  commands.bind({"127.0.0.1", 0});
+  tr::ServeConfig c;
+  c.listen = {"127.0.0.1", 0};
+  c.send_to = tr::Endpoint{"127.0.0.1", commands.boundPort()};
+  c.input_limits.lower.assign(7, -2.0);
+  c.input_limits.upper.assign(7, 2.0);
+  c.robot_listen = tr::Endpoint{"127.0.0.1", 0};
+  c.log_path = (std::filesystem::temp_directory_path() / ("teleomap_flood_" + std::to_string(::getpid()) + ".csv")).string();
+  tr::ControlLoop loop(c, pipeline);
+  std::atomic<bool> stop{false};
+  std::thread run([&] { loop.run(stop); });
+  const sockaddr_in op = tr::toSockaddr({"127.0.0.1", loop.listenPort()});
+  Robot robot(std::nullopt, loop.robotPort());
+  ASSERT_TRUE(robot.client.handshake(robot.socket, robot.server, 2.0));
+  tr::UdpSocket suit;
+  std::mt19937_64 rng(11);
+  std::uint64_t seq = 0, sent = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < 1s) {
+    for (int i = 0; i < 20; ++i) {  // 20 per millisecond on each stream
+      char buf[512];
+      const double q[7] = {0.9 * std::sin(static_cast<double>(seq) * 1e-3), 0, 0, 0, 0, 0, 0};
+      const std::size_t n = tr::encodeJsonAngles(++seq, tr::monotonicSeconds(), q, buf);
+      suit.send({reinterpret_cast<std::uint8_t*>(buf), n}, op);
+      robot.send(pose3(0.1 * std::sin(static_cast<double>(seq) * 1e-3)), i % 2 == 0);
+      sent += 2;
+    }
+    for (int g = 0; g < 2; ++g) {
+      std::uint8_t junk[300];
+      const std::size_t len = rng() % sizeof junk;
+      for (std::size_t k = 0; k < len; ++k) junk[k] = static_cast<std::uint8_t>(rng());
+      suit.send({junk, len}, g == 0 ? op : robot.server);
+    }
+    std::this_thread::sleep_for(1ms);
+  }
+  stop = true;
+  run.join();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto& s = loop.summary();
+  EXPECT_GT(static_cast<double>(s.stats.cycles), 0.5 * 500 * elapsed);
+  EXPECT_GT(s.input.accepted() + s.robot.accepted(), sent / 2);
+  EXPECT_GT(s.robot.accepted(), 1000u);
+  EXPECT_EQ(s.limit_violations, 0u);
+  EXPECT_EQ(s.log_dropped, 0u);
+  std::ifstream log(c.log_path);
+  std::size_t rows = 0;
+  std::string line;
+  while (std::getline(log, line)) rows += !line.empty() && line[0] != '#' && line[0] != 't';
+  EXPECT_EQ(rows, s.stats.cycles);  // every cycle logged
+  std::filesystem::remove(c.log_path);
 }
 
 // The real pipeline: real readings raise the alarms (no scene), and the cycle, with both streams
