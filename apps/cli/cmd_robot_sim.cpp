@@ -146,6 +146,10 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
       std::array<std::uint8_t, 16384> rx{};
       std::array<std::uint8_t, tr::kMaxRobotDatagram + tr::kAuthTagBytes> buf{}, sealed{};
       tr::RobotMessage m;
+      // A restarted serve knows nothing of this session: its commands come tagged with another key.
+      // After 0.5 s of only such commands the robot opens a new session.
+      double last_valid_command = tr::monotonicSeconds();
+      std::uint64_t rejected_since_valid = 0, sessions = 1;
       const double period = 1.0 / o->rate, start = tr::monotonicSeconds();
       double next = start;
       while (!g_stop) {
@@ -159,6 +163,7 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
           std::span<const std::uint8_t> payload;
           if (truncated || !session.open({rx.data(), static_cast<std::size_t>(n)}, payload)) {
             ++rejected;
+            ++rejected_since_valid;
             continue;
           }
           const auto j = nlohmann::json::parse(payload.begin(), payload.end(), nullptr, false);
@@ -174,6 +179,8 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
           }
           have_seq = true;
           last_seq = seq;
+          last_valid_command = now;
+          rejected_since_valid = 0;
           for (int k = 0; k < slave.nq(); ++k) {
             const auto& v = j["q"][static_cast<std::size_t>(k)];
             if (v.is_number()) command[k] = v.get<double>();
@@ -182,6 +189,16 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
             for (const auto& a : j["alarms"]) alarms_raised += a.value("event", "") == "raise" ? 1 : 0;
           }
           ++commands;
+        }
+        if (rejected_since_valid > 10 && now - last_valid_command > 0.5) {
+          if (session.handshake(state_socket, server, 2.0)) {
+            ++sessions;
+            have_seq = false;
+            fmt::print("robot-sim: serve restarted? new session opened\n");
+            std::fflush(stdout);
+          }
+          rejected_since_valid = 0;
+          last_valid_command = tr::monotonicSeconds();
         }
         arm.step(command, period);
         max_error = std::max(max_error, (command - arm.q()).cwiseAbs().maxCoeff());
@@ -230,7 +247,7 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
       nlohmann::json s = {{"commands", commands},       {"rejected_commands", rejected}, {"before_session", before_session}, {"states_sent", states},
                           {"alarms_raised", alarms_raised}, {"max_tracking_error", max_error},
                           {"min_clearance", scene ? nlohmann::json(min_clearance) : nlohmann::json(nullptr)},
-                          {"sensors", rig.numSensors()}};
+                          {"sensors", rig.numSensors()}, {"sessions", sessions}};
       fmt::print("{}\n", s.dump());
       if (!o->summary.empty()) {
         std::ofstream out(o->summary);

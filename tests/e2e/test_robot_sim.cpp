@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -249,6 +250,47 @@ TEST(RobotSim, DuplicatedAndGarbageRobotDatagramsAreCountedAndHarmless) {
   EXPECT_GT(run.robot["min_clearance"].get<double>(), 0.0);
   EXPECT_GT(run.robot["alarms_raised"].get<int>(), 0);
   fs::remove_all(run.dir);
+}
+
+// A restarted serve: robot-sim notices the commands of another session and opens a new one; the
+// new serve takes its state again.
+TEST(RobotSim, RobotReopensItsSessionWhenServeRestarts) {
+  const fs::path dir = fs::temp_directory_path() / ("teleomap_robot_sim_restart_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path key = dir / "key";
+  std::ofstream(key) << "0f0e0d0c0b0a09080706050403020100f0e0d0c0b0a090807060504030201000\n";
+  const std::string cli = teleomap::test::cliPath();
+  const std::string in = "127.0.0.1:" + std::to_string(freePort()), rp = "127.0.0.1:" + std::to_string(freePort()),
+                    cmd = "127.0.0.1:" + std::to_string(freePort());
+  auto serveFor = [&](const std::string& name, const std::string& seconds) {
+    return spawnTo({cli, "serve", "udp", "--listen", in, "--send", cmd, "--robot-listen", rp, "--rate", "200", "--key",
+                    key.string(), "--duration", seconds},
+                   dir / name);
+  };
+  const pid_t first = serveFor("serve1.out", "2");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const pid_t robot = spawnTo({cli, "robot-sim", "--server", rp, "--listen", cmd, "--key", key.string(), "--summary",
+                               (dir / "robot.json").string()},
+                              dir / "robot.out");
+  ASSERT_GT(first, 0);
+  ASSERT_GT(robot, 0);
+  EXPECT_EQ(waitFor(first), 0);
+  const pid_t second = serveFor("serve2.out", "3");
+  ASSERT_GT(second, 0);
+  EXPECT_EQ(waitFor(second), 0);
+  kill(robot, SIGINT);
+  EXPECT_EQ(waitFor(robot), 0);
+  const std::string out1 = slurp(dir / "serve1.out"), out2 = slurp(dir / "serve2.out");
+  EXPECT_NE(out1.find("1 sessions"), std::string::npos) << out1;
+  EXPECT_NE(out2.find("1 sessions"), std::string::npos) << out2 << slurp(dir / "robot.out");
+  const auto summary = nlohmann::json::parse(slurp(dir / "robot.json"));
+  EXPECT_EQ(summary["sessions"].get<int>(), 2) << summary.dump();
+  // The second serve accepted the robot's state of the new session.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out2, m, std::regex("robot stream: (\\d+) accepted"))) << out2;
+  EXPECT_GT(std::stol(m[1].str()), 100);
+  fs::remove_all(dir);
 }
 
 }  // namespace
