@@ -12,6 +12,7 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/control_loop.hpp"
+#include "teleomap/runtime/suit_streams.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/sim/report_writer.hpp"
 
@@ -45,7 +46,9 @@ struct ServeOptions {
   std::string initial;
   std::string scene;
   bool no_safety = false;
-  ImportFlags import;  // a replayed recording
+  ImportFlags import;  // a replayed recording, or a suit's skeleton
+  std::string format = "teleomap";  // --input: the datagrams' format
+  std::string skeleton;             // --skeleton FILE.bvh (Axis Neuron streams)
 };
 
 void printSummary(const runtime::ControlLoop& loop, double rate) {
@@ -96,6 +99,14 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--mapping", o->mapping, "table or baseline")->capture_default_str();
   sub->add_option("--table", o->table, "Mapping table file or name (default: <robot>_table1)");
   sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str()->check(finiteIn(1.0, 2.5, "m"));
+  sub->add_option("--input", o->format,
+                  "The format of the datagrams: teleomap (our angles, docs/runtime.md), xsens (MVN network "
+                  "streaming, pose quaternions), noitom-binary or noitom-ascii (Axis Neuron BVH broadcast; needs "
+                  "--skeleton)")
+      ->capture_default_str();
+  sub->add_option("--skeleton", o->skeleton,
+                  "noitom-*: the BVH file of the broadcast skeleton (joint order, offsets, channels, as Axis "
+                  "Neuron exports it); its frames, if any, fit the references as `convert` would");
   addImportOptions(sub, o->import);
   sub->add_option("--range-margin", o->margin, "Accepted excess over the master joint limits [rad]")
       ->capture_default_str()
@@ -152,6 +163,26 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
                                        c.initial_slave.size(), pipeline.slaveDof()));
         }
       }
+      // A suit's stream: the decoder (skeleton, references) is made here, before the loop runs.
+      const runtime::InputFormat format = runtime::parseInputFormat(o->format);
+      std::unique_ptr<runtime::SuitDecoder> suit;
+      if (format != runtime::InputFormat::Teleomap) {
+        if (o->input != "udp") throw InputError("--input " + o->format + ": reads UDP; give no recording to replay");
+        io::MotionLoadOptions mo;
+        mo.stature = o->stature;
+        applyImportOptions(o->import, mo);
+        if (format == runtime::InputFormat::Xsens) {
+          if (!o->skeleton.empty()) throw InputError("--skeleton: xsens streams the MVN segment model; no skeleton file");
+          suit = runtime::SuitDecoder::xsens(mo);
+        } else {
+          if (o->skeleton.empty()) throw InputError("--input " + o->format + ": give the broadcast's skeleton (--skeleton FILE.bvh)");
+          suit = runtime::SuitDecoder::noitom(o->skeleton, format == runtime::InputFormat::NoitomAscii, mo);
+        }
+        saveCalibrationIfAsked(o->import, suit->arm().report(), o->skeleton.empty() ? "xsens" : o->skeleton, mo);
+        c.suit = suit.get();
+      } else if (!o->skeleton.empty()) {
+        throw InputError("--skeleton: only for --input noitom-binary|noitom-ascii");
+      }
       human::MotionClip clip;
       if (o->input != "udp") {
         io::MotionLoadOptions mo;
@@ -176,12 +207,21 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       if (c.replay) {
         fmt::print("replaying {} ({} frames) at {}x, {} Hz\n", clip.source, clip.size(), o->speed, o->rate);
       } else {
-        fmt::print("listening on {}:{} at {} Hz{}\n", c.listen.host, loop.listenPort(), o->rate,
-                   c.key ? ", authenticated" : "");
+        fmt::print("listening on {}:{} at {} Hz{}{}\n", c.listen.host, loop.listenPort(), o->rate,
+                   c.key ? ", authenticated" : "", suit ? fmt::format(", {} stream", o->format) : std::string());
       }
       std::fflush(stdout);
       loop.run(g_stop);
       printSummary(loop, o->rate);
+      if (suit) {
+        fmt::print("{} stream: {} frames decoded", o->format, suit->counters().by_reason[0]);
+        for (std::size_t e = 1; e < runtime::kSuitErrorCount; ++e) {
+          if (suit->counters().by_reason[e] > 0) {
+            fmt::print(", {} {}", suit->counters().by_reason[e], runtime::toString(static_cast<runtime::SuitError>(e)));
+          }
+        }
+        fmt::print("\n");
+      }
       return 0;
     };
   });

@@ -94,6 +94,21 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
 SkeletonAnimation parseBvh(const std::string& text, const std::string& source_name);
 SkeletonAnimation readBvhFile(const std::string& path);
 
+/// A BVH channel, and every joint's channels in file order: a live BVH stream (Axis Neuron's
+/// broadcast) sends one frame's values in this order.
+enum class BvhChannel : unsigned char { Xpos, Ypos, Zpos, Xrot, Yrot, Zrot };
+struct BvhLayout {
+  std::vector<std::vector<BvhChannel>> channels;  // per joint (End Sites: none)
+  int total = 0;                                  // values per frame
+};
+/// parseBvh that also gives the channel layout; a header-only file (HIERARCHY without MOTION)
+/// gives its rest pose as the one frame.
+SkeletonAnimation parseBvhWithLayout(const std::string& text, const std::string& source_name, BvhLayout& layout);
+/// One joint's local rotation and translation from its channel values (degrees, file units),
+/// exactly as parseBvh applies them. Allocation-free.
+void bvhLocalTransform(const std::vector<BvhChannel>& channels, const float* values, const Eigen::Vector3d& rest,
+                       Eigen::Quaterniond& rotation, Eigen::Vector3d& translation);
+
 /// Any format Assimp reads (FBX, Collada, glTF, and BVH too), first animation.
 SkeletonAnimation readWithAssimp(const std::string& path);
 

@@ -21,6 +21,8 @@
 
 namespace teleomap::runtime {
 
+class SuitDecoder;  // suit_streams.hpp
+
 struct ServeConfig {
   double rate = 500.0;              // [Hz] control rate, 1..1000
   double watchdog_timeout = 0.1;    // [s] no valid input for this long: stop and hold
@@ -36,6 +38,9 @@ struct ServeConfig {
   std::string log_path;             // CSV of every cycle; empty = none
   const human::MotionClip* replay = nullptr;  // replay instead of UDP input (not owned)
   double replay_speed = 1.0;        // replay time scale
+  /// A suit's stream (Xsens, Axis Neuron) instead of teleomap's angle datagrams (not owned; JSON
+  /// control datagrams, e.g. status and clutch, still work). suit_streams.hpp.
+  SuitDecoder* suit = nullptr;
 };
 
 enum class LoopState : std::uint8_t { Waiting, Active, Stopping, Holding };
@@ -120,7 +125,7 @@ class ControlLoop {
   Eigen::VectorXd command_, previous_command_, stop_velocity_, lower_, upper_;
   Eigen::VectorXd ramp_;  // the stop ramp's next pose, before the safety filter
   PipelineStatus status_;
-  std::array<std::uint8_t, kMaxDatagram + kAuthTagBytes + 64> rx_{};
+  std::array<std::uint8_t, 8192 + kAuthTagBytes + 64> rx_{};  // 8192: kMaxSuitDatagram
   std::array<char, 4096> tx_{};
   std::array<std::uint8_t, 4096 + kAuthTagBytes> signed_tx_{};  // tx_ plus its tag (with a key)
   double start_ = 0.0;

@@ -23,7 +23,7 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr size_t kMaxJoints = 1000;
 constexpr size_t kMaxFrames = 10'000'000;
 
-enum class Channel : unsigned char { Xpos, Ypos, Zpos, Xrot, Yrot, Zrot };
+using Channel = BvhChannel;
 
 struct Token {
   std::string_view text;
@@ -175,7 +175,9 @@ Eigen::Quaterniond axisRotation(Channel c, double deg) {
 
 SkeletonAnimation readBvhFile(const std::string& path) { return parseBvh(readTextFile(path), path); }
 
-SkeletonAnimation parseBvh(const std::string& text, const std::string& src) {
+namespace {
+
+SkeletonAnimation parseBvhImpl(const std::string& text, const std::string& src, BvhLayout* layout) {
   Lexer lx(text, src);
   SkeletonAnimation anim;
   anim.source = src;
@@ -184,6 +186,25 @@ SkeletonAnimation parseBvh(const std::string& text, const std::string& src) {
   lx.expect("ROOT");
   const Token root = lx.restOfLine("the root joint name");
   parseJoint(lx, anim, pj, -1, false, std::string(root.text), 0);
+  if (layout) {
+    layout->channels.clear();
+    layout->total = 0;
+    for (const ParsedJoint& j : pj) {
+      layout->channels.push_back(j.channels);
+      layout->total += static_cast<int>(j.channels.size());
+    }
+    // A skeleton header without motion (what a live BVH stream's receiver is given): the rest
+    // pose is its one frame.
+    if (lx.atEnd()) {
+      anim.rate = 60.0;
+      anim.time.push_back(0.0);
+      for (const SkeletonJoint& j : anim.joints) {
+        anim.rotation.push_back(Eigen::Quaterniond::Identity());
+        anim.translation.push_back(j.rest_translation);
+      }
+      return anim;
+    }
+  }
   {
     const Token t = lx.next("MOTION");
     if (t.text == "ROOT") throw InputError(fmt::format("{}:{}: only one ROOT is supported", src, t.line));
@@ -234,6 +255,29 @@ SkeletonAnimation parseBvh(const std::string& text, const std::string& src) {
     throw InputError(fmt::format("{}:{}: more values than the {} frames announced", src, t.line, frames));
   }
   return anim;
+}
+
+}  // namespace
+
+SkeletonAnimation parseBvh(const std::string& text, const std::string& src) { return parseBvhImpl(text, src, nullptr); }
+
+SkeletonAnimation parseBvhWithLayout(const std::string& text, const std::string& src, BvhLayout& layout) {
+  return parseBvhImpl(text, src, &layout);
+}
+
+void bvhLocalTransform(const std::vector<BvhChannel>& channels, const float* values, const Eigen::Vector3d& rest,
+                       Eigen::Quaterniond& r, Eigen::Vector3d& p) {
+  r = Eigen::Quaterniond::Identity();
+  p = rest;
+  for (std::size_t k = 0; k < channels.size(); ++k) {
+    const double v = static_cast<double>(values[k]);
+    switch (channels[k]) {
+      case Channel::Xpos: p.x() += v; break;
+      case Channel::Ypos: p.y() += v; break;
+      case Channel::Zpos: p.z() += v; break;
+      default: r = r * axisRotation(channels[k], v); break;
+    }
+  }
 }
 
 std::string motionBvhToString(const human::MotionClip& clip, const BvhWriteOptions& o) {

@@ -12,6 +12,7 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/human/arm_decomposition.hpp"
 #include "teleomap/human/human_arm.hpp"
+#include "teleomap/io/arm_frame.hpp"
 #include "teleomap/io/calibration.hpp"
 #include "teleomap/io/motion_csv.hpp"
 #include "teleomap/kinematics/model.hpp"
@@ -634,34 +635,24 @@ human::MotionClip extractArmMotion(const SkeletonAnimation& anim, const io::Moti
   clip.time.reserve(static_cast<size_t>(n));
   clip.q.reserve(static_cast<size_t>(n));
   clip.reference_hand.reserve(static_cast<size_t>(n));
+  // Every frame through the same per-frame step as the live suit decoders (arm_frame.hpp).
+  ArmFrameReferences refs;
+  refs.torso_offset = rep.torso_offset;
+  refs.elbow_axis = hinge;
+  refs.hand_reference = hand_ref;
+  refs.mirror = mirror;
+  refs.has_hand_end = rep.hand_end >= 0;
+  refs.tiny = tiny;
   for (int i = 0; i < n; ++i) {
     const FramePose& f = fp[static_cast<size_t>(i)];
-    const Eigen::Matrix3d b = torso(f);
+    const ArmFramePose frame_pose{f.ua, f.fa, f.hd, f.end, f.r_body, f.r_ua, f.r_hd};
     human::ArmSegments seg;
-    seg.upper_arm = toBody(b, f.fa - f.ua);
-    seg.forearm = toBody(b, f.hd - f.fa);
-    checkBone(seg.upper_arm, ua, fa, "upper-arm", i);
-    checkBone(seg.forearm, fa, hd, "forearm", i);
-    seg.upper_arm_frame = upperArmFrameOf(f, b, seg.upper_arm);
-    Eigen::Matrix3d hand = mirror * b.transpose() * f.r_hd * hand_ref * mirror;
-    if (rep.hand_end >= 0) {
-      // x exactly towards the hand's end point (through any finger-base joints), the roll from
-      // the hand bone.
-      const Eigen::Vector3d x = toBody(b, f.end - f.hd);
-      if (x.norm() > tiny && x.allFinite()) {
-        const Eigen::Vector3d xn = x.normalized();
-        Eigen::Vector3d z = hand.col(2) - hand.col(2).dot(xn) * xn;
-        if (z.norm() < 1e-6) z = hand.col(1).cross(xn);
-        z.normalize();
-        hand.col(0) = xn;
-        hand.col(1) = z.cross(xn);
-        hand.col(2) = z;
-      }
-    }
-    seg.hand_frame = hand;
     human::DecompositionInfo info;
+    human::ArmAngles q;
     const human::ArmAngles* prev = clip.q.empty() ? nullptr : &clip.q.back();
-    const human::ArmAngles q = human::decomposeArm(seg, prev, lo, hi, {}, &info);
+    const ArmFrameStatus st = armFrameAngles(frame_pose, refs, prev, lo, hi, q, &info, &seg);
+    if (st == ArmFrameStatus::DegenerateUpperArm) checkBone(Eigen::Vector3d::Zero(), ua, fa, "upper-arm", i);
+    if (st == ArmFrameStatus::DegenerateForearm) checkBone(Eigen::Vector3d::Zero(), fa, hd, "forearm", i);
     rep.gimbal_frames += info.gimbal;
     rep.straight_elbow_frames += info.straight_elbow;
     clip.q.push_back(q);

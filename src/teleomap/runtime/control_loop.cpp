@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "teleomap/core/error.hpp"
+#include "teleomap/runtime/suit_streams.hpp"
 
 namespace teleomap::runtime {
 
@@ -135,6 +136,11 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   previous_command_ = command_;
   stop_velocity_ = Eigen::VectorXd::Zero(n);
   ramp_ = Eigen::VectorXd::Zero(n);
+  if (config_.suit && config_.key) {
+    throw InputError("--key: suits do not sign their datagrams; authentication needs --input teleomap");
+  }
+  if (config_.suit && config_.replay) throw InputError("a suit stream and a replayed recording exclude each other");
+  static_assert(kMaxSuitDatagram + 64 <= 8192 + 64, "rx_ holds a suit datagram");
   if (config_.key) auth_.emplace(*config_.key);
   if (config_.send_to) send_addr_ = toSockaddr(*config_.send_to);
   if (config_.alarms_to) alarm_addr_ = toSockaddr(*config_.alarms_to);
@@ -175,7 +181,12 @@ void ControlLoop::drainInput(double now) {
     bool truncated = false;
     const long n = socket_.receive(rx_, from, truncated);
     if (n < 0) break;
-    if (truncated || static_cast<std::size_t>(n) > kMaxDatagram + (auth_ ? kAuthTagBytes : 0)) {
+    const std::size_t limit = config_.suit ? kMaxSuitDatagram : kMaxDatagram + (auth_ ? kAuthTagBytes : 0);
+    if (truncated || static_cast<std::size_t>(n) > limit) {
+      if (config_.suit) {  // counted by the decoder as oversized
+        InputMessage ignored;
+        config_.suit->decode({rx_.data(), static_cast<std::size_t>(n)}, now, ignored);
+      }
       validator_.count(Verdict::Malformed);
       continue;
     }
@@ -185,8 +196,17 @@ void ControlLoop::drainInput(double now) {
       continue;
     }
     InputMessage msg;
-    const DecodeError err = decodeInput(payload, msg);
-    if (err != DecodeError::None) {
+    // A suit's datagram, unless it is one of teleomap's JSON control datagrams (status, clutch).
+    if (config_.suit && !(n > 0 && payload[0] == '{')) {
+      const SuitError se = config_.suit->decode(payload, now, msg);
+      if (se == SuitError::OtherCharacter || se == SuitError::Continuation) continue;  // not faults
+      if (se != SuitError::None) {
+        validator_.count(se == SuitError::NotFinite ? Verdict::NotFinite
+                         : se == SuitError::WrongSegmentCount ? Verdict::WrongCount : Verdict::Malformed);
+        continue;
+      }
+    } else if (const DecodeError err = decodeInput(payload, msg); err != DecodeError::None ||
+                                                                 (config_.suit && msg.kind == MessageKind::Angles)) {
       validator_.count(err == DecodeError::NotFinite ? Verdict::NotFinite : Verdict::Malformed);
       continue;
     }
@@ -381,7 +401,15 @@ std::size_t ControlLoop::formatStatus(std::span<char> out) const {
       .put(",\"send_failures\":").num(summary_.send_failures)
       .put(",\"watchdog_stops\":").num(summary_.watchdog_stops)
       .put(",\"log_dropped\":").num(summary_.log_dropped)
-      .put(",\"limit_violations\":").num(summary_.limit_violations).put("}");
+      .put(",\"limit_violations\":").num(summary_.limit_violations);
+  if (config_.suit) {  // the suit decoder's outcomes by reason
+    w.put(",\"suit\":{\"format\":\"").put(toString(config_.suit->format())).put("\"");
+    for (std::size_t e = 0; e < kSuitErrorCount; ++e) {
+      w.put(",\"").put(toString(static_cast<SuitError>(e))).put("\":").num(config_.suit->counters().by_reason[e]);
+    }
+    w.put("}");
+  }
+  w.put("}");
   return w.size();
 }
 

@@ -1,0 +1,80 @@
+#pragma once
+// A skeleton streamed live (Xsens MVN segments, an Axis Neuron BVH broadcast) to the seven arm
+// angles, frame by frame, with the file importer's own per-frame step (arm_frame.hpp) and the
+// references the importer fixes for the same rig. Set-up allocates and may throw InputError;
+// the per-frame calls allocate nothing and never throw (they run inside the control cycle).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "teleomap/io/arm_frame.hpp"
+#include "teleomap/io/motion_source.hpp"
+#include "teleomap/io/skeleton_animation.hpp"
+
+namespace teleomap::io {
+
+/// The 23 body segments of the Xsens MVN model in segment-id order (id = index + 1), as MVN's
+/// network streaming protocol numbers them.
+inline constexpr std::size_t kMvnSegments = 23;
+const std::array<const char*, kMvnSegments>& mvnSegmentNames();
+
+/// The MVN model as a skeleton: segment names, parents, and a rest pose standing in a T-pose
+/// (Z up, x forward, metres, 1.75 m tall) with every segment's axes along the world's: MVN gives
+/// segment orientations relative to the calibration pose, so the identity is that pose
+/// (docs/motion-sources.md states what happens when that assumption is wrong).
+SkeletonAnimation mvnSkeleton();
+
+/// A recording as an MVN suit would stream it: for each MVN segment the global pose of the
+/// recording's joint that plays its part (the arms and the torso joint as the importer finds
+/// them; hips, spine, neck, head, legs, feet, toes by common names), in metres (the importer's
+/// unit detection) and Z up. Throws InputError naming the segment it cannot place.
+SkeletonAnimation asMvnSegments(const SkeletonAnimation& recording, const MotionLoadOptions& options = {});
+
+/// The live decomposition of one skeleton.
+class LiveArm {
+ public:
+  /// `skeleton`: the streamed joints (names, parents, rest pose) and one or more frames of the same
+  /// rig: the references (torso frame, elbow axis, hand reference, handedness) are fitted on them
+  /// exactly as the file import of that skeleton would fit them (options.calibration_file,
+  /// calibration_frame and calibration_pose included). Throws InputError.
+  LiveArm(const SkeletonAnimation& skeleton, const MotionLoadOptions& options);
+
+  std::size_t joints() const { return names_.size(); }
+  const std::vector<std::string>& jointNames() const { return names_; }
+  int jointIndex(const std::string& name) const;
+  /// The joints a frame must give (the arm, its end point and the torso joint): 1 = needed.
+  const std::vector<unsigned char>& needed() const { return needed_; }
+  const ExtractionReport& report() const { return report_; }
+
+  /// Global poses for the next frame (skeleton units and axes), one per joint: fill them, then angles().
+  std::span<Eigen::Quaterniond> globalRotations() { return global_r_; }
+  std::span<Eigen::Vector3d> globalPositions() { return global_p_; }
+  /// Local transforms (in the parent's frame), for streams that send those (BVH): fill, then forward().
+  std::span<Eigen::Quaterniond> localRotations() { return local_r_; }
+  std::span<Eigen::Vector3d> localTranslations() { return local_p_; }
+  void forward();  // local -> global, parents before children
+
+  /// The angles of the frame in the global arrays; the previous frame's angles pick the branch
+  /// and fill what the pose leaves open, as in the file import. Nothing changes on a degenerate arm.
+  ArmFrameStatus angles(human::ArmAngles& q);
+  void forgetHistory() { have_previous_ = false; }
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<int> parent_;
+  std::vector<unsigned char> needed_;
+  std::vector<Eigen::Quaterniond> global_r_, local_r_;
+  std::vector<Eigen::Vector3d> global_p_, local_p_;
+  ExtractionReport report_;
+  ArmFrameReferences refs_;
+  int ua_ = 0, fa_ = 0, hd_ = 0, end_ = 0, body_ = 0;
+  bool mirrored_ = false;
+  Eigen::Matrix3d reflection_ = Eigen::Matrix3d::Identity();
+  human::ArmAngles lower_, upper_, previous_;
+  bool have_previous_ = false;
+};
+
+}  // namespace teleomap::io

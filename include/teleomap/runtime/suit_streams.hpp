@@ -1,0 +1,139 @@
+#pragma once
+// Live streams of real motion-capture suits for `teleomap serve --input ...` (docs/runtime.md,
+// "Suit streams"): Xsens MVN network streaming (pose datagrams "MXTP02": segment positions and
+// quaternions, big-endian) and the Axis Neuron / Axis Studio BVH broadcast (the binary form with
+// its 0xDDFF ... 0xEEFF header and float32 channel values, little-endian, and the ASCII form
+// "0 Avatar00 v1 v2 ... ||"), decoded into the seven arm angles by the file importer's own
+// decomposition (io/live_skeleton.hpp). One decoder is chosen at start-up (no virtual call);
+// decode() allocates nothing and never throws.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "teleomap/io/live_skeleton.hpp"
+#include "teleomap/runtime/protocol.hpp"
+
+namespace teleomap::runtime {
+
+enum class InputFormat : std::uint8_t { Teleomap, Xsens, NoitomBinary, NoitomAscii };
+std::string_view toString(InputFormat f);
+/// teleomap, xsens, noitom-binary or noitom-ascii; throws InputError naming the option and the choices.
+InputFormat parseInputFormat(const std::string& s);
+
+inline constexpr std::size_t kMaxSuitDatagram = 8192;  // [bytes] a suit datagram longer than this is oversized
+
+/// Why a suit datagram was not used (counted by reason in `serve`'s status).
+enum class SuitError : std::uint8_t {
+  None,
+  Truncated,          // shorter than its header says, or cut inside an item / value
+  Oversized,          // longer than its header says, or than kMaxSuitDatagram
+  BadMagic,           // not this suit's datagram (no "MXTP", no 0xDDFF/0xEEFF tokens, not "N NAME ... ||")
+  WrongType,          // an MVN message type other than 02 (pose quaternions)
+  WrongSegmentCount,  // not the skeleton's segments / channel count
+  BadSegment,         // segment id out of range or given twice
+  NotFinite,          // NaN or infinity in a value
+  BadRotation,        // a quaternion far from unit length
+  Degenerate,         // the arm's bones collapse (zero length) in this frame
+  OtherCharacter,     // MVN: another character id than the one being followed (not a fault)
+  Continuation,       // MVN: a later datagram of a split sample (props, fingers: not needed)
+  Count_
+};
+inline constexpr std::size_t kSuitErrorCount = static_cast<std::size_t>(SuitError::Count_);
+std::string_view toString(SuitError e);
+
+struct SuitCounters {
+  std::array<std::uint64_t, kSuitErrorCount> by_reason{};  // [0]: decoded frames
+};
+
+// ---- Xsens MVN (MVN real-time network streaming protocol specification, docs/runtime.md)
+inline constexpr std::size_t kMvnHeaderBytes = 24;
+inline constexpr std::size_t kMvnPoseItemBytes = 32;  // segment id, position xyz, quaternion re i j k
+
+struct MvnHeader {
+  std::array<char, 2> type{'0', '2'};
+  std::uint32_t sample_counter = 0;
+  std::uint8_t datagram_counter = 0x80;  // bit 7: last datagram of the sample; bits 0-6: index
+  std::uint8_t items = 0;
+  std::uint32_t time_code = 0;           // [ms]
+  std::uint8_t character_id = 0;
+  std::uint8_t body_segments = 23;       // 0 from MVN versions before 2019
+  std::uint8_t props = 0;
+  std::uint8_t finger_segments = 0;
+  std::uint16_t payload_size = 0;        // [bytes] after the header
+};
+
+struct MvnSegmentPose {
+  std::int32_t id = 0;                   // 1..23 body segments (io::mvnSegmentNames)
+  std::array<float, 3> position{};       // [m] Z up
+  std::array<float, 4> quaternion{1, 0, 0, 0};  // re, i, j, k: segment to world
+};
+
+/// A pose datagram (type 02); items and payload size are set from `segments`. Returns the bytes
+/// written, 0 when `out` is too small.
+std::size_t encodeMvnPose(MvnHeader header, std::span<const MvnSegmentPose> segments, std::span<std::uint8_t> out);
+
+// ---- Noitom Axis Neuron BVH broadcast
+inline constexpr std::size_t kNeuronHeaderBytes = 64;
+inline constexpr std::uint16_t kNeuronStartToken = 0xDDFF;
+inline constexpr std::uint16_t kNeuronEndToken = 0xEEFF;
+
+/// The binary form: the 64-byte header (start token, version, value count, with-displacement,
+/// with-reference, avatar index and name, frame index, reserved, end token) and the float32
+/// channel values. Returns the bytes written, 0 when `out` is too small.
+std::size_t encodeNeuronBinary(std::uint32_t frame_index, std::span<const float> values, bool with_displacement,
+                               bool with_reference, std::span<std::uint8_t> out, std::uint32_t avatar_index = 0,
+                               std::string_view avatar_name = "Avatar00");
+/// The ASCII form "INDEX NAME v1 v2 ... ||". Returns the bytes written, 0 when `out` is too small.
+std::size_t encodeNeuronAscii(std::uint32_t avatar_index, std::string_view avatar_name, std::span<const float> values,
+                              std::span<char> out);
+
+/// One suit's decoder: its skeleton, the references fitted for it, preallocated buffers.
+class SuitDecoder {
+ public:
+  /// Xsens MVN: the built-in MVN segment model; references from options (a calibration file, or
+  /// the model's T-pose). Throws InputError.
+  static std::unique_ptr<SuitDecoder> xsens(const io::MotionLoadOptions& options);
+  /// Axis Neuron: the skeleton (joint order, offsets, channels) from a BVH file; references fitted
+  /// on its frames as `teleomap convert` would (or its rest pose when it has none; or options'
+  /// calibration). Throws InputError naming the file.
+  static std::unique_ptr<SuitDecoder> noitom(const std::string& bvh_path, bool ascii, const io::MotionLoadOptions& options);
+  static std::unique_ptr<SuitDecoder> noitomFromText(const std::string& bvh_text, const std::string& source, bool ascii,
+                                                     const io::MotionLoadOptions& options);
+
+  /// One datagram to the seven arm angles (kind Angles, count 7, seq and t from the suit where it
+  /// sends them, else a local count and `receive_time`). Counts the outcome. Allocation-free.
+  SuitError decode(std::span<const std::uint8_t> bytes, double receive_time, InputMessage& out) noexcept;
+
+  InputFormat format() const { return format_; }
+  const SuitCounters& counters() const { return counters_; }
+  const io::LiveArm& arm() const { return arm_; }
+  std::size_t valuesPerFrame() const { return values_.size(); }  // Noitom: channel values per frame
+
+ private:
+  SuitDecoder(InputFormat format, const io::SkeletonAnimation& skeleton, const io::MotionLoadOptions& options);
+  SuitError decodeXsens(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
+  SuitError decodeNeuronBinary(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
+  SuitError decodeNeuronAscii(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
+  SuitError neuronFrame(const float* values, InputMessage& out) noexcept;
+  SuitError finish(InputMessage& out) noexcept;
+
+  InputFormat format_;
+  io::LiveArm arm_;
+  SuitCounters counters_;
+  // Xsens: LiveArm joint of each MVN segment id - 1; the segments seen in this datagram.
+  std::array<int, io::kMvnSegments> segment_joint_{};
+  std::array<unsigned char, io::kMvnSegments> seen_{};
+  int character_ = -1;  // the first character id seen is the one followed
+  // Noitom: channels per joint, rest offsets, one frame's values.
+  io::BvhLayout layout_;
+  std::vector<Eigen::Vector3d> rest_;
+  std::vector<float> values_;
+  std::uint64_t local_seq_ = 0;
+};
+
+}  // namespace teleomap::runtime

@@ -1,0 +1,241 @@
+#include "teleomap/io/live_skeleton.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cctype>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/human/human_arm.hpp"
+#include "teleomap/kinematics/model.hpp"
+
+namespace teleomap::io {
+
+namespace {
+
+constexpr std::array<const char*, kMvnSegments> kMvnNames = {
+    "Pelvis",        "L5",           "L3",          "T12",          "T8",           "Neck",
+    "Head",          "RightShoulder", "RightUpperArm", "RightForeArm", "RightHand",   "LeftShoulder",
+    "LeftUpperArm",  "LeftForeArm",  "LeftHand",    "RightUpperLeg", "RightLowerLeg", "RightFoot",
+    "RightToe",      "LeftUpperLeg", "LeftLowerLeg", "LeftFoot",     "LeftToe"};
+// Parent segment index (0-based) of each MVN segment; -1 for the pelvis.
+constexpr std::array<int, kMvnSegments> kMvnParent = {-1, 0, 1, 2, 3, 4, 5, 4, 7, 8, 9, 4, 11, 12, 13,
+                                                      0,  15, 16, 17, 0, 19, 20, 21};
+
+std::string squash(const std::string& name) {
+  const size_t colon = name.rfind(':');
+  std::string out;
+  for (char ch : colon == std::string::npos ? name : name.substr(colon + 1)) {
+    if (ch == ' ' || ch == '_' || ch == '.' || ch == '-') continue;
+    out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(ch))));
+  }
+  return out;
+}
+
+int findByNames(const SkeletonAnimation& a, std::initializer_list<const char*> names) {
+  for (const char* want : names) {
+    for (size_t j = 0; j < a.joints.size(); ++j) {
+      if (!a.joints[j].end_site && squash(a.joints[j].name) == want) return static_cast<int>(j);
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
+const std::array<const char*, kMvnSegments>& mvnSegmentNames() { return kMvnNames; }
+
+SkeletonAnimation mvnSkeleton() {
+  // T-pose global positions [m] (x forward, y left, z up); the right side, mirrored for the left.
+  const std::array<Eigen::Vector3d, kMvnSegments> p = {
+      Eigen::Vector3d(0, 0, 0.95),      Eigen::Vector3d(0, 0, 1.03),      Eigen::Vector3d(0, 0, 1.12),
+      Eigen::Vector3d(0, 0, 1.20),      Eigen::Vector3d(0, 0, 1.32),      Eigen::Vector3d(0, 0, 1.50),
+      Eigen::Vector3d(0, 0, 1.60),      Eigen::Vector3d(0, -0.03, 1.45),  Eigen::Vector3d(0, -0.18, 1.45),
+      Eigen::Vector3d(0, -0.47, 1.45),  Eigen::Vector3d(0, -0.72, 1.45),  Eigen::Vector3d(0, 0.03, 1.45),
+      Eigen::Vector3d(0, 0.18, 1.45),   Eigen::Vector3d(0, 0.47, 1.45),   Eigen::Vector3d(0, 0.72, 1.45),
+      Eigen::Vector3d(0, -0.09, 0.92),  Eigen::Vector3d(0, -0.09, 0.50),  Eigen::Vector3d(0, -0.09, 0.08),
+      Eigen::Vector3d(0.15, -0.09, 0.02), Eigen::Vector3d(0, 0.09, 0.92), Eigen::Vector3d(0, 0.09, 0.50),
+      Eigen::Vector3d(0, 0.09, 0.08),   Eigen::Vector3d(0.15, 0.09, 0.02)};
+  SkeletonAnimation a;
+  a.source = "Xsens MVN model (built-in T-pose)";
+  a.rate = 60.0;
+  a.time = {0.0};
+  for (size_t s = 0; s < kMvnSegments; ++s) {
+    SkeletonJoint j;
+    j.name = kMvnNames[s];
+    j.parent = kMvnParent[s];
+    j.rest_translation = j.parent < 0 ? p[s] : Eigen::Vector3d(p[s] - p[static_cast<size_t>(j.parent)]);
+    a.joints.push_back(j);
+    a.rotation.push_back(Eigen::Quaterniond::Identity());
+    a.translation.push_back(j.rest_translation);
+  }
+  return a;
+}
+
+SkeletonAnimation asMvnSegments(const SkeletonAnimation& rec, const MotionLoadOptions& options) {
+  ExtractionReport rep;
+  MotionLoadOptions o = options;
+  o.left_arm = false;
+  extractArmMotion(rec, o, &rep);
+  const std::array<int, 4> right = rep.joints;
+  const std::array<int, 4> left = findArmJoints(rec, true);
+  // The torso chain from the hips to the torso joint carries L5, L3, T12.
+  std::vector<int> chain;
+  for (int j = rep.body; j >= 0; j = rec.joints[static_cast<size_t>(j)].parent) {
+    chain.insert(chain.begin(), j);
+    if (j == rep.root) break;
+  }
+  const int n = static_cast<int>(chain.size());
+  auto onChain = [&](int k) { return chain[static_cast<size_t>(std::clamp(k, 0, n - 1))]; };
+  std::array<int, kMvnSegments> src{};
+  src[0] = rep.root;
+  src[1] = onChain(std::min(1, n - 1));
+  src[2] = onChain(std::min(2, n - 1));
+  src[3] = onChain(std::max(1, std::min(3, n - 2)));
+  src[4] = rep.body;
+  src[6] = findByNames(rec, {"head"});
+  src[5] = findByNames(rec, {"neck", "neck1"});
+  if (src[5] < 0) src[5] = src[6];
+  for (int k = 0; k < 4; ++k) {
+    src[static_cast<size_t>(7 + k)] = right[static_cast<size_t>(k)];
+    src[static_cast<size_t>(11 + k)] = left[static_cast<size_t>(k)];
+  }
+  src[15] = findByNames(rec, {"rightupleg", "rightupperleg", "rightthigh", "upperlegr", "thighr", "rthigh"});
+  src[16] = findByNames(rec, {"rightleg", "rightlowerleg", "rightshin", "lowerlegr", "calfr", "rshin"});
+  src[17] = findByNames(rec, {"rightfoot", "footr", "rfoot"});
+  src[18] = findByNames(rec, {"righttoebase", "righttoe", "toebaser", "ballr", "rtoe"});
+  src[19] = findByNames(rec, {"leftupleg", "leftupperleg", "leftthigh", "upperlegl", "thighl", "lthigh"});
+  src[20] = findByNames(rec, {"leftleg", "leftlowerleg", "leftshin", "lowerlegl", "calfl", "lshin"});
+  src[21] = findByNames(rec, {"leftfoot", "footl", "lfoot"});
+  src[22] = findByNames(rec, {"lefttoebase", "lefttoe", "toebasel", "balll", "ltoe"});
+  for (size_t s = 0; s < kMvnSegments; ++s) {
+    if (src[s] < 0) throw InputError(fmt::format("{}: no joint plays the MVN segment {}", rec.source, kMvnNames[s]));
+  }
+  // Z up, and the joints' axes turned with the world (P G P^T): a rest pose with identity rotations
+  // stays one, as MVN's calibration pose is.
+  const Eigen::Matrix3d pz = Eigen::Quaterniond::FromTwoVectors(rep.up, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d rot = rep.up.isApprox(Eigen::Vector3d::UnitY())
+                                  ? (Eigen::Matrix3d() << 0, 0, 1, 1, 0, 0, 0, 1, 0).finished()
+                                  : pz;
+  const double m = rep.metres_per_unit;
+  SkeletonAnimation out;
+  out.source = rec.source + " (as MVN segments)";
+  out.rate = rec.rate;
+  out.time = rec.time;
+  std::vector<Eigen::Quaterniond> gr;
+  std::vector<Eigen::Vector3d> gp;
+  std::array<Eigen::Matrix3d, kMvnSegments> r{};
+  std::array<Eigen::Vector3d, kMvnSegments> p{};
+  auto segmentPose = [&](int frame) {
+    globalPose(rec, frame, gr, gp);
+    for (size_t s = 0; s < kMvnSegments; ++s) {
+      r[s] = rot * gr[static_cast<size_t>(src[s])].toRotationMatrix() * rot.transpose();
+      p[s] = m * (rot * gp[static_cast<size_t>(src[s])]);
+    }
+  };
+  auto local = [&](size_t s, Eigen::Quaterniond& lr, Eigen::Vector3d& lp) {
+    const int pa = kMvnParent[s];
+    if (pa < 0) {
+      lr = Eigen::Quaterniond(r[s]);
+      lp = p[s];
+    } else {
+      const Eigen::Matrix3d rp = r[static_cast<size_t>(pa)];
+      lr = Eigen::Quaterniond(rp.transpose() * r[s]).normalized();
+      lp = rp.transpose() * (p[s] - p[static_cast<size_t>(pa)]);
+    }
+  };
+  segmentPose(-1);
+  for (size_t s = 0; s < kMvnSegments; ++s) {
+    SkeletonJoint j;
+    j.name = kMvnNames[s];
+    j.parent = kMvnParent[s];
+    local(s, j.rest_rotation, j.rest_translation);
+    out.joints.push_back(j);
+  }
+  for (int i = 0; i < rec.frames(); ++i) {
+    segmentPose(i);
+    for (size_t s = 0; s < kMvnSegments; ++s) {
+      Eigen::Quaterniond lr;
+      Eigen::Vector3d lp;
+      local(s, lr, lp);
+      out.rotation.push_back(lr);
+      out.translation.push_back(lp);
+    }
+  }
+  return out;
+}
+
+LiveArm::LiveArm(const SkeletonAnimation& skeleton, const MotionLoadOptions& options) {
+  extractArmMotion(skeleton, options, &report_);  // the references, as the file import fixes them
+  const size_t nj = skeleton.joints.size();
+  for (const SkeletonJoint& j : skeleton.joints) {
+    names_.push_back(j.name);
+    parent_.push_back(j.parent);
+  }
+  global_r_.assign(nj, Eigen::Quaterniond::Identity());
+  local_r_.assign(nj, Eigen::Quaterniond::Identity());
+  global_p_.assign(nj, Eigen::Vector3d::Zero());
+  local_p_.assign(nj, Eigen::Vector3d::Zero());
+  for (size_t j = 0; j < nj; ++j) local_p_[j] = skeleton.joints[j].rest_translation;
+  ua_ = report_.joints[1];
+  fa_ = report_.joints[2];
+  hd_ = report_.joints[3];
+  end_ = report_.hand_end >= 0 ? report_.hand_end : hd_;
+  body_ = report_.body;
+  needed_.assign(nj, 0);
+  for (int j : {ua_, fa_, hd_, end_, body_}) needed_[static_cast<size_t>(j)] = 1;
+  refs_.torso_offset = report_.torso_offset;
+  refs_.elbow_axis = report_.elbow_axis;
+  refs_.hand_reference = report_.hand_reference;
+  refs_.mirror = options.left_arm ? Eigen::Vector3d(1, -1, 1).asDiagonal().toDenseMatrix() : Eigen::Matrix3d::Identity();
+  refs_.has_hand_end = report_.hand_end >= 0;
+  refs_.tiny = 1e-6 * report_.arm_length / report_.metres_per_unit;
+  mirrored_ = report_.mirrored;
+  reflection_ = report_.reflection;
+  const kinematics::Model arm = human::loadHumanArm();
+  lower_ = arm.lowerLimits();
+  upper_ = arm.upperLimits();
+  previous_.setZero();
+}
+
+int LiveArm::jointIndex(const std::string& name) const {
+  for (size_t j = 0; j < names_.size(); ++j) {
+    if (names_[j] == name) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+void LiveArm::forward() {
+  for (size_t j = 0; j < names_.size(); ++j) {
+    const int pa = parent_[j];
+    if (pa < 0) {
+      global_r_[j] = local_r_[j];
+      global_p_[j] = local_p_[j];
+    } else {
+      const size_t a = static_cast<size_t>(pa);
+      global_r_[j] = global_r_[a] * local_r_[j];
+      global_p_[j] = global_p_[a] + global_r_[a] * local_p_[j];
+    }
+  }
+}
+
+ArmFrameStatus LiveArm::angles(human::ArmAngles& q) {
+  auto at = [&](int j) -> const Eigen::Vector3d& { return global_p_[static_cast<size_t>(j)]; };
+  auto rot = [&](int j) -> Eigen::Matrix3d { return global_r_[static_cast<size_t>(j)].toRotationMatrix(); };
+  ArmFramePose f{at(ua_), at(fa_), at(hd_), at(end_), rot(body_), rot(ua_), rot(hd_)};
+  if (mirrored_) {  // as the import reflects a left-handed file: positions S p, rotations S R S
+    const Eigen::Matrix3d& s = reflection_;
+    for (Eigen::Vector3d* v : {&f.ua, &f.fa, &f.hd, &f.end}) *v = s * *v;
+    for (Eigen::Matrix3d* m : {&f.r_body, &f.r_ua, &f.r_hd}) *m = s * *m * s;
+  }
+  human::ArmAngles out;
+  const ArmFrameStatus st = armFrameAngles(f, refs_, have_previous_ ? &previous_ : nullptr, lower_, upper_, out);
+  if (st == ArmFrameStatus::Ok) {
+    q = out;
+    previous_ = out;
+    have_previous_ = true;
+  }
+  return st;
+}
+
+}  // namespace teleomap::io

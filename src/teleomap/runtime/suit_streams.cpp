@@ -1,0 +1,338 @@
+#include "teleomap/runtime/suit_streams.hpp"
+
+#include <fmt/core.h>
+
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/core/file_io.hpp"
+
+namespace teleomap::runtime {
+
+namespace {
+
+std::uint32_t be32(const std::uint8_t* p) {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | std::uint32_t{p[3]};
+}
+std::uint16_t be16(const std::uint8_t* p) { return static_cast<std::uint16_t>((p[0] << 8) | p[1]); }
+float beFloat(const std::uint8_t* p) { return std::bit_cast<float>(be32(p)); }
+std::uint32_t le32(const std::uint8_t* p) {
+  return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) | (std::uint32_t{p[3]} << 24);
+}
+std::uint16_t le16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | (p[1] << 8)); }
+float leFloat(const std::uint8_t* p) { return std::bit_cast<float>(le32(p)); }
+
+void putBe32(std::uint8_t* p, std::uint32_t v) {
+  p[0] = static_cast<std::uint8_t>(v >> 24);
+  p[1] = static_cast<std::uint8_t>(v >> 16);
+  p[2] = static_cast<std::uint8_t>(v >> 8);
+  p[3] = static_cast<std::uint8_t>(v);
+}
+void putLe32(std::uint8_t* p, std::uint32_t v) {
+  p[0] = static_cast<std::uint8_t>(v);
+  p[1] = static_cast<std::uint8_t>(v >> 8);
+  p[2] = static_cast<std::uint8_t>(v >> 16);
+  p[3] = static_cast<std::uint8_t>(v >> 24);
+}
+void putLe16(std::uint8_t* p, std::uint16_t v) {
+  p[0] = static_cast<std::uint8_t>(v);
+  p[1] = static_cast<std::uint8_t>(v >> 8);
+}
+
+}  // namespace
+
+std::string_view toString(InputFormat f) {
+  switch (f) {
+    case InputFormat::Teleomap: return "teleomap";
+    case InputFormat::Xsens: return "xsens";
+    case InputFormat::NoitomBinary: return "noitom-binary";
+    case InputFormat::NoitomAscii: return "noitom-ascii";
+  }
+  return "unknown";
+}
+
+InputFormat parseInputFormat(const std::string& s) {
+  for (InputFormat f : {InputFormat::Teleomap, InputFormat::Xsens, InputFormat::NoitomBinary, InputFormat::NoitomAscii}) {
+    if (s == toString(f)) return f;
+  }
+  throw InputError(fmt::format("--input: '{}' is not a stream format; give teleomap, xsens, noitom-binary or noitom-ascii", s));
+}
+
+std::string_view toString(SuitError e) {
+  switch (e) {
+    case SuitError::None: return "frames";
+    case SuitError::Truncated: return "truncated";
+    case SuitError::Oversized: return "oversized";
+    case SuitError::BadMagic: return "bad_magic";
+    case SuitError::WrongType: return "wrong_type";
+    case SuitError::WrongSegmentCount: return "wrong_segment_count";
+    case SuitError::BadSegment: return "bad_segment";
+    case SuitError::NotFinite: return "not_finite";
+    case SuitError::BadRotation: return "bad_rotation";
+    case SuitError::Degenerate: return "degenerate_arm";
+    case SuitError::OtherCharacter: return "other_character";
+    case SuitError::Continuation: return "continuation";
+    case SuitError::Count_: break;
+  }
+  return "unknown";
+}
+
+std::size_t encodeMvnPose(MvnHeader h, std::span<const MvnSegmentPose> segments, std::span<std::uint8_t> out) {
+  const std::size_t payload = segments.size() * kMvnPoseItemBytes;
+  if (segments.size() > 255 || kMvnHeaderBytes + payload > out.size()) return 0;
+  std::uint8_t* p = out.data();
+  std::memcpy(p, "MXTP", 4);
+  p[4] = static_cast<std::uint8_t>(h.type[0]);
+  p[5] = static_cast<std::uint8_t>(h.type[1]);
+  putBe32(p + 6, h.sample_counter);
+  p[10] = h.datagram_counter;
+  p[11] = static_cast<std::uint8_t>(segments.size());
+  putBe32(p + 12, h.time_code);
+  p[16] = h.character_id;
+  p[17] = h.body_segments;
+  p[18] = h.props;
+  p[19] = h.finger_segments;
+  p[20] = p[21] = 0;
+  p[22] = static_cast<std::uint8_t>(payload >> 8);
+  p[23] = static_cast<std::uint8_t>(payload);
+  std::uint8_t* q = p + kMvnHeaderBytes;
+  for (const MvnSegmentPose& s : segments) {
+    putBe32(q, static_cast<std::uint32_t>(s.id));
+    for (int k = 0; k < 3; ++k) putBe32(q + 4 + 4 * k, std::bit_cast<std::uint32_t>(s.position[static_cast<std::size_t>(k)]));
+    for (int k = 0; k < 4; ++k) putBe32(q + 16 + 4 * k, std::bit_cast<std::uint32_t>(s.quaternion[static_cast<std::size_t>(k)]));
+    q += kMvnPoseItemBytes;
+  }
+  return kMvnHeaderBytes + payload;
+}
+
+std::size_t encodeNeuronBinary(std::uint32_t frame_index, std::span<const float> values, bool with_disp, bool with_ref,
+                               std::span<std::uint8_t> out, std::uint32_t avatar_index, std::string_view name) {
+  const std::size_t n = kNeuronHeaderBytes + 4 * values.size();
+  if (values.size() > 0xFFFF || n > out.size()) return 0;
+  std::uint8_t* p = out.data();
+  std::memset(p, 0, kNeuronHeaderBytes);
+  putLe16(p, kNeuronStartToken);
+  p[2] = 0; p[3] = 0; p[4] = 0; p[5] = 1;  // data version (build, revision, minor, major) 1.0.0.0
+  putLe16(p + 6, static_cast<std::uint16_t>(values.size()));
+  p[8] = with_disp ? 1 : 0;
+  p[9] = with_ref ? 1 : 0;
+  putLe32(p + 10, avatar_index);
+  std::memcpy(p + 14, name.data(), std::min<std::size_t>(name.size(), 31));
+  putLe32(p + 46, frame_index);
+  putLe16(p + 62, kNeuronEndToken);
+  for (std::size_t k = 0; k < values.size(); ++k) putLe32(p + kNeuronHeaderBytes + 4 * k, std::bit_cast<std::uint32_t>(values[k]));
+  return n;
+}
+
+std::size_t encodeNeuronAscii(std::uint32_t avatar_index, std::string_view name, std::span<const float> values,
+                              std::span<char> out) {
+  char* p = out.data();
+  char* end = out.data() + out.size();
+  auto put = [&](std::string_view s) {
+    if (static_cast<std::size_t>(end - p) < s.size()) return false;
+    std::memcpy(p, s.data(), s.size());
+    p += s.size();
+    return true;
+  };
+  auto r = std::to_chars(p, end, avatar_index);
+  if (r.ec != std::errc()) return 0;
+  p = r.ptr;
+  if (!put(" ") || !put(name)) return 0;
+  for (float v : values) {
+    if (!put(" ")) return 0;
+    r = std::to_chars(p, end, v);  // shortest form that reads back to the same float
+    if (r.ec != std::errc()) return 0;
+    p = r.ptr;
+  }
+  if (!put(" ||\n")) return 0;
+  return static_cast<std::size_t>(p - out.data());
+}
+
+SuitDecoder::SuitDecoder(InputFormat format, const io::SkeletonAnimation& skeleton, const io::MotionLoadOptions& options)
+    : format_(format), arm_(skeleton, options) {}
+
+std::unique_ptr<SuitDecoder> SuitDecoder::xsens(const io::MotionLoadOptions& options) {
+  std::unique_ptr<SuitDecoder> d(new SuitDecoder(InputFormat::Xsens, io::mvnSkeleton(), options));
+  for (std::size_t s = 0; s < io::kMvnSegments; ++s) d->segment_joint_[s] = d->arm_.jointIndex(io::mvnSegmentNames()[s]);
+  return d;
+}
+
+std::unique_ptr<SuitDecoder> SuitDecoder::noitom(const std::string& bvh_path, bool ascii, const io::MotionLoadOptions& options) {
+  return noitomFromText(readTextFile(bvh_path), bvh_path, ascii, options);
+}
+
+std::unique_ptr<SuitDecoder> SuitDecoder::noitomFromText(const std::string& text, const std::string& source, bool ascii,
+                                                         const io::MotionLoadOptions& options) {
+  io::BvhLayout layout;
+  const io::SkeletonAnimation anim = io::parseBvhWithLayout(text, source, layout);
+  if (layout.total < 1 || layout.total > static_cast<int>((kMaxSuitDatagram - kNeuronHeaderBytes) / 4)) {
+    throw InputError(fmt::format("{}: {} channel values per frame; a BVH broadcast carries 1..{}", source, layout.total,
+                                 (kMaxSuitDatagram - kNeuronHeaderBytes) / 4));
+  }
+  std::unique_ptr<SuitDecoder> d(
+      new SuitDecoder(ascii ? InputFormat::NoitomAscii : InputFormat::NoitomBinary, anim, options));
+  d->layout_ = std::move(layout);
+  for (const io::SkeletonJoint& j : anim.joints) d->rest_.push_back(j.rest_translation);
+  d->values_.assign(static_cast<std::size_t>(d->layout_.total) + 6, 0.0f);  // + a reference bone
+  return d;
+}
+
+SuitError SuitDecoder::decode(std::span<const std::uint8_t> bytes, double receive_time, InputMessage& out) noexcept {
+  SuitError e = SuitError::Oversized;
+  out = InputMessage{};
+  out.t = receive_time;
+  if (bytes.size() <= kMaxSuitDatagram) {
+    switch (format_) {
+      case InputFormat::Xsens: e = decodeXsens(bytes, out); break;
+      case InputFormat::NoitomBinary: e = decodeNeuronBinary(bytes, out); break;
+      case InputFormat::NoitomAscii: e = decodeNeuronAscii(bytes, out); break;
+      case InputFormat::Teleomap: e = SuitError::BadMagic; break;
+    }
+  }
+  ++counters_.by_reason[static_cast<std::size_t>(e)];
+  return e;
+}
+
+SuitError SuitDecoder::finish(InputMessage& out) noexcept {
+  human::ArmAngles q;
+  if (arm_.angles(q) != io::ArmFrameStatus::Ok) return SuitError::Degenerate;
+  out.kind = MessageKind::Angles;
+  out.count = 7;
+  for (int k = 0; k < 7; ++k) out.q[static_cast<std::size_t>(k)] = q[k];
+  return SuitError::None;
+}
+
+SuitError SuitDecoder::decodeXsens(std::span<const std::uint8_t> b, InputMessage& out) noexcept {
+  if (b.size() < kMvnHeaderBytes) return b.size() >= 4 && std::memcmp(b.data(), "MXTP", 4) != 0 ? SuitError::BadMagic : SuitError::Truncated;
+  if (std::memcmp(b.data(), "MXTP", 4) != 0) return SuitError::BadMagic;
+  if (b[4] != '0' || b[5] != '2') return SuitError::WrongType;
+  const std::uint8_t* h = b.data();
+  const std::uint32_t sample = be32(h + 6);
+  const std::uint8_t datagram = h[10];
+  const std::size_t items = h[11];
+  const std::uint32_t time_code = be32(h + 12);
+  const int character = h[16];
+  const std::size_t body = h[17], props = h[18], fingers = h[19];
+  const std::size_t payload_field = be16(h + 22);
+  const std::size_t payload = b.size() - kMvnHeaderBytes;
+  // The payload size (0 from MVN before 2019) and the item count must both match the datagram.
+  const std::size_t declared = payload_field != 0 ? payload_field : items * kMvnPoseItemBytes;
+  if (declared > payload || items * kMvnPoseItemBytes > payload) return SuitError::Truncated;
+  if (declared < payload || items * kMvnPoseItemBytes < payload) return SuitError::Oversized;
+  if (character_ >= 0 && character != character_) return SuitError::OtherCharacter;
+  if ((datagram & 0x7F) != 0) return SuitError::Continuation;
+  if (body != 0 && body != io::kMvnSegments) return SuitError::WrongSegmentCount;
+  const std::size_t max_id = io::kMvnSegments + props + fingers;
+  seen_.fill(0);
+  auto rot = arm_.globalRotations();
+  auto pos = arm_.globalPositions();
+  std::size_t body_seen = 0;
+  for (std::size_t i = 0; i < items; ++i) {
+    const std::uint8_t* q = h + kMvnHeaderBytes + i * kMvnPoseItemBytes;
+    const std::int32_t id = static_cast<std::int32_t>(be32(q));
+    if (id < 1 || static_cast<std::size_t>(id) > std::max<std::size_t>(max_id, io::kMvnSegments)) return SuitError::BadSegment;
+    float v[7];
+    for (int k = 0; k < 7; ++k) v[k] = beFloat(q + 4 + 4 * k);
+    for (float x : v) {
+      if (!std::isfinite(x)) return SuitError::NotFinite;
+    }
+    if (static_cast<std::size_t>(id) > io::kMvnSegments) continue;  // a prop or finger segment
+    const std::size_t s = static_cast<std::size_t>(id - 1);
+    if (seen_[s]) return SuitError::BadSegment;
+    seen_[s] = 1;
+    ++body_seen;
+    const Eigen::Quaterniond quat(v[3], v[4], v[5], v[6]);
+    const double norm = quat.norm();
+    if (!(norm > 0.9 && norm < 1.1)) return SuitError::BadRotation;
+    const std::size_t j = static_cast<std::size_t>(segment_joint_[s]);
+    rot[j] = quat.normalized();
+    pos[j] = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  if (body_seen != io::kMvnSegments) return SuitError::WrongSegmentCount;
+  if (character_ < 0) character_ = character;
+  out.seq = sample;
+  out.t = 1e-3 * static_cast<double>(time_code);
+  return finish(out);
+}
+
+SuitError SuitDecoder::neuronFrame(const float* values, InputMessage& out) noexcept {
+  const std::size_t nj = layout_.channels.size();
+  auto lr = arm_.localRotations();
+  auto lp = arm_.localTranslations();
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < nj; ++j) {
+    io::bvhLocalTransform(layout_.channels[j], values + k, rest_[j], lr[j], lp[j]);
+    k += layout_.channels[j].size();
+  }
+  arm_.forward();
+  return finish(out);
+}
+
+SuitError SuitDecoder::decodeNeuronBinary(std::span<const std::uint8_t> b, InputMessage& out) noexcept {
+  if (b.size() >= 2 && le16(b.data()) != kNeuronStartToken) return SuitError::BadMagic;
+  if (b.size() < kNeuronHeaderBytes) return SuitError::Truncated;
+  const std::uint8_t* h = b.data();
+  if (le16(h + 62) != kNeuronEndToken) return SuitError::BadMagic;
+  const std::size_t count = le16(h + 6);
+  const bool with_ref = h[9] != 0;
+  const std::size_t have = (b.size() - kNeuronHeaderBytes) / 4;
+  if ((b.size() - kNeuronHeaderBytes) % 4 != 0 || have < count) return have < count ? SuitError::Truncated : SuitError::Oversized;
+  if (have > count) return SuitError::Oversized;
+  const std::size_t skip = with_ref ? 6 : 0;
+  if (count != static_cast<std::size_t>(layout_.total) + skip) return SuitError::WrongSegmentCount;
+  for (std::size_t k = 0; k < count; ++k) {
+    values_[k] = leFloat(h + kNeuronHeaderBytes + 4 * k);
+    if (!std::isfinite(values_[k])) return SuitError::NotFinite;
+  }
+  out.seq = le32(h + 46);
+  return neuronFrame(values_.data() + skip, out);
+}
+
+SuitError SuitDecoder::decodeNeuronAscii(std::span<const std::uint8_t> b, InputMessage& out) noexcept {
+  const char* p = reinterpret_cast<const char*>(b.data());
+  const char* end = p + b.size();
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  auto skipSpace = [&] {
+    while (p < end && space(*p)) ++p;
+  };
+  skipSpace();
+  std::uint32_t avatar = 0;
+  const auto r = std::from_chars(p, end, avatar);
+  if (r.ec != std::errc() || r.ptr == end || !space(*r.ptr)) return SuitError::BadMagic;
+  p = r.ptr;
+  skipSpace();
+  if (p == end) return SuitError::Truncated;
+  while (p < end && !space(*p)) ++p;  // the avatar name
+  const std::size_t cap = values_.size();
+  std::size_t n = 0;
+  bool closed = false;
+  while (true) {
+    skipSpace();
+    if (p == end) break;
+    if (end - p >= 2 && p[0] == '|' && p[1] == '|') {
+      p += 2;
+      closed = true;
+      break;
+    }
+    if (n == cap) return SuitError::WrongSegmentCount;
+    float v = 0;
+    const auto fr = std::from_chars(p, end, v);
+    if (fr.ec == std::errc::result_out_of_range) return SuitError::NotFinite;
+    if (fr.ec != std::errc() || (fr.ptr != end && !space(*fr.ptr) && *fr.ptr != '|')) return SuitError::BadMagic;
+    if (!std::isfinite(v)) return SuitError::NotFinite;
+    values_[n++] = v;
+    p = fr.ptr;
+  }
+  if (!closed) return SuitError::Truncated;
+  skipSpace();
+  if (p != end) return SuitError::Oversized;
+  const std::size_t total = static_cast<std::size_t>(layout_.total);
+  if (n != total && n != total + 6) return SuitError::WrongSegmentCount;  // + 6: a reference bone first
+  out.seq = ++local_seq_;  // the ASCII form has no frame index: arrival order
+  return neuronFrame(values_.data() + (n - total), out);
+}
+
+}  // namespace teleomap::runtime
