@@ -100,6 +100,7 @@ enum class BvhChannel : unsigned char { Xpos, Ypos, Zpos, Xrot, Yrot, Zrot };
 struct BvhLayout {
   std::vector<std::vector<BvhChannel>> channels;  // per joint (End Sites: none)
   int total = 0;                                  // values per frame
+  std::vector<float> frame_values;                // every frame's values in file order (frames x total)
 };
 /// parseBvh that also gives the channel layout; a header-only file (HIERARCHY without MOTION)
 /// gives its rest pose as the one frame.

@@ -77,6 +77,10 @@ struct MvnSegmentPose {
 /// written, 0 when `out` is too small.
 std::size_t encodeMvnPose(MvnHeader header, std::span<const MvnSegmentPose> segments, std::span<std::uint8_t> out);
 
+/// The 23 segment poses of one frame of an animation in MVN segments (io::asMvnSegments), as a
+/// suit streams them (float32, metres, Z up), for senders and tests.
+void mvnSegmentPoses(const io::SkeletonAnimation& mvn, int frame, std::array<MvnSegmentPose, io::kMvnSegments>& out);
+
 // ---- Noitom Axis Neuron BVH broadcast
 inline constexpr std::size_t kNeuronHeaderBytes = 64;
 inline constexpr std::uint16_t kNeuronStartToken = 0xDDFF;

@@ -188,6 +188,7 @@ SkeletonAnimation parseBvhImpl(const std::string& text, const std::string& src, 
   parseJoint(lx, anim, pj, -1, false, std::string(root.text), 0);
   if (layout) {
     layout->channels.clear();
+    layout->frame_values.clear();
     layout->total = 0;
     for (const ParsedJoint& j : pj) {
       layout->channels.push_back(j.channels);
@@ -239,6 +240,7 @@ SkeletonAnimation parseBvhImpl(const std::string& text, const std::string& src, 
         }
         const Token vt = lx.next("a channel value");
         const double v = lx.frameValue(vt, i);
+        if (layout) layout->frame_values.push_back(static_cast<float>(v));
         switch (c) {
           case Channel::Xpos: p.x() += v; break;
           case Channel::Ypos: p.y() += v; break;

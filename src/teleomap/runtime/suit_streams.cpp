@@ -108,6 +108,20 @@ std::size_t encodeMvnPose(MvnHeader h, std::span<const MvnSegmentPose> segments,
   return kMvnHeaderBytes + payload;
 }
 
+void mvnSegmentPoses(const io::SkeletonAnimation& mvn, int frame, std::array<MvnSegmentPose, io::kMvnSegments>& out) {
+  if (mvn.joints.size() != io::kMvnSegments) throw InputError(mvn.source + ": not an animation of the 23 MVN segments");
+  std::vector<Eigen::Quaterniond> r;
+  std::vector<Eigen::Vector3d> p;
+  io::globalPose(mvn, frame, r, p);
+  for (std::size_t s = 0; s < io::kMvnSegments; ++s) {
+    out[s].id = static_cast<std::int32_t>(s + 1);
+    const Eigen::Quaterniond q = r[s].normalized();
+    out[s].quaternion = {static_cast<float>(q.w()), static_cast<float>(q.x()), static_cast<float>(q.y()),
+                         static_cast<float>(q.z())};
+    for (int k = 0; k < 3; ++k) out[s].position[static_cast<std::size_t>(k)] = static_cast<float>(p[s][k]);
+  }
+}
+
 std::size_t encodeNeuronBinary(std::uint32_t frame_index, std::span<const float> values, bool with_disp, bool with_ref,
                                std::span<std::uint8_t> out, std::uint32_t avatar_index, std::string_view name) {
   const std::size_t n = kNeuronHeaderBytes + 4 * values.size();

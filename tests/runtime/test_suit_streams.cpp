@@ -1,0 +1,293 @@
+// The suit stream decoders (runtime/suit_streams.hpp): a shipped CMU clip streamed as an Xsens
+// MVN suit and as Axis Neuron (binary and ASCII) would stream it decodes, frame by frame, to the
+// file importer's angles of the same motion; damaged datagrams are rejected by reason; decoding
+// allocates nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "support/alloc_counter.hpp"
+#include "support/paths.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/core/file_io.hpp"
+#include "teleomap/io/calibration.hpp"
+#include "teleomap/io/live_skeleton.hpp"
+#include "teleomap/io/mocap_import.hpp"
+#include "teleomap/runtime/suit_streams.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace tr = teleomap::runtime;
+namespace tio = teleomap::io;
+using teleomap::human::ArmAngles;
+
+std::string clipPath(const char* name) { return (fs::path(teleomap::test::testDataDir()) / "mocap" / name).string(); }
+
+double maxDiff(const ArmAngles& a, const std::array<double, teleomap::runtime::kMaxAngles>& b, int from, int to) {
+  double d = 0;
+  for (int k = from; k < to; ++k) d = std::max(d, std::abs(a[k] - b[static_cast<std::size_t>(k)]));
+  return d;
+}
+
+struct MvnFixture {
+  tio::SkeletonAnimation mvn;
+  teleomap::human::MotionClip expected;
+  std::string calibration;  // file
+};
+
+MvnFixture mvnFixture(const char* clip) {
+  MvnFixture f;
+  f.mvn = tio::asMvnSegments(tio::readBvhFile(clipPath(clip)));
+  tio::ExtractionReport rep;
+  f.expected = tio::extractArmMotion(f.mvn, {}, &rep);
+  f.calibration = (fs::temp_directory_path() / (std::string("teleomap_mvn_") + clip + ".json")).string();
+  tio::writeCalibration(tio::calibrationFromReport(rep, "test", false), f.calibration);
+  return f;
+}
+
+TEST(SuitStreams, XsensPoseStreamGivesTheImportersAnglesFrameByFrame) {
+  for (const char* clip : {"cmu_141_16_wave_hello.bvh", "cmu_13_26_direct_traffic_wave.bvh"}) {
+    const MvnFixture f = mvnFixture(clip);
+    tio::MotionLoadOptions o;
+    o.calibration_file = f.calibration;
+    auto dec = tr::SuitDecoder::xsens(o);
+    std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+    std::array<std::uint8_t, 2048> buf{};
+    double worst14 = 0, worst57 = 0;
+    for (int i = 0; i < f.mvn.frames(); ++i) {
+      tr::mvnSegmentPoses(f.mvn, i, seg);
+      tr::MvnHeader h;
+      h.sample_counter = static_cast<std::uint32_t>(i);
+      h.time_code = static_cast<std::uint32_t>(std::lround(1000 * f.mvn.time[static_cast<std::size_t>(i)]));
+      const std::size_t n = tr::encodeMvnPose(h, seg, buf);
+      ASSERT_EQ(n, tr::kMvnHeaderBytes + 23 * tr::kMvnPoseItemBytes);
+      tr::InputMessage m;
+      ASSERT_EQ(dec->decode({buf.data(), n}, 0.0, m), tr::SuitError::None) << clip << " frame " << i;
+      ASSERT_EQ(m.count, 7);
+      EXPECT_EQ(m.seq, static_cast<std::uint64_t>(i));
+      worst14 = std::max(worst14, maxDiff(f.expected.q[static_cast<std::size_t>(i)], m.q, 0, 4));
+      worst57 = std::max(worst57, maxDiff(f.expected.q[static_cast<std::size_t>(i)], m.q, 4, 7));
+    }
+    // The stream carries float32 (positions to ~1e-7 m, quaternions to ~6e-8): the angles agree
+    // to that, except where an angle is ill-conditioned (near the gimbal or a straight elbow).
+    EXPECT_LT(worst14, 2e-3) << clip;
+    EXPECT_LT(worst57, 2e-3) << clip;
+    EXPECT_EQ(dec->counters().by_reason[0], static_cast<std::uint64_t>(f.mvn.frames()));
+    RecordProperty(std::string("xsens_max_q1_q4_rad_") + clip, std::to_string(worst14));
+  }
+}
+
+TEST(SuitStreams, XsensWithoutCalibrationUsesTheTPoseConvention) {
+  // The sender's segment axes follow MVN's convention (identity = the T-pose of a CMU rest pose):
+  // the built-in model's references then give q1..q4 of the file import (positions alone).
+  // The file import compared with is the one whose torso frame is upright in the rest pose (as
+  // the built-in model's is): the upper-arm direction then depends on the positions alone.
+  MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  tio::MotionLoadOptions rest;
+  rest.torso_reference = "rest";
+  f.expected = tio::extractArmMotion(f.mvn, rest);
+  auto dec = tr::SuitDecoder::xsens({});
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  std::array<std::uint8_t, 2048> buf{};
+  std::vector<double> d;
+  for (int i = 0; i < f.mvn.frames(); i += 5) {
+    tr::mvnSegmentPoses(f.mvn, i, seg);
+    tr::MvnHeader h;
+    h.sample_counter = static_cast<std::uint32_t>(i);
+    const std::size_t n = tr::encodeMvnPose(h, seg, buf);
+    tr::InputMessage m;
+    ASSERT_EQ(dec->decode({buf.data(), n}, 0.0, m), tr::SuitError::None);
+    // The upper-arm direction (q1, q2) is the positions' alone.
+    const auto& e = f.expected.q[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d a(std::cos(e[1]) * std::cos(e[0]), std::sin(e[1]), std::cos(e[1]) * std::sin(e[0]));
+    const Eigen::Vector3d b(std::cos(m.q[1]) * std::cos(m.q[0]), std::sin(m.q[1]), std::cos(m.q[1]) * std::sin(m.q[0]));
+    d.push_back(std::acos(std::clamp(a.dot(b), -1.0, 1.0)));
+  }
+  std::sort(d.begin(), d.end());
+  EXPECT_LT(d.back(), 0.05) << "largest upper-arm direction difference [rad]";
+  RecordProperty("xsens_uncalibrated_upper_arm_max_rad", std::to_string(d.back()));
+}
+
+TEST(SuitStreams, XsensDamagedDatagramsAreRejectedByReason) {
+  const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  auto dec = tr::SuitDecoder::xsens({});
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  tr::mvnSegmentPoses(f.mvn, 10, seg);
+  std::array<std::uint8_t, 4096> good{};
+  const std::size_t n = tr::encodeMvnPose({}, seg, good);
+  tr::InputMessage m;
+  auto decode = [&](std::vector<std::uint8_t> b) { return dec->decode(b, 0.0, m); };
+  const std::vector<std::uint8_t> base(good.begin(), good.begin() + static_cast<long>(n));
+  EXPECT_EQ(decode(base), tr::SuitError::None);
+  EXPECT_EQ(decode({base.begin(), base.begin() + 20}), tr::SuitError::Truncated);
+  EXPECT_EQ(decode({base.begin(), base.end() - 8}), tr::SuitError::Truncated);
+  auto longer = base;
+  longer.resize(base.size() + 32);
+  EXPECT_EQ(decode(longer), tr::SuitError::Oversized);
+  EXPECT_EQ(decode(std::vector<std::uint8_t>(tr::kMaxSuitDatagram + 1, 0)), tr::SuitError::Oversized);
+  auto magic = base;
+  magic[1] = 'Y';
+  EXPECT_EQ(decode(magic), tr::SuitError::BadMagic);
+  auto type = base;
+  type[5] = '1';  // MXTP01: Euler
+  EXPECT_EQ(decode(type), tr::SuitError::WrongType);
+  type[4] = '2';  // MXTP21
+  EXPECT_EQ(decode(type), tr::SuitError::WrongType);
+  auto segments = base;
+  segments[17] = 22;  // the header's body-segment count
+  EXPECT_EQ(decode(segments), tr::SuitError::WrongSegmentCount);
+  // 22 segments in the payload, header consistent with it.
+  std::array<std::uint8_t, 4096> fewer{};
+  const std::size_t nf = tr::encodeMvnPose({}, std::span(seg).first(22), fewer);
+  EXPECT_EQ(dec->decode({fewer.data(), nf}, 0.0, m), tr::SuitError::WrongSegmentCount);
+  auto nan = base;
+  const float qnan = std::numeric_limits<float>::quiet_NaN();
+  std::uint32_t bits;
+  std::memcpy(&bits, &qnan, 4);
+  for (int k = 0; k < 4; ++k) nan[24 + 8 * 32 + 4 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(bits >> (24 - 8 * k));
+  EXPECT_EQ(decode(nan), tr::SuitError::NotFinite);
+  auto zero_q = base;
+  for (int k = 0; k < 16; ++k) zero_q[24 + 3 * 32 + 16 + static_cast<std::size_t>(k)] = 0;
+  EXPECT_EQ(decode(zero_q), tr::SuitError::BadRotation);
+  auto dup = base;
+  dup[24 + 32 + 3] = 1;  // segment 2 claims to be segment 1
+  EXPECT_EQ(decode(dup), tr::SuitError::BadSegment);
+  auto later = base;
+  later[10] = 0x81;  // the second datagram of a split sample
+  EXPECT_EQ(decode(later), tr::SuitError::Continuation);
+  auto other = base;
+  other[16] = 3;  // character 3, after character 0 was followed
+  EXPECT_EQ(decode(other), tr::SuitError::OtherCharacter);
+  const auto& c = dec->counters().by_reason;
+  EXPECT_EQ(c[0], 1u);
+  EXPECT_EQ(c[static_cast<std::size_t>(tr::SuitError::Truncated)], 2u);
+  EXPECT_EQ(c[static_cast<std::size_t>(tr::SuitError::Oversized)], 2u);
+  EXPECT_EQ(c[static_cast<std::size_t>(tr::SuitError::WrongType)], 2u);
+  EXPECT_EQ(c[static_cast<std::size_t>(tr::SuitError::WrongSegmentCount)], 2u);
+  EXPECT_EQ(c[static_cast<std::size_t>(tr::SuitError::NotFinite)], 1u);
+}
+
+TEST(SuitStreams, NoitomBroadcastGivesTheImportersAnglesFrameByFrame) {
+  for (const bool ascii : {false, true}) {
+    const std::string path = clipPath("cmu_141_16_wave_hello.bvh");
+    const std::string text = teleomap::readTextFile(path);
+    tio::BvhLayout layout;
+    tio::parseBvhWithLayout(text, path, layout);
+    const teleomap::human::MotionClip expected = tio::loadMocapMotion(path);
+    auto dec = tr::SuitDecoder::noitomFromText(text, path, ascii, {});
+    const std::size_t nv = static_cast<std::size_t>(layout.total);
+    std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+    double worst = 0;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      const std::span<const float> v(layout.frame_values.data() + i * nv, nv);
+      const std::size_t n = ascii ? tr::encodeNeuronAscii(0, "Avatar00", v, {reinterpret_cast<char*>(buf.data()), buf.size()})
+                                  : tr::encodeNeuronBinary(static_cast<std::uint32_t>(i), v, false, false, buf);
+      ASSERT_GT(n, 0u);
+      tr::InputMessage m;
+      ASSERT_EQ(dec->decode({buf.data(), n}, 0.0, m), tr::SuitError::None) << i;
+      worst = std::max(worst, maxDiff(expected.q[i], m.q, 0, 7));
+    }
+    // The broadcast carries the file's values as float32 (~1e-5 deg): the angles agree to that.
+    EXPECT_LT(worst, 1e-3) << (ascii ? "ascii" : "binary");
+    RecordProperty(ascii ? "noitom_ascii_max_rad" : "noitom_binary_max_rad", std::to_string(worst));
+  }
+}
+
+TEST(SuitStreams, NoitomDamagedDatagramsAreRejectedByReason) {
+  const std::string path = clipPath("cmu_141_16_wave_hello.bvh");
+  const std::string text = teleomap::readTextFile(path);
+  tio::BvhLayout layout;
+  tio::parseBvhWithLayout(text, path, layout);
+  const std::size_t nv = static_cast<std::size_t>(layout.total);
+  std::vector<float> v(layout.frame_values.begin(), layout.frame_values.begin() + static_cast<long>(nv));
+  auto bin = tr::SuitDecoder::noitomFromText(text, path, false, {});
+  auto asc = tr::SuitDecoder::noitomFromText(text, path, true, {});
+  std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+  const std::size_t n = tr::encodeNeuronBinary(1, v, false, false, buf);
+  const std::vector<std::uint8_t> base(buf.begin(), buf.begin() + static_cast<long>(n));
+  tr::InputMessage m;
+  EXPECT_EQ(bin->decode(base, 0, m), tr::SuitError::None);
+  EXPECT_EQ(bin->decode({base.begin(), base.begin() + 40}, 0, m), tr::SuitError::Truncated);
+  EXPECT_EQ(bin->decode({base.begin(), base.end() - 4}, 0, m), tr::SuitError::Truncated);
+  auto longer = base;
+  longer.resize(base.size() + 4);
+  EXPECT_EQ(bin->decode(longer, 0, m), tr::SuitError::Oversized);
+  auto magic = base;
+  magic[0] = 0;
+  EXPECT_EQ(bin->decode(magic, 0, m), tr::SuitError::BadMagic);
+  auto tail = base;
+  tail[62] = 0;
+  EXPECT_EQ(bin->decode(tail, 0, m), tr::SuitError::BadMagic);
+  std::vector<float> fewer(v.begin(), v.end() - 3);
+  const std::size_t nf = tr::encodeNeuronBinary(2, fewer, false, false, buf);
+  EXPECT_EQ(bin->decode({buf.data(), nf}, 0, m), tr::SuitError::WrongSegmentCount);
+  auto nanv = v;
+  nanv[10] = std::numeric_limits<float>::quiet_NaN();
+  const std::size_t nn = tr::encodeNeuronBinary(3, nanv, false, false, buf);
+  EXPECT_EQ(bin->decode({buf.data(), nn}, 0, m), tr::SuitError::NotFinite);
+  // With a reference bone first (6 more values), the same frame.
+  std::vector<float> ref(6, 0.0f);
+  ref.insert(ref.end(), v.begin(), v.end());
+  const std::size_t nr = tr::encodeNeuronBinary(4, ref, false, true, buf);
+  tr::InputMessage with_ref;
+  EXPECT_EQ(bin->decode({buf.data(), nr}, 0, with_ref), tr::SuitError::None);
+
+  char text_buf[tr::kMaxSuitDatagram];
+  const std::size_t na = tr::encodeNeuronAscii(0, "Avatar00", v, text_buf);
+  auto ascii = [&](const std::string& s) { return asc->decode({reinterpret_cast<const std::uint8_t*>(s.data()), s.size()}, 0, m); };
+  const std::string line(text_buf, na);
+  EXPECT_EQ(ascii(line), tr::SuitError::None);
+  EXPECT_EQ(ascii(line.substr(0, line.size() / 2)), tr::SuitError::Truncated);
+  EXPECT_EQ(ascii(line + "0 Avatar00 1 2 ||"), tr::SuitError::Oversized);
+  EXPECT_EQ(ascii("hello world"), tr::SuitError::BadMagic);
+  EXPECT_EQ(ascii("0 Avatar00 1 2 3 ||"), tr::SuitError::WrongSegmentCount);
+  std::string with_nan = line;
+  with_nan.replace(with_nan.find(' ', 12), 1, " nan ");
+  EXPECT_EQ(ascii(with_nan), tr::SuitError::NotFinite);
+  EXPECT_EQ(ascii(line.substr(0, 12) + "x1.5" + line.substr(12)), tr::SuitError::BadMagic);
+}
+
+TEST(SuitStreams, DecodingAllocatesNothing) {
+  const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  auto x = tr::SuitDecoder::xsens({});
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  tr::mvnSegmentPoses(f.mvn, 100, seg);
+  std::array<std::uint8_t, 2048> xb{};
+  const std::size_t xn = tr::encodeMvnPose({}, seg, xb);
+  const std::string path = clipPath("cmu_141_16_wave_hello.bvh");
+  const std::string text = teleomap::readTextFile(path);
+  tio::BvhLayout layout;
+  tio::parseBvhWithLayout(text, path, layout);
+  const std::span<const float> v(layout.frame_values.data(), static_cast<std::size_t>(layout.total));
+  auto nb = tr::SuitDecoder::noitomFromText(text, path, false, {});
+  auto na = tr::SuitDecoder::noitomFromText(text, path, true, {});
+  std::array<std::uint8_t, tr::kMaxSuitDatagram> bb{};
+  const std::size_t bn = tr::encodeNeuronBinary(1, v, false, false, bb);
+  char ab[tr::kMaxSuitDatagram];
+  const std::size_t an = tr::encodeNeuronAscii(0, "Avatar00", v, ab);
+  tr::InputMessage m;
+  teleomap::test::AllocationCounter counter;
+  for (int i = 0; i < 50; ++i) {
+    ASSERT_EQ(x->decode({xb.data(), xn}, 0, m), tr::SuitError::None);
+    ASSERT_EQ(nb->decode({bb.data(), bn}, 0, m), tr::SuitError::None);
+    ASSERT_EQ(na->decode({reinterpret_cast<const std::uint8_t*>(ab), an}, 0, m), tr::SuitError::None);
+    ASSERT_EQ(x->decode({xb.data(), xn - 3}, 0, m), tr::SuitError::Truncated);
+  }
+  EXPECT_EQ(counter.count(), 0u);
+}
+
+TEST(SuitStreams, BadSetUpFailsWithAClearError) {
+  EXPECT_THROW(tr::parseInputFormat("mvn"), teleomap::InputError);
+  EXPECT_EQ(tr::parseInputFormat("noitom-ascii"), tr::InputFormat::NoitomAscii);
+  EXPECT_THROW(tr::SuitDecoder::noitomFromText("HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n}\n", "x.bvh", false, {}),
+               teleomap::InputError);
+  EXPECT_THROW(tr::SuitDecoder::noitom("/nonexistent/skeleton.bvh", false, {}), teleomap::InputError);
+  tio::MotionLoadOptions o;
+  o.calibration_file = "/nonexistent/cal.json";
+  EXPECT_THROW(tr::SuitDecoder::xsens(o), teleomap::InputError);
+}
+
+}  // namespace
