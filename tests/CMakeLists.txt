@@ -24,7 +24,7 @@ foreach(stage core kinematics human metrics mapping safety sim io runtime cli e2
       set(serial SERIAL)
     endif()
     teleomap_add_test(test_${stage} SOURCES ${stage_sources} LIBS teleomap_test_support ${serial})
-    add_dependencies(test_${stage} teleomap_cli 01_stream_recording 02_alarm_receiver)
+    add_dependencies(test_${stage} teleomap_cli 01_stream_recording 02_alarm_receiver 03_xsens_sender 04_noitom_sender)
   endif()
 endforeach()
 add_subdirectory(browser)

@@ -72,9 +72,9 @@ TEST(SuitStreams, XsensPoseStreamGivesTheImportersAnglesFrameByFrame) {
       worst57 = std::max(worst57, maxDiff(f.expected.q[static_cast<std::size_t>(i)], m.q, 4, 7));
     }
     // The stream carries float32 (positions to ~1e-7 m, quaternions to ~6e-8): the angles agree
-    // to that, except where an angle is ill-conditioned (near the gimbal or a straight elbow).
-    EXPECT_LT(worst14, 2e-3) << clip;
-    EXPECT_LT(worst57, 2e-3) << clip;
+    // to that (measured: 3e-6 rad at most).
+    EXPECT_LT(worst14, 1e-4) << clip;
+    EXPECT_LT(worst57, 1e-4) << clip;
     EXPECT_EQ(dec->counters().by_reason[0], static_cast<std::uint64_t>(f.mvn.frames()));
     RecordProperty(std::string("xsens_max_q1_q4_rad_") + clip, std::to_string(worst14));
   }
@@ -107,7 +107,7 @@ TEST(SuitStreams, XsensWithoutCalibrationUsesTheTPoseConvention) {
     d.push_back(std::acos(std::clamp(a.dot(b), -1.0, 1.0)));
   }
   std::sort(d.begin(), d.end());
-  EXPECT_LT(d.back(), 0.05) << "largest upper-arm direction difference [rad]";
+  EXPECT_LT(d.back(), 0.03) << "largest upper-arm direction difference [rad]";
   RecordProperty("xsens_uncalibrated_upper_arm_max_rad", std::to_string(d.back()));
 }
 
@@ -191,7 +191,7 @@ TEST(SuitStreams, NoitomBroadcastGivesTheImportersAnglesFrameByFrame) {
       worst = std::max(worst, maxDiff(expected.q[i], m.q, 0, 7));
     }
     // The broadcast carries the file's values as float32 (~1e-5 deg): the angles agree to that.
-    EXPECT_LT(worst, 1e-3) << (ascii ? "ascii" : "binary");
+    EXPECT_LT(worst, 1e-5) << (ascii ? "ascii" : "binary");
     RecordProperty(ascii ? "noitom_ascii_max_rad" : "noitom_binary_max_rad", std::to_string(worst));
   }
 }

@@ -1,0 +1,220 @@
+// End to end over loopback with real suits' streams: `teleomap serve --input xsens|noitom-*` as a
+// process, the example senders (examples/03_xsens_sender, 04_noitom_sender) streaming a shipped
+// CMU clip as the suit would (layout, byte order, the recording's frame rate), and every logged
+// cycle compared frame by frame with the file import of the same motion (the decoded angles) and
+// with `teleomap sim` on it (the commands).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "support/paths.hpp"
+#include "teleomap/io/calibration.hpp"
+#include "teleomap/io/live_skeleton.hpp"
+#include "teleomap/io/mocap_import.hpp"
+#include "teleomap/io/motion_csv.hpp"
+#include "teleomap/runtime/udp.hpp"
+#include "teleomap/sim/sim_runner.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace tio = teleomap::io;
+
+pid_t spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  return pid;
+}
+
+int waitFor(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::uint16_t freePort() {
+  teleomap::runtime::UdpSocket s;
+  s.bind({"127.0.0.1", 0});
+  return s.boundPort();
+}
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// The frame of `clip` nearest to q (max-abs over the seven angles) and its distance.
+std::pair<std::size_t, double> nearestFrame(const teleomap::human::MotionClip& clip, const double* q) {
+  double best = 1e9;
+  std::size_t frame = 0;
+  for (std::size_t f = 0; f < clip.size(); ++f) {
+    double d = 0;
+    for (int k = 0; k < 7; ++k) d = std::max(d, std::abs(clip.q[f][k] - q[k]));
+    if (d < best) {
+      best = d;
+      frame = f;
+    }
+  }
+  return {frame, best};
+}
+
+struct SuitRun {
+  std::string name;
+  std::vector<std::string> serve_args;   // after `serve udp`
+  std::vector<std::string> sender_args;  // after the sender and the clip
+  std::string sender;                    // example program
+};
+
+// Streams the clip through serve and compares every tracking cycle with `expected` (the file
+// import of what the suit sends) and with sim on `sim_motion` (the same angles).
+// The senders play the clip at half speed (as the JSON end-to-end test plays it at 60 of 120 Hz):
+// at full speed the slave's velocity limit makes more of each command depend on network timing.
+constexpr double kSpeed = 0.5;
+
+void runAndCompare(const SuitRun& run, const std::string& clip_path, const teleomap::human::MotionClip& expected,
+                   const std::string& sim_motion, const teleomap::io::MotionLoadOptions& sim_options, const fs::path& dir) {
+  teleomap::sim::Scenario sc;
+  sc.name = "suit_e2e";
+  sc.motion = sim_motion;
+  sc.motion_options = sim_options;
+  sc.rate = 500;
+  sc.settle = 0.2;
+  const teleomap::sim::SimResult sim = teleomap::sim::runScenario(sc);
+  std::string initial;  // the slave starts where sim starts: at the mapped pose of frame 0
+  for (Eigen::Index k = 0; k < sim.command.front().size(); ++k) {
+    if (k > 0) initial.append(",");
+    initial.append(std::to_string(sim.command.front()[k]));
+  }
+  // The last sim cycle that used each frame.
+  std::vector<long> sim_cycle(expected.size(), -1);
+  for (std::size_t c = 0; c < sim.time.size(); ++c) {
+    const auto [f, d] = nearestFrame(expected, sim.human[c].data());
+    if (d < 1e-6) sim_cycle[f] = static_cast<long>(c);  // the CSV round trip keeps ~1e-9
+  }
+  const std::uint16_t in_port = freePort(), out_port = freePort();
+  const std::string in_addr = "127.0.0.1:" + std::to_string(in_port), out_addr = "127.0.0.1:" + std::to_string(out_port);
+  const std::string cli = teleomap::test::cliPath();
+  const std::string sender = (fs::path(cli).parent_path().parent_path() / "examples" / run.sender).string();
+  std::vector<std::string> serve = {cli, "serve", "udp", "--listen", in_addr, "--send", out_addr, "--rate", "500", "--initial-slave", initial,
+                                    "--log", (dir / "serve.csv").string()};
+  serve.insert(serve.end(), run.serve_args.begin(), run.serve_args.end());
+  const pid_t server = spawn(serve);
+  ASSERT_GT(server, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  std::vector<std::string> send = {sender, clip_path, "--hold-first", "1", "--speed", std::to_string(kSpeed), "--to", in_addr,
+                                   "--listen", std::to_string(out_port), "--commands", (dir / "commands.jsonl").string()};
+  send.insert(send.end(), run.sender_args.begin(), run.sender_args.end());
+  const pid_t streamer = spawn(send);
+  ASSERT_GT(streamer, 0);
+  EXPECT_EQ(waitFor(streamer), 0);
+  kill(server, SIGINT);
+  EXPECT_EQ(waitFor(server), 0);
+
+  const auto rows = readCsv(dir / "serve.csv");
+  ASSERT_GT(rows.size(), 100u);
+  const std::size_t nq = static_cast<std::size_t>(sim.command.front().size());
+  ASSERT_EQ(rows[0][9 + nq + 2], "engaging");
+  ASSERT_EQ(rows[0][9 + nq + 4], "limited");
+  std::size_t active = 0, matched = 0;
+  double worst_angle = 0;
+  std::vector<double> deviations;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    if (rows[r][1] != "active") continue;
+    ++active;
+    double q[7];
+    for (int k = 0; k < 7; ++k) q[k] = std::stod(rows[r][2 + static_cast<std::size_t>(k)]);
+    const auto [frame, d] = nearestFrame(expected, q);
+    // float32 on the wire and 9 digits in the log: the decoded angles are the file's to 1e-4 rad.
+    if (d > 1e-4) continue;
+    ++matched;
+    worst_angle = std::max(worst_angle, d);
+    if (rows[r][9 + nq + 2] != "0" || sim_cycle[frame] < 0) continue;  // not during the engage ramp
+    // Where the velocity or position limit acts, the command depends on when each frame arrived
+    // (network timing, not the decoding): compare where neither serve nor sim was limited.
+    const std::size_t c = static_cast<std::size_t>(sim_cycle[frame]);
+    if (rows[r][9 + nq + 4] != "0" || sim.status[c].limited) continue;
+    const Eigen::VectorXd& sc_cmd = sim.command[c];
+    double dev = 0;
+    for (std::size_t k = 0; k < nq; ++k) dev = std::max(dev, std::abs(std::stod(rows[r][9 + k]) - sc_cmd[static_cast<Eigen::Index>(k)]));
+    deviations.push_back(dev);
+  }
+  ASSERT_GT(active, 500u) << run.name;
+  // Every cycle that tracked used a frame the file import gives (the first frame while holding).
+  EXPECT_EQ(matched, active) << run.name << ": cycles whose angles are no frame of the file import";
+  ASSERT_GT(deviations.size(), 300u) << run.name;
+  std::sort(deviations.begin(), deviations.end());
+  const double median = deviations[deviations.size() / 2];
+  const double p90 = deviations[deviations.size() * 9 / 10];
+  // Serve and sim run the same pipeline on the same angles.
+  EXPECT_LT(median, 1e-6) << run.name << " median deviation " << median;
+  EXPECT_LT(p90, 1e-3) << run.name << " 90th percentile deviation " << p90;
+  ::testing::Test::RecordProperty(run.name + "_median_command_deviation_rad", std::to_string(median));
+  ::testing::Test::RecordProperty(run.name + "_max_angle_difference_rad", std::to_string(worst_angle));
+  ::testing::Test::RecordProperty(run.name + "_p90_command_deviation_rad", std::to_string(p90));
+  ::testing::Test::RecordProperty(run.name + "_compared_cycles", std::to_string(deviations.size()));
+}
+
+TEST(SuitEndToEnd, XsensStreamGivesTheCommandsOfSim) {
+  const std::string clip_path = (fs::path(teleomap::test::testDataDir()) / "mocap" / "cmu_141_16_wave_hello.bvh").string();
+  const fs::path dir = fs::temp_directory_path() / "teleomap_e2e_xsens";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // What the suit sends is the clip as MVN segments; the references of its file import go to serve
+  // as a calibration file (as a user saves them from a calibration take).
+  const tio::SkeletonAnimation mvn = tio::asMvnSegments(tio::readBvhFile(clip_path));
+  tio::ExtractionReport rep;
+  const teleomap::human::MotionClip expected = tio::extractArmMotion(mvn, {}, &rep);
+  tio::writeCalibration(tio::calibrationFromReport(rep, "e2e", false), (dir / "mvn.json").string());
+  tio::writeMotionCsv(expected, (dir / "expected.csv").string());
+  tio::MotionLoadOptions slow;  // sim plays it at the senders' speed
+  slow.frame_rate_override = expected.rate * kSpeed;
+  // sim has no range check: serve's is widened so that both use every frame.
+  const std::string margin = "3.1";
+  runAndCompare({"xsens", {"--input", "xsens", "--calibration", (dir / "mvn.json").string(), "--range-margin", margin},
+                 {}, "03_xsens_sender"},
+                clip_path, expected, (dir / "expected.csv").string(), slow, dir);
+}
+
+TEST(SuitEndToEnd, NoitomBinaryAndAsciiStreamsGiveTheCommandsOfSim) {
+  const std::string clip_path = (fs::path(teleomap::test::testDataDir()) / "mocap" / "cmu_141_16_wave_hello.bvh").string();
+  // The broadcast's skeleton is the clip's own HIERARCHY; its frames fit the references exactly as
+  // the file import (and `teleomap sim` on the clip) does.
+  const teleomap::human::MotionClip expected = tio::loadMocapMotion(clip_path);
+  tio::MotionLoadOptions slow;  // sim plays it at the senders' speed
+  slow.frame_rate_override = expected.rate * kSpeed;
+  const std::string margin = "3.1";  // sim has no range check: serve's is widened so that both use every frame
+  for (const bool ascii : {false, true}) {
+    const fs::path dir = fs::temp_directory_path() / (ascii ? "teleomap_e2e_noitom_ascii" : "teleomap_e2e_noitom_binary");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string name = ascii ? "noitom_ascii" : "noitom_binary";
+    runAndCompare({name, {"--input", ascii ? "noitom-ascii" : "noitom-binary", "--skeleton", clip_path, "--range-margin", margin},
+                   ascii ? std::vector<std::string>{"--ascii"} : std::vector<std::string>{}, "04_noitom_sender"},
+                  clip_path, expected, clip_path, slow, dir);
+  }
+}
+
+}  // namespace
