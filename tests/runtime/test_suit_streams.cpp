@@ -4,7 +4,10 @@
 // allocates nothing.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <cstring>
 #include <filesystem>
 
@@ -15,7 +18,9 @@
 #include "teleomap/io/calibration.hpp"
 #include "teleomap/io/live_skeleton.hpp"
 #include "teleomap/io/mocap_import.hpp"
+#include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/suit_streams.hpp"
+#include "teleomap/runtime/teleop_pipeline.hpp"
 
 namespace {
 
@@ -279,6 +284,94 @@ TEST(SuitStreams, DecodingAllocatesNothing) {
   EXPECT_EQ(counter.count(), 0u);
 }
 
+// The loop with an Xsens stream: the real pipeline, a clip streamed with damaged datagrams mixed
+// in; each is counted by reason (the loop's verdicts and the decoder's reasons, in the status
+// datagram too), tracking goes on, and the cycles allocate nothing.
+TEST(SuitStreams, ControlLoopCountsDamagedSuitDatagramsAndAllocatesNothing) {
+  const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  auto dec = tr::SuitDecoder::xsens({});
+  teleomap::runtime::TeleopPipeline pipeline(teleomap::runtime::TeleopConfig{});
+  tr::UdpSocket receiver;
+  receiver.bind({"127.0.0.1", 0});
+  tr::ServeConfig c;
+  c.rate = 500;
+  c.listen = {"127.0.0.1", 0};
+  c.send_to = tr::Endpoint{"127.0.0.1", receiver.boundPort()};
+  c.input_limits.lower.assign(7, -6.0);
+  c.input_limits.upper.assign(7, 6.0);
+  c.suit = dec.get();
+  tr::ControlLoop loop(c, pipeline);
+  const sockaddr_in server = tr::toSockaddr({"127.0.0.1", loop.listenPort()});
+  std::atomic<bool> stop{false};
+  std::string status;
+  std::thread sender([&] {
+    tr::UdpSocket s;
+    std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+    std::array<std::uint8_t, 2048> buf{};
+    for (int i = 0; i < 80; ++i) {
+      tr::mvnSegmentPoses(f.mvn, i, seg);
+      tr::MvnHeader h;
+      h.sample_counter = static_cast<std::uint32_t>(i + 1);
+      h.time_code = static_cast<std::uint32_t>(5 * i);
+      const std::size_t n = tr::encodeMvnPose(h, seg, buf);
+      s.send({buf.data(), n}, server);
+      if (i == 40) {
+        s.send({buf.data(), n - 5}, server);                                     // truncated
+        auto bad = buf;
+        bad[17] = 19;                                                             // 19 body segments
+        s.send({bad.data(), n}, server);
+        bad = buf;
+        for (int k = 0; k < 4; ++k) bad[24 + 4 + static_cast<std::size_t>(k)] = 0xFF;  // NaN position
+        s.send({bad.data(), n}, server);
+        bad = buf;
+        bad[5] = '1';                                                             // MXTP01
+        s.send({bad.data(), n}, server);
+        const std::vector<std::uint8_t> huge(tr::kMaxSuitDatagram + 100, 'M');     // oversized
+        s.send(huge, server);
+        const std::string angles = R"({"seq":1,"t":0,"q":[0,0,0,0,0,0,0]})";       // not the suit's
+        s.send({reinterpret_cast<const std::uint8_t*>(angles.data()), angles.size()}, server);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    const std::string req = R"({"type":"status"})";
+    s.send({reinterpret_cast<const std::uint8_t*>(req.data()), req.size()}, server);
+    if (s.waitReadable(1.0)) {
+      std::uint8_t rb[4096];
+      sockaddr_in from{};
+      bool trunc = false;
+      const long n = s.receive(rb, from, trunc);
+      if (n > 0) status.assign(reinterpret_cast<char*>(rb), static_cast<std::size_t>(n));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    stop = true;
+  });
+  loop.start();
+  std::size_t allocations = 0;
+  {
+    teleomap::test::AllocationCounter counter;
+    loop.cycles(stop);
+    allocations = counter.count();
+  }
+  loop.finish();
+  sender.join();
+  EXPECT_EQ(allocations, 0u);
+  const auto& in = loop.summary().input;
+  EXPECT_GE(in.accepted(), 75u);
+  EXPECT_EQ(in.by_verdict[static_cast<std::size_t>(tr::Verdict::WrongCount)], 1u);
+  EXPECT_EQ(in.by_verdict[static_cast<std::size_t>(tr::Verdict::NotFinite)], 1u);
+  EXPECT_EQ(in.by_verdict[static_cast<std::size_t>(tr::Verdict::Malformed)], 4u);  // truncated, type, oversized, JSON angles
+  const auto& r = dec->counters().by_reason;
+  EXPECT_EQ(r[static_cast<std::size_t>(tr::SuitError::Truncated)], 1u);
+  EXPECT_EQ(r[static_cast<std::size_t>(tr::SuitError::WrongSegmentCount)], 1u);
+  EXPECT_EQ(r[static_cast<std::size_t>(tr::SuitError::NotFinite)], 1u);
+  EXPECT_EQ(r[static_cast<std::size_t>(tr::SuitError::WrongType)], 1u);
+  EXPECT_EQ(r[static_cast<std::size_t>(tr::SuitError::Oversized)], 1u);
+  EXPECT_NE(status.find("\"suit\":{\"format\":\"xsens\""), std::string::npos) << status;
+  EXPECT_NE(status.find("\"wrong_segment_count\":1"), std::string::npos) << status;
+  EXPECT_EQ(loop.summary().limit_violations, 0u);
+  EXPECT_GT(loop.summary().commands_sent, 100u);
+}
+
 TEST(SuitStreams, BadSetUpFailsWithAClearError) {
   EXPECT_THROW(tr::parseInputFormat("mvn"), teleomap::InputError);
   EXPECT_EQ(tr::parseInputFormat("noitom-ascii"), tr::InputFormat::NoitomAscii);
@@ -288,6 +381,16 @@ TEST(SuitStreams, BadSetUpFailsWithAClearError) {
   tio::MotionLoadOptions o;
   o.calibration_file = "/nonexistent/cal.json";
   EXPECT_THROW(tr::SuitDecoder::xsens(o), teleomap::InputError);
+  // Suits do not sign: a key with a suit stream is refused up front.
+  auto dec = tr::SuitDecoder::xsens({});
+  teleomap::runtime::TeleopPipeline pipeline(teleomap::runtime::TeleopConfig{});
+  tr::ServeConfig c;
+  c.listen = {"127.0.0.1", 0};
+  c.input_limits.lower.assign(7, -3.0);
+  c.input_limits.upper.assign(7, 3.0);
+  c.suit = dec.get();
+  c.key = tr::AuthKey{};
+  EXPECT_THROW(tr::ControlLoop(c, pipeline), teleomap::InputError);
 }
 
 }  // namespace
