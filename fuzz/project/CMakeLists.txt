@@ -30,10 +30,11 @@ target_link_libraries(teleomap_fuzzlib PUBLIC Eigen3::Eigen urdfdom::urdfdom_mod
 add_library(teleomap_fuzzlib_config STATIC "${ROOT}/src/teleomap/mapping/mapping_table.cpp"
   "${ROOT}/src/teleomap/mapping/habitual_workspace.cpp" "${ROOT}/src/teleomap/mapping/robot_profile.cpp"
   "${ROOT}/src/teleomap/sim/scene_yaml.cpp" "${ROOT}/src/teleomap/sim/scene.cpp"
-  "${ROOT}/src/teleomap/runtime/protocol.cpp")
+  "${ROOT}/src/teleomap/runtime/protocol.cpp" "${ROOT}/src/teleomap/runtime/suit_streams.cpp")
 target_compile_options(teleomap_fuzzlib_config PRIVATE ${SAN} -fsanitize=fuzzer-no-link)
 target_link_libraries(teleomap_fuzzlib_config PUBLIC teleomap_fuzzlib yaml-cpp)
-foreach(name fuzz_motion_csv fuzz_bvh fuzz_urdf fuzz_table fuzz_yaml fuzz_datagram)
+foreach(name fuzz_motion_csv fuzz_bvh fuzz_urdf fuzz_table fuzz_yaml fuzz_datagram fuzz_xsens fuzz_noitom_binary
+    fuzz_noitom_ascii)
   add_executable(${name} "${ROOT}/fuzz/${name}.cpp")
   target_compile_options(${name} PRIVATE ${SAN} -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=address,undefined,fuzzer)

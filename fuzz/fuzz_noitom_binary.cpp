@@ -1,0 +1,29 @@
+// libFuzzer target: the Axis Neuron binary BVH broadcast decoder (0xDDFF/0xEEFF header, float32) must return a reason or seven finite angles,
+// never crash, read out of bounds or allocate (the decoder runs inside the control cycle).
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "teleomap/core/data_paths.hpp"
+#include "teleomap/runtime/suit_streams.hpp"
+
+namespace {
+std::string dataDir() { return teleomap::dataDir().string(); }
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const std::unique_ptr<teleomap::runtime::SuitDecoder> decoder = teleomap::runtime::SuitDecoder::noitom(dataDir() + "/mocap/cmu_141_16_wave_hello.bvh", false, {});
+  teleomap::runtime::InputMessage m;
+  const auto e = decoder->decode(std::span<const std::uint8_t>(data, size), 0.0, m);
+  if (e == teleomap::runtime::SuitError::None) {
+    if (m.count != 7) std::abort();
+    for (int k = 0; k < 7; ++k) {
+      if (!std::isfinite(m.q[static_cast<std::size_t>(k)])) std::abort();
+    }
+  }
+  return 0;
+}
