@@ -1,10 +1,10 @@
-// Live suit streams: one datagram decoded into the seven angles (header checks, values, the
-// skeleton's pose, the importer's per-frame decomposition), against the file importer's cost per
-// frame of the same motion in the same run (parse, where there is a file, plus extraction, divided
-// by the frames). Target: under 5 us per live frame.
+// Live suit streams: every datagram of a clip decoded into the seven angles (header checks, values,
+// the skeleton's pose, the importer's per-frame decomposition), against the file importer on the
+// same motion in the same run (parse, where there is a file, plus extraction). Both process the
+// whole clip per iteration, so the ratio is per frame; items/s = frames/s (1e6 / items_per_second
+// = us per frame). Target: under 5 us per live frame.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/io/live_skeleton.hpp"
@@ -36,28 +36,27 @@ void xsensLive(benchmark::State& state) {
     datagrams.push_back(std::move(b));
   }
   tr::InputMessage m;
-  std::size_t i = 0;
   for (auto _ : state) {
-    const auto e = dec->decode(datagrams[i], 0.0, m);
-    benchmark::DoNotOptimize(e);
-    benchmark::DoNotOptimize(m.q.data());
-    i = (i + 1) % datagrams.size();
+    for (const auto& d : datagrams) {
+      const auto e = dec->decode(d, 0.0, m);
+      benchmark::DoNotOptimize(e);
+      benchmark::DoNotOptimize(m.q.data());
+    }
   }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(datagrams.size()));
 }
-BENCHMARK(xsensLive)->Name("suit/xsens_frame/teleomap")->Unit(benchmark::kMicrosecond);
+BENCHMARK(xsensLive)->Name("suit/xsens_clip/teleomap")->Unit(benchmark::kMillisecond);
 
 // The file importer on the same motion (as MVN segments), per frame.
 void xsensFileImport(benchmark::State& state) {
   const auto& mvn = mvnClip();
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
     const auto clip = tio::extractArmMotion(mvn, {});
     benchmark::DoNotOptimize(clip.q.data());
-    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
-                           static_cast<double>(mvn.frames()));
   }
+  state.SetItemsProcessed(state.iterations() * mvn.frames());
 }
-BENCHMARK(xsensFileImport)->Name("suit/xsens_frame/file_import")->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(xsensFileImport)->Name("suit/xsens_clip/file_import")->Unit(benchmark::kMillisecond);
 
 void noitomLive(benchmark::State& state) {
   const std::string text = teleomap::readTextFile(kClip);
@@ -72,28 +71,29 @@ void noitomLive(benchmark::State& state) {
     datagrams.push_back(std::move(b));
   }
   tr::InputMessage m;
-  std::size_t i = 0;
   for (auto _ : state) {
-    const auto e = dec->decode(datagrams[i], 0.0, m);
-    benchmark::DoNotOptimize(e);
-    benchmark::DoNotOptimize(m.q.data());
-    i = (i + 1) % datagrams.size();
+    for (const auto& d : datagrams) {
+      const auto e = dec->decode(d, 0.0, m);
+      benchmark::DoNotOptimize(e);
+      benchmark::DoNotOptimize(m.q.data());
+    }
   }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(datagrams.size()));
 }
-BENCHMARK(noitomLive)->Name("suit/noitom_binary_frame/teleomap")->Unit(benchmark::kMicrosecond);
+BENCHMARK(noitomLive)->Name("suit/noitom_binary_clip/teleomap")->Unit(benchmark::kMillisecond);
 
 // The file importer (BVH parse and extraction) on the same file, per frame.
 void noitomFileImport(benchmark::State& state) {
   const std::string text = teleomap::readTextFile(kClip);
+  std::int64_t frames = 0;
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
     const auto anim = tio::parseBvh(text, kClip);
     const auto clip = tio::extractArmMotion(anim, {});
     benchmark::DoNotOptimize(clip.q.data());
-    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
-                           static_cast<double>(anim.frames()));
+    frames = anim.frames();
   }
+  state.SetItemsProcessed(state.iterations() * frames);
 }
-BENCHMARK(noitomFileImport)->Name("suit/noitom_binary_frame/file_import")->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(noitomFileImport)->Name("suit/noitom_binary_clip/file_import")->Unit(benchmark::kMillisecond);
 
 }  // namespace

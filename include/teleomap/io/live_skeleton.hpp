@@ -55,7 +55,10 @@ class LiveArm {
   /// Local transforms (in the parent's frame), for streams that send those (BVH): fill, then forward().
   std::span<Eigen::Quaterniond> localRotations() { return local_r_; }
   std::span<Eigen::Vector3d> localTranslations() { return local_p_; }
-  void forward();  // local -> global, parents before children
+  void forward();  // local -> global for the joints in chain() (the others are not needed)
+  /// The needed joints and their ancestors, parents before children: the only joints a frame's
+  /// angles depend on (a BVH stream's decoder reads only their channels).
+  const std::vector<int>& chain() const { return chain_; }
 
   /// The angles of the frame in the global arrays; the previous frame's angles pick the branch
   /// and fill what the pose leaves open, as in the file import. Nothing changes on a degenerate arm.
@@ -66,6 +69,7 @@ class LiveArm {
   std::vector<std::string> names_;
   std::vector<int> parent_;
   std::vector<unsigned char> needed_;
+  std::vector<int> chain_;
   std::vector<Eigen::Quaterniond> global_r_, local_r_;
   std::vector<Eigen::Vector3d> global_p_, local_p_;
   ExtractionReport report_;

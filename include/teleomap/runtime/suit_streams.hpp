@@ -136,6 +136,7 @@ class SuitDecoder {
   // Noitom: channels per joint, rest offsets, one frame's values.
   io::BvhLayout layout_;
   std::vector<Eigen::Vector3d> rest_;
+  std::vector<std::size_t> offset_;  // each joint's first value in a frame
   std::vector<float> values_;
   std::uint64_t local_seq_ = 0;
 };

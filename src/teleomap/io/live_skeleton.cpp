@@ -184,6 +184,16 @@ LiveArm::LiveArm(const SkeletonAnimation& skeleton, const MotionLoadOptions& opt
   body_ = report_.body;
   needed_.assign(nj, 0);
   for (int j : {ua_, fa_, hd_, end_, body_}) needed_[static_cast<size_t>(j)] = 1;
+  std::vector<unsigned char> in_chain(nj, 0);
+  for (size_t j = 0; j < nj; ++j) {
+    if (!needed_[j]) continue;
+    for (int a = static_cast<int>(j); a >= 0 && !in_chain[static_cast<size_t>(a)]; a = parent_[static_cast<size_t>(a)]) {
+      in_chain[static_cast<size_t>(a)] = 1;
+    }
+  }
+  for (size_t j = 0; j < nj; ++j) {
+    if (in_chain[j]) chain_.push_back(static_cast<int>(j));
+  }
   refs_.torso_offset = report_.torso_offset;
   refs_.elbow_axis = report_.elbow_axis;
   refs_.hand_reference = report_.hand_reference;
@@ -206,7 +216,8 @@ int LiveArm::jointIndex(const std::string& name) const {
 }
 
 void LiveArm::forward() {
-  for (size_t j = 0; j < names_.size(); ++j) {
+  for (const int ji : chain_) {
+    const size_t j = static_cast<size_t>(ji);
     const int pa = parent_[j];
     if (pa < 0) {
       global_r_[j] = local_r_[j];

@@ -189,7 +189,12 @@ std::unique_ptr<SuitDecoder> SuitDecoder::noitomFromText(const std::string& text
   std::unique_ptr<SuitDecoder> d(
       new SuitDecoder(ascii ? InputFormat::NoitomAscii : InputFormat::NoitomBinary, anim, options));
   d->layout_ = std::move(layout);
-  for (const io::SkeletonJoint& j : anim.joints) d->rest_.push_back(j.rest_translation);
+  std::size_t offset = 0;
+  for (std::size_t j = 0; j < anim.joints.size(); ++j) {
+    d->rest_.push_back(anim.joints[j].rest_translation);
+    d->offset_.push_back(offset);
+    offset += d->layout_.channels[j].size();
+  }
   d->values_.assign(static_cast<std::size_t>(d->layout_.total) + 6, 0.0f);  // + a reference bone
   return d;
 }
@@ -273,13 +278,11 @@ SuitError SuitDecoder::decodeXsens(std::span<const std::uint8_t> b, InputMessage
 }
 
 SuitError SuitDecoder::neuronFrame(const float* values, InputMessage& out) noexcept {
-  const std::size_t nj = layout_.channels.size();
   auto lr = arm_.localRotations();
   auto lp = arm_.localTranslations();
-  std::size_t k = 0;
-  for (std::size_t j = 0; j < nj; ++j) {
-    io::bvhLocalTransform(layout_.channels[j], values + k, rest_[j], lr[j], lp[j]);
-    k += layout_.channels[j].size();
+  for (const int ji : arm_.chain()) {  // only the joints the arm's angles depend on
+    const std::size_t j = static_cast<std::size_t>(ji);
+    io::bvhLocalTransform(layout_.channels[j], values + offset_[j], rest_[j], lr[j], lp[j]);
   }
   arm_.forward();
   return finish(out);
