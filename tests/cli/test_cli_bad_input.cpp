@@ -226,6 +226,23 @@ TEST(BadInput, ServeOptionsChecked) {
   expectUsageError("serve still --no-send --initial-slave 0,0,0,0,nan", {"--initial-slave", "item 5"});
 }
 
+TEST(BadInput, ServeSuitOptionsChecked) {
+  // Suit streams (--input, --skeleton): refused before anything binds or runs.
+  Scratch s;
+  expectUsageError("serve udp --input mvn", {"--input", "'mvn'", "xsens", "noitom-binary"});
+  expectUsageError("serve udp --input noitom-binary", {"--skeleton"});
+  expectUsageError("serve udp --input noitom-ascii --skeleton " + s.path("missing.bvh"), {"missing.bvh"});
+  const std::string bad = s.write("bad.bvh", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 zero\n}\n");
+  expectUsageError("serve udp --input noitom-binary --skeleton " + bad, {"bad.bvh", ":4"});
+  expectUsageError("serve udp --input xsens --skeleton " + bad, {"--skeleton"});
+  expectUsageError("serve udp --skeleton " + bad, {"--skeleton", "noitom"});
+  expectUsageError("serve still --input xsens", {"--input xsens"});
+  const std::string cal = s.write("cal.json", "{\"teleomap_skeleton_calibration\": 1}");
+  expectUsageError("serve udp --input xsens --calibration " + cal, {"cal.json", "joints"});
+  const std::string key = s.write("key.hex", std::string(64, 'a'));
+  expectUsageError("serve udp --input xsens --key " + key, {"--key", "sign"});
+}
+
 // GET `path` from 127.0.0.1:port; the status line and the body.
 std::string httpGet(int port, const std::string& path) {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
