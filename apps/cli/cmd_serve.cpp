@@ -171,6 +171,10 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
         io::MotionLoadOptions mo;
         mo.stature = o->stature;
         applyImportOptions(o->import, mo);
+        // --calibration-pose is the posture of live calibrations ({"type":"calibrate"}), unless a
+        // calibration frame of the --skeleton file is given.
+        const std::string live_pose = mo.calibration_frame >= 0 ? std::string("tpose") : mo.calibration_pose;
+        if (mo.calibration_frame < 0) mo.calibration_pose.clear();
         if (format == runtime::InputFormat::Xsens) {
           if (!o->skeleton.empty()) throw InputError("--skeleton: xsens streams the MVN segment model; no skeleton file");
           suit = runtime::SuitDecoder::xsens(mo);
@@ -179,6 +183,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
           suit = runtime::SuitDecoder::noitom(o->skeleton, format == runtime::InputFormat::NoitomAscii, mo);
         }
         saveCalibrationIfAsked(o->import, suit->arm().report(), o->skeleton.empty() ? "xsens" : o->skeleton, mo);
+        suit->enableLiveCalibration(live_pose, o->import.save_calibration);
         c.suit = suit.get();
       } else if (!o->skeleton.empty()) {
         throw InputError("--skeleton: only for --input noitom-binary|noitom-ascii");
@@ -214,7 +219,9 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       loop.run(g_stop);
       printSummary(loop, o->rate);
       if (suit) {
-        fmt::print("{} stream: {} frames decoded", o->format, suit->counters().by_reason[0]);
+        fmt::print("{} stream: {} frames decoded, {} live calibrations{}", o->format, suit->counters().by_reason[0],
+                   suit->calibrations(),
+                   o->import.save_calibration.empty() ? std::string() : " (saved to " + o->import.save_calibration + ")");
         for (std::size_t e = 1; e < runtime::kSuitErrorCount; ++e) {
           if (suit->counters().by_reason[e] > 0) {
             fmt::print(", {} {}", suit->counters().by_reason[e], runtime::toString(static_cast<runtime::SuitError>(e)));

@@ -290,6 +290,7 @@ TEST(SuitStreams, DecodingAllocatesNothing) {
 TEST(SuitStreams, ControlLoopCountsDamagedSuitDatagramsAndAllocatesNothing) {
   const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
   auto dec = tr::SuitDecoder::xsens({});
+  dec->enableLiveCalibration("tpose", "");
   teleomap::runtime::TeleopPipeline pipeline(teleomap::runtime::TeleopConfig{});
   tr::UdpSocket receiver;
   receiver.bind({"127.0.0.1", 0});
@@ -330,6 +331,8 @@ TEST(SuitStreams, ControlLoopCountsDamagedSuitDatagramsAndAllocatesNothing) {
         s.send(huge, server);
         const std::string angles = R"({"seq":1,"t":0,"q":[0,0,0,0,0,0,0]})";       // not the suit's
         s.send({reinterpret_cast<const std::uint8_t*>(angles.data()), angles.size()}, server);
+        const std::string calibrate = R"({"type":"calibrate"})";                  // a live calibration
+        s.send({reinterpret_cast<const std::uint8_t*>(calibrate.data()), calibrate.size()}, server);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
@@ -356,7 +359,9 @@ TEST(SuitStreams, ControlLoopCountsDamagedSuitDatagramsAndAllocatesNothing) {
   sender.join();
   EXPECT_EQ(allocations, 0u);
   const auto& in = loop.summary().input;
-  EXPECT_GE(in.accepted(), 75u);
+  std::string verdicts;
+  for (std::size_t v = 0; v < tr::kVerdictCount; ++v) verdicts += std::string(tr::toString(static_cast<tr::Verdict>(v))) + "=" + std::to_string(in.by_verdict[v]) + " ";
+  EXPECT_GE(in.accepted(), 75u) << verdicts;
   EXPECT_EQ(in.by_verdict[static_cast<std::size_t>(tr::Verdict::WrongCount)], 1u);
   EXPECT_EQ(in.by_verdict[static_cast<std::size_t>(tr::Verdict::NotFinite)], 1u);
   EXPECT_EQ(in.by_verdict[static_cast<std::size_t>(tr::Verdict::Malformed)], 4u);  // truncated, type, oversized, JSON angles
@@ -370,6 +375,70 @@ TEST(SuitStreams, ControlLoopCountsDamagedSuitDatagramsAndAllocatesNothing) {
   EXPECT_NE(status.find("\"wrong_segment_count\":1"), std::string::npos) << status;
   EXPECT_EQ(loop.summary().limit_violations, 0u);
   EXPECT_GT(loop.summary().commands_sent, 100u);
+  EXPECT_EQ(loop.summary().calibration_requests, 1u);
+  EXPECT_EQ(dec->calibrations(), 1u);  // fitted off the cycle, applied in it without allocating
+  EXPECT_NE(status.find("\"calibrations\":1"), std::string::npos) << status;
+}
+
+// Live calibration: a suit whose hand segment's axes are turned away from MVN's convention reads
+// the hand wrong in a T-pose; after a {"type":"calibrate"} while the operator holds the T-pose, the
+// same posture reads as the model's T-pose (q5..q7 = 0: palm down, straight wrist), the
+// references are saved to a file that a decoder made with --calibration reads the same way.
+TEST(SuitStreams, LiveCalibrationFixesTheHandReferenceAndIsSaved) {
+  const tio::SkeletonAnimation model = tio::mvnSkeleton();
+  std::vector<Eigen::Quaterniond> gr;
+  std::vector<Eigen::Vector3d> gp;
+  tio::globalPose(model, 0, gr, gp);
+  const Eigen::Quaterniond turned(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+  auto datagram = [&](const Eigen::Quaterniond& hand, std::array<std::uint8_t, 2048>& out) {
+    std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+    for (std::size_t s = 0; s < tio::kMvnSegments; ++s) {
+      seg[s].id = static_cast<std::int32_t>(s + 1);
+      const Eigen::Quaterniond q = s == 10 ? hand : gr[s];  // 10: RightHand
+      seg[s].quaternion = {static_cast<float>(q.w()), static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z())};
+      for (int k = 0; k < 3; ++k) seg[s].position[static_cast<std::size_t>(k)] = static_cast<float>(gp[s][k]);
+    }
+    return tr::encodeMvnPose({}, seg, out);
+  };
+  std::array<std::uint8_t, 2048> buf{}, canonical{};
+  const std::size_t n = datagram(turned, buf);
+  const std::size_t nc = datagram(gr[10], canonical);
+  // The T-pose as the model reads it (palm down, elbow pit forward: q5 = 90 deg, straight wrist).
+  tr::InputMessage tpose;
+  ASSERT_EQ(tr::SuitDecoder::xsens({})->decode({canonical.data(), nc}, 0, tpose), tr::SuitError::None);
+  EXPECT_NEAR(tpose.q[4], M_PI / 2, 1e-6);
+  EXPECT_NEAR(tpose.q[5], 0.0, 1e-6);
+  EXPECT_NEAR(tpose.q[6], 0.0, 1e-6);
+  const std::string saved = (fs::temp_directory_path() / "teleomap_live_calibration.json").string();
+  fs::remove(saved);
+  auto dec = tr::SuitDecoder::xsens({});
+  EXPECT_FALSE(dec->requestCalibration());  // not enabled yet
+  dec->enableLiveCalibration("tpose", saved);
+  tr::InputMessage before, after;
+  ASSERT_EQ(dec->decode({buf.data(), n}, 0, before), tr::SuitError::None);
+  double wrist_before = 0;
+  for (int k = 4; k < 7; ++k) wrist_before = std::max(wrist_before, std::abs(before.q[static_cast<std::size_t>(k)] - tpose.q[static_cast<std::size_t>(k)]));
+  EXPECT_GT(wrist_before, 0.3);  // the turned hand axes read as a turned hand
+  ASSERT_TRUE(dec->requestCalibration());
+  EXPECT_FALSE(dec->requestCalibration());  // one at a time
+  for (int i = 0; i < 400 && dec->calibrations() == 0; ++i) {
+    ASSERT_EQ(dec->decode({buf.data(), n}, 0, after), tr::SuitError::None);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(dec->calibrations(), 1u);
+  ASSERT_EQ(dec->decode({buf.data(), n}, 0, after), tr::SuitError::None);
+  for (int k = 4; k < 7; ++k) EXPECT_NEAR(after.q[static_cast<std::size_t>(k)], tpose.q[static_cast<std::size_t>(k)], 1e-5) << "q" << k + 1;
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(after.q[static_cast<std::size_t>(k)], before.q[static_cast<std::size_t>(k)], 1e-5) << "q" << k + 1;
+  // The saved calibration, loaded at start-up, reads the same posture the same way.
+  ASSERT_TRUE(fs::exists(saved));
+  tio::MotionLoadOptions o;
+  o.calibration_file = saved;
+  auto loaded = tr::SuitDecoder::xsens(o);
+  tr::InputMessage again;
+  ASSERT_EQ(loaded->decode({buf.data(), n}, 0, again), tr::SuitError::None);
+  for (int k = 0; k < 7; ++k) EXPECT_NEAR(again.q[static_cast<std::size_t>(k)], after.q[static_cast<std::size_t>(k)], 1e-9);
+  EXPECT_EQ(dec->calibrationFailures(), 0u);
+  EXPECT_THROW(tr::SuitDecoder::xsens({})->enableLiveCalibration("/nonexistent/pose.csv", ""), teleomap::InputError);
 }
 
 TEST(SuitStreams, BadSetUpFailsWithAClearError) {

@@ -65,6 +65,15 @@ class LiveArm {
   ArmFrameStatus angles(human::ArmAngles& q);
   void forgetHistory() { have_previous_ = false; }
 
+  /// The references an import fixed (report), for this skeleton; set them (allocation-free).
+  struct References {
+    ArmFrameReferences frame;
+    bool mirrored = false;
+    Eigen::Matrix3d reflection = Eigen::Matrix3d::Identity();
+  };
+  References referencesFrom(const ExtractionReport& report) const;
+  void setReferences(const References& r);
+
  private:
   std::vector<std::string> names_;
   std::vector<int> parent_;
@@ -74,6 +83,7 @@ class LiveArm {
   std::vector<Eigen::Vector3d> global_p_, local_p_;
   ExtractionReport report_;
   ArmFrameReferences refs_;
+  bool left_arm_ = false;
   int ua_ = 0, fa_ = 0, hd_ = 0, end_ = 0, body_ = 0;
   bool mirrored_ = false;
   Eigen::Matrix3d reflection_ = Eigen::Matrix3d::Identity();

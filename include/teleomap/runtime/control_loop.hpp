@@ -56,6 +56,7 @@ struct ServeSummary {
   std::uint64_t log_dropped = 0;
   std::uint64_t status_requests = 0;
   std::uint64_t limit_violations = 0;  // commands outside the slave limits: must stay 0
+  std::uint64_t calibration_requests = 0;  // suit streams: {"type":"calibrate"} datagrams taken
 };
 
 /// One cycle as logged (fixed size, so the ring between loop and logger never allocates).

@@ -7,12 +7,14 @@
 // decomposition (io/live_skeleton.hpp). One decoder is chosen at start-up (no virtual call);
 // decode() allocates nothing and never throws.
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "teleomap/io/live_skeleton.hpp"
@@ -113,6 +115,20 @@ class SuitDecoder {
   /// sends them, else a local count and `receive_time`). Counts the outcome. Allocation-free.
   SuitError decode(std::span<const std::uint8_t> bytes, double receive_time, InputMessage& out) noexcept;
 
+  /// Live calibration (the paper's q^H_0 for a stream): at start-up, the posture the operator
+  /// holds when asked (tpose, npose or a motion CSV, as --calibration-pose) and where to save each
+  /// calibration (empty: not saved); starts a worker thread. In the cycle, requestCalibration()
+  /// takes the last decoded frame as the calibration frame (a copy, no allocation); the worker fits
+  /// the references on it off the cycle as the file import fits a --calibration-frame, saves them
+  /// (a file `--calibration` loads) and the decoder uses them from the next datagram on. The
+  /// calibration frame is the next frame that decodes. Returns false when live calibration is off
+  /// or a calibration is still running.
+  void enableLiveCalibration(const std::string& pose, const std::string& save_path);
+  bool requestCalibration() noexcept;
+  std::uint64_t calibrations() const { return calibrations_.load(); }        // applied
+  std::uint64_t calibrationFailures() const { return calibration_failures_.load(); }
+  ~SuitDecoder();
+
   InputFormat format() const { return format_; }
   const SuitCounters& counters() const { return counters_; }
   const io::LiveArm& arm() const { return arm_; }
@@ -125,6 +141,8 @@ class SuitDecoder {
   SuitError decodeNeuronAscii(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
   SuitError neuronFrame(const float* values, InputMessage& out) noexcept;
   SuitError finish(InputMessage& out) noexcept;
+  void calibrationWorker();
+  io::SkeletonAnimation calibrationFrame() const;  // the snapshot as a one-frame animation
 
   InputFormat format_;
   io::LiveArm arm_;
@@ -139,6 +157,23 @@ class SuitDecoder {
   std::vector<std::size_t> offset_;  // each joint's first value in a frame
   std::vector<float> values_;
   std::uint64_t local_seq_ = 0;
+  // Live calibration: the skeleton, the options of the start-up fit, the snapshot (copied in the
+  // cycle), the fitted references (written by the worker, taken by the cycle). state_: 0 idle,
+  // 3 asked (the next decoded frame is copied), 1 frame copied (the worker's turn), 2 references
+  // ready (the cycle's turn).
+  io::SkeletonAnimation skeleton_;
+  io::MotionLoadOptions options_;
+  std::string pose_, save_path_;
+  bool have_frame_ = false;
+  std::vector<Eigen::Quaterniond> snap_r_;
+  std::vector<Eigen::Vector3d> snap_p_;
+  std::vector<float> snap_values_;
+  const float* frame_values_ = nullptr;  // Noitom: this frame's values (after a reference bone)
+  io::LiveArm::References fitted_;
+  std::atomic<int> state_{0};
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> calibrations_{0}, calibration_failures_{0};
+  std::thread worker_;
 };
 
 }  // namespace teleomap::runtime

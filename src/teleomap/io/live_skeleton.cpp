@@ -194,18 +194,31 @@ LiveArm::LiveArm(const SkeletonAnimation& skeleton, const MotionLoadOptions& opt
   for (size_t j = 0; j < nj; ++j) {
     if (in_chain[j]) chain_.push_back(static_cast<int>(j));
   }
-  refs_.torso_offset = report_.torso_offset;
-  refs_.elbow_axis = report_.elbow_axis;
-  refs_.hand_reference = report_.hand_reference;
-  refs_.mirror = options.left_arm ? Eigen::Vector3d(1, -1, 1).asDiagonal().toDenseMatrix() : Eigen::Matrix3d::Identity();
-  refs_.has_hand_end = report_.hand_end >= 0;
-  refs_.tiny = 1e-6 * report_.arm_length / report_.metres_per_unit;
-  mirrored_ = report_.mirrored;
-  reflection_ = report_.reflection;
+  left_arm_ = options.left_arm;
+  setReferences(referencesFrom(report_));
   const kinematics::Model arm = human::loadHumanArm();
   lower_ = arm.lowerLimits();
   upper_ = arm.upperLimits();
   previous_.setZero();
+}
+
+LiveArm::References LiveArm::referencesFrom(const ExtractionReport& rep) const {
+  References r;
+  r.frame.torso_offset = rep.torso_offset;
+  r.frame.elbow_axis = rep.elbow_axis;
+  r.frame.hand_reference = rep.hand_reference;
+  r.frame.mirror = left_arm_ ? Eigen::Vector3d(1, -1, 1).asDiagonal().toDenseMatrix() : Eigen::Matrix3d::Identity();
+  r.frame.has_hand_end = rep.hand_end >= 0;
+  r.frame.tiny = 1e-6 * rep.arm_length / rep.metres_per_unit;
+  r.mirrored = rep.mirrored;
+  r.reflection = rep.reflection;
+  return r;
+}
+
+void LiveArm::setReferences(const References& r) {
+  refs_ = r.frame;
+  mirrored_ = r.mirrored;
+  reflection_ = r.reflection;
 }
 
 int LiveArm::jointIndex(const std::string& name) const {

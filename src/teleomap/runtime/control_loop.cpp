@@ -205,6 +205,11 @@ void ControlLoop::drainInput(double now) {
                          : se == SuitError::WrongSegmentCount ? Verdict::WrongCount : Verdict::Malformed);
         continue;
       }
+    } else if (config_.suit && std::string_view(reinterpret_cast<const char*>(payload.data()), payload.size())
+                                       .find("\"calibrate\"") != std::string_view::npos) {
+      // {"type":"calibrate"}: the operator holds the calibration pose (suit_streams.hpp).
+      if (config_.suit->requestCalibration()) ++summary_.calibration_requests;
+      continue;
     } else if (const DecodeError err = decodeInput(payload, msg); err != DecodeError::None ||
                                                                  (config_.suit && msg.kind == MessageKind::Angles)) {
       validator_.count(err == DecodeError::NotFinite ? Verdict::NotFinite : Verdict::Malformed);
@@ -403,7 +408,8 @@ std::size_t ControlLoop::formatStatus(std::span<char> out) const {
       .put(",\"log_dropped\":").num(summary_.log_dropped)
       .put(",\"limit_violations\":").num(summary_.limit_violations);
   if (config_.suit) {  // the suit decoder's outcomes by reason
-    w.put(",\"suit\":{\"format\":\"").put(toString(config_.suit->format())).put("\"");
+    w.put(",\"suit\":{\"format\":\"").put(toString(config_.suit->format())).put("\",\"calibrations\":")
+        .num(config_.suit->calibrations());
     for (std::size_t e = 0; e < kSuitErrorCount; ++e) {
       w.put(",\"").put(toString(static_cast<SuitError>(e))).put("\":").num(config_.suit->counters().by_reason[e]);
     }

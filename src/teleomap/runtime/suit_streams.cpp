@@ -4,11 +4,13 @@
 
 #include <bit>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
+#include "teleomap/io/calibration.hpp"
 
 namespace teleomap::runtime {
 
@@ -166,7 +168,94 @@ std::size_t encodeNeuronAscii(std::uint32_t avatar_index, std::string_view name,
 }
 
 SuitDecoder::SuitDecoder(InputFormat format, const io::SkeletonAnimation& skeleton, const io::MotionLoadOptions& options)
-    : format_(format), arm_(skeleton, options) {}
+    : format_(format), arm_(skeleton, options), skeleton_(skeleton), options_(options) {
+  snap_r_.assign(arm_.joints(), Eigen::Quaterniond::Identity());
+  snap_p_.assign(arm_.joints(), Eigen::Vector3d::Zero());
+}
+
+SuitDecoder::~SuitDecoder() {
+  stop_ = true;
+  if (worker_.joinable()) worker_.join();
+}
+
+void SuitDecoder::enableLiveCalibration(const std::string& pose, const std::string& save_path) {
+  pose_ = pose.empty() ? std::string("tpose") : pose;
+  save_path_ = save_path;
+  // Check the posture and the file now (a bad one is a start-up error, not a silent failure later).
+  io::MotionLoadOptions o = options_;
+  o.calibration_file.clear();
+  o.calibration_frame = 0;
+  o.calibration_pose = pose_;
+  io::extractArmMotion(calibrationFrame(), o);
+  snap_values_.assign(values_.size(), 0.0f);
+  if (!worker_.joinable()) worker_ = std::thread([this] { calibrationWorker(); });
+}
+
+bool SuitDecoder::requestCalibration() noexcept {
+  if (!worker_.joinable()) return false;
+  int idle = 0;  // the next frame that decodes becomes the calibration frame (state 3)
+  return state_.compare_exchange_strong(idle, 3, std::memory_order_acq_rel);
+}
+
+io::SkeletonAnimation SuitDecoder::calibrationFrame() const {
+  io::SkeletonAnimation a;
+  a.source = "live calibration";
+  a.joints = skeleton_.joints;
+  a.rate = skeleton_.rate;
+  a.time = {0.0};
+  const std::size_t nj = a.joints.size();
+  a.rotation.resize(nj);
+  a.translation.resize(nj);
+  if (!have_frame_) {  // before any frame: the skeleton's first frame
+    for (std::size_t j = 0; j < nj; ++j) {
+      a.rotation[j] = skeleton_.rotation[j];
+      a.translation[j] = skeleton_.translation[j];
+    }
+  } else if (format_ == InputFormat::Xsens) {
+    for (std::size_t j = 0; j < nj; ++j) {  // globals to locals
+      const int pa = a.joints[j].parent;
+      if (pa < 0) {
+        a.rotation[j] = snap_r_[j];
+        a.translation[j] = snap_p_[j];
+      } else {
+        const Eigen::Quaterniond inv = snap_r_[static_cast<std::size_t>(pa)].conjugate();
+        a.rotation[j] = (inv * snap_r_[j]).normalized();
+        a.translation[j] = inv * (snap_p_[j] - snap_p_[static_cast<std::size_t>(pa)]);
+      }
+    }
+  } else {
+    for (std::size_t j = 0; j < nj; ++j) {
+      io::bvhLocalTransform(layout_.channels[j], snap_values_.data() + offset_[j], rest_[j], a.rotation[j],
+                            a.translation[j]);
+    }
+  }
+  return a;
+}
+
+void SuitDecoder::calibrationWorker() {
+  while (!stop_.load()) {
+    if (state_.load(std::memory_order_acquire) != 1) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      continue;
+    }
+    try {
+      io::MotionLoadOptions o = options_;
+      o.calibration_file.clear();
+      o.calibration_frame = 0;
+      o.calibration_pose = pose_;
+      io::ExtractionReport rep;
+      io::extractArmMotion(calibrationFrame(), o, &rep);
+      fitted_ = arm_.referencesFrom(rep);
+      if (!save_path_.empty()) {
+        io::writeCalibration(io::calibrationFromReport(rep, "live calibration (" + pose_ + ")", o.left_arm), save_path_);
+      }
+      state_.store(2, std::memory_order_release);
+    } catch (const std::exception&) {  // e.g. a degenerate frame: keep the references in use
+      ++calibration_failures_;
+      state_.store(0, std::memory_order_release);
+    }
+  }
+}
 
 std::unique_ptr<SuitDecoder> SuitDecoder::xsens(const io::MotionLoadOptions& options) {
   std::unique_ptr<SuitDecoder> d(new SuitDecoder(InputFormat::Xsens, io::mvnSkeleton(), options));
@@ -200,6 +289,12 @@ std::unique_ptr<SuitDecoder> SuitDecoder::noitomFromText(const std::string& text
 }
 
 SuitError SuitDecoder::decode(std::span<const std::uint8_t> bytes, double receive_time, InputMessage& out) noexcept {
+  if (state_.load(std::memory_order_acquire) == 2) {  // a live calibration is ready: use it from now on
+    arm_.setReferences(fitted_);
+    arm_.forgetHistory();
+    ++calibrations_;
+    state_.store(0, std::memory_order_release);
+  }
   SuitError e = SuitError::Oversized;
   out = InputMessage{};
   out.t = receive_time;
@@ -218,6 +313,18 @@ SuitError SuitDecoder::decode(std::span<const std::uint8_t> bytes, double receiv
 SuitError SuitDecoder::finish(InputMessage& out) noexcept {
   human::ArmAngles q;
   if (arm_.angles(q) != io::ArmFrameStatus::Ok) return SuitError::Degenerate;
+  have_frame_ = true;
+  if (state_.load(std::memory_order_acquire) == 3) {  // a calibration was asked for: this frame (a copy)
+    if (format_ == InputFormat::Xsens) {
+      auto r = arm_.globalRotations();
+      auto p = arm_.globalPositions();
+      std::copy(r.begin(), r.end(), snap_r_.begin());
+      std::copy(p.begin(), p.end(), snap_p_.begin());
+    } else {
+      std::copy(frame_values_, frame_values_ + layout_.total, snap_values_.begin());
+    }
+    state_.store(1, std::memory_order_release);
+  }
   out.kind = MessageKind::Angles;
   out.count = 7;
   for (int k = 0; k < 7; ++k) out.q[static_cast<std::size_t>(k)] = q[k];
@@ -278,6 +385,7 @@ SuitError SuitDecoder::decodeXsens(std::span<const std::uint8_t> b, InputMessage
 }
 
 SuitError SuitDecoder::neuronFrame(const float* values, InputMessage& out) noexcept {
+  frame_values_ = values;
   auto lr = arm_.localRotations();
   auto lp = arm_.localTranslations();
   for (const int ji : arm_.chain()) {  // only the joints the arm's angles depend on
