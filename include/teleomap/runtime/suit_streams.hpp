@@ -117,7 +117,7 @@ class SuitDecoder {
 
   /// Live calibration (the paper's q^H_0 for a stream): at start-up, the posture the operator
   /// holds when asked (tpose, npose or a motion CSV, as --calibration-pose) and where to save each
-  /// calibration (empty: not saved); starts a worker thread. In the cycle, requestCalibration()
+  /// calibration (empty: not saved); starts a worker thread. Call once, before decoding. In the cycle, requestCalibration()
   /// takes the last decoded frame as the calibration frame (a copy, no allocation); the worker fits
   /// the references on it off the cycle as the file import fits a --calibration-frame, saves them
   /// (a file `--calibration` loads) and the decoder uses them from the next datagram on. The
@@ -142,7 +142,9 @@ class SuitDecoder {
   SuitError neuronFrame(const float* values, InputMessage& out) noexcept;
   SuitError finish(InputMessage& out) noexcept;
   void calibrationWorker();
-  io::SkeletonAnimation calibrationFrame() const;  // the snapshot as a one-frame animation
+  /// The snapshot (the worker, after the cycle handed it over) or the skeleton's first frame
+  /// (start-up) as a one-frame animation.
+  io::SkeletonAnimation calibrationFrame(bool snapshot) const;
 
   InputFormat format_;
   io::LiveArm arm_;
@@ -164,7 +166,6 @@ class SuitDecoder {
   io::SkeletonAnimation skeleton_;
   io::MotionLoadOptions options_;
   std::string pose_, save_path_;
-  bool have_frame_ = false;
   std::vector<Eigen::Quaterniond> snap_r_;
   std::vector<Eigen::Vector3d> snap_p_;
   std::vector<float> snap_values_;

@@ -179,6 +179,7 @@ SuitDecoder::~SuitDecoder() {
 }
 
 void SuitDecoder::enableLiveCalibration(const std::string& pose, const std::string& save_path) {
+  if (worker_.joinable()) throw InputError("live calibration is already enabled");
   pose_ = pose.empty() ? std::string("tpose") : pose;
   save_path_ = save_path;
   // Check the posture and the file now (a bad one is a start-up error, not a silent failure later).
@@ -186,7 +187,7 @@ void SuitDecoder::enableLiveCalibration(const std::string& pose, const std::stri
   o.calibration_file.clear();
   o.calibration_frame = 0;
   o.calibration_pose = pose_;
-  io::extractArmMotion(calibrationFrame(), o);
+  io::extractArmMotion(calibrationFrame(false), o);
   snap_values_.assign(values_.size(), 0.0f);
   if (!worker_.joinable()) worker_ = std::thread([this] { calibrationWorker(); });
 }
@@ -197,7 +198,7 @@ bool SuitDecoder::requestCalibration() noexcept {
   return state_.compare_exchange_strong(idle, 3, std::memory_order_acq_rel);
 }
 
-io::SkeletonAnimation SuitDecoder::calibrationFrame() const {
+io::SkeletonAnimation SuitDecoder::calibrationFrame(bool snapshot) const {
   io::SkeletonAnimation a;
   a.source = "live calibration";
   a.joints = skeleton_.joints;
@@ -206,7 +207,7 @@ io::SkeletonAnimation SuitDecoder::calibrationFrame() const {
   const std::size_t nj = a.joints.size();
   a.rotation.resize(nj);
   a.translation.resize(nj);
-  if (!have_frame_) {  // before any frame: the skeleton's first frame
+  if (!snapshot) {  // at start-up: the skeleton's first frame
     for (std::size_t j = 0; j < nj; ++j) {
       a.rotation[j] = skeleton_.rotation[j];
       a.translation[j] = skeleton_.translation[j];
@@ -244,7 +245,7 @@ void SuitDecoder::calibrationWorker() {
       o.calibration_frame = 0;
       o.calibration_pose = pose_;
       io::ExtractionReport rep;
-      io::extractArmMotion(calibrationFrame(), o, &rep);
+      io::extractArmMotion(calibrationFrame(true), o, &rep);
       fitted_ = arm_.referencesFrom(rep);
       if (!save_path_.empty()) {
         io::writeCalibration(io::calibrationFromReport(rep, "live calibration (" + pose_ + ")", o.left_arm), save_path_);
@@ -313,7 +314,6 @@ SuitError SuitDecoder::decode(std::span<const std::uint8_t> bytes, double receiv
 SuitError SuitDecoder::finish(InputMessage& out) noexcept {
   human::ArmAngles q;
   if (arm_.angles(q) != io::ArmFrameStatus::Ok) return SuitError::Degenerate;
-  have_frame_ = true;
   if (state_.load(std::memory_order_acquire) == 3) {  // a calibration was asked for: this frame (a copy)
     if (format_ == InputFormat::Xsens) {
       auto r = arm_.globalRotations();
