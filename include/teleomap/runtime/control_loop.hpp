@@ -28,6 +28,7 @@ enum class RobotLossPolicy : std::uint8_t {
   Hold,  // the command stays where it is: the arm's own controller stops it there
   Stop,  // the command decelerates like the watchdog's stop ramp (through the safety filter)
 };
+class SuitDecoder;  // suit_streams.hpp
 
 struct ServeConfig {
   double rate = 500.0;              // [Hz] control rate, 1..1000
@@ -51,6 +52,9 @@ struct ServeConfig {
   RobotLossPolicy on_robot_loss = RobotLossPolicy::Hold;
   double robot_max_age = 0.05;      // [s] robot datagrams later than this beyond the fastest are stale
   double robot_margin = 0.2;        // [rad] measured positions beyond the slave's limits by more are refused
+  /// A suit's stream (Xsens, Axis Neuron) instead of teleomap's angle datagrams (not owned; JSON
+  /// control datagrams, e.g. status and clutch, still work). suit_streams.hpp.
+  SuitDecoder* suit = nullptr;
 };
 
 enum class LoopState : std::uint8_t { Waiting, Active, Stopping, Holding, RobotStopping, RobotHolding };
@@ -71,6 +75,7 @@ struct ServeSummary {
   std::uint64_t robot_losses = 0;      // times the robot stream was lost while active
   std::uint64_t robot_sessions = 0;
   std::uint64_t robot_readings = 0;    // proximity readings received
+  std::uint64_t calibration_requests = 0;  // suit streams: {"type":"calibrate"} datagrams taken
 };
 
 /// One cycle as logged (fixed size, so the ring between loop and logger never allocates).
@@ -148,7 +153,7 @@ class ControlLoop {
   Eigen::VectorXd command_, previous_command_, stop_velocity_, lower_, upper_;
   Eigen::VectorXd ramp_;  // the stop ramp's next pose, before the safety filter
   PipelineStatus status_;
-  std::array<std::uint8_t, kMaxDatagram + kAuthTagBytes + 64> rx_{};
+  std::array<std::uint8_t, 8192 + kAuthTagBytes + 64> rx_{};  // 8192: kMaxSuitDatagram
   std::array<char, 4096> tx_{};
   std::array<std::uint8_t, 4096 + kAuthTagBytes> signed_tx_{};  // tx_ plus its tag (with a key)
   double start_ = 0.0;

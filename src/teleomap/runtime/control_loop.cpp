@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "teleomap/core/error.hpp"
+#include "teleomap/runtime/suit_streams.hpp"
 
 namespace teleomap::runtime {
 
@@ -137,6 +138,11 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   previous_command_ = command_;
   stop_velocity_ = Eigen::VectorXd::Zero(n);
   ramp_ = Eigen::VectorXd::Zero(n);
+  if (config_.suit && config_.key) {
+    throw InputError("--key: suits do not sign their datagrams; authentication needs --input teleomap");
+  }
+  if (config_.suit && config_.replay) throw InputError("a suit stream and a replayed recording exclude each other");
+  static_assert(kMaxSuitDatagram + 64 <= 8192 + 64, "rx_ holds a suit datagram");
   if (config_.key) auth_.emplace(*config_.key);
   if (config_.send_to) send_addr_ = toSockaddr(*config_.send_to);
   if (config_.alarms_to) alarm_addr_ = toSockaddr(*config_.alarms_to);
@@ -295,7 +301,12 @@ void ControlLoop::drainInput(double now) {
     bool truncated = false;
     const long n = socket_.receive(rx_, from, truncated);
     if (n < 0) break;
-    if (truncated || static_cast<std::size_t>(n) > kMaxDatagram + (auth_ ? kAuthTagBytes : 0)) {
+    const std::size_t limit = config_.suit ? kMaxSuitDatagram : kMaxDatagram + (auth_ ? kAuthTagBytes : 0);
+    if (truncated || static_cast<std::size_t>(n) > limit) {
+      if (config_.suit) {  // counted by the decoder as oversized
+        InputMessage ignored;
+        config_.suit->decode({rx_.data(), static_cast<std::size_t>(n)}, now, ignored);
+      }
       validator_.count(Verdict::Malformed);
       continue;
     }
@@ -307,8 +318,22 @@ void ControlLoop::drainInput(double now) {
     }
     if (tag == TagKey::Pending) validator_.resetSession();  // a new session's first datagram
     InputMessage msg;
-    const DecodeError err = decodeInput(payload, msg);
-    if (err != DecodeError::None) {
+    // A suit's datagram, unless it is one of teleomap's JSON control datagrams (status, clutch).
+    if (config_.suit && !(n > 0 && payload[0] == '{')) {
+      const SuitError se = config_.suit->decode(payload, now, msg);
+      if (se == SuitError::OtherCharacter || se == SuitError::Continuation) continue;  // not faults
+      if (se != SuitError::None) {
+        validator_.count(se == SuitError::NotFinite ? Verdict::NotFinite
+                         : se == SuitError::WrongSegmentCount ? Verdict::WrongCount : Verdict::Malformed);
+        continue;
+      }
+    } else if (config_.suit && std::string_view(reinterpret_cast<const char*>(payload.data()), payload.size())
+                                       .find("\"calibrate\"") != std::string_view::npos) {
+      // {"type":"calibrate"}: the operator holds the calibration pose (suit_streams.hpp).
+      if (config_.suit->requestCalibration()) ++summary_.calibration_requests;
+      continue;
+    } else if (const DecodeError err = decodeInput(payload, msg); err != DecodeError::None ||
+                                                                 (config_.suit && msg.kind == MessageKind::Angles)) {
       validator_.count(err == DecodeError::NotFinite ? Verdict::NotFinite : Verdict::Malformed);
       continue;
     }
@@ -558,6 +583,14 @@ std::size_t ControlLoop::formatStatus(std::span<char> out, std::optional<std::ui
       w.put("\"").put(toString(static_cast<Verdict>(v))).put("\":").num(summary_.robot.by_verdict[v]);
     }
     w.put("}}");
+  }
+  if (config_.suit) {  // the suit decoder's outcomes by reason
+    w.put(",\"suit\":{\"format\":\"").put(toString(config_.suit->format())).put("\",\"calibrations\":")
+        .num(config_.suit->calibrations());
+    for (std::size_t e = 0; e < kSuitErrorCount; ++e) {
+      w.put(",\"").put(toString(static_cast<SuitError>(e))).put("\":").num(config_.suit->counters().by_reason[e]);
+    }
+    w.put("}");
   }
   w.put("}");
   return w.size();
