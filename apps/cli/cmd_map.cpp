@@ -92,6 +92,8 @@ int runMap(const MapOptions& o) {
     for (int k = 0; k < slave.nq(); ++k) csv << "," << slave.coordinateName(k) << "_rad";
     csv << ",ee_x_m,ee_y_m,ee_z_m,hand_x_m,hand_y_m,hand_z_m,flags";
     for (int k = 0; k < master.nq(); ++k) csv << ",human_" << master.coordinateName(k) << "_rad";
+    const bool grip = !run.grip.empty();
+    if (grip) csv << ",aperture,grip_" << run.profile.gripper.joint << ",grip_mode";
     csv << "\n";
     for (size_t i = 0; i < n; ++i) {
       csv << fmt::format("{:.6f}", clip.time[i]);
@@ -99,6 +101,11 @@ int runMap(const MapOptions& o) {
       csv << fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}", run.ee[i].x(), run.ee[i].y(), run.ee[i].z(),
                          run.hand[i].x(), run.hand[i].y(), run.hand[i].z(), run.flags[i]);
       for (int k = 0; k < master.nq(); ++k) csv << fmt::format(",{:.9g}", clip.q[i][k]);
+      if (grip) {
+        const mapping::GripStep& g = run.grip[i];
+        csv << (g.aperture >= 0 ? fmt::format(",{:.6g}", g.aperture) : std::string(",")) << fmt::format(",{:.9g},", g.command)
+            << mapping::toString(g.mode);
+      }
       csv << "\n";
     }
   }
@@ -130,6 +137,14 @@ int runMap(const MapOptions& o) {
   j["counts"] = {{"ik_failures", c.ik_failures},           {"outside_habitual", c.outside_habitual},
                  {"at_position_limit", c.at_position_limit}, {"velocity_limited", c.velocity_limited},
                  {"input_rejected", c.input_rejected},       {"engaging", c.engaging}};
+  if (!run.grip.empty()) {
+    const auto& gs = run.profile.gripper;
+    long held = 0, limited = 0;
+    for (const auto& g : run.grip) held += g.mode == mapping::GripMode::HoldNoSource, limited += g.speed_limited;
+    j["gripper"] = {{"joint", gs.joint}, {"type", gs.type}, {"closed", gs.closed}, {"open", gs.open},
+                    {"speed", gs.speed}, {"aperture_source", clip.grip_source}, {"frames_held_without_aperture", held},
+                    {"frames_speed_limited", limited}};
+  }
   j["warnings"] = run.warnings;
   {
     std::ofstream js(out / "metrics.json");

@@ -54,13 +54,16 @@ function checkScenario(s) {
     if (!isArr(arr) || bad(arr)) fatal.push(why(name, arr));
   }
   if (fatal.length) return { fatal, dropped, scenario: s };
-  const c = { ...s, joints: s.joints ? { ...s.joints } : undefined, safety: s.safety ? { ...s.safety } : undefined };
+  const c = { ...s, joints: s.joints ? { ...s.joints } : undefined, safety: s.safety ? { ...s.safety } : undefined,
+    gripper: s.gripper ? { ...s.gripper } : undefined, skeleton: s.skeleton ? { ...s.skeleton } : undefined };
   const optional = [
     ['hand_path', c, 'hand_path'], ['ee_path', c, 'ee_path'],
     ['joints.human', c.joints, 'human'], ['joints.slave_target', c.joints, 'slave_target'],
     ['joints.slave_command', c.joints, 'slave_command'], ['safety.min_distance', c.safety, 'min_distance'],
     ['safety.scale', c.safety, 'scale'], ['safety.status', c.safety, 'status'], ['safety.fired', c.safety, 'fired'],
     ['safety.fired_positions', c.safety, 'fired_positions'], ['sensor_positions', c, 'sensor_positions'],
+    ['gripper.command', c.gripper, 'command'], ['gripper.aperture', c.gripper, 'aperture'], ['gripper.mode', c.gripper, 'mode'],
+    ['skeleton.frames', c.skeleton, 'frames'],
   ];
   for (const [name, obj, key] of optional) {
     if (obj && bad(obj[key])) { dropped.push(why(name, obj[key])); delete obj[key]; }
@@ -197,6 +200,104 @@ function makeView(holder, options) {
   }
 }
 
+/** Angle [deg] between two 3-vectors, null when either is missing or zero. */
+function angleDeg(a, b) {
+  if (!isArr(a) || !isArr(b)) return null;
+  const na = Math.hypot(...a);
+  const nb = Math.hypot(...b);
+  if (!(na > 0) || !(nb > 0)) return null;
+  const c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (na * nb);
+  return Math.acos(Math.max(-1, Math.min(1, c))) * DEG;
+}
+const sub = (a, b) => (isArr(a) && isArr(b) ? [a[0] - b[0], a[1] - b[1], a[2] - b[2]] : null);
+
+/**
+ * The import check: the recording's skeleton (grey, dashed bones, its joints as rings) over the
+ * model arm the decomposed angles drive (the 3D view's arm colour), for the current frame, in
+ * three projections of the shoulder frame at one scale. Right import: the two arms coincide in
+ * direction (the skeleton is scaled to the model's arm length; the hand may differ in length).
+ */
+function createOverlay(root, s) {
+  const names = s.skeleton.points || [];
+  const at = (k, name) => { const i = names.indexOf(name); return i >= 0 ? s.skeleton.frames[k]?.[i] : null; };
+  const bones = [['torso', 'clavicle'], ['torso', 'other_shoulder'], ['clavicle', 'shoulder'], ['shoulder', 'elbow'],
+    ['elbow', 'wrist'], ['wrist', 'hand_end'], ['wrist', 'thumb_tip'], ['wrist', 'index_tip']];
+  const sec = el('section', { class: 'card', id: 'import-check' }, el('h2', { text: 'Import check: the recording\'s skeleton over the model arm' }),
+    el('p', { class: 'muted small', text: 'The skeleton\'s own joints (grey, dashed; rings) in the model\'s shoulder frame (x forward, y left, z up), scaled to the model\'s arm length, over the model arm driven by the decomposed angles q1..q7 (solid: shoulder, elbow, wrist, palm) at the current frame. If the import is right, upper arm and forearm point the same way in all three views.' }));
+  const grid = el('div', { class: 'grid3' });
+  const caption = el('p', { class: 'overlay-caption', id: 'overlay-caption' });
+  sec.append(grid, caption);
+  root.append(sec);
+  const views = [[0, 1, 'x–y (top view)'], [0, 2, 'x–z (side view, from the right)'], [1, 2, 'y–z (front view)']];
+  const canvases = views.map(([, , title]) => {
+    const cv = el('canvas', { class: 'overlay-canvas', width: '320', height: '280' });
+    grid.append(el('figure', { class: 'overlay-fig' }, cv, el('figcaption', { class: 'small muted', text: title })));
+    return cv;
+  });
+  // One scale for every frame: the largest extent of both arms over the clip.
+  let reach = 0.1;
+  for (const f of s.skeleton.frames || []) for (const p of f || []) if (isArr(p)) reach = Math.max(reach, Math.hypot(...p));
+  for (const f of s.human?.frames || []) for (const p of f || []) if (isArr(p)) reach = Math.max(reach, Math.hypot(...p));
+  const humanColor = hex(COLORS.human);
+  function draw(k) {
+    const model = s.human?.frames?.[k] || [];
+    views.forEach(([ax, ay, title], v) => {
+      const cv = canvases[v];
+      const g = cv.getContext('2d');
+      const w = cv.width;
+      const h = cv.height;
+      const sc = (0.45 * Math.min(w, h)) / reach;
+      // Screen x: the first axis (y left -> screen left, as seen from behind); screen up: the second.
+      const flip = ax === 1 ? -1 : 1;
+      const px = (p) => [w / 2 + flip * p[ax] * sc, h / 2 - p[ay] * sc];
+      g.clearRect(0, 0, w, h);
+      g.fillStyle = '#ffffff';
+      g.fillRect(0, 0, w, h);
+      g.strokeStyle = '#d8dde3';
+      g.lineWidth = 1;
+      g.beginPath(); g.moveTo(0, h / 2); g.lineTo(w, h / 2); g.moveTo(w / 2, 0); g.lineTo(w / 2, h); g.stroke();
+      g.fillStyle = '#6b7480';
+      g.font = '11px sans-serif';
+      g.fillText(title, 6, 14);
+      // model arm
+      g.strokeStyle = humanColor;
+      g.lineWidth = 6;
+      g.lineCap = 'round';
+      g.beginPath();
+      model.forEach((p, i) => { if (!isArr(p)) return; const [x, y] = px(p); if (i === 0) g.moveTo(x, y); else g.lineTo(x, y); });
+      g.stroke();
+      g.fillStyle = humanColor;
+      for (const p of model) if (isArr(p)) { const [x, y] = px(p); g.beginPath(); g.arc(x, y, 4.5, 0, 2 * Math.PI); g.fill(); }
+      // skeleton
+      g.strokeStyle = '#2b2f36';
+      g.lineWidth = 2;
+      g.setLineDash([6, 4]);
+      for (const [a, b] of bones) {
+        const pa = at(k, a);
+        const pb = at(k, b);
+        if (!isArr(pa) || !isArr(pb)) continue;
+        const [x0, y0] = px(pa);
+        const [x1, y1] = px(pb);
+        g.beginPath(); g.moveTo(x0, y0); g.lineTo(x1, y1); g.stroke();
+      }
+      g.setLineDash([]);
+      for (const name of names) {
+        const p = at(k, name);
+        if (!isArr(p)) continue;
+        const [x, y] = px(p);
+        g.beginPath(); g.arc(x, y, 3.5, 0, 2 * Math.PI); g.stroke();
+      }
+    });
+    const ua = angleDeg(sub(at(k, 'elbow'), at(k, 'shoulder')), sub(model[1], model[0]));
+    const fa = angleDeg(sub(at(k, 'wrist'), at(k, 'elbow')), sub(model[2], model[1]));
+    const f = (v) => (v === null ? '—' : `${v.toFixed(1)}°`);
+    caption.textContent = `Frame ${k} (t = ${fmt(s.time[k])} s): the model's upper arm is ${f(ua)} and its forearm ${f(fa)} from the skeleton's.`;
+    caption.dataset.upperArmDeg = ua === null ? '' : ua.toFixed(3);
+    caption.dataset.forearmDeg = fa === null ? '' : fa.toFixed(3);
+  }
+  return { draw };
+}
+
 class ScenarioView {
   constructor(root, s) {
     this.s = s;
@@ -258,6 +359,7 @@ class ScenarioView {
       pathCapacity: this.n,
     });
     this.view.setPaths(s.hand_path || [], s.ee_path || []);
+    this.overlay = s.skeleton && isArr(s.skeleton.frames) ? createOverlay(root, s) : null;
 
     // --- paths
     const psec = el('section', { class: 'card', id: 'paths' }, el('h2', { text: 'Hand path and end-effector path' }),
@@ -323,6 +425,25 @@ class ScenarioView {
         xLabel: 'time [s]', yLabel: 'angle [deg]', cursor: 'vline', onPick: seek, series, bands, bandLegend,
       });
       this.plots.push(p);
+    }
+    // The gripper: the operator's aperture and the command as an opening (0 closed, 1 open).
+    const g = s.gripper;
+    if (g && isArr(g.command) && g.command.length === this.n) {
+      const span = (g.open - g.closed) || 1;
+      const opening = g.command.map((v) => (Number.isFinite(v) ? (v - g.closed) / span : null));
+      const ap = isArr(g.aperture) && g.aperture.length === this.n ? g.aperture : [];
+      const held = isArr(g.mode) ? g.mode.map((m) => (String(m).startsWith('hold') ? 'caution' : 'free')) : [];
+      const unit = g.type === 'revolute' ? 'rad' : 'm';
+      const series = [{ label: `gripper '${g.joint}' opening (${fmt(g.closed)}..${fmt(g.open)} ${unit})`, color: '#1f77b4', x: t, y: opening, width: 2 }];
+      if (ap.some((v) => v !== null)) series.push({ label: 'operator aperture (thumb–index)', color: '#ff7f0e', dash: [5, 4], width: 1.6, x: t, y: ap });
+      const box = el('div', { class: 'gripper-plot', id: 'gripper-plot' });
+      tgrid.append(box);
+      this.plots.push(createPlot(box, {
+        title: 'Grasp: operator aperture and gripper opening (0 closed, 1 open; shaded: holding)', xLabel: 'time [s]', yLabel: 'opening [–]',
+        cursor: 'vline', onPick: seek, yRange: [-0.05, 1.05], series,
+        bands: held.length ? intervals(t, held) : [], bandLegend: held.includes('caution') ? [{ label: 'holding', color: STATUS_COLOR.caution }] : [],
+      }));
+      box.append(el('p', { class: 'muted small', id: 'grip-source', text: `aperture source: ${g.source || '—'}` }));
     }
     if (safety) {
       if (isArr(safety.min_distance)) {
@@ -407,7 +528,11 @@ class ScenarioView {
     const st = s.safety?.status?.[k];
     this.statusChip.textContent = st ? `${st}${fired.length ? ` · ${fired.length} sensor(s) firing` : ''}` : '';
     this.statusChip.className = `status-chip ${st ? `status-${st}` : 'hidden'}`;
+    const gm = s.gripper?.mode?.[k];
+    if (gm) this.statusChip.textContent += `${this.statusChip.textContent ? ' · ' : ''}gripper ${gm}`;
+    if (gm && !st) this.statusChip.className = 'status-chip status-free';
     for (const p of this.plots) p.setCursor(t, k);
+    if (this.overlay) this.overlay.draw(k);
   }
 
   toggle() { if (this.playing) this.pause(); else this.start(); }

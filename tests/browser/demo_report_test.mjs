@@ -67,6 +67,34 @@ try {
         check(f.red > 50, `${s.name}: fired sensors drawn (${f.red} red px at frame ${s.firedFrame})`);
       }
     }
+    // The import check: the CMU clips' skeleton over the model arm, the arms pointing the same way.
+    if (s.name.startsWith('cmu_')) {
+      const ov = await page.evaluate(() => {
+        const sec = document.querySelector('#import-check');
+        if (!sec) return null;
+        const cap = document.querySelector('#overlay-caption');
+        return { ink: [...sec.querySelectorAll('canvas.overlay-canvas')].map((c) => window.__px(c, 0, 1, window.__ink)),
+          ua: Number(cap.dataset.upperArmDeg), fa: Number(cap.dataset.forearmDeg), text: cap.textContent };
+      });
+      check(ov !== null, `${s.name}: the import-check overlay is shown`);
+      if (ov) {
+        check(ov.ink.length === 3 && ov.ink.every((v) => v > 200), `${s.name}: the overlay drew three views (${ov.ink.join(', ')} px)`);
+        check(ov.ua < 10 && ov.fa < 10, `${s.name}: skeleton and model arm agree at the middle frame (${ov.text})`);
+      }
+      const grip = await page.evaluate(() => {
+        const box = document.querySelector('#gripper-plot');
+        if (!box) return null;
+        const c = box.querySelector('canvas.plot-canvas');
+        return { ink: c ? window.__px(c, 0, 1, window.__ink) : 0, source: document.querySelector('#grip-source')?.textContent || '' };
+      });
+      check(grip !== null && grip.ink > 40, `${s.name}: the gripper plot drew its data`);
+      if (grip && s.name.startsWith('cmu_141_16')) check(grip.source.includes('none'), `${s.name}: says it has no aperture (${grip.source})`);
+      if (grip && s.name.startsWith('cmu_13_26')) check(grip.source.includes('RThumb'), `${s.name}: aperture from the thumb (${grip.source})`);
+      if (ov && s.name === 'cmu_13_26_table') {
+        await page.locator('#import-check').screenshot({ path: join(shots, `demo_${s.name}_import_check.png`) });
+        await page.locator('#gripper-plot').screenshot({ path: join(shots, `demo_${s.name}_gripper.png`) });
+      }
+    }
     if (['wrist_wrestling_table', 'lucky_cat_table', 'kite_table', 'kite_wall_table', 'cmu_13_26_table'].includes(s.name)) {
       await page.screenshot({ path: join(shots, `demo_${s.name}.png`), fullPage: true });
     }

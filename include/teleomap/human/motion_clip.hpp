@@ -23,6 +23,15 @@ struct MotionClip {
   /// Hand point (palm centre) per frame in the shoulder frame [m], when the source knows it
   /// (e.g. the joint positions of a mocap skeleton, scaled to the model); may be empty.
   std::vector<Eigen::Vector3d> reference_hand;
+  /// Grasp aperture per frame, 0 = thumb and index closed .. 1 = open (docs/motion-sources.md,
+  /// "Grasp aperture"); empty when the source has none (the gripper then holds).
+  std::vector<double> grip;
+  std::string grip_source;  // how the aperture was obtained, or why there is none
+  /// A recording's own skeleton per frame, for checking the import by eye (the report's overlay):
+  /// its joints in the model's shoulder frame [m], the upper-arm joint at the origin, scaled so
+  /// that its arm is as long as the model's (io/skeleton_overlay.hpp). Empty for other sources.
+  std::vector<std::string> skeleton_names;
+  std::vector<std::vector<Eigen::Vector3d>> skeleton;
 
   std::size_t size() const { return q.size(); }
   double duration() const { return time.empty() ? 0.0 : time.back(); }

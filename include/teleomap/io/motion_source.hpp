@@ -44,6 +44,10 @@ struct MotionLoadOptions {
   /// Recordings: a skeleton calibration saved from another take of the same rig
   /// (io/calibration.hpp; `--calibration FILE`), instead of a calibration frame.
   std::string calibration_file;
+  /// Recordings: the thumb-index angles [deg] taken as a closed (aperture 0) and an open hand
+  /// (aperture 1), for the grasp aperture (docs/motion-sources.md, "Grasp aperture").
+  double grip_closed_deg = 10.0;
+  double grip_open_deg = 60.0;
 };
 
 /// Built-in motion names (the synthetic motions and data/motions/*.{bvh,csv}), sorted.

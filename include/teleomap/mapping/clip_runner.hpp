@@ -11,6 +11,7 @@
 #include "teleomap/kinematics/model.hpp"
 #include "teleomap/mapping/cartesian_baseline.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
+#include "teleomap/mapping/gripper.hpp"
 #include "teleomap/mapping/robot_profile.hpp"
 #include "teleomap/metrics/operator_metrics.hpp"
 
@@ -55,6 +56,9 @@ struct ClipRun {
   metrics::TimingStats timing;                   // of frame_time
   metrics::RunMetrics metrics;                   // operator-felt: mapped = goal, commanded = target
   RobotProfile profile;                          // the slave's, as used
+  /// The gripper per frame (empty when the profile has none): the clip's aperture through the
+  /// profile's gripper (limits, speed, engage ramp; it holds where the clip has no aperture).
+  std::vector<GripStep> grip;
   std::vector<std::string> warnings;         // table warnings, first-frame IK failure
   std::string table_source, habitual_source;
   double max_discontinuity = 0.0;            // [rad] of the table

@@ -11,9 +11,11 @@
 //   habitual: ur5_habitual      # default habitual workspace
 //   upper_arm: [upper_arm_link, forearm_link]   # link origins: from, to
 //   forearm: [forearm_link, wrist_1_link]
+//   gripper: {joint: finger, type: prismatic, closed: 0, open: 0.04, speed: 0.08, engage_time: 0.5}
 #include <string>
 
 #include "teleomap/kinematics/model.hpp"
+#include "teleomap/mapping/gripper.hpp"
 #include "teleomap/metrics/operator_metrics.hpp"
 
 namespace teleomap::mapping {
@@ -27,6 +29,7 @@ struct RobotProfile {
   std::string upper_arm_from, upper_arm_to;  // link origins spanning the upper-arm counterpart
   std::string forearm_from, forearm_to;      // ... and the forearm counterpart
   bool derived_counterparts = false;         // true when guessed from the URDF (no profile)
+  GripperSpec gripper;                       // the end effector's gripper; joint "" = none
 };
 
 /// The profile of `robot` (a built-in name or a URDF path; `model` is that robot loaded).

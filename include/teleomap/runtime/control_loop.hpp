@@ -6,6 +6,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,6 +52,7 @@ struct ServeSummary {
   std::uint64_t log_dropped = 0;
   std::uint64_t status_requests = 0;
   std::uint64_t limit_violations = 0;  // commands outside the slave limits: must stay 0
+  std::uint64_t grip_no_source = 0;    // active cycles whose gripper held for want of an aperture
 };
 
 /// One cycle as logged (fixed size, so the ring between loop and logger never allocates).
@@ -114,6 +116,7 @@ class ControlLoop {
   StateSnapshot snapshot_;
   LoopState state_ = LoopState::Waiting;
   human::ArmAngles latest_ = human::ArmAngles::Zero();
+  double latest_grip_ = std::numeric_limits<double>::quiet_NaN();  // operator's aperture; NaN: none
   bool fresh_ = false;
   double last_valid_time_ = -1e300;
   std::uint64_t out_seq_ = 0;

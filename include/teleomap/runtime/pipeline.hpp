@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "teleomap/human/motion_clip.hpp"
+#include "teleomap/mapping/gripper.hpp"
 
 namespace teleomap::runtime {
 
@@ -33,6 +34,7 @@ struct PipelineStatus {
   SafetyLevel safety = SafetyLevel::Free;
   double min_distance = -1.0;   // [m] nearest sensed obstacle, < 0 when nothing is sensed
   std::span<const AlarmNotice> alarms;  // raised or cleared this cycle; valid until next step()
+  mapping::GripStep grip;       // the gripper's command (mode None: the slave has no gripper)
 };
 
 class CyclePipeline {
@@ -48,6 +50,11 @@ class CyclePipeline {
   /// Clutch: while on, the slave holds; on release the mapping re-anchors q^H_0 so there is no
   /// jump.
   virtual void setClutch(bool on) = 0;
+  /// The operator's grasp aperture for the next step() calls: [0, 1], or NaN for none (the
+  /// gripper holds). The default (no gripper) ignores it.
+  virtual void setAperture(double /*aperture*/) noexcept {}
+  /// The gripper holding where it is (the loop does not teleoperate: waiting, watchdog hold).
+  virtual mapping::GripStep holdGripper() noexcept { return {}; }
   /// One cycle: newest valid master angles in, slave command out.
   virtual PipelineStatus step(const human::ArmAngles& q_human, double t, double dt,
                               Eigen::Ref<Eigen::VectorXd> q_command) noexcept = 0;

@@ -24,7 +24,13 @@ struct InputMessage {
   double t = 0.0;                      // [s] sender's timestamp
   std::uint8_t count = 0;              // number of angles
   std::array<double, kMaxAngles> q{};  // [rad] (degrees in the datagram are converted)
+  bool has_grip = false;               // the datagram carried a grasp aperture
+  double grip = 0.0;                   // [0, 1] 0 closed, 1 open (docs/runtime.md, "Grasp")
 };
+
+/// Binary flags (bytes 6..7): bit 0 angles in degrees; bit 1 a grip value (f64, [0, 1]) follows
+/// the angles.
+inline constexpr std::uint16_t kFlagDegrees = 1u, kFlagGrip = 2u;
 
 enum class DecodeError : std::uint8_t {
   None,
@@ -35,7 +41,8 @@ enum class DecodeError : std::uint8_t {
   BadVersion,
   Malformed,      // JSON syntax, missing or mistyped field, unknown key
   TooManyAngles,
-  NotFinite,      // NaN or infinity in t or q
+  NotFinite,      // NaN or infinity in t, q or grip
+  OutOfRange,     // grip outside [0, 1]
 };
 
 std::string_view toString(DecodeError e);
@@ -46,11 +53,12 @@ std::string_view toString(DecodeError e);
 DecodeError decodeInput(std::span<const std::uint8_t> bytes, InputMessage& out);
 
 /// Encode angles in the binary form; returns the number of bytes written (0 if `out` is small).
+/// `grip` >= 0 (or NaN, to test receivers) adds the grasp aperture; < 0 leaves it out.
 std::size_t encodeBinaryAngles(std::uint64_t seq, double t, std::span<const double> q,
-                               std::span<std::uint8_t> out);
+                               std::span<std::uint8_t> out, double grip = -1.0);
 
 /// Encode angles as the JSON form; returns bytes written (0 if `out` is too small).
 std::size_t encodeJsonAngles(std::uint64_t seq, double t, std::span<const double> q,
-                             std::span<char> out);
+                             std::span<char> out, double grip = -1.0);
 
 }  // namespace teleomap::runtime

@@ -4,6 +4,7 @@
 // table, or the Cartesian forward-inverse baseline for comparison), then the safety layer.
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,6 +49,8 @@ class TeleopPipeline : public CyclePipeline {
   const Eigen::VectorXd& slaveUpper() const override { return upper_; }
   void engage(const Eigen::VectorXd& q_slave) override;
   void setClutch(bool on) override;
+  void setAperture(double aperture) noexcept override { aperture_ = aperture; }
+  mapping::GripStep holdGripper() noexcept override { return gripper_.hold(); }
   PipelineStatus step(const human::ArmAngles& q_human, double t, double dt,
                       Eigen::Ref<Eigen::VectorXd> q_command) noexcept override;
   /// The safety filter alone on the loop's own target (the watchdog's stop ramp).
@@ -78,6 +81,8 @@ class TeleopPipeline : public CyclePipeline {
   /// The slave's profile: tool link, defaults, upper-arm and forearm counterparts.
   const mapping::RobotProfile& profile() const { return profile_; }
   int toolLink() const { return tool_link_; }
+  /// The gripper of the profile (present() false when the robot has none).
+  const mapping::Gripper& gripper() const { return gripper_; }
   /// The last mapped pose before velocity limits and safety (Eq. 1 clamped into the position
   /// limits; the baseline's IK solution), for the "mapped target" metrics.
   const Eigen::VectorXd& mapped() const { return mapped_; }
@@ -106,6 +111,8 @@ class TeleopPipeline : public CyclePipeline {
   std::array<int, human::kDrawPoints> master_draw_{};
   int palm_link_ = -1, tool_link_ = -1;
   bool clutched_ = false;
+  mapping::Gripper gripper_;
+  double aperture_ = std::numeric_limits<double>::quiet_NaN();  // none until the operator gives one
   std::string table_source_;
   mapping::RobotProfile profile_;
   Eigen::VectorXd mapped_;

@@ -12,6 +12,7 @@
 #include "teleomap/human/motion_clip.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/mapping/robot_profile.hpp"
+#include "teleomap/mapping/gripper.hpp"
 #include "teleomap/runtime/pipeline.hpp"
 #include "teleomap/metrics/operator_metrics.hpp"
 #include "teleomap/sim/scenario.hpp"
@@ -62,6 +63,14 @@ struct SimResult {
   double slave_radius = 0.05;                        // [m] for drawing
   std::vector<AlarmRecord> alarms;
   SimMetrics metrics;
+  /// The gripper (status[f].grip per frame): its joint and spec ("" without a gripper), and where
+  /// the operator's aperture came from (or why there is none: the gripper then holds).
+  mapping::GripperSpec gripper;
+  std::string grip_source;
+  /// The recording's own skeleton per frame (human::MotionClip::skeleton), empty for other
+  /// motions: the report draws it over the model arm (human_points) to check the import.
+  std::vector<std::string> skeleton_names;
+  std::vector<std::vector<Eigen::Vector3d>> skeleton;
 };
 
 /// Append one frame's arm poses to `r`: the master's drawn points (`draw`, human::kDrawLinks;

@@ -17,6 +17,9 @@ void validateMotionClip(const MotionClip& clip, const std::string& where) {
     throw InputError(fmt::format("{}: {} reference hand points for {} frames", where,
                                  clip.reference_hand.size(), clip.q.size()));
   }
+  if (!clip.grip.empty() && clip.grip.size() != clip.q.size()) {
+    throw InputError(fmt::format("{}: {} grip values for {} frames", where, clip.grip.size(), clip.q.size()));
+  }
   if (!std::isfinite(clip.rate) || clip.rate < 0) throw InputError(where + ": the frame rate is not a finite positive number");
   if (clip.rate > kMaxFrameRate) {
     throw InputError(fmt::format("{}: frame rate {:.6g} Hz is above {:.0f} Hz (frame time too short)", where,
@@ -31,6 +34,9 @@ void validateMotionClip(const MotionClip& clip, const std::string& where) {
     }
     if (!clip.reference_hand.empty() && !clip.reference_hand[i].allFinite()) {
       throw InputError(fmt::format("{}: frame {}: the reference hand point is not finite", where, i));
+    }
+    if (!clip.grip.empty() && !(clip.grip[i] >= 0.0 && clip.grip[i] <= 1.0)) {
+      throw InputError(fmt::format("{}: frame {}: grip {} is not in [0, 1]", where, i, clip.grip[i]));
     }
   }
 }

@@ -47,6 +47,8 @@ std::string motionCsvToString(const human::MotionClip& clip, const CsvWriteOptio
   const char* unit = o.degrees ? "deg" : "rad";
   for (int k = 1; k <= 7; ++k) out += fmt::format(",q{}_{}", k, unit);
   if (hand) out += ",hand_x_m,hand_y_m,hand_z_m";
+  const bool grip = clip.grip.size() == clip.q.size() && !clip.q.empty();
+  if (grip) out += ",grip";
   out += '\n';
   const double f = o.degrees ? 1.0 / kDeg : 1.0;
   for (size_t i = 0; i < clip.q.size(); ++i) {
@@ -56,6 +58,7 @@ std::string motionCsvToString(const human::MotionClip& clip, const CsvWriteOptio
       const auto& p = clip.reference_hand[i];
       out += fmt::format(",{},{},{}", p.x(), p.y(), p.z());
     }
+    if (grip) out += fmt::format(",{}", clip.grip[i]);
     out += '\n';
   }
   return out;
@@ -83,6 +86,7 @@ human::MotionClip readMotionCsvFromString(const std::string& text, const std::st
   int col_q[7] = {-1, -1, -1, -1, -1, -1, -1};
   double q_scale[7] = {1, 1, 1, 1, 1, 1, 1};
   int col_hand[3] = {-1, -1, -1};
+  int col_grip = -1;  // optional grasp aperture 0..1
   size_t ncols = 0;
   bool have_header = false;
   size_t line_no = 0;
@@ -140,6 +144,9 @@ human::MotionClip readMotionCsvFromString(const std::string& text, const std::st
           col_hand[1] = ci;
         } else if (n == "hand_z_m") {
           col_hand[2] = ci;
+        } else if (n == "grip") {
+          if (col_grip >= 0) throw InputError(where + ": column grip given twice");
+          col_grip = ci;
         }
       }
       if (col_time < 0) throw InputError(where + ": the header has no time_s column (header: " + std::string(line) + ")");
@@ -182,10 +189,18 @@ human::MotionClip readMotionCsvFromString(const std::string& text, const std::st
                                        values[static_cast<size_t>(col_hand[1])],
                                        values[static_cast<size_t>(col_hand[2])]);
     }
+    if (col_grip >= 0) {
+      const double g = values[static_cast<size_t>(col_grip)];
+      if (!(g >= 0.0 && g <= 1.0)) {
+        throw InputError(fmt::format("{}: column {} (grip): {} is not in [0, 1] (0 closed, 1 open)", where, col_grip + 1, g));
+      }
+      clip.grip.push_back(g);
+    }
     if (clip.q.size() > 50'000'000) throw InputError(where + ": more than 50 million frames");
     if (end == text.size()) break;
   }
   if (!have_header) throw InputError(src + ": empty motion file (no header line)");
+  clip.grip_source = col_grip >= 0 ? "grip column of " + src : "none: no grip column";
   if (clip.q.empty()) throw InputError(src + ": the motion has no frames");
   const double t0 = clip.time.front();
   for (double& t : clip.time) t -= t0;

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <limits>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -165,6 +166,24 @@ ClipRun runClip(const human::MotionClip& clip, const kinematics::Model& master,
     run.ee_goal[i] = gp[i][static_cast<size_t>(tip)];
   }
   run.profile = profile;
+  if (profile.gripper.present()) {
+    // Like the arm: at the first frame's aperture when the run starts at the mapped pose, else
+    // ramping from where the gripper starts.
+    Gripper g(profile.gripper);
+    const bool have = clip.grip.size() == n;
+    if (have && o.start_at_mapped) g.reset(g.positionFor(clip.grip[0]));
+    g.engage();
+    run.grip.reserve(n);
+    for (size_t i = 0; i < n; ++i) {
+      const double dt = i == 0 ? dt0 : clip.time[i] - clip.time[i - 1];
+      run.grip.push_back(g.step(have ? clip.grip[i] : std::numeric_limits<double>::quiet_NaN(), dt));
+    }
+    if (!have) {
+      run.warnings.push_back(fmt::format("no grasp aperture in {} ({}): the gripper '{}' holds", clip.source,
+                                         clip.grip_source.empty() ? "the source has none" : clip.grip_source,
+                                         profile.gripper.joint));
+    }
+  }
   const metrics::Counterparts cs = counterpartLinks(profile, slave);
   const std::array<int, human::kDrawPoints> draw = human::drawLinkIndices(master);  // shoulder, elbow, wrist, palm
   const metrics::Counterparts ch{draw[0], draw[1], draw[1], draw[2]};

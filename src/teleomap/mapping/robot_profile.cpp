@@ -34,6 +34,55 @@ struct ChainPoint {
   int joint = -1;  // the joint whose origin it is (-1 for the tip)
 };
 
+/// The `gripper:` map of a profile. Its joint is not part of the URDF chain (the arm's mapping
+/// and kinematics stay as they are): a finger joint at the tool, commanded beside the arm.
+template <typename At>
+GripperSpec parseGripper(const YAML::Node& n, const At& at) {
+  if (!n.IsMap()) throw InputError(fmt::format("{}: gripper must be a map (joint, type, closed, open, speed, ...)", at(n)));
+  GripperSpec g;
+  bool have_lower = false, have_upper = false, have_initial = false;
+  for (const auto& kv : n) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(not a name)");
+    const YAML::Node& v = kv.second;
+    const auto number = [&]() {
+      if (!v.IsScalar()) throw InputError(fmt::format("{}: gripper.{} must be a number", at(v), key));
+      try {
+        return v.as<double>();
+      } catch (const YAML::Exception&) {
+        throw InputError(fmt::format("{}: gripper.{}: '{}' is not a number", at(v), key, v.Scalar()));
+      }
+    };
+    if (key == "joint" || key == "type") {
+      if (!v.IsScalar() || v.Scalar().empty()) throw InputError(fmt::format("{}: gripper.{} must be a name", at(v), key));
+      (key == "joint" ? g.joint : g.type) = v.Scalar();
+    } else if (key == "closed") {
+      g.closed = number();
+    } else if (key == "open") {
+      g.open = number();
+    } else if (key == "lower") {
+      g.lower = number(), have_lower = true;
+    } else if (key == "upper") {
+      g.upper = number(), have_upper = true;
+    } else if (key == "speed") {
+      g.speed = number();
+    } else if (key == "engage_time") {
+      g.engage_time = number();
+    } else if (key == "initial") {
+      g.initial = number(), have_initial = true;
+    } else {
+      throw InputError(fmt::format("{}: gripper: unknown key '{}' (known: joint, type, closed, open, lower, upper, "
+                                   "speed, engage_time, initial)", at(kv.first), key));
+    }
+  }
+  if (g.joint.empty()) throw InputError(fmt::format("{}: gripper.joint is missing", at(n)));
+  // Limits default to the closed..open span; the gripper starts open unless told otherwise.
+  if (!have_lower) g.lower = std::min(g.closed, g.open);
+  if (!have_upper) g.upper = std::max(g.closed, g.open);
+  if (!have_initial) g.initial = g.open;
+  validateGripperSpec(g, at(n));
+  return g;
+}
+
 }  // namespace
 
 RobotProfile deriveRobotProfile(const kinematics::Model& model, const std::string& tip_link) {
@@ -151,9 +200,11 @@ RobotProfile loadRobotProfileFromString(const std::string& yaml, const std::stri
     } else if (key == "forearm") {
       pair(v, key, p.forearm_from, p.forearm_to);
       have_fore = true;
+    } else if (key == "gripper") {
+      p.gripper = parseGripper(v, at);
     } else {
       throw InputError(fmt::format("{}: unknown key '{}' (known: robot, description, tip, table, habitual, upper_arm, "
-                                   "forearm)", at(kv.first), key));
+                                   "forearm, gripper)", at(kv.first), key));
     }
   }
   if (p.tip_link.empty()) p.tip_link = model.links().back().name;

@@ -164,6 +164,8 @@ void ControlLoop::drainInput(double now) {
     }
     if (advanced) {
       latest_ = clip.q[replay_index_ - 1];
+      latest_grip_ = clip.grip.size() == clip.size() ? clip.grip[replay_index_ - 1]
+                                                     : std::numeric_limits<double>::quiet_NaN();
       fresh_ = true;
       last_valid_time_ = now;
       validator_.count(Verdict::Accepted);
@@ -187,7 +189,9 @@ void ControlLoop::drainInput(double now) {
     InputMessage msg;
     const DecodeError err = decodeInput(payload, msg);
     if (err != DecodeError::None) {
-      validator_.count(err == DecodeError::NotFinite ? Verdict::NotFinite : Verdict::Malformed);
+      validator_.count(err == DecodeError::NotFinite    ? Verdict::NotFinite
+                       : err == DecodeError::OutOfRange ? Verdict::OutOfRange
+                                                        : Verdict::Malformed);
       continue;
     }
     switch (msg.kind) {
@@ -202,6 +206,8 @@ void ControlLoop::drainInput(double now) {
       case MessageKind::Angles:
         if (validator_.check(msg, now) == Verdict::Accepted) {
           for (int k = 0; k < 7 && k < msg.count; ++k) latest_[k] = msg.q[static_cast<std::size_t>(k)];
+          // A datagram without a grip: the sender has no aperture (any more), the gripper holds.
+          latest_grip_ = msg.has_grip ? msg.grip : std::numeric_limits<double>::quiet_NaN();
           fresh_ = true;
           last_valid_time_ = now;
         }
@@ -235,7 +241,9 @@ void ControlLoop::cycle(double now, double dt) {
     state_ = LoopState::Active;
   }
   if (state_ == LoopState::Active) {
+    pipeline_.setAperture(latest_grip_);
     status_ = pipeline_.step(latest_, now - start_, dt, command_);
+    if (status_.grip.mode == mapping::GripMode::HoldNoSource) ++summary_.grip_no_source;
     stop_velocity_ = (command_ - previous_command_) / dt;
   } else if (state_ == LoopState::Stopping) {
     // The stop ramp goes through the safety filter too: coasting towards an obstacle the sensors
@@ -252,6 +260,8 @@ void ControlLoop::cycle(double now, double dt) {
     status_ = pipeline_.guard(ramp_, now - start_, dt, command_);
     for (Eigen::Index j = 0; j < command_.size(); ++j) command_[j] = std::clamp(command_[j], lower_[j], upper_[j]);
     if (!moving) state_ = LoopState::Holding;
+  } else {
+    status_.grip = pipeline_.holdGripper();
   }
   for (Eigen::Index j = 0; j < command_.size(); ++j) {
     if (!(command_[j] >= lower_[j] && command_[j] <= upper_[j])) ++summary_.limit_violations;
@@ -277,6 +287,10 @@ void ControlLoop::sendCommand(double now) {
   w.put(",\"engaging\":").put(status_.engaging ? "true" : "false");
   w.put(",\"clamped\":").put(status_.clamped ? "true" : "false");
   w.put(",\"limited\":").put(status_.limited ? "true" : "false");
+  if (status_.grip.mode != mapping::GripMode::None) {
+    w.put(",\"grip\":").num(status_.grip.command).put(",\"grip_mode\":\"").put(mapping::toString(status_.grip.mode))
+        .put("\"");
+  }
   w.put(",\"alarms\":[");
   bool first = true;
   for (const AlarmNotice& a : status_.alarms) {
@@ -343,7 +357,7 @@ void ControlLoop::loggerMain() {
   out << "t,state";
   for (int k = 1; k <= 7; ++k) out << ",qh" << k;
   for (int j = 1; j <= pipeline_.slaveDof(); ++j) out << ",cmd" << j;
-  out << ",safety,min_distance,engaging,clamped,limited\n";
+  out << ",safety,min_distance,engaging,clamped,limited,grip,grip_mode,aperture\n";
   out.precision(9);
   CycleRecord r;
   auto drain = [&] {
@@ -353,7 +367,12 @@ void ControlLoop::loggerMain() {
       for (int j = 0; j < r.ns; ++j) out << ',' << r.command[static_cast<std::size_t>(j)];
       out << ',' << toString(r.status.safety) << ',';
       if (r.status.min_distance >= 0) out << r.status.min_distance;
-      out << ',' << r.status.engaging << ',' << r.status.clamped << ',' << r.status.limited << '\n';
+      out << ',' << r.status.engaging << ',' << r.status.clamped << ',' << r.status.limited << ',';
+      // grip: the gripper command (empty without a gripper); aperture: the operator's (empty: none).
+      if (r.status.grip.mode != mapping::GripMode::None) out << r.status.grip.command;
+      out << ',' << mapping::toString(r.status.grip.mode) << ',';
+      if (r.status.grip.aperture >= 0) out << r.status.grip.aperture;
+      out << '\n';
     }
   };
   while (!logger_stop_.load()) {
@@ -381,7 +400,8 @@ std::size_t ControlLoop::formatStatus(std::span<char> out) const {
       .put(",\"send_failures\":").num(summary_.send_failures)
       .put(",\"watchdog_stops\":").num(summary_.watchdog_stops)
       .put(",\"log_dropped\":").num(summary_.log_dropped)
-      .put(",\"limit_violations\":").num(summary_.limit_violations).put("}");
+      .put(",\"limit_violations\":").num(summary_.limit_violations)
+      .put(",\"grip_no_source\":").num(summary_.grip_no_source).put("}");
   return w.size();
 }
 

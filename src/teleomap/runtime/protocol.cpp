@@ -17,6 +17,7 @@ std::string_view toString(DecodeError e) {
     case DecodeError::Malformed: return "malformed";
     case DecodeError::TooManyAngles: return "too_many_angles";
     case DecodeError::NotFinite: return "not_finite";
+    case DecodeError::OutOfRange: return "out_of_range";
   }
   return "unknown";
 }
@@ -90,6 +91,7 @@ DecodeError decodeJson(std::span<const std::uint8_t> bytes, InputMessage& out) {
   bool have_seq = false, have_t = false, have_q = false, have_units = false, have_type = false;
   bool degrees = false;
   bool not_finite = false;
+  bool have_grip = false;
   if (!c.consume('{')) return DecodeError::Malformed;
   if (!c.consume('}')) {
     do {
@@ -115,6 +117,10 @@ DecodeError decodeJson(std::span<const std::uint8_t> bytes, InputMessage& out) {
           } while (c.consume(','));
           if (!c.consume(']')) return DecodeError::Malformed;
         }
+      } else if (key == "grip") {
+        if (have_grip || !c.number(out.grip)) return DecodeError::Malformed;
+        not_finite = not_finite || !std::isfinite(out.grip);
+        have_grip = out.has_grip = true;
       } else if (key == "units") {
         std::string_view units;
         if (have_units || !c.string(units)) return DecodeError::Malformed;
@@ -149,7 +155,9 @@ DecodeError decodeJson(std::span<const std::uint8_t> bytes, InputMessage& out) {
   if (out.kind == MessageKind::Angles && (!have_seq || !have_t || !have_q || out.count == 0)) {
     return DecodeError::Malformed;
   }
+  if (have_grip && out.kind != MessageKind::Angles) return DecodeError::Malformed;
   if (not_finite) return DecodeError::NotFinite;
+  if (have_grip && !(out.grip >= 0.0 && out.grip <= 1.0)) return DecodeError::OutOfRange;
   if (degrees) {
     for (std::size_t i = 0; i < out.count; ++i) out.q[i] *= M_PI / 180.0;
   }
@@ -175,9 +183,10 @@ DecodeError decodeBinary(std::span<const std::uint8_t> bytes, InputMessage& out)
   const std::uint8_t count = bytes[5];
   const auto flags = readLittle<std::uint16_t>(bytes.data() + 6);
   if (count > kMaxAngles) return DecodeError::TooManyAngles;
-  if (count == 0 || (flags & ~std::uint16_t{1}) != 0) return DecodeError::Malformed;
-  if (bytes.size() < kBinaryHeaderBytes + 8u * count) return DecodeError::Truncated;
-  if (bytes.size() > kBinaryHeaderBytes + 8u * count) return DecodeError::Malformed;
+  if (count == 0 || (flags & ~(kFlagDegrees | kFlagGrip)) != 0) return DecodeError::Malformed;
+  const std::size_t size = kBinaryHeaderBytes + 8u * count + ((flags & kFlagGrip) != 0 ? 8u : 0u);
+  if (bytes.size() < size) return DecodeError::Truncated;
+  if (bytes.size() > size) return DecodeError::Malformed;
   out.kind = MessageKind::Angles;
   out.seq = readLittle<std::uint64_t>(bytes.data() + 8);
   out.t = readLittle<double>(bytes.data() + 16);
@@ -188,6 +197,12 @@ DecodeError decodeBinary(std::span<const std::uint8_t> bytes, InputMessage& out)
     out.q[i] = readLittle<double>(bytes.data() + kBinaryHeaderBytes + 8 * i);
     finite = finite && std::isfinite(out.q[i]);
     out.q[i] *= unit;
+  }
+  if ((flags & kFlagGrip) != 0) {
+    out.has_grip = true;
+    out.grip = readLittle<double>(bytes.data() + kBinaryHeaderBytes + 8 * count);
+    finite = finite && std::isfinite(out.grip);
+    if (finite && !(out.grip >= 0.0 && out.grip <= 1.0)) return DecodeError::OutOfRange;
   }
   return finite ? DecodeError::None : DecodeError::NotFinite;
 }
@@ -207,21 +222,23 @@ DecodeError decodeInput(std::span<const std::uint8_t> bytes, InputMessage& out) 
 }
 
 std::size_t encodeBinaryAngles(std::uint64_t seq, double t, std::span<const double> q,
-                               std::span<std::uint8_t> out) {
+                               std::span<std::uint8_t> out, double grip) {
   const std::size_t n = q.size();
-  if (n == 0 || n > kMaxAngles || out.size() < kBinaryHeaderBytes + 8 * n) return 0;
+  const bool with_grip = !(grip < 0.0);  // NaN included: tests send it on purpose
+  if (n == 0 || n > kMaxAngles || out.size() < kBinaryHeaderBytes + 8 * n + (with_grip ? 8 : 0)) return 0;
   std::memcpy(out.data(), kBinaryMagic.data(), 4);
   out[4] = 1;
   out[5] = static_cast<std::uint8_t>(n);
-  writeLittle<std::uint16_t>(out.data() + 6, 0);
+  writeLittle<std::uint16_t>(out.data() + 6, with_grip ? kFlagGrip : std::uint16_t{0});
   writeLittle<std::uint64_t>(out.data() + 8, seq);
   writeLittle<double>(out.data() + 16, t);
   for (std::size_t i = 0; i < n; ++i) writeLittle<double>(out.data() + kBinaryHeaderBytes + 8 * i, q[i]);
-  return kBinaryHeaderBytes + 8 * n;
+  if (with_grip) writeLittle<double>(out.data() + kBinaryHeaderBytes + 8 * n, grip);
+  return kBinaryHeaderBytes + 8 * n + (with_grip ? 8 : 0);
 }
 
 std::size_t encodeJsonAngles(std::uint64_t seq, double t, std::span<const double> q,
-                             std::span<char> out) {
+                             std::span<char> out, double grip) {
   char* p = out.data();
   char* end = out.data() + out.size();
   auto put = [&](std::string_view s) {
@@ -238,7 +255,9 @@ std::size_t encodeJsonAngles(std::uint64_t seq, double t, std::span<const double
   };
   bool ok = put("{\"seq\":") && putNumber(seq) && put(",\"t\":") && putNumber(t) && put(",\"q\":[");
   for (std::size_t i = 0; ok && i < q.size(); ++i) ok = (i == 0 || put(",")) && putNumber(q[i]);
-  ok = ok && put("]}");
+  ok = ok && put("]");
+  if (ok && grip >= 0.0) ok = put(",\"grip\":") && putNumber(grip);
+  ok = ok && put("}");
   return ok ? static_cast<std::size_t>(p - out.data()) : 0;
 }
 

@@ -36,6 +36,7 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
   palm_link_ = master_draw_.back();
   profile_ = mapping::loadRobotProfile(config.robot, slave_);
   tool_link_ = slave_.linkIndex(profile_.tip_link);
+  if (profile_.gripper.present()) gripper_ = mapping::Gripper(profile_.gripper);
   if (kind_ == MappingKind::Table) {
     // The robot's own defaults (its profile), never another robot's.
     const std::string table = config.table.empty() ? profile_.table : config.table;
@@ -77,11 +78,13 @@ void TeleopPipeline::engage(const Eigen::VectorXd& q_slave) {
   if (baseline_) baseline_->reset(q_slave);
   last_command_ = q_slave;
   slave_fk_current_ = false;
+  gripper_.engage();
 }
 
 void TeleopPipeline::setClutch(bool on) {
   if (on == clutched_) return;
   clutched_ = on;
+  gripper_.setClutch(on);
   if (mapper_) {
     if (on) {
       mapper_->clutch();
@@ -119,6 +122,8 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
     }
   }
   applySafety(target_, t, dt, q_command, status);
+  // Not held by a proximity stop: what the sensors see near the tool is often the object to grasp.
+  status.grip = gripper_.step(aperture_, dt);
   last_command_ = q_command;
   slave_fk_current_ = false;
   return status;
@@ -167,6 +172,7 @@ PipelineStatus TeleopPipeline::guard(const Eigen::VectorXd& target, double t, do
                                      Eigen::Ref<Eigen::VectorXd> q_command) noexcept {
   PipelineStatus status;
   applySafety(target, t, dt, q_command, status);
+  status.grip = gripper_.hold();  // the watchdog stops the arm: the gripper holds
   last_command_ = q_command;
   slave_fk_current_ = false;
   return status;
@@ -190,6 +196,8 @@ void TeleopPipeline::startEngagedAt(const human::ArmAngles& q_human, double dt, 
   }
   engage(q_command);  // from rest at the mapped pose: the filter's history starts here
   step(q_human, 0.0, dt, q_command);
+  // ... and the gripper at the operator's aperture (it holds where it starts without one).
+  if (aperture_ >= 0.0) gripper_.reset(gripper_.positionFor(aperture_));
 }
 
 const kinematics::Data& TeleopPipeline::masterData() const {

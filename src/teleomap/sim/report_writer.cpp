@@ -126,6 +126,29 @@ json scenarioJson(const SimResult& r, int max_frames) {
                    {"fired_positions", fired_pos},
                    {"zones", {{"caution", r.caution_distance}, {"stop", r.stop_distance}, {"kappa", r.kappa}}}};
   }
+  if (r.gripper.present()) {
+    // The gripper over time: the operator's aperture (null where there is none) and the command.
+    json ap = json::array(), cmd = json::array(), mode = json::array();
+    for (std::size_t f = 0; f < n; f += stride) {
+      const mapping::GripStep& g = r.status[f].grip;
+      ap.push_back(g.aperture >= 0 ? json(std::round(g.aperture * 1e4) / 1e4) : json());
+      cmd.push_back(g.command);
+      mode.push_back(std::string(mapping::toString(g.mode)));
+    }
+    j["gripper"] = {{"joint", r.gripper.joint}, {"type", r.gripper.type}, {"closed", r.gripper.closed},
+                    {"open", r.gripper.open}, {"source", r.grip_source}, {"aperture", ap}, {"command", cmd},
+                    {"mode", mode}};
+  }
+  if (!r.skeleton_names.empty() && r.skeleton.size() == n) {
+    // The recording's skeleton in the model's shoulder frame, for the import check overlay.
+    json frames = json::array();
+    for (std::size_t f = 0; f < n; f += stride) {
+      json pts = json::array();
+      for (const auto& p : r.skeleton[f]) pts.push_back(vec3(p));
+      frames.push_back(pts);
+    }
+    j["skeleton"] = {{"points", r.skeleton_names}, {"frames", frames}};
+  }
   j["scene"] = sceneJson(r);
   for (const auto& a : r.alarms) {
     j["alarms"].push_back({{"t", a.t}, {"level", a.level}, {"event", a.event}, {"sensor", a.sensor},

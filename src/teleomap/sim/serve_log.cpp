@@ -61,7 +61,8 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
   int lineno = 0;
   bool header_seen = false;
   const std::array<int, human::kDrawPoints> draw = human::drawLinkIndices(master);
-  const std::size_t columns = 2 + 7 + static_cast<std::size_t>(nq) + 5;
+  std::size_t columns = 2 + 7 + static_cast<std::size_t>(nq) + 5;
+  bool grip_columns = false;  // grip,grip_mode,aperture (logs from before the gripper lack them)
   while (std::getline(in, line)) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -69,6 +70,10 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
     const std::string where = log.string() + ": line " + std::to_string(lineno);
     const auto cells = splitCsv(line);
     if (!header_seen) {
+      if (cells.size() == columns + 3 && cells[columns] == "grip") {
+        grip_columns = true;
+        columns += 3;
+      }
       if (cells.size() != columns || cells[0] != "t" || cells[1] != "state") {
         throw InputError(where + ": not a serve log header for a " + std::to_string(nq) +
                          "-joint slave (expected " + std::to_string(columns) + " columns t,state,qh1..)");
@@ -92,6 +97,17 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
     st.engaging = cells[base + 2] == "1";
     st.clamped = cells[base + 3] == "1";
     st.limited = cells[base + 4] == "1";
+    if (grip_columns) {
+      const std::string& mode = cells[base + 6];
+      bool known = false;
+      for (auto m : {mapping::GripMode::None, mapping::GripMode::Follow, mapping::GripMode::Engaging,
+                     mapping::GripMode::HoldNoSource, mapping::GripMode::HoldClutch, mapping::GripMode::HoldStopped}) {
+        if (mode == mapping::toString(m)) st.grip.mode = m, known = true;
+      }
+      if (!known) throw InputError(where + ": grip_mode '" + mode + "' is not one of the gripper's modes");
+      if (st.grip.mode != mapping::GripMode::None) st.grip.command = st.grip.target = number(cells[base + 5], where);
+      st.grip.aperture = cells[base + 7].empty() ? -1.0 : number(cells[base + 7], where);
+    }
     kinematics::forwardKinematics(master, md, qh);
     kinematics::forwardKinematics(slave, sd, cmd);
     r.time.push_back(t);
@@ -102,6 +118,10 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
     r.status.push_back(st);
   }
   if (!header_seen) throw InputError(log.string() + ": empty serve log");
+  if (grip_columns) {
+    r.gripper = profile.gripper;
+    r.grip_source = "the serve session's operator datagrams or recording";
+  }
   if (r.time.empty()) throw InputError(log.string() + ": the log has a header but no cycles");
   r.scenario.rate = r.time.size() > 1 ? (static_cast<double>(r.time.size()) - 1) / (r.time.back() - r.time.front()) : 0.0;
   r.metrics.frames = static_cast<int>(r.time.size());

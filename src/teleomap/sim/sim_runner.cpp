@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -91,6 +92,13 @@ SimResult runScenario(const Scenario& scenario) {
     }
   }
 
+  r.gripper = pipeline.gripper().spec();
+  r.grip_source = clip.grip_source.empty() ? std::string("none: the motion has no grasp aperture") : clip.grip_source;
+  const auto apertureAt = [&](std::size_t i) {
+    return clip.grip.size() == clip.size() ? clip.grip[i] : std::numeric_limits<double>::quiet_NaN();
+  };
+  pipeline.setAperture(apertureAt(0));
+  if (clip.skeleton.size() == clip.size()) r.skeleton_names = clip.skeleton_names;
   const double dt = 1.0 / scenario.rate;
   Eigen::VectorXd command = Eigen::VectorXd::Zero(slave.nq());
   if (scenario.initial_slave.size() > 0) {
@@ -117,6 +125,7 @@ SimResult runScenario(const Scenario& scenario) {
   for (std::size_t f = 0; f < frames; ++f) {
     const double t = static_cast<double>(f) * dt;
     while (index + 1 < clip.size() && clip.time[index + 1] <= t + 1e-12) ++index;
+    pipeline.setAperture(apertureAt(index));
     const auto t0 = std::chrono::steady_clock::now();
     runtime::PipelineStatus st = pipeline.step(clip.q[index], t, dt, command);
     cycle_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -128,6 +137,7 @@ SimResult runScenario(const Scenario& scenario) {
     st.alarms = {};
     r.time.push_back(t);
     r.human.push_back(clip.q[index]);
+    if (clip.skeleton.size() == clip.size()) r.skeleton.push_back(clip.skeleton[index]);
     recordArmPoses(r, pipeline.masterData(), pipeline.masterDrawLinks(), pipeline.slaveData(), pipeline.toolLink());
     r.target.push_back(pipeline.target());
     r.mapped.push_back(pipeline.mapped());
@@ -184,6 +194,8 @@ void writeSimOutputs(const SimResult& r, const std::filesystem::path& dir) {
     for (const auto& n : r.slave_joint_names) csv << ",scale_" << n;
   }
   if (r.has_scene) csv << ",clearance";
+  const bool grip = r.gripper.present();
+  if (grip) csv << ",aperture,grip_" << r.gripper.joint << ",grip_mode";
   csv << "\n";
   csv.precision(10);
   for (std::size_t f = 0; f < r.time.size(); ++f) {
@@ -201,6 +213,11 @@ void writeSimOutputs(const SimResult& r, const std::filesystem::path& dir) {
       for (Eigen::Index k = 0; k < r.scale[f].size(); ++k) csv << ',' << r.scale[f][k];
     }
     if (r.has_scene) csv << ',' << r.clearance[f];
+    if (grip) {
+      csv << ',';
+      if (st.grip.aperture >= 0) csv << st.grip.aperture;  // empty: no aperture this frame
+      csv << ',' << st.grip.command << ',' << mapping::toString(st.grip.mode);
+    }
     csv << '\n';
   }
   std::ofstream alarms(dir / "alarms.jsonl");
@@ -223,6 +240,12 @@ void writeSimOutputs(const SimResult& r, const std::filesystem::path& dir) {
       {"alarms", m.alarms},
       {"clamped_frames", m.clamped_frames}};
   j.update(metrics::toJson(m.run));
+  if (r.gripper.present()) {
+    int no_source = 0;
+    for (const auto& st : r.status) no_source += st.grip.mode == mapping::GripMode::HoldNoSource;
+    j["gripper"] = {{"joint", r.gripper.joint}, {"type", r.gripper.type}, {"aperture_source", r.grip_source},
+                    {"frames_held_without_aperture", no_source}};
+  }
   std::ofstream(dir / "metrics.json") << j.dump(2) << '\n';
 }
 
