@@ -96,9 +96,11 @@ int main(int argc, char** argv) {
         std::this_thread::sleep_until(start + std::chrono::duration<double>(clip.time[frame] / speed));
       }
       const double t = tr::monotonicSeconds();  // the suit's clock
+      // The grasp aperture rides along when the recording has one (else left out: the gripper holds).
+      const double grip = clip.grip.size() == clip.size() ? clip.grip[frame] : -1.0;
       std::size_t n = binary
-          ? tr::encodeBinaryAngles(f + 1, t, {clip.q[frame].data(), 7}, buf)
-          : tr::encodeJsonAngles(f + 1, t, {clip.q[frame].data(), 7}, {reinterpret_cast<char*>(buf), sizeof buf});
+          ? tr::encodeBinaryAngles(f + 1, t, {clip.q[frame].data(), 7}, buf, grip)
+          : tr::encodeJsonAngles(f + 1, t, {clip.q[frame].data(), 7}, {reinterpret_cast<char*>(buf), sizeof buf}, grip);
       const std::uint8_t* out = buf;
       if (auth) {
         n = auth->sign({buf, n}, sig);

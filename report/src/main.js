@@ -241,7 +241,7 @@ function createOverlay(root, s) {
   const humanColor = hex(COLORS.human);
   function draw(k) {
     const model = s.human?.frames?.[k] || [];
-    views.forEach(([ax, ay, title], v) => {
+    views.forEach(([ax, ay], v) => {
       const cv = canvases[v];
       const g = cv.getContext('2d');
       const w = cv.width;
@@ -256,9 +256,6 @@ function createOverlay(root, s) {
       g.strokeStyle = '#d8dde3';
       g.lineWidth = 1;
       g.beginPath(); g.moveTo(0, h / 2); g.lineTo(w, h / 2); g.moveTo(w / 2, 0); g.lineTo(w / 2, h); g.stroke();
-      g.fillStyle = '#6b7480';
-      g.font = '11px sans-serif';
-      g.fillText(title, 6, 14);
       // model arm
       g.strokeStyle = humanColor;
       g.lineWidth = 6;

@@ -78,7 +78,7 @@ try {
       });
       check(ov !== null, `${s.name}: the import-check overlay is shown`);
       if (ov) {
-        check(ov.ink.length === 3 && ov.ink.every((v) => v > 200), `${s.name}: the overlay drew three views (${ov.ink.join(', ')} px)`);
+        check(ov.ink.length === 3 && ov.ink.every((v) => v > 40) && ov.ink.reduce((a, b) => a + b, 0) > 600, `${s.name}: the overlay drew three views (${ov.ink.join(', ')} px)`);
         check(ov.ua < 10 && ov.fa < 10, `${s.name}: skeleton and model arm agree at the middle frame (${ov.text})`);
       }
       const grip = await page.evaluate(() => {
