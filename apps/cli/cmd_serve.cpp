@@ -62,6 +62,7 @@ void printSummary(const runtime::ControlLoop& loop, double rate) {
     }
   }
   fmt::print("\nalarm datagrams sent {}", s.alarms_sent);
+  if (s.grip_no_source > 0) fmt::print("\ngripper held for want of an aperture in {} cycles", s.grip_no_source);
   fmt::print("\ncommands sent {}, send failures {}, watchdog stops {}, log records dropped {}, "
              "limit violations {}\n",
              s.commands_sent, s.send_failures, s.watchdog_stops, s.log_dropped, s.limit_violations);
@@ -175,6 +176,10 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       std::signal(SIGTERM, onSignal);
       if (c.replay) {
         fmt::print("replaying {} ({} frames) at {}x, {} Hz\n", clip.source, clip.size(), o->speed, o->rate);
+        if (pipeline.gripper().present() && clip.grip.size() != clip.size()) {
+          fmt::print(stderr, "teleomap: warning: {} has no grasp aperture ({}): the gripper '{}' holds\n", clip.source,
+                     clip.grip_source.empty() ? "the source has none" : clip.grip_source, pipeline.gripper().spec().joint);
+        }
       } else {
         fmt::print("listening on {}:{} at {} Hz{}\n", c.listen.host, loop.listenPort(), o->rate,
                    c.key ? ", authenticated" : "");
