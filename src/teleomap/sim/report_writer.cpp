@@ -144,7 +144,10 @@ json scenarioJson(const SimResult& r, int max_frames) {
     json frames = json::array();
     for (std::size_t f = 0; f < n; f += stride) {
       json pts = json::array();
-      for (const auto& p : r.skeleton[f]) pts.push_back(vec3(p));
+      // 1 mm: the overlay is for the eye (and keeps data.js from growing by half on a recording).
+      for (const auto& p : r.skeleton[f]) {
+        pts.push_back(json::array({std::round(p.x() * 1e3) / 1e3, std::round(p.y() * 1e3) / 1e3, std::round(p.z() * 1e3) / 1e3}));
+      }
       frames.push_back(pts);
     }
     j["skeleton"] = {{"points", r.skeleton_names}, {"frames", frames}};
