@@ -24,6 +24,11 @@ void addImportOptions(CLI::App* sub, ImportFlags& f) {
   sub->add_option("--torso-reference", f.torso_reference,
                   "Recordings: the shoulder frame is upright on average over the clip (clip, default) or in the "
                   "skeleton's rest pose (rest: the earlier importer's frame, for skeletons that stand upright at rest)");
+  sub->add_option("--grip-range", f.grip_range,
+                  "Recordings: the thumb-index angles [deg] read as a closed and an open hand, for the grasp "
+                  "aperture (default 10,60; docs/motion-sources.md)")
+      ->expected(2)
+      ->delimiter(',');
   sub->add_option("--save-calibration", f.save_calibration,
                   "Recordings: write the calibration this import used (JSON) for other takes of the same rig");
 }
@@ -48,6 +53,10 @@ void applyImportOptions(const ImportFlags& f, io::MotionLoadOptions& o) {
   o.calibration_pose = f.calibration_pose;
   o.calibration_file = f.calibration_file;
   o.torso_reference = f.torso_reference;
+  if (f.grip_range.size() == 2) {  // checked by the importer (closed < open, in [0, 180] deg)
+    o.grip_closed_deg = f.grip_range[0];
+    o.grip_open_deg = f.grip_range[1];
+  }
 }
 
 std::string describeImport(const io::ExtractionReport& r) {

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/io/skeleton_animation.hpp"
@@ -19,6 +20,7 @@ struct ImportFlags {
   std::string calibration_file;  // --calibration FILE: a saved calibration of the same rig
   std::string save_calibration;  // --save-calibration FILE
   std::string torso_reference;   // --torso-reference clip|rest
+  std::vector<double> grip_range;  // --grip-range CLOSED,OPEN [deg] thumb-index angles (empty: 10,60)
 };
 
 /// Adds the four options to `sub`; `flags` must outlive the parse (hold it in the verb's options).
