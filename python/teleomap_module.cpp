@@ -108,6 +108,7 @@ struct PyMotion {
   double rate = 0.0;
   py::array_t<double> q, time;
   py::object reference_hand = py::none();
+  py::object grip = py::none();
 };
 
 PyMotion loadMotion(const std::string& name_or_path, double rate, bool left_arm,
@@ -146,6 +147,7 @@ PyMotion loadMotion(const std::string& name_or_path, double rate, bool left_arm,
   if (!clip.reference_hand.empty()) {
     m.reference_hand = rowsArray(clip.reference_hand, 3);
   }
+  if (clip.grip.size() == clip.size()) m.grip = py::array_t<double>(n, clip.grip.data());
   return m;
 }
 
@@ -355,6 +357,7 @@ py::dict decodeInput(const py::bytes& datagram) {
   d["seq"] = msg.seq;
   d["t"] = msg.t;
   d["q"] = std::vector<double>(msg.q.begin(), msg.q.begin() + msg.count);
+  if (msg.has_grip) d["grip"] = msg.grip;
   return d;
 }
 
@@ -595,6 +598,9 @@ PYBIND11_MODULE(teleomap, m) {
       .def_readonly("time", &PyMotion::time, "(N,) [s] from 0, strictly increasing.")
       .def_readonly("reference_hand", &PyMotion::reference_hand,
                     "(N, 3) [m] palm centre in the shoulder frame when the source knows it, else None.")
+      .def_readonly("grip", &PyMotion::grip,
+                    "(N,) grasp aperture 0 (closed) .. 1 (open) when the source has one (thumb and index bones, "
+                    "a CSV grip column), else None.")
       .def("__len__", [](const PyMotion& mo) { return mo.time.shape(0); });
   m.def("load_motion", &loadMotion, py::arg("name_or_path"), py::arg("rate") = 0.0,
         py::arg("left_arm") = false, py::arg("joints") = std::nullopt,

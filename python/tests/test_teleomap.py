@@ -76,6 +76,7 @@ def test_motion_builtin_and_csv_agree(tmp_path):
     assert teleomap.load_motion("kite", rate=50.0).rate == 50.0
     cmu = teleomap.load_motion("cmu_141_16_wave_hello")  # a skeleton knows the hand's positions
     assert cmu.reference_hand.shape == (len(cmu), 3) and np.isfinite(cmu.reference_hand).all()
+    assert cmu.grip is None  # its finger bones have zero length: no grasp aperture
     assert "kite" in teleomap.builtin_motions()
 
 
@@ -116,6 +117,19 @@ def mapped_like_cli(motion, start_at_mapped=True):
     _, mapped, _ = mapper.update(motion.q[0], dt0)
     mapper.engage(mapped)
     return mapper, dt0
+
+
+def test_grasp_aperture_from_the_thumb_and_index_bones():
+    clip = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "mocap", "cmu_13_26_direct_traffic_wave.bvh")
+    m = teleomap.load_motion(clip)
+    assert m.grip.shape == (len(m),)
+    # Frame 0 is the converter's T-pose (thumb and index 45 deg apart: 0.7 of 10..60 deg); the
+    # capture keeps them 27.6 deg apart (0.35).
+    assert abs(m.grip[0] - 0.7) < 1e-6 and abs(m.grip[1] - 0.351) < 2e-3
+    d = teleomap.decode_input(b'{"seq": 1, "t": 0, "q": [0, 0, 0, 0, 0, 0, 0], "grip": 0.25}')
+    assert d["grip"] == 0.25
+    with pytest.raises(teleomap.InputError, match="out_of_range"):
+        teleomap.decode_input(b'{"seq": 1, "t": 0, "q": [0], "grip": 2}')
 
 
 @pytest.mark.parametrize("name", ["kite", "wrist_wrestling", "cmu_141_16_wave_hello"])
