@@ -228,7 +228,7 @@ function createOverlay(root, s) {
   const caption = el('p', { class: 'overlay-caption', id: 'overlay-caption' });
   sec.append(grid, caption);
   root.append(sec);
-  const views = [[0, 1, 'x–y (top view)'], [0, 2, 'x–z (side view, from the right)'], [1, 2, 'y–z (front view)']];
+  const views = [[0, 1, 'x–y (top view)'], [0, 2, 'x–z (side view, from the right)'], [1, 2, 'y–z (from behind: the operator\'s left on the left)']];
   const canvases = views.map(([, , title]) => {
     const cv = el('canvas', { class: 'overlay-canvas', width: '320', height: '280' });
     grid.append(el('figure', { class: 'overlay-fig' }, cv, el('figcaption', { class: 'small muted', text: title })));
