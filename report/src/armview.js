@@ -250,6 +250,39 @@ export function createArmView(container, options = {}) {
   const humanRadius = options.humanRadius || 0.035;
   const human = new Chain(humanScene, options.humanPointCount || 4, humanRadius, COLORS.human, COLORS.humanJoint);
   const slave = new Chain(slaveScene, options.slavePointCount || 7, slaveRadius, COLORS.slave, COLORS.slaveJoint);
+  // The gripper's two fingers at the tool point (setGripper: 0 closed .. 1 open), drawn beside the
+  // tool axis in its plane with the vertical (the wrist roll is not in the frames); hidden until set.
+  const fingerMat = material(`joint${COLORS.slaveJoint}`, () => new THREE.MeshLambertMaterial({ color: COLORS.slaveJoint }));
+  const fingerGeo = new THREE.BoxGeometry(1, 1, 1);
+  const fingers = [-1, 1].map(() => { const m = new THREE.Mesh(fingerGeo, fingerMat); m.visible = false; slaveScene.add(m); return m; });
+  let gripOpening = null;
+  let lastSlave = null;
+  function placeFingers() {
+    const pts = (lastSlave || []).filter((p) => Array.isArray(p));
+    let p0 = null;
+    const p1 = pts[pts.length - 1];
+    for (let i = pts.length - 2; i >= 0 && !p0; i--) {
+      if (Math.hypot(p1[0] - pts[i][0], p1[1] - pts[i][1], p1[2] - pts[i][2]) > 1e-6) p0 = pts[i];
+    }
+    const ok = Number.isFinite(gripOpening) && p0 !== null;
+    for (const f of fingers) f.visible = ok;
+    if (!ok) return;
+    const d = new THREE.Vector3(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]).normalize();
+    const side = new THREE.Vector3().crossVectors(d, new THREE.Vector3(0, 0, 1));
+    if (side.length() < 0.1) side.crossVectors(d, new THREE.Vector3(1, 0, 0));
+    side.normalize();
+    const third = new THREE.Vector3().crossVectors(side, d);
+    const basis = new THREE.Matrix4().makeBasis(side, d, third);
+    const r = slaveRadius;
+    // Straddling the tool point (the centre between the fingers), longer than the joint ball there.
+    const half = r * (0.6 + 1.4 * Math.max(0, Math.min(1, gripOpening)));
+    fingers.forEach((f, k) => {
+      const s = k === 0 ? -1 : 1;
+      f.position.set(p1[0], p1[1], p1[2]).addScaledVector(side, s * half).addScaledVector(d, 0.4 * r);
+      f.quaternion.setFromRotationMatrix(basis);
+      f.scale.set(0.4 * r, 3.2 * r, 0.9 * r);
+    });
+  }
   const handPath = new Path(humanScene, COLORS.handPath, options.pathCapacity || 256);
   const eePath = new Path(slaveScene, COLORS.eePath, options.pathCapacity || 256);
   handPath.limit = options.pathLimit || 0;
@@ -345,7 +378,8 @@ export function createArmView(container, options = {}) {
 
   function setFrame(humanPoints, slavePoints, firedSensorIndices = [], firedPositions = null) {
     if (humanPoints) human.set(humanPoints);
-    if (slavePoints) slave.set(slavePoints);
+    if (slavePoints) { slave.set(slavePoints); lastSlave = slavePoints; }
+    placeFingers();
     const fired = firedSensorIndices || [];
     while (firedPool.length < fired.length) {
       const m = new THREE.Mesh(firedGeo, firedMat);
@@ -370,6 +404,7 @@ export function createArmView(container, options = {}) {
   return {
     canvas,
     setFrame,
+    setGripper(opening) { gripOpening = opening; placeFingers(); dirty = true; schedule(); },
     setPaths(hand, ee) { handPath.setAll(hand || []); eePath.setAll(ee || []); dirty = true; schedule(); },
     appendPaths(hand, ee) {
       handPath.push(hand); eePath.push(ee);

@@ -516,6 +516,11 @@ class ScenarioView {
     const k = this.index;
     const fired = s.safety?.fired?.[k] || [];
     const firedPos = s.safety?.fired_positions?.[k] || (isArr(s.sensor_positions) ? fired.map((f) => s.sensor_positions[k]?.[f]) : null);
+    const g = s.gripper;
+    if (g && isArr(g.command) && this.view.setGripper) {
+      const opening = Number.isFinite(g.command[k]) ? (g.command[k] - g.closed) / ((g.open - g.closed) || 1) : null;
+      this.view.setGripper(opening);
+    }
     this.view.setFrame(s.human?.frames?.[k], s.slave?.frames?.[k], fired, firedPos);
     this.view.setProgress(k);
     this.view.setTime(s.time[k]);
