@@ -111,9 +111,11 @@ int main(int argc, char** argv) {
       }
       const double t = tr::monotonicSeconds();  // the suit's clock
       const std::uint64_t seq = session.nextSeq();
+      // The grasp aperture rides along when the recording has one (else left out: the gripper holds).
+      const double grip = clip.grip.size() == clip.size() ? clip.grip[frame] : -1.0;
       const std::size_t n = binary
-          ? tr::encodeBinaryAngles(seq, t, {clip.q[frame].data(), 7}, buf)
-          : tr::encodeJsonAngles(seq, t, {clip.q[frame].data(), 7}, {reinterpret_cast<char*>(buf), sizeof buf});
+          ? tr::encodeBinaryAngles(seq, t, {clip.q[frame].data(), 7}, buf, grip)
+          : tr::encodeJsonAngles(seq, t, {clip.q[frame].data(), 7}, {reinterpret_cast<char*>(buf), sizeof buf}, grip);
       sock.send({sig, session.seal({buf, n}, sig)}, server);
       drain();
     }

@@ -1,5 +1,5 @@
 // libFuzzer target: the operator-datagram decoder (JSON and binary forms, control and session
-// handshake messages) must return a decode error or a consistent message (finite, counted angles;
+// handshake messages) must return a decode error or a consistent message (finite, counted angles, a grip in [0, 1];
 // control and handshake messages without angles), never crash or read out of bounds.
 #include <cmath>
 #include <cstddef>
@@ -15,6 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto e = tr::decodeInput(std::span<const std::uint8_t>(data, size), m);
   if (e != tr::DecodeError::None) return 0;
   if (m.count > tr::kMaxAngles) std::abort();
+  // An accepted grasp aperture is a number in [0, 1] (NaN fails both comparisons).
+  if (m.has_grip && !(m.grip >= 0.0 && m.grip <= 1.0)) std::abort();
   if (m.kind == tr::MessageKind::Angles) {
     if (m.count == 0 || !m.has_seq || !std::isfinite(m.t)) std::abort();
     for (std::size_t i = 0; i < m.count; ++i) {

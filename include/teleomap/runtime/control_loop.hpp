@@ -6,6 +6,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -76,6 +77,7 @@ struct ServeSummary {
   std::uint64_t robot_sessions = 0;
   std::uint64_t robot_readings = 0;    // proximity readings received
   std::uint64_t calibration_requests = 0;  // suit streams: {"type":"calibrate"} datagrams taken
+  std::uint64_t grip_no_source = 0;    // active cycles whose gripper held for want of an aperture
 };
 
 /// One cycle as logged (fixed size, so the ring between loop and logger never allocates).
@@ -147,6 +149,7 @@ class ControlLoop {
   StateSnapshot snapshot_;
   LoopState state_ = LoopState::Waiting;
   human::ArmAngles latest_ = human::ArmAngles::Zero();
+  double latest_grip_ = std::numeric_limits<double>::quiet_NaN();  // operator's aperture; NaN: none
   bool fresh_ = false;
   double last_valid_time_ = -1e300;
   std::uint64_t out_seq_ = 0;

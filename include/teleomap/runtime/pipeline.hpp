@@ -8,6 +8,7 @@
 
 #include "teleomap/human/motion_clip.hpp"
 #include "teleomap/safety/sensor_rig.hpp"
+#include "teleomap/mapping/gripper.hpp"
 
 namespace teleomap::runtime {
 
@@ -34,6 +35,7 @@ struct PipelineStatus {
   SafetyLevel safety = SafetyLevel::Free;
   double min_distance = -1.0;   // [m] nearest sensed obstacle, < 0 when nothing is sensed
   std::span<const AlarmNotice> alarms;  // raised or cleared this cycle; valid until next step()
+  mapping::GripStep grip;       // the gripper's command (mode None: the slave has no gripper)
 };
 
 class CyclePipeline {
@@ -56,6 +58,11 @@ class CyclePipeline {
   /// one reading per sensor (empty: the pipeline's own, simulated or none). Not copied: the spans
   /// must stay valid until the next call. No allocation.
   virtual void setFeedback(std::span<const double> /*measured_q*/, std::span<const safety::Reading> /*readings*/) {}
+  /// The operator's grasp aperture for the next step() calls: [0, 1], or NaN for none (the
+  /// gripper holds). The default (no gripper) ignores it.
+  virtual void setAperture(double /*aperture*/) noexcept {}
+  /// The gripper holding where it is (the loop does not teleoperate: waiting, watchdog hold).
+  virtual mapping::GripStep holdGripper() noexcept { return {}; }
   /// One cycle: newest valid master angles in, slave command out.
   virtual PipelineStatus step(const human::ArmAngles& q_human, double t, double dt,
                               Eigen::Ref<Eigen::VectorXd> q_command) noexcept = 0;
