@@ -203,7 +203,7 @@ TEST(Synthesis, CliWritesTheTableAndRefusesBadRobots) {
     EXPECT_NE(r.output.find(words), std::string::npos) << bad << ": " << r.output;
   }
   // --condition: the paper's two states, elbow above / below the shoulder, in the table it writes.
-  ASSERT_EQ(teleomap::test::runCli("synthesize lingxi5 --samples 400 --no-evaluate --condition --out " + a).code, 0);
+  ASSERT_EQ(teleomap::test::runCli("synthesize lingxi5 --samples 400 --no-evaluate --condition --pair-segments 0 --out " + a).code, 0);
   const tk::Model lx = tk::loadUrdfModel(tk::resolveRobot("lingxi5"));
   const tmap::MappingTable t = tmap::loadMappingTable(a, lx);
   EXPECT_TRUE(t.usesElbowCondition());
