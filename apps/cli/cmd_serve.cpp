@@ -45,6 +45,7 @@ struct ServeOptions {
   std::string initial;
   std::string scene;
   bool no_safety = false;
+  std::string rig;
   ImportFlags import;  // a replayed recording
 };
 
@@ -106,6 +107,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--initial-slave", o->initial, "The slave's pose at start, comma-separated [rad] "
                                                  "(default: all zero); the engage ramp starts there");
   sub->add_option("--scene", o->scene, "Simulate the proximity sensors against this scene (file or built-in)");
+  sub->add_option("--rig", o->rig, "Sensor rig file or built-in rig (designed = the default, paper = the paper's three rings)");
   sub->add_flag("--no-safety", o->no_safety, "Run without the safety layer (mapping only)");
   sub->add_option("--viewer", o->viewer, "Serve the live 3D view on http://127.0.0.1:PORT/index.html (0 = any free port)")
       ->check(finiteIn(0, 65535));
@@ -123,6 +125,14 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       tc.table = o->table;
       tc.stature = o->stature;
       tc.scene = o->scene;
+      if (!o->rig.empty()) {
+        try {
+          const safety::RigFile rig = safety::loadRig(o->rig);
+          tc.safety = runtime::parseSafetySettings("", "--rig", &rig);
+        } catch (const InputError& e) {
+          throw InputError(std::string("--rig: ") + e.what());
+        }
+      }
       tc.safety.enabled = !o->no_safety;
       runtime::TeleopPipeline pipeline(tc);
 

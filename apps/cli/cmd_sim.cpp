@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "teleomap/core/error.hpp"
 #include "sim_summary.hpp"
 #include "teleomap/sim/report_writer.hpp"
 #include "teleomap/sim/scenario.hpp"
@@ -14,6 +15,7 @@ namespace {
 struct SimOptions {
   std::string scenario;
   std::string out;
+  std::string rig;
 };
 }  // namespace
 
@@ -24,9 +26,18 @@ void registerSimCommand(CLI::App& app, Runner& runner) {
              "lines), metrics (JSON) and an offline HTML report.");
   sub->add_option("SCENARIO", opt->scenario, "Scenario YAML file or built-in scenario name")->required();
   sub->add_option("--out", opt->out, "Output folder (default: sim-<scenario name>)");
+  sub->add_option("--rig", opt->rig, "Sensor rig file or built-in rig (designed, paper); replaces the scenario's `rig:` "
+                                     "(its `safety:` rig keys still apply on top)");
   sub->callback([opt, &runner] {
     runner = [opt] {
-      const sim::Scenario scenario = sim::loadScenario(opt->scenario);
+      sim::Scenario scenario = sim::loadScenario(opt->scenario);
+      if (!opt->rig.empty()) {
+        try {
+          sim::setScenarioRig(scenario, opt->rig);
+        } catch (const InputError& e) {
+          throw InputError(std::string("--rig: ") + e.what());
+        }
+      }
       const std::string out = opt->out.empty() ? "sim-" + scenario.name : opt->out;
       std::vector<sim::SimResult> results;
       results.push_back(sim::runScenario(scenario));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "teleomap/safety/rig_file.hpp"
 #include "teleomap/safety/safety_filter.hpp"
 #include "teleomap/safety/sensor_rig.hpp"
 #include "teleomap/sim/proximity.hpp"
@@ -15,7 +16,15 @@ namespace teleomap::runtime {
 struct SafetySettings {
   bool enabled = true;                 // false: no safety layer (mapping only)
   safety::SafetyConfig filter;
-  safety::RigConfig rig;
+  /// The sensor layout: a rig file's (scenario key `rig:`, `--rig`), then the block's rig keys
+  /// on top. Default: the designed rig (safety::designedRigConfig()), not the paper's layout.
+  safety::RigConfig rig = safety::designedRigConfig();
+  std::string rig_source = "built-in rig designed";
+  /// Second layer, simulation only (needs the scene): the command is also held back by the exact
+  /// clearance of the link capsules to the known scene (sim::GeometricGuard). Off by default: a
+  /// real slave does not know its scene, and the sensors alone must keep it clear.
+  bool geometric_guard = false;
+  double guard_margin = 0.01;  // [m] the guard keeps at least this clearance (or what there is)
   sim::ProximityConfig proximity;
 };
 
@@ -33,6 +42,8 @@ const std::vector<ParameterInfo>& safetyParameters();
 
 /// Parse a `safety:` YAML block (may be empty: all defaults). Throws InputError "<source>:
 /// safety.<key>: ..." for anything not in the table or out of bounds.
-SafetySettings parseSafetySettings(const std::string& yaml, const std::string& source);
+/// `base_rig`, if given, is the rig the block's rig keys change (a scenario's `rig:` file).
+SafetySettings parseSafetySettings(const std::string& yaml, const std::string& source,
+                                   const safety::RigFile* base_rig = nullptr);
 
 }  // namespace teleomap::runtime

@@ -18,6 +18,7 @@
 #include "teleomap/runtime/pipeline.hpp"
 #include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/safety/safety_filter.hpp"
+#include "teleomap/sim/geometric_guard.hpp"
 #include "teleomap/sim/proximity.hpp"
 #include "teleomap/sim/scene.hpp"
 
@@ -87,6 +88,8 @@ class TeleopPipeline : public CyclePipeline {
   const sim::Scene* scene() const { return scene_ ? &*scene_ : nullptr; }
   const safety::SensorRig* rig() const { return filter_ ? &filter_->rig() : nullptr; }
   const std::vector<safety::Reading>& readings() const { return readings_; }
+  /// The geometric guard (nullptr unless safety.geometric_guard and a scene).
+  const sim::GeometricGuard* geometricGuard() const { return geometric_guard_ ? &*geometric_guard_ : nullptr; }
 
  private:
   void applySafety(const Eigen::VectorXd& target, double t, double dt, Eigen::Ref<Eigen::VectorXd> q_command,
@@ -112,6 +115,8 @@ class TeleopPipeline : public CyclePipeline {
   std::optional<sim::Scene> scene_;
   std::optional<safety::SafetyFilter> filter_;
   std::optional<sim::ProximitySimulator> proximity_;
+  std::optional<sim::GeometricGuard> geometric_guard_;  // safety.geometric_guard with a scene
+  Eigen::VectorXd guard_previous_;
   std::vector<safety::Reading> readings_;
   std::vector<std::string> sensor_places_;  // per sensor, for alarm notices
   std::vector<AlarmNotice> notices_;

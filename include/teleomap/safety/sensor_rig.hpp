@@ -37,9 +37,14 @@ struct RigConfig {
   int sensors_per_ring = 8;        // evenly around each ring
   int rings_per_link = 3;          // evenly spaced from end to end: 3 = both ends and the middle
                                    // (the paper), 1 = the middle only
+  double ring_spacing = 0.0;       // [m] > 0: instead of rings_per_link, as many rings per link
+                                   // as keep neighbouring rings at most this far apart (at least 2)
   double end_inset = 0.0;          // [m] end rings this far inside the link ends
   int axial_sensors = 5;           // on the distal link's end face: 1 on the axis + the rest on a
                                    // circle at half the radius, all looking along the axis; 0 = none
+  int tip_ring_sensors = 0;        // on the distal link's rounded tip, 45 degrees between the axis
+                                   // and the side, looking outward along the capsule's normal
+                                   // (a chamfered tip); 0 = none (the paper)
   double range = 0.50;             // [m] maximum distance a sensor reports
   double cone_half_angle = 0.26;   // [rad] half opening of the sensing cone (about 15 deg)
   int rays_per_sensor = 5;         // rays cast per sensor by the simulator: the axis + the rest
@@ -60,7 +65,8 @@ struct Sensor {
   double range = 0.5;           // [m]
   double cone_half_angle = 0.0; // [rad]
   int rays = 1;                 // rays per reading in simulation
-  bool axial = false;           // on the distal end face, looking along the link axis
+  bool axial = false;           // on the distal end face (or tip ring), looking along the link axis
+                                //   (or 45 degrees off it)
   double axial_fraction = 0.0;  // 0 = proximal end of the link, 1 = distal end
   double angle = 0.0;           // [rad] around the ring, from the link shape's x axis
   HumanPlace place;

@@ -23,6 +23,7 @@ struct Scenario {
   io::MotionLoadOptions motion_options;
   runtime::TeleopConfig teleop;     // robot, mapping, table, habitual, stature
   std::string scene;                // scene file or built-in name; empty = free space
+  std::string rig;                  // rig file or built-in name (`rig:`); empty = the designed rig
   std::string safety_yaml;          // the `safety:` block as YAML text (validated by the safety layer)
   double rate = 100.0;              // [Hz] control rate
   double duration = 0.0;            // [s] 0 = the motion's length plus `settle`
@@ -38,6 +39,10 @@ struct Scenario {
 Scenario loadScenario(const std::string& name_or_path);
 Scenario loadScenarioFromString(const std::string& yaml, const std::string& source,
                                 const std::filesystem::path& base_dir);
+
+/// Replace the scenario's rig (`sim --rig`): the rig file's layout, then the scenario's `safety:`
+/// rig keys on top. Throws InputError naming the rig file.
+void setScenarioRig(Scenario& scenario, const std::string& rig_name_or_file);
 
 /// The built-in scenario names, sorted.
 std::vector<std::string> builtinScenarioNames();

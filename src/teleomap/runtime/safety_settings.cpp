@@ -158,8 +158,14 @@ const std::vector<Param>& params() {
     t.push_back(integer("sensors_per_ring", d.rig.sensors_per_ring, 1, 64, "sensors evenly around each ring",
                         [](SafetySettings& s, int v) { s.rig.sensors_per_ring = v; }));
     t.push_back(integer("rings_per_link", d.rig.rings_per_link, 1, 16,
-                        "rings from end to end of each link (3 = both ends and the middle, the paper)",
-                        [](SafetySettings& s, int v) { s.rig.rings_per_link = v; }));
+                        "rings from end to end of each link (3 = both ends and the middle, the paper); replaces ring_spacing",
+                        [](SafetySettings& s, int v) { s.rig.rings_per_link = v; s.rig.ring_spacing = 0.0; }));
+    t.push_back(num("ring_spacing", d.rig.ring_spacing, "m", 0.0, 10.0,
+                    "rings at most this far apart on every link (0 = rings_per_link)",
+                    [](SafetySettings& s, double v) { s.rig.ring_spacing = v; }));
+    t.push_back(integer("tip_ring_sensors", d.rig.tip_ring_sensors, 0, 64,
+                        "sensors on the distal link's rounded tip, 45 deg off its axis (0 = none, the paper)",
+                        [](SafetySettings& s, int v) { s.rig.tip_ring_sensors = v; }));
     t.push_back(integer("axial_sensors", d.rig.axial_sensors, 0, 32,
                         "sensors on the distal link's end face looking along its axis",
                         [](SafetySettings& s, int v) { s.rig.axial_sensors = v; }));
@@ -169,6 +175,12 @@ const std::vector<Param>& params() {
                     [](SafetySettings& s, double v) { s.rig.cone_half_angle = v; }));
     t.push_back(integer("rays_per_sensor", d.rig.rays_per_sensor, 1, 32, "rays the simulator casts per sensor",
                         [](SafetySettings& s, int v) { s.rig.rays_per_sensor = v; }));
+    t.push_back(flag("geometric_guard", d.geometric_guard,
+                     "simulation only: also hold the command back by the exact clearance to the known scene (second layer)",
+                     [](SafetySettings& s, bool v) { s.geometric_guard = v; }));
+    t.push_back(num("guard_margin", d.guard_margin, "m", 0.0, 1.0,
+                    "the geometric guard keeps at least this clearance to the scene",
+                    [](SafetySettings& s, double v) { s.guard_margin = v; }));
     t.push_back(num("noise_stddev", d.proximity.noise_stddev, "m", 0.0, 1.0, "simulated Gaussian noise of a reading",
                     [](SafetySettings& s, double v) { s.proximity.noise_stddev = v; }));
     t.push_back(num("dropout_probability", d.proximity.dropout_probability, "", 0.0, 1.0,
@@ -192,8 +204,13 @@ const std::vector<ParameterInfo>& safetyParameters() {
   return infos;
 }
 
-SafetySettings parseSafetySettings(const std::string& yaml, const std::string& source) {
+SafetySettings parseSafetySettings(const std::string& yaml, const std::string& source,
+                                   const safety::RigFile* base_rig) {
   SafetySettings s;
+  if (base_rig) {
+    s.rig = base_rig->config;
+    s.rig_source = base_rig->source;
+  }
   if (yaml.empty()) return s;
   YAML::Node root;
   try {

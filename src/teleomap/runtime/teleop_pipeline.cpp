@@ -65,6 +65,10 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
     }
     notices_.resize(static_cast<size_t>(2 * rig.numSensors() + 8));
     if (scene_) proximity_.emplace(slave_, rig, config.safety.proximity);
+    if (scene_ && config.safety.geometric_guard) {
+      geometric_guard_.emplace(slave_, config.safety.guard_margin);
+      guard_previous_.resize(slave_.nq());
+    }
   }
 }
 
@@ -133,7 +137,9 @@ void TeleopPipeline::applySafety(const Eigen::VectorXd& target, double t, double
     }
     const safety::SafetyResult& sr = filter_->update(q_command, target, readings_, dt);
     safety_result_ = &sr;
+    if (geometric_guard_) guard_previous_ = q_command;
     q_command = sr.command;
+    if (geometric_guard_) geometric_guard_->limit(guard_previous_, q_command, *scene_, t);
     switch (sr.status) {
       case safety::SafetyStatus::Free: status.safety = SafetyLevel::Free; break;
       case safety::SafetyStatus::Caution: status.safety = SafetyLevel::Caution; break;

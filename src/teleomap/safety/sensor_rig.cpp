@@ -2,6 +2,7 @@
 #include "teleomap/safety/sensor_rig.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -94,12 +95,15 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
   const std::string where = "sensor rig of " + model.name() + ": ";
   if (config.sensors_per_ring < 1) throw InputError(where + "sensors_per_ring must be >= 1");
   if (config.axial_sensors < 0) throw InputError(where + "axial_sensors must be >= 0");
+  if (config.tip_ring_sensors < 0) throw InputError(where + "tip_ring_sensors must be >= 0");
   if (!(config.range > 0.0) || !std::isfinite(config.range)) throw InputError(where + "range must be > 0 [m]");
   if (!(config.cone_half_angle >= 0.0) || !(config.cone_half_angle < std::numbers::pi / 2))
     throw InputError(where + "cone_half_angle must be in [0, pi/2) [rad]");
   if (config.rays_per_sensor < 1) throw InputError(where + "rays_per_sensor must be >= 1");
   if (!(config.end_inset >= 0.0) || !std::isfinite(config.end_inset)) throw InputError(where + "end_inset must be >= 0 [m]");
   if (config.rings_per_link < 1) throw InputError(where + "rings_per_link must be >= 1");
+  if (!(config.ring_spacing >= 0.0) || !std::isfinite(config.ring_spacing))
+    throw InputError(where + "ring_spacing must be >= 0 [m] (0 = rings_per_link)");
   for (const auto& [name, seg] : config.link_segments)
     if (model.linkIndex(name) < 0) throw InputError(where + "link_segments: unknown link '" + name + "'");
 
@@ -152,7 +156,9 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
     struct Ring { double s; std::string tag; };
     std::vector<Ring> rings;
     const double inset = std::min(config.end_inset, 0.5 * L);
-    const int nr = L > 0.0 ? config.rings_per_link : 1;
+    int nr = L > 0.0 ? config.rings_per_link : 1;
+    if (L > 0.0 && config.ring_spacing > 0.0)  // capped: a 1 mm spacing on a 1 m link is a typo
+      nr = std::clamp(static_cast<int>(std::ceil((L - 2.0 * inset) / config.ring_spacing - 1e-9)) + 1, 2, 256);
     for (int k = 0; k < nr; ++k) {
       const double sk = nr == 1 ? 0.5 * L : inset + (L - 2.0 * inset) * k / (nr - 1);
       std::string tag = k == 0 && nr > 1 ? "proximal" : (k == nr - 1 && nr > 1 ? "distal" : "ring" + std::to_string(k));
@@ -200,6 +206,26 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
         s.angle = th;
         s.place = {segmentOf(model, l, config), SegmentPosition::Distal, sideOf(axis)};
         if (k > 0) coverEnd(s, e1, r, std::cos(th) * ux + std::sin(th) * uy, axis);
+        rig.sensors.push_back(s);
+      }
+      for (int k = 0; k < config.tip_ring_sensors; ++k) {
+        // Offset half a step from the side rings so that the tip ring fills their gaps.
+        const double th = two_pi * (k + 0.5) / config.tip_ring_sensors;
+        const Vector3d u = std::cos(th) * ux + std::sin(th) * uy;
+        const Vector3d w = std::sqrt(0.5) * (u + axis);
+        Sensor s;
+        s.name = model.link(l).name + "/tip_ring/" + std::to_string(k);
+        s.link = l;
+        s.position = e1 + r * w;
+        s.direction = w;
+        s.cone_u = axis.cross(u);
+        s.range = config.range;
+        s.cone_half_angle = config.cone_half_angle;
+        s.rays = config.rays_per_sensor;
+        s.axial = true;
+        s.axial_fraction = 1.0;
+        s.angle = th;
+        s.place = {segmentOf(model, l, config), SegmentPosition::Distal, sideOf(axis)};
         rig.sensors.push_back(s);
       }
     }

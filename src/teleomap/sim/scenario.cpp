@@ -85,7 +85,7 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
   if (!root || root.IsNull()) throw InputError(source + ": empty scenario");
   checkKeys(root,
             {"name", "description", "motion", "motion_options", "robot", "mapping", "table",
-             "habitual", "stature", "scene", "safety", "rate", "duration", "settle", "start",
+             "habitual", "stature", "scene", "rig", "safety", "rate", "duration", "settle", "start",
              "initial_slave"},
             "", ctx);
   Scenario s;
@@ -189,7 +189,22 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
     s.safety_yaml = out.c_str();
   }
   s.teleop.scene = s.scene;
-  s.teleop.safety = runtime::parseSafetySettings(s.safety_yaml, source);
+  {
+    const std::string rig = get<std::string>(root, "rig", "", ctx);
+    const auto names = safety::builtinRigNames();
+    s.rig = rig.empty() || std::find(names.begin(), names.end(), rig) != names.end() ? rig : resolveRelative(rig, ctx);
+  }
+  if (s.rig.empty()) {
+    s.teleop.safety = runtime::parseSafetySettings(s.safety_yaml, source);
+  } else {
+    safety::RigFile rig;
+    try {
+      rig = safety::loadRig(s.rig);
+    } catch (const InputError& e) {
+      ctx.fail("rig", e.what());
+    }
+    s.teleop.safety = runtime::parseSafetySettings(s.safety_yaml, source, &rig);
+  }
   s.rate = getNumber(root, "rate", 100.0, ctx);
   if (s.rate < 1.0 || s.rate > 1000.0) ctx.fail("rate", "must be in [1, 1000] Hz");
   s.duration = getNumber(root, "duration", 0.0, ctx);
@@ -221,6 +236,14 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
     }
   }
   return s;
+}
+
+void setScenarioRig(Scenario& scenario, const std::string& rig_name_or_file) {
+  const safety::RigFile rig = safety::loadRig(rig_name_or_file);
+  const bool enabled = scenario.teleop.safety.enabled;
+  scenario.rig = rig_name_or_file;
+  scenario.teleop.safety = runtime::parseSafetySettings(scenario.safety_yaml, scenario.source, &rig);
+  scenario.teleop.safety.enabled = enabled;
 }
 
 Scenario loadScenario(const std::string& name_or_path) {

@@ -1,0 +1,42 @@
+#pragma once
+// Rig files: the layout of the proximity sensors as YAML (docs/safety.md, "Rig files"), what
+// `teleomap rig` writes and `sim` (scenario key `rig:`, `--rig`) and `serve` (`--rig`) read. The
+// layout is parametric (rings, sensors per ring, cones) and placed on the robot's collision
+// capsules by makeSensorRig, so one file fits every arm. Built-in names: `paper` (the paper's
+// three rings per link) and `designed` (the default: what `teleomap rig lingxi5` proposes).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "teleomap/safety/sensor_rig.hpp"
+
+namespace teleomap::safety {
+
+struct RigFile {
+  std::string name;            // default: the file stem or the built-in name
+  std::string source;          // the file, or "built-in rig NAME"
+  std::string robot;           // the robot it was designed for (informative; empty = any)
+  double obstacle_size = 0.0;  // [m] declared: every obstacle larger than this is seen in time
+                               //     (0 = nothing declared)
+  RigConfig config;
+};
+
+/// The paper's layout (three rings per link: both ends and the middle, 8 sensors each, 15 deg
+/// cones, 5 end-face sensors): RigConfig{}.
+RigConfig paperRigConfig();
+/// The default of `sim` and `serve`: rings at most 0.1 m apart, a ring of sensors on the
+/// chamfered tip, wider cones sampled by more rays (docs/safety.md, "The designed rig").
+RigConfig designedRigConfig();
+
+/// `paper`, `designed`.
+std::vector<std::string> builtinRigNames();
+
+/// A built-in name or a YAML file. Unknown keys, wrong types, values out of bounds, malformed
+/// YAML: InputError naming the file, the line and the key.
+RigFile loadRig(const std::string& name_or_path);
+RigFile loadRigFromString(const std::string& yaml, const std::string& source);
+
+/// The file's text (every key, with its unit in a comment); loadRigFromString reads it back.
+std::string rigYaml(const RigFile& rig);
+
+}  // namespace teleomap::safety
