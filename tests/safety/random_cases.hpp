@@ -12,6 +12,7 @@
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/safety/safety_filter.hpp"
+#include "teleomap/sim/geometric_guard.hpp"
 #include "teleomap/sim/proximity.hpp"
 #include "teleomap/sim/scene.hpp"
 
@@ -133,7 +134,7 @@ struct RunStats {
 inline RunStats runCase(const RandomCase& c, const kinematics::Model& m, safety::SafetyFilter& filter,
                         sim::ProximitySimulator& prox, kinematics::Data& d,
                         std::vector<safety::Reading>& readings, std::vector<int>& hits,
-                        int seen_window = 2, double accuracy = 0.015) {
+                        int seen_window = 2, double accuracy = 0.015, sim::GeometricGuard* guard = nullptr) {
   RunStats st;
   const int tool = m.numLinks() - 1;
   const int steps = static_cast<int>(std::lround(c.duration / c.dt));
@@ -172,12 +173,14 @@ inline RunStats runCase(const RandomCase& c, const kinematics::Model& m, safety:
     const Eigen::VectorXd target = c.target(t);
     const safety::SafetyResult& r = filter.update(q, target, readings, c.dt);
     st.events += static_cast<int>(r.events.size());
+    Eigen::VectorXd command = r.command;
+    if (guard) guard->limit(q, command, c.scene, t);
     if ((r.scale.array() < 1.0).any()) ++st.scaled_cycles;
     for (int j = 0; j < m.nq(); ++j) {
-      st.max_joint_speed_ratio = std::max(st.max_joint_speed_ratio, std::abs(r.command[j] - q[j]) / (vmax[j] * c.dt));
-      if (r.command[j] < lo[j] - 1e-12 || r.command[j] > hi[j] + 1e-12) st.position_ok = false;
+      st.max_joint_speed_ratio = std::max(st.max_joint_speed_ratio, std::abs(command[j] - q[j]) / (vmax[j] * c.dt));
+      if (command[j] < lo[j] - 1e-12 || command[j] > hi[j] + 1e-12) st.position_ok = false;
     }
-    q = r.command;
+    q = command;
     int link = -1, ob = -1;
     kinematics::forwardKinematics(m, d, q);
     const double clr = sim::minimumClearance(m, d, c.scene, t, &link, &ob, 0.2);
