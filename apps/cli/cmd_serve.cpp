@@ -10,6 +10,7 @@
 #include "import_options.hpp"
 #include "live_viewer.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
@@ -135,6 +136,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       }
       tc.safety.enabled = !o->no_safety;
       runtime::TeleopPipeline pipeline(tc);
+      for (const auto& w : kinematics::fittedCollisionWarnings(pipeline.slave())) fmt::print(stderr, "teleomap: warning: {}\n", w);
 
       runtime::ServeConfig c;
       c.rate = o->rate;

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
 #include "sim_summary.hpp"
 #include "teleomap/sim/report_writer.hpp"
 #include "teleomap/sim/scenario.hpp"
@@ -38,6 +39,9 @@ void registerSimCommand(CLI::App& app, Runner& runner) {
           throw InputError(std::string("--rig: ") + e.what());
         }
       }
+      for (const auto& w : kinematics::fittedCollisionWarnings(
+               kinematics::loadUrdfModel(kinematics::resolveRobot(scenario.teleop.robot))))
+        fmt::print(stderr, "teleomap: warning: {}\n", w);
       const std::string out = opt->out.empty() ? "sim-" + scenario.name : opt->out;
       std::vector<sim::SimResult> results;
       results.push_back(sim::runScenario(scenario));

@@ -19,5 +19,6 @@ void registerCalibrateCommand(CLI::App& app, Runner& runner);
 void registerMotionCommand(CLI::App& app, Runner& runner);
 void registerConvertCommand(CLI::App& app, Runner& runner);
 void registerSynthesizeCommand(CLI::App& app, Runner& runner);
+void registerRigCommand(CLI::App& app, Runner& runner);
 
 }  // namespace teleomap::cli

@@ -43,12 +43,15 @@ struct Joint {
   int q_index = -1;  // index into q, -1 for fixed joints
 };
 
-/// Collision and sensing geometry of a link, from its URDF <collision> (cylinder, sphere or box).
+/// Collision and sensing geometry of a link, from its URDF <collision> (cylinder, sphere or box;
+/// meshes get a fitted capsule: docs/kinematics.md, "Collision capsules from meshes").
 struct LinkGeometry {
   double radius = 0.0;  // [m]; 0 when the link has no collision shape
   double length = 0.0;  // [m]; cylinder length (0 for spheres)
   Pose origin;          // shape frame in the link frame (cylinder axis = shape z)
   bool present = false;
+  bool fitted = false;  // fitted to the link's collision mesh(es) (tools warn)
+  std::string fitted_from;  // the mesh file(s)
 };
 
 struct Link {

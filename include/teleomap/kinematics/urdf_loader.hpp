@@ -2,6 +2,7 @@
 // Reading a serial chain out of a URDF file with urdfdom.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "teleomap/kinematics/model.hpp"
 
@@ -15,12 +16,18 @@ struct ChainSelection {
 
 /// Load a chain from a URDF file (or a built-in robot name, see resolveRobot()). Throws
 /// InputError naming the file and the problem: missing file, malformed XML, unknown link, a tip
-/// not below the base, a branching tree without a tip, an unsupported joint type.
+/// not below the base, a branching tree without a tip, an unsupported joint type, a collision
+/// mesh that is missing or unreadable. Links whose collisions are only meshes (STL, DAE, OBJ, any
+/// format Assimp reads; file names relative to the URDF, file:// or package://) get the
+/// smallest capsule along the vertices' principal axis that holds them all.
 Model loadUrdfModel(const std::filesystem::path& file, const ChainSelection& selection = {});
 
 /// The same from URDF text; `source_name` names it in errors.
 Model loadUrdfModelFromString(const std::string& xml, const std::string& source_name,
                               const ChainSelection& selection = {});
+
+/// One warning per link whose collision capsule was fitted to meshes (LinkGeometry::fitted).
+std::vector<std::string> fittedCollisionWarnings(const Model& model);
 
 /// A URDF file path, or a built-in robot name (data/robots/<name>.urdf), to a path.
 std::filesystem::path resolveRobot(const std::string& name_or_path);

@@ -1,6 +1,11 @@
 #include "teleomap/kinematics/urdf_loader.hpp"
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 #include <console_bridge/console.h>
+
+#include <Eigen/Eigenvalues>
+#include <assimp/Importer.hpp>
 #include <urdf_parser/urdf_parser.h>
 
 #include <fmt/core.h>
@@ -8,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -57,9 +63,129 @@ double shapeSize(double v, const urdf::Link& link, const char* what, const std::
   return v;
 }
 
-LinkGeometry toGeometry(const urdf::Link& link, double scale, const std::string& source) {
+// A mesh file named in a URDF: file://, package://PKG/... (looked up below the URDF's folder and
+// its parents, as PKG/... and as ..., since there is no ROS package path), or relative to the URDF.
+std::filesystem::path meshPath(const std::string& name, const std::filesystem::path& base_dir,
+                               const std::string& source, const std::string& link) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::string rel = name;
+  if (rel.rfind("file://", 0) == 0) rel = rel.substr(7);
+  std::vector<fs::path> tries;
+  if (rel.rfind("package://", 0) == 0) {
+    const std::string rest = rel.substr(10);
+    const size_t slash = rest.find('/');
+    const std::string inside = slash == std::string::npos ? rest : rest.substr(slash + 1);
+    for (fs::path dir = base_dir; !dir.empty(); dir = dir.parent_path()) {
+      tries.push_back(dir / rest);
+      tries.push_back(dir / inside);
+      if (dir == dir.parent_path()) break;
+    }
+  } else {
+    const fs::path p(rel);
+    tries.push_back(p.is_absolute() ? p : base_dir / p);
+  }
+  for (const auto& t : tries)
+    if (fs::is_regular_file(t, ec)) return t;
+  throw InputError(fmt::format("{}: link '{}': collision mesh '{}' not found (looked for {})", source, link, name,
+                               tries.empty() ? name : tries.front().string()));
+}
+
+// A capsule along the meshes' principal axis that holds every vertex: the axis along the largest
+// principal direction of the vertices, through the middle of their extent across it; the radius
+// the largest distance of a vertex from that axis; the ends as close together as the rounded ends
+// allow (the smallest such capsule for that axis).
+LinkGeometry fitCapsule(const urdf::Link& link, double scale, const std::string& source,
+                        const std::filesystem::path& base_dir) {
+  std::vector<Eigen::Vector3d> pts;
+  std::string files;
+  for (const auto& col : link.collision_array) {
+    if (!col || !col->geometry) continue;
+    auto mesh = std::dynamic_pointer_cast<urdf::Mesh>(col->geometry);
+    if (!mesh) continue;
+    const std::filesystem::path file = meshPath(mesh->filename, base_dir, source, link.name);
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                                 aiProcess_PreTransformVertices);
+    if (!scene || !scene->HasMeshes())
+      throw InputError(fmt::format("{}: link '{}': collision mesh {}: {}", source, link.name, file.string(),
+                                   scene ? "no mesh inside" : importer.GetErrorString()));
+    const Pose T = toPose(col->origin, scale);
+    const Eigen::Vector3d sc(mesh->scale.x, mesh->scale.y, mesh->scale.z);
+    if (!std::isfinite(sc.sum()) || !(sc.minCoeff() > 0.0))
+      throw InputError(fmt::format("{}: link '{}': collision mesh scale must be positive", source, link.name));
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+      const aiMesh* am = scene->mMeshes[m];
+      for (unsigned v = 0; v < am->mNumVertices; ++v) {
+        const Eigen::Vector3d p(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
+        if (!std::isfinite(p.sum()))
+          throw InputError(fmt::format("{}: link '{}': collision mesh {}: a vertex is not finite", source, link.name,
+                                       file.string()));
+        pts.push_back(T * Eigen::Vector3d(scale * sc.cwiseProduct(p)));
+      }
+    }
+    files += (files.empty() ? "" : ", ") + file.string();
+  }
+  LinkGeometry g;
+  if (pts.empty()) return g;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) c += p;
+  c /= static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) cov += (p - c) * (p - c).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  Eigen::Vector3d axis = es.eigenvectors().col(2);  // the largest eigenvalue comes last
+  if (!(axis.norm() > 0.5)) axis = Eigen::Vector3d::UnitZ();
+  axis.normalize();
+  // The axis through the middle of the vertices' extent across it (the centroid is biased by
+  // how densely each side is meshed).
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d e = es.eigenvectors().col(k).normalized();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& p : pts) {
+      lo = std::min(lo, (p - c).dot(e));
+      hi = std::max(hi, (p - c).dot(e));
+    }
+    c += 0.5 * (lo + hi) * e;
+  }
+  double r = 0.0;
+  for (const auto& p : pts) r = std::max(r, ((p - c) - (p - c).dot(axis) * axis).norm());
+  double s0 = std::numeric_limits<double>::infinity(), s1 = -s0;
+  for (const auto& p : pts) {
+    const double s = (p - c).dot(axis);
+    const double d = ((p - c) - s * axis).norm();
+    const double h = std::sqrt(std::max(0.0, r * r - d * d));
+    s0 = std::min(s0, s + h);  // the proximal end may not lie beyond s + h (the half sphere holds p)
+    s1 = std::max(s1, s - h);
+  }
+  if (s1 < s0) s0 = s1 = 0.5 * (s0 + s1);
+  if (!(r > 0.0)) r = 1e-3;  // a flat or degenerate mesh still gets a thin capsule
+  const Eigen::Vector3d mid = c + 0.5 * (s0 + s1) * axis;
+  g.origin.p = mid;
+  g.origin.R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+  g.radius = r;
+  g.length = s1 - s0;
+  g.present = true;
+  g.fitted = true;
+  g.fitted_from = files;
+  return g;
+}
+
+LinkGeometry toGeometry(const urdf::Link& link, double scale, const std::string& source,
+                        const std::filesystem::path& base_dir) {
   LinkGeometry g;
   if (!link.collision || !link.collision->geometry) return g;
+  if (std::dynamic_pointer_cast<urdf::Mesh>(link.collision->geometry)) {
+    // A primitive among the link's collisions wins; else every mesh together.
+    for (const auto& col : link.collision_array) {
+      if (col && col->geometry && !std::dynamic_pointer_cast<urdf::Mesh>(col->geometry)) {
+        urdf::Link only = link;
+        only.collision = col;
+        return toGeometry(only, scale, source, base_dir);
+      }
+    }
+    return fitCapsule(link, scale, source, base_dir);
+  }
   g.origin = toPose(link.collision->origin, scale);
   const auto& geom = link.collision->geometry;
   if (auto cyl = std::dynamic_pointer_cast<urdf::Cylinder>(geom)) {
@@ -205,10 +331,15 @@ Model loadUrdfModelFromString(const std::string& xml, const std::string& source,
   std::reverse(chain_links.begin(), chain_links.end());
 
   const double scale = selection.length_scale;
+  // Mesh files are relative to the URDF's folder (the source, when it names a file).
+  std::error_code ec;
+  const std::filesystem::path base_dir =
+      std::filesystem::is_regular_file(source, ec) ? std::filesystem::absolute(source, ec).parent_path()
+                                                   : std::filesystem::current_path(ec);
   std::vector<Link> links;
   std::vector<Joint> joints;
   for (size_t i = 0; i < chain_links.size(); ++i) {
-    links.push_back(Link{chain_links[i]->name, toGeometry(*chain_links[i], scale, source)});
+    links.push_back(Link{chain_links[i]->name, toGeometry(*chain_links[i], scale, source, base_dir)});
     if (i > 0) joints.push_back(toJoint(*chain_links[i]->parent_joint, source, scale));
   }
   return Model(urdf_model->getName(), std::move(links), std::move(joints));
@@ -218,6 +349,18 @@ Model loadUrdfModel(const std::filesystem::path& file, const ChainSelection& sel
   const std::string text = readTextFile(file, "URDF");
   if (text.empty()) throw InputError(file.string() + ": empty file");
   return loadUrdfModelFromString(text, file.string(), selection);
+}
+
+std::vector<std::string> fittedCollisionWarnings(const Model& model) {
+  std::vector<std::string> out;
+  for (int l = 0; l < model.numLinks(); ++l) {
+    const LinkGeometry& g = model.link(l).geometry;
+    if (!g.fitted) continue;
+    out.push_back(fmt::format("link '{}' has only mesh collisions: fitted a capsule of radius {:.3f} m and length "
+                              "{:.3f} m to {} (sensors, clearances and the report use it)",
+                              model.link(l).name, g.radius, g.length, g.fitted_from));
+  }
+  return out;
 }
 
 std::filesystem::path resolveRobot(const std::string& name_or_path) {

@@ -1,0 +1,81 @@
+#pragma once
+// Sensor coverage as a design tool (`teleomap rig`): where a rig is blind, and the smallest rig
+// that sees every obstacle larger than a given size in time.
+//
+// "In time": the filter holds an approach once a reading is at the stop distance, and it reacts
+// one cycle late (the sensors read at the previous command) and the step then runs one more cycle;
+// inside the caution distance the approaching joints move at 1/kappa. So an obstacle must be read
+// at no more than the stop distance while its true clearance to the link capsule is still
+// c_req = latency_cycles x cycle_time x v_link / kappa, v_link the fastest any point of the link
+// capsule moves at the joints' velocity limits (at the zero pose, summed over joints).
+//
+// Probes: at every point of a grid on the link's capsule surface (along the cylinder and over the
+// rounded ends, around it) and the outward normal there, an obstacle whose nearest point lies
+// c_req out along the normal: a sphere of diameter S; a cube of side S with an edge towards the
+// link (edge along the link axis, around it, and at 45 degrees); a cube with a corner towards it
+// (two spins). The probe comes along the normal from the stop distance to c_req; it is seen when,
+// at some clearance on the way, some sensor's simulated reading (sim::ProximitySimulator, no
+// noise) is at most the stop distance: the filter then holds the approach there. Blind = a probe
+// not seen.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "teleomap/kinematics/model.hpp"
+#include "teleomap/safety/sensor_rig.hpp"
+
+namespace teleomap::sim {
+
+struct CoverageOptions {
+  double obstacle_size = 0.05;   // [m] S
+  double cycle_time = 0.01;      // [s]
+  int latency_cycles = 2;
+  double stop_distance = 0.06;   // [m] the filter's stop margin
+  double kappa = 4.0;            // the filter's slow-down in the caution zone
+  double grid_step = 0.02;       // [m] along the capsule surface
+  int grid_around = 24;          // points around the capsule
+};
+
+struct BlindSpot {
+  Eigen::Vector3d point;         // [m] on the link capsule surface, link frame
+  std::string probe;             // sphere, edge_along, edge_around, edge_oblique, corner
+};
+
+struct LinkCoverage {
+  std::string link;
+  double speed = 0.0;            // [m/s] v_link
+  double required_clearance = 0; // [m] c_req
+  int probes = 0, blind = 0;
+  /// The largest probe of each kind found blind, over the sizes tried (S/4 ... 8 S); 0 = none.
+  double blind_sphere = 0.0, blind_edge = 0.0, blind_corner = 0.0;
+  std::vector<BlindSpot> blind_spots;  // at size S (at most 200 kept)
+};
+
+struct RigCoverage {
+  int sensors = 0, rays = 0;
+  std::vector<LinkCoverage> links;
+  bool seesAll() const {
+    for (const auto& l : links)
+      if (l.blind > 0) return false;
+    return true;
+  }
+};
+
+/// Coverage of `rig` on `model` at size options.obstacle_size (and the largest blind probes).
+RigCoverage analyseCoverage(const kinematics::Model& model, const safety::RigConfig& rig,
+                            const CoverageOptions& options);
+
+struct RigProposal {
+  bool found = false;
+  safety::RigConfig config;
+  RigCoverage coverage;
+  int candidates_tried = 0;
+};
+
+/// The rig with the fewest sensors (then rays) that sees every probe of size S in time, from
+/// ring spacings 0.30 ... 0.04 m, 6-16 sensors per ring, with or without a tip ring, cones of
+/// 0.26-0.5 rad and 5, 9 or 17 rays; the rest (range, end-face sensors) from `base`.
+RigProposal proposeRig(const kinematics::Model& model, const safety::RigConfig& base,
+                       const CoverageOptions& options);
+
+}  // namespace teleomap::sim

@@ -1,0 +1,294 @@
+// Sensor coverage of a rig by probing: obstacles placed just outside the clearance the filter
+// needs to stop in time, read by the simulated sensors (docs/safety.md, "Sensor coverage").
+#include "teleomap/sim/rig_coverage.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <tuple>
+
+#include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/data.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
+#include "teleomap/sim/proximity.hpp"
+
+namespace teleomap::sim {
+
+namespace {
+
+using Eigen::Vector3d;
+
+Vector3d perpendicular(const Vector3d& a) {
+  const Vector3d t = std::abs(a.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
+  return (t - t.dot(a) * a).normalized();
+}
+
+struct SurfacePoint {
+  Vector3d p, n;  // base frame at the zero pose
+};
+
+struct LinkFrame {
+  int link = -1;
+  Vector3d a, b;
+  double r = 0.0;
+};
+
+// Grid on the capsule surface: the cylinder and both rounded ends.
+std::vector<SurfacePoint> surfaceGrid(const LinkFrame& c, const CoverageOptions& o) {
+  std::vector<SurfacePoint> pts;
+  const double L = (c.b - c.a).norm();
+  const Vector3d t = L > 1e-12 ? Vector3d((c.b - c.a) / L) : Vector3d::UnitZ();
+  const Vector3d ux = perpendicular(t), uy = t.cross(ux);
+  const int na = std::max(3, o.grid_around);
+  const int ns = std::max(1, static_cast<int>(std::ceil(L / o.grid_step)));
+  for (int i = 0; i <= ns; ++i) {
+    const double s = L * i / ns;
+    for (int k = 0; k < na; ++k) {
+      const double th = 2.0 * std::numbers::pi * k / na;
+      const Vector3d u = std::cos(th) * ux + std::sin(th) * uy;
+      pts.push_back({c.a + s * t + c.r * u, u});
+    }
+  }
+  const int nphi = std::max(2, static_cast<int>(std::ceil(0.5 * std::numbers::pi * c.r / o.grid_step)));
+  for (int end = 0; end < 2; ++end) {
+    const Vector3d centre = end == 0 ? c.a : c.b, along = end == 0 ? Vector3d(-t) : t;
+    for (int j = 1; j <= nphi; ++j) {
+      const double phi = 0.5 * std::numbers::pi * j / nphi;
+      for (int k = 0; k < (j == nphi ? 1 : na); ++k) {
+        const double th = 2.0 * std::numbers::pi * k / na;
+        const Vector3d n = std::cos(phi) * (std::cos(th) * ux + std::sin(th) * uy) + std::sin(phi) * along;
+        pts.push_back({centre + c.r * n, n});
+      }
+    }
+  }
+  return pts;
+}
+
+enum Probe { kSphere, kEdgeAlong, kEdgeAround, kEdgeOblique, kCorner0, kCorner1, kProbes };
+const char* probeName(int p) {
+  switch (p) {
+    case kSphere: return "sphere";
+    case kEdgeAlong: return "edge_along";
+    case kEdgeAround: return "edge_around";
+    case kEdgeOblique: return "edge_oblique";
+    default: return "corner";
+  }
+}
+
+Obstacle makeProbe(int kind, const SurfacePoint& sp, const Vector3d& axis, double size, double clearance) {
+  const Vector3d& n = sp.n;
+  if (kind == kSphere) return Obstacle::sphere("probe", sp.p + (clearance + 0.5 * size) * n, 0.5 * size);
+  const Vector3d cube(size, size, size);
+  if (kind == kCorner0 || kind == kCorner1) {
+    const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Vector3d(1, 1, 1).normalized(), n);
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(kind == kCorner0 ? 0.0 : std::numbers::pi / 3.0, n).toRotationMatrix() * q.toRotationMatrix();
+    return Obstacle::box("probe", sp.p + (clearance + 0.5 * std::sqrt(3.0) * size) * n, cube, R);
+  }
+  Vector3d along = axis - axis.dot(n) * n;
+  along = along.norm() > 1e-6 ? Vector3d(along.normalized()) : perpendicular(n);
+  const Vector3d around = n.cross(along);
+  const Vector3d e = kind == kEdgeAlong ? along : (kind == kEdgeAround ? around : Vector3d((along + around).normalized()));
+  const Vector3d b = n.cross(e);
+  Eigen::Matrix3d R;
+  R.col(0) = (n + b) / std::sqrt(2.0);
+  R.col(1) = (n - b) / std::sqrt(2.0);
+  R.col(2) = e;
+  return Obstacle::box("probe", sp.p + (clearance + size / std::sqrt(2.0)) * n, cube, R);
+}
+
+struct Evaluator {
+  const kinematics::Model& model;
+  const CoverageOptions& opt;
+  Eigen::VectorXd q0;
+  std::vector<LinkFrame> links;
+  std::vector<std::vector<SurfacePoint>> grids;
+  std::vector<double> speed;
+
+  Evaluator(const kinematics::Model& m, const CoverageOptions& o) : model(m), opt(o) {
+    q0 = Eigen::VectorXd::Zero(m.nq()).cwiseMax(m.lowerLimits()).cwiseMin(m.upperLimits());
+    kinematics::Data d(m);
+    kinematics::forwardKinematics(m, d, q0);
+    const Eigen::VectorXd vmax = m.velocityLimits();
+    Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, m.nq());
+    for (int l = 0; l < m.numLinks(); ++l) {
+      if (m.coordinatesMovingLink(l) == 0) continue;
+      LinkFrame c;
+      c.link = l;
+      if (!linkCapsule(m, d, l, c.a, c.b, c.r)) continue;
+      double v = 0.0;
+      for (const Vector3d& p : {c.a, c.b}) {
+        kinematics::pointLinearJacobian(m, d, l, p, J);
+        double s = 0.0;
+        for (int j = 0; j < m.nq(); ++j) s += J.col(j).norm() * (std::isfinite(vmax[j]) && vmax[j] > 0 ? vmax[j] : 1.0);
+        v = std::max(v, s);
+      }
+      double spin = 0.0;  // the surface turns about the axis too
+      for (int j = 0; j < m.nq(); ++j) spin += std::isfinite(vmax[j]) && vmax[j] > 0 ? vmax[j] : 1.0;
+      v += c.r * spin;
+      // Points inside another link's capsule (where links meet) no obstacle can reach.
+      std::vector<SurfacePoint> grid;
+      for (const SurfacePoint& sp : surfaceGrid(c, o)) {
+        bool hidden = false;
+        for (int l2 = 0; l2 < m.numLinks() && !hidden; ++l2) {
+          Vector3d a2, b2;
+          double r2 = 0.0;
+          if (l2 == l || !linkCapsule(m, d, l2, a2, b2, r2)) continue;
+          const Vector3d ab = b2 - a2;
+          const double u = ab.squaredNorm() > 0 ? std::clamp((sp.p - a2).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+          hidden = (sp.p - (a2 + u * ab)).norm() < r2 - 1e-9;
+        }
+        if (!hidden) grid.push_back(sp);
+      }
+      links.push_back(c);
+      grids.push_back(std::move(grid));
+      speed.push_back(v);
+    }
+    if (links.empty()) throw InputError("rig coverage of " + m.name() + ": no moving link with collision geometry");
+  }
+
+  double requiredClearance(size_t i) const { return opt.latency_cycles * opt.cycle_time * speed[i] / opt.kappa; }
+
+  // Whether the probe, coming along the normal from the stop distance to c_req, is read at no
+  // more than the stop distance at some clearance on the way (then the filter holds it there).
+  bool seen(ProximitySimulator& prox, std::vector<safety::Reading>& readings, Scene& scene, int kind,
+            const SurfacePoint& sp, const Vector3d& axis, double size, double creq) const {
+    constexpr int kSteps = 6;
+    for (int j = 0; j < kSteps; ++j) {
+      const double c = creq + (std::max(creq, opt.stop_distance) - creq) * (kSteps - 1 - j) / (kSteps - 1);
+      scene.obstacles[0] = makeProbe(kind, sp, axis, size, c);
+      prox.read(q0, scene, 0.0, readings);
+      for (const auto& r : readings)
+        if (r.distance <= opt.stop_distance) return true;
+    }
+    return false;
+  }
+
+  // Blind probes of `size` on link i; stops at the first when `first_only`.
+  int blind(ProximitySimulator& prox, std::vector<safety::Reading>& readings, size_t i, double size,
+            bool first_only, std::vector<BlindSpot>* spots, int& probes) const {
+    const LinkFrame& c = links[i];
+    const Vector3d axis = (c.b - c.a).norm() > 1e-12 ? Vector3d((c.b - c.a).normalized()) : Vector3d::UnitZ();
+    const double creq = requiredClearance(i);
+    Scene scene;
+    scene.obstacles.resize(1);
+    int n_blind = 0;
+    for (const SurfacePoint& sp : grids[i]) {
+      for (int k = 0; k < kProbes; ++k) {
+        ++probes;
+        if (seen(prox, readings, scene, k, sp, axis, size, creq)) continue;
+        ++n_blind;
+        if (spots && spots->size() < 200) spots->push_back({sp.p, probeName(k)});
+        if (first_only) return n_blind;
+      }
+    }
+    return n_blind;
+  }
+};
+
+void checkOptions(const CoverageOptions& o) {
+  auto bad = [](double v, double lo, double hi) { return !(v >= lo && v <= hi); };
+  if (bad(o.obstacle_size, 1e-3, 10.0)) throw InputError("--obstacle-size must be in [0.001, 10] m");
+  if (bad(o.cycle_time, 1e-4, 1.0)) throw InputError("cycle time must be in [0.0001, 1] s");
+  if (o.latency_cycles < 0 || o.latency_cycles > 100) throw InputError("latency cycles must be in [0, 100]");
+  if (bad(o.stop_distance, 0.0, 5.0)) throw InputError("stop distance must be in [0, 5] m");
+  if (bad(o.kappa, 1.0, 1000.0)) throw InputError("kappa must be in [1, 1000]");
+  if (bad(o.grid_step, 1e-3, 1.0)) throw InputError("grid step must be in [0.001, 1] m");
+  if (o.grid_around < 3 || o.grid_around > 360) throw InputError("grid points around must be in [3, 360]");
+}
+
+RigCoverage evaluate(const Evaluator& ev, const safety::SensorRig& rig, const CoverageOptions& o, bool full,
+                     bool* sees_all = nullptr) {
+  ProximitySimulator prox(ev.model, rig);
+  std::vector<safety::Reading> readings(static_cast<size_t>(rig.numSensors()));
+  RigCoverage cov;
+  cov.sensors = rig.numSensors();
+  cov.rays = rig.numRays();
+  for (size_t i = 0; i < ev.links.size(); ++i) {
+    LinkCoverage lc;
+    lc.link = ev.model.link(ev.links[i].link).name;
+    lc.speed = ev.speed[i];
+    lc.required_clearance = ev.requiredClearance(i);
+    lc.blind = ev.blind(prox, readings, i, o.obstacle_size, !full, full ? &lc.blind_spots : nullptr, lc.probes);
+    if (!full && lc.blind > 0) {
+      if (sees_all) *sees_all = false;
+      cov.links.push_back(lc);
+      return cov;
+    }
+    if (full) {
+      // The largest blind probe of each kind over sizes S/4 ... 8 S (each probe alone).
+      for (double f : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0}) {
+        const double size = f * o.obstacle_size;
+        const Vector3d axis = (ev.links[i].b - ev.links[i].a).normalized();
+        Scene scene;
+        scene.obstacles.resize(1);
+        bool kind_blind[3] = {false, false, false};
+        for (const auto& sp : ev.grids[i]) {
+          for (int k = 0; k < kProbes; ++k) {
+            const int kind = k == kSphere ? 0 : (k <= kEdgeOblique ? 1 : 2);
+            if (kind_blind[kind]) continue;
+            if (!ev.seen(prox, readings, scene, k, sp, axis, size, lc.required_clearance)) kind_blind[kind] = true;
+          }
+        }
+        if (kind_blind[0]) lc.blind_sphere = size;
+        if (kind_blind[1]) lc.blind_edge = size;
+        if (kind_blind[2]) lc.blind_corner = size;
+      }
+    }
+    cov.links.push_back(lc);
+  }
+  if (sees_all) *sees_all = cov.seesAll();
+  return cov;
+}
+
+}  // namespace
+
+RigCoverage analyseCoverage(const kinematics::Model& model, const safety::RigConfig& rig,
+                            const CoverageOptions& options) {
+  checkOptions(options);
+  const Evaluator ev(model, options);
+  return evaluate(ev, safety::makeSensorRig(model, rig), options, true);
+}
+
+RigProposal proposeRig(const kinematics::Model& model, const safety::RigConfig& base,
+                       const CoverageOptions& options) {
+  checkOptions(options);
+  const Evaluator ev(model, options);
+  struct Candidate {
+    safety::RigConfig config;
+    int sensors, rays;
+  };
+  std::vector<Candidate> candidates;
+  for (double spacing : {0.30, 0.20, 0.15, 0.12, 0.10, 0.08, 0.06, 0.05, 0.04})
+    for (int per_ring : {6, 8, 10, 12, 16})
+      for (bool tip : {false, true})
+        for (double cone : {0.26, 0.30, 0.35, 0.5})
+          for (int rays : {5, 9, 17}) {
+            safety::RigConfig c = base;
+            c.ring_spacing = spacing;
+            c.sensors_per_ring = per_ring;
+            c.tip_ring_sensors = tip ? 8 : 0;
+            c.cone_half_angle = cone;
+            c.rays_per_sensor = rays;
+            const safety::SensorRig rig = safety::makeSensorRig(model, c);
+            candidates.push_back({c, rig.numSensors(), rig.numRays()});
+          }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    return std::tie(x.sensors, x.rays) < std::tie(y.sensors, y.rays);
+  });
+  RigProposal out;
+  for (const Candidate& c : candidates) {
+    ++out.candidates_tried;
+    bool ok = true;
+    (void)evaluate(ev, safety::makeSensorRig(model, c.config), options, false, &ok);
+    if (!ok) continue;
+    out.found = true;
+    out.config = c.config;
+    out.coverage = evaluate(ev, safety::makeSensorRig(model, c.config), options, true);
+    return out;
+  }
+  return out;
+}
+
+}  // namespace teleomap::sim
