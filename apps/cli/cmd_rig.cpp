@@ -81,9 +81,9 @@ void registerRigCommand(CLI::App& app, Runner& runner) {
       co.obstacle_size = o->size;
       co.cycle_time = 1.0 / o->rate;
       co.stop_distance = defaults.filter.zones.stop_distance;
-      co.kappa = defaults.filter.zones.kappa;
-      fmt::print("{}: obstacles of {:.3f} m and more, {} Hz, stop margin {:.3f} m, kappa {}\n", model.name(), o->size,
-                 o->rate, co.stop_distance, co.kappa);
+      co.detect_distance = defaults.filter.zones.caution_distance;
+      fmt::print("{}: obstacles of {:.3f} m and more, {} Hz, caution distance {:.3f} m, stop margin {:.3f} m\n",
+                 model.name(), o->size, o->rate, co.detect_distance, co.stop_distance);
       const sim::RigCoverage cov = sim::analyseCoverage(model, analysed.config, co);
       fmt::print("rig {} ({}): {}\n", analysed.name, analysed.source,
                  cov.seesAll() ? "sees every probe in time" : "blind (below)");

@@ -33,9 +33,16 @@ add_library(teleomap_fuzzlib_config STATIC "${ROOT}/src/teleomap/mapping/mapping
   "${ROOT}/src/teleomap/runtime/protocol.cpp")
 target_compile_options(teleomap_fuzzlib_config PRIVATE ${SAN} -fsanitize=fuzzer-no-link)
 target_link_libraries(teleomap_fuzzlib_config PUBLIC teleomap_fuzzlib yaml-cpp)
-foreach(name fuzz_motion_csv fuzz_bvh fuzz_urdf fuzz_table fuzz_yaml fuzz_datagram)
+# The scenario, safety-settings and rig loaders (fuzz_config): the safety layer and the scenario
+# reader, which check what they load against it.
+file(GLOB SAFETY_SOURCES CONFIGURE_DEPENDS "${ROOT}/src/teleomap/safety/*.cpp")
+add_library(teleomap_fuzzlib_safety STATIC ${SAFETY_SOURCES} "${ROOT}/src/teleomap/runtime/safety_settings.cpp"
+  "${ROOT}/src/teleomap/sim/proximity.cpp" "${ROOT}/src/teleomap/sim/scenario.cpp")
+target_compile_options(teleomap_fuzzlib_safety PRIVATE ${SAN} -fsanitize=fuzzer-no-link)
+target_link_libraries(teleomap_fuzzlib_safety PUBLIC teleomap_fuzzlib_config)
+foreach(name fuzz_motion_csv fuzz_bvh fuzz_urdf fuzz_table fuzz_yaml fuzz_datagram fuzz_config)
   add_executable(${name} "${ROOT}/fuzz/${name}.cpp")
   target_compile_options(${name} PRIVATE ${SAN} -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=address,undefined,fuzzer)
-  target_link_libraries(${name} PRIVATE teleomap_fuzzlib teleomap_fuzzlib_config)
+  target_link_libraries(${name} PRIVATE teleomap_fuzzlib teleomap_fuzzlib_config teleomap_fuzzlib_safety)
 endforeach()

@@ -2,21 +2,21 @@
 // Sensor coverage as a design tool (`teleomap rig`): where a rig is blind, and the smallest rig
 // that sees every obstacle larger than a given size in time.
 //
-// "In time": the filter holds an approach once a reading is at the stop distance, and it reacts
-// one cycle late (the sensors read at the previous command) and the step then runs one more cycle;
-// inside the caution distance the approaching joints move at 1/kappa. So an obstacle must be read
-// at no more than the stop distance while its true clearance to the link capsule is still
-// c_req = latency_cycles x cycle_time x v_link / kappa, v_link the fastest any point of the link
-// capsule moves at the joints' velocity limits (at the zero pose, summed over joints).
+// "In time" (a necessary condition, checked on the arm at rest in its zero pose; the random-scene
+// property test is the evidence that it suffices): the filter slows an approach once a reading is
+// inside the caution distance C (Eq. 3: 1/kappa, then 0 at the stop margin); it reacts one cycle
+// late (the sensors read at the previous command) and the step then runs one more cycle. So an
+// obstacle must be read within C while its true clearance to the link capsule is still
+// c_req = latency_cycles x cycle_time x v_link, v_link the fastest any point of the link capsule
+// moves at the joints' velocity limits (at the zero pose, summed over the joints).
 //
 // Probes: at every point of a grid on the link's capsule surface (along the cylinder and over the
-// rounded ends, around it) and the outward normal there, an obstacle whose nearest point lies
-// c_req out along the normal: a sphere of diameter S; a cube of side S with an edge towards the
-// link (edge along the link axis, around it, and at 45 degrees); a cube with a corner towards it
-// (two spins). The probe comes along the normal from the stop distance to c_req; it is seen when,
-// at some clearance on the way, some sensor's simulated reading (sim::ProximitySimulator, no
-// noise) is at most the stop distance: the filter then holds the approach there. Blind = a probe
-// not seen.
+// rounded ends, around it; points inside a neighbouring link's capsule skipped) and the outward
+// normal there, an obstacle whose nearest point lies out along the normal: a sphere of diameter
+// S; a cube of side S with an edge towards the link (edge along the link axis, around it, and at
+// 45 degrees); a cube with a corner towards it (two spins). The probe comes along the normal from
+// the stop distance to c_req; it is seen when, at some clearance on the way, some sensor's
+// simulated reading (sim::ProximitySimulator, no noise) is within C. Blind = a probe not seen.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -30,8 +30,8 @@ struct CoverageOptions {
   double obstacle_size = 0.05;   // [m] S
   double cycle_time = 0.01;      // [s]
   int latency_cycles = 2;
-  double stop_distance = 0.06;   // [m] the filter's stop margin
-  double kappa = 4.0;            // the filter's slow-down in the caution zone
+  double stop_distance = 0.06;   // [m] the filter's stop margin (where the probes start)
+  double detect_distance = 0.20; // [m] the filter's caution distance C (a reading within it counts)
   double grid_step = 0.02;       // [m] along the capsule surface
   int grid_around = 24;          // points around the capsule
 };
@@ -74,7 +74,7 @@ struct RigProposal {
 
 /// The rig with the fewest sensors (then rays) that sees every probe of size S in time, from
 /// ring spacings 0.30 ... 0.04 m, 6-16 sensors per ring, with or without a tip ring, cones of
-/// 0.26-0.5 rad and 5, 9 or 17 rays; the rest (range, end-face sensors) from `base`.
+/// 0.26-0.5 rad (the smallest that passes) and 5, 9 or 17 rays; the rest (range, end-face sensors) from `base`.
 RigProposal proposeRig(const kinematics::Model& model, const safety::RigConfig& base,
                        const CoverageOptions& options);
 

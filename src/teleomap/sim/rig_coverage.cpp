@@ -148,19 +148,21 @@ struct Evaluator {
     if (links.empty()) throw InputError("rig coverage of " + m.name() + ": no moving link with collision geometry");
   }
 
-  double requiredClearance(size_t i) const { return opt.latency_cycles * opt.cycle_time * speed[i] / opt.kappa; }
+  double requiredClearance(size_t i) const { return opt.latency_cycles * opt.cycle_time * speed[i]; }
 
-  // Whether the probe, coming along the normal from the stop distance to c_req, is read at no
-  // more than the stop distance at some clearance on the way (then the filter holds it there).
+  // Whether the probe, coming along the normal from the stop distance to c_req, is read within
+  // the detection (caution) distance at some clearance on the way: from then on the filter slows
+  // the approach.
   bool seen(ProximitySimulator& prox, std::vector<safety::Reading>& readings, Scene& scene, int kind,
             const SurfacePoint& sp, const Vector3d& axis, double size, double creq) const {
     constexpr int kSteps = 6;
     for (int j = 0; j < kSteps; ++j) {
       const double c = creq + (std::max(creq, opt.stop_distance) - creq) * (kSteps - 1 - j) / (kSteps - 1);
+      if (j > 0 && !(opt.stop_distance > creq)) break;
       scene.obstacles[0] = makeProbe(kind, sp, axis, size, c);
       prox.read(q0, scene, 0.0, readings);
       for (const auto& r : readings)
-        if (r.distance <= opt.stop_distance) return true;
+        if (r.distance <= opt.detect_distance) return true;
     }
     return false;
   }
@@ -193,7 +195,7 @@ void checkOptions(const CoverageOptions& o) {
   if (bad(o.cycle_time, 1e-4, 1.0)) throw InputError("cycle time must be in [0.0001, 1] s");
   if (o.latency_cycles < 0 || o.latency_cycles > 100) throw InputError("latency cycles must be in [0, 100]");
   if (bad(o.stop_distance, 0.0, 5.0)) throw InputError("stop distance must be in [0, 5] m");
-  if (bad(o.kappa, 1.0, 1000.0)) throw InputError("kappa must be in [1, 1000]");
+  if (bad(o.detect_distance, 0.0, 5.0)) throw InputError("detection distance must be in [0, 5] m");
   if (bad(o.grid_step, 1e-3, 1.0)) throw InputError("grid step must be in [0.001, 1] m");
   if (o.grid_around < 3 || o.grid_around > 360) throw InputError("grid points around must be in [3, 360]");
 }
@@ -263,7 +265,7 @@ RigProposal proposeRig(const kinematics::Model& model, const safety::RigConfig& 
   for (double spacing : {0.30, 0.20, 0.15, 0.12, 0.10, 0.08, 0.06, 0.05, 0.04})
     for (int per_ring : {6, 8, 10, 12, 16})
       for (bool tip : {false, true})
-        for (double cone : {0.26, 0.30, 0.35, 0.5})
+        for (double cone : {0.26, 0.30, 0.35, 0.40, 0.45, 0.5})
           for (int rays : {5, 9, 17}) {
             safety::RigConfig c = base;
             c.ring_spacing = spacing;
@@ -278,10 +280,41 @@ RigProposal proposeRig(const kinematics::Model& model, const safety::RigConfig& 
     return std::tie(x.sensors, x.rays) < std::tie(y.sensors, y.rays);
   });
   RigProposal out;
+  // The probes that were blind to earlier candidates are tried first: most candidates fail on one.
+  struct Killer {
+    size_t link, point;
+    int kind;
+  };
+  std::vector<Killer> killers;
+  Scene scene;
+  scene.obstacles.resize(1);
   for (const Candidate& c : candidates) {
     ++out.candidates_tried;
+    const safety::SensorRig rig = safety::makeSensorRig(model, c.config);
+    ProximitySimulator prox(model, rig);
+    std::vector<safety::Reading> readings(static_cast<size_t>(rig.numSensors()));
     bool ok = true;
-    (void)evaluate(ev, safety::makeSensorRig(model, c.config), options, false, &ok);
+    for (const Killer& k : killers) {
+      const LinkFrame& lf = ev.links[k.link];
+      const Vector3d axis = (lf.b - lf.a).norm() > 1e-12 ? Vector3d((lf.b - lf.a).normalized()) : Vector3d::UnitZ();
+      if (!ev.seen(prox, readings, scene, k.kind, ev.grids[k.link][k.point], axis, options.obstacle_size,
+                   ev.requiredClearance(k.link))) {
+        ok = false;
+        break;
+      }
+    }
+    if (!ok) continue;
+    for (size_t i = 0; i < ev.links.size() && ok; ++i) {
+      const LinkFrame& lf = ev.links[i];
+      const Vector3d axis = (lf.b - lf.a).norm() > 1e-12 ? Vector3d((lf.b - lf.a).normalized()) : Vector3d::UnitZ();
+      for (size_t pnt = 0; pnt < ev.grids[i].size() && ok; ++pnt)
+        for (int kind = 0; kind < kProbes && ok; ++kind)
+          if (!ev.seen(prox, readings, scene, kind, ev.grids[i][pnt], axis, options.obstacle_size,
+                       ev.requiredClearance(i))) {
+            killers.push_back({i, pnt, kind});
+            ok = false;
+          }
+    }
     if (!ok) continue;
     out.found = true;
     out.config = c.config;
