@@ -1,4 +1,4 @@
-// One safety cycle with the default rig (125 sensors x 5 rays = 625 rays) against the built-in
+// One safety cycle with the paper's rig (125 sensors x 5 rays = 625 rays; and the designed rig) against the built-in
 // kitchen scene (ten primitives: 3 planes, 3 boxes, 3 capsules, 1 sphere): simulated readings by
 // ray casting, then the safety filter (FK, Eq. 2 terms of the sensors in the caution zone, Eq. 3,
 // limits, alarms). The slave follows the kite motion through the Table 1 mapper, so the poses
@@ -16,6 +16,7 @@
 #include "teleomap/human/synthetic_motion.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
+#include "teleomap/safety/rig_file.hpp"
 #include "teleomap/safety/safety_filter.hpp"
 #include "teleomap/sim/proximity.hpp"
 #include "teleomap/sim/scene.hpp"
@@ -30,7 +31,8 @@ namespace {
 struct Fixture : teleomap::bench::MappingFixture {
   teleomap::human::MotionClip kite = teleomap::human::makeSyntheticMotion("kite");
   tsim::Scene scene = tsim::loadScene("kitchen");
-  ts::SensorRig rig = ts::makeSensorRig(slave);
+  ts::SensorRig rig = ts::makeSensorRig(slave);  // the paper's layout
+  ts::SensorRig designed = ts::makeSensorRig(slave, ts::designedRigConfig());  // the default of sim/serve
   std::vector<Eigen::VectorXd> targets;  // the mapped kite, one per frame
   std::vector<Eigen::VectorXd> near;     // a joint-space sweep over the table, cup and bottle
   Fixture() {
@@ -53,14 +55,15 @@ const Fixture& fixture() {
 }
 
 void safetyCycle(benchmark::State& state, ts::JointSelection selection, bool cast, bool filter,
-                 bool near_obstacles) {
+                 bool near_obstacles, bool designed_rig = false) {
   const Fixture& f = fixture();
+  const ts::SensorRig& rig = designed_rig ? f.designed : f.rig;
   const std::vector<Eigen::VectorXd>& targets = near_obstacles ? f.near : f.targets;
   ts::SafetyConfig cfg;
   cfg.selection = selection;
-  ts::SafetyFilter sf(f.slave, f.rig, cfg);
-  tsim::ProximitySimulator prox(f.slave, f.rig);
-  std::vector<ts::Reading> readings(static_cast<size_t>(f.rig.numSensors()));
+  ts::SafetyFilter sf(f.slave, rig, cfg);
+  tsim::ProximitySimulator prox(f.slave, rig);
+  std::vector<ts::Reading> readings(static_cast<size_t>(rig.numSensors()));
   Eigen::VectorXd q = targets[0];
   sf.reset(q);
   prox.read(q, f.scene, 0.0, readings);
@@ -84,7 +87,7 @@ void safetyCycle(benchmark::State& state, ts::JointSelection selection, bool cas
       sf.reset(q);
     }
   }
-  state.counters["rays"] = f.rig.numRays();
+  state.counters["rays"] = rig.numRays();
   state.counters["not_free_share"] = static_cast<double>(near) / static_cast<double>(std::max(1L, cycles));
 }
 
@@ -117,5 +120,10 @@ BENCHMARK_CAPTURE(safetyCycle, "near", ts::JointSelection::Jacobian, true, true,
 BENCHMARK_CAPTURE(safetyCycle, "near_uniform", ts::JointSelection::Uniform, true, true, true)->Name("safety/cycle_near/uniform");
 BENCHMARK_CAPTURE(safetyCycle, "near_raycast", ts::JointSelection::Jacobian, true, false, true)->Name("safety/raycast_only_near/teleomap");
 BENCHMARK_CAPTURE(safetyCycle, "near_filter", ts::JointSelection::Jacobian, false, true, true)->Name("safety/filter_only_near/teleomap");
+// The designed rig (189 sensors x 9 rays = 1,701 rays) on the same cycles, beside the paper's layout.
+BENCHMARK_CAPTURE(safetyCycle, "kite_designed", ts::JointSelection::Jacobian, true, true, false, true)->Name("safety/cycle_kite/designed_rig");
+BENCHMARK_CAPTURE(safetyCycle, "near_designed", ts::JointSelection::Jacobian, true, true, true, true)->Name("safety/cycle_near/designed_rig");
+BENCHMARK_CAPTURE(safetyCycle, "near_raycast_designed", ts::JointSelection::Jacobian, true, false, true, true)->Name("safety/raycast_only_near/designed_rig");
+BENCHMARK_CAPTURE(safetyCycle, "near_filter_designed", ts::JointSelection::Jacobian, false, true, true, true)->Name("safety/filter_only_near/designed_rig");
 BENCHMARK_CAPTURE(pipelineCycle, "map", false)->Name("pipeline/mapping_only/teleomap");
 BENCHMARK_CAPTURE(pipelineCycle, "map_safety", true)->Name("pipeline/mapping_and_safety/teleomap");

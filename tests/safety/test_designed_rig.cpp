@@ -4,7 +4,7 @@
 // clearance of every moving link capsule to the scene after every cycle (sim::minimumClearance),
 // independent of the sensors. The paper's three-ring layout runs on the same cases beside it
 // (its contacts and penetration depths reported), and the geometric guard (the optional second
-// layer) on the paper's layout. `--count N` cases (default 10,000), `--seed S`.
+// layer) on the paper's layout. `--count N` cases (default 10,000; the guard test 2,000), `--seed S`.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -113,7 +113,7 @@ TEST(DesignedRig, GeometricGuardKeepsThePaperLayoutClearWhenTheSceneIsKnown) {
   std::vector<int> hits(readings.size());
   tsim::GeometricGuard guard(m, 0.01);
   std::mt19937_64 rng(teleomap::test::testSeed(20261214));
-  const int n = std::max(1, teleomap::test::testCount(10000) / 5);
+  const int n = teleomap::test::testCount(2000);
   Tally t;
   int guarded_cases = 0;
   for (int i = 0; i < n; ++i) {

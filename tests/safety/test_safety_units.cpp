@@ -14,7 +14,9 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/safety/rig_file.hpp"
 #include "teleomap/safety/safety_filter.hpp"
+#include "teleomap/sim/geometric_guard.hpp"
 #include "teleomap/sim/proximity.hpp"
 
 namespace tk = teleomap::kinematics;
@@ -474,9 +476,13 @@ TEST(SafetyFilter, DropoutsHoldTheLastReadingAndBadInputIsAFault) {
   EXPECT_THROW(ts::SafetyFilter(m, rig, c), teleomap::InputError);
 }
 
-TEST(SafetyFilter, ACycleWithRayCastingAllocatesNothing) {
+namespace {
+// The paper's rig and the designed one (the default of sim and serve), with the geometric guard.
+void expectCycleAllocatesNothing(const ts::RigConfig& rig_config) {
   const tk::Model& m = lingxi();
-  const ts::SensorRig rig = ts::makeSensorRig(m);
+  const ts::SensorRig rig = ts::makeSensorRig(m, rig_config);
+  tsim::GeometricGuard guard(m, 0.01);
+  Eigen::VectorXd guarded(m.nq());
   ts::SafetyFilter f(m, rig);
   tsim::ProximityConfig pc;
   pc.noise_stddev = 0.002;
@@ -498,10 +504,18 @@ TEST(SafetyFilter, ACycleWithRayCastingAllocatesNothing) {
       prox.read(q, scene, 0.01 * k, readings, hits);
       const ts::SafetyResult& r = f.update(q, t, readings, 0.01);
       events += static_cast<int>(r.events.size());
-      q = r.command;
+      guarded = r.command;
+      guard.limit(q, guarded, scene, 0.01 * k);
+      q = guarded;
     }
     allocations = counter.count();
   }
   EXPECT_EQ(allocations, 0u);
   EXPECT_GT(events, 0);
+}
+}  // namespace
+
+TEST(SafetyFilter, ACycleWithRayCastingAllocatesNothing) {
+  expectCycleAllocatesNothing(ts::paperRigConfig());
+  expectCycleAllocatesNothing(ts::designedRigConfig());
 }
