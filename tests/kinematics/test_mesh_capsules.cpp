@@ -10,6 +10,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "support/cli_runner.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
@@ -135,6 +136,10 @@ TEST(MeshCapsules, StlAndObjCylindersGetTightCapsulesThatHoldEveryVertex) {
   teleomap::sim::Scene scene;
   scene.obstacles.push_back(teleomap::sim::Obstacle::plane("floor", Vector3d(0, 0, -0.1), Vector3d::UnitZ()));
   EXPECT_NEAR(teleomap::sim::minimumClearance(m, d, scene, 0.0), 0.1 - 0.04, 1e-6);
+  // The rig tool works on it and says that it fitted.
+  const auto r = teleomap::test::runCli("rig " + file.string() + " --obstacle-size 0.1");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: link 'upper' has only mesh collisions"), std::string::npos) << r.output;
 }
 
 TEST(MeshCapsules, MeshScaleAndPrimitivesFirst) {

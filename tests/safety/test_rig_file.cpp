@@ -166,6 +166,13 @@ TEST(RigCli, RigWritesAFileThatSimRuns) {
   const auto bad = teleomap::test::runCli("sim kite_wall_table --rig " + (dir / "nothing.yaml").string());
   EXPECT_EQ(bad.code, 2) << bad.output;
   EXPECT_NE(bad.output.find("--rig"), std::string::npos) << bad.output;
+  // serve takes the same files.
+  const auto serve = teleomap::test::runCli("serve kite --rig " + (dir / "big.yaml").string() +
+                                            " --scene kitchen --no-send --duration 0.2 --speed 10");
+  EXPECT_EQ(serve.code, 0) << serve.output;
+  const auto serve_bad = teleomap::test::runCli("serve kite --rig " + (dir / "nothing.yaml").string() + " --no-send --duration 0.2");
+  EXPECT_EQ(serve_bad.code, 2) << serve_bad.output;
+  EXPECT_NE(serve_bad.output.find("--rig"), std::string::npos) << serve_bad.output;
   const auto bad2 = teleomap::test::runCli("rig lingxi5 --obstacle-size -1");
   EXPECT_EQ(bad2.code, 2) << bad2.output;
   fs::remove_all(dir);
