@@ -19,7 +19,6 @@ struct SafetySettings {
   /// The sensor layout: a rig file's (scenario key `rig:`, `--rig`), then the block's rig keys
   /// on top. Default: the designed rig (safety::designedRigConfig()), not the paper's layout.
   safety::RigConfig rig = safety::designedRigConfig();
-  std::string rig_source = "built-in rig designed";
   /// Second layer, simulation only (needs the scene): the command is also held back by the exact
   /// clearance of the link capsules to the known scene (sim::GeometricGuard). Off by default: a
   /// real slave does not know its scene, and the sensors alone must keep it clear.

@@ -24,9 +24,18 @@ struct RigFile {
 /// The paper's layout (three rings per link: both ends and the middle, 8 sensors each, 15 deg
 /// cones, 5 end-face sensors): RigConfig{}.
 RigConfig paperRigConfig();
-/// The default of `sim` and `serve`: rings at most 0.1 m apart, a ring of sensors on the
-/// chamfered tip, wider cones sampled by more rays (docs/safety.md, "The designed rig").
-RigConfig designedRigConfig();
+/// The default of `sim` and `serve`: what `teleomap rig lingxi5 --obstacle-size 0.05` proposes
+/// (docs/safety.md, "Sensor coverage"): rings at most 0.1 m apart close the gaps between rings,
+/// an 8-sensor ring on the chamfered tip the rounded gripper end, and 26 deg cones sampled by 9
+/// rays the gaps around a ring. Inline: it initialises SafetySettings.
+inline RigConfig designedRigConfig() {
+  RigConfig c;
+  c.ring_spacing = 0.10;
+  c.tip_ring_sensors = 8;
+  c.cone_half_angle = 0.45;
+  c.rays_per_sensor = 9;
+  return c;
+}
 
 /// `paper`, `designed`.
 std::vector<std::string> builtinRigNames();

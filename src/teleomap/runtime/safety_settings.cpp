@@ -209,7 +209,6 @@ SafetySettings parseSafetySettings(const std::string& yaml, const std::string& s
   SafetySettings s;
   if (base_rig) {
     s.rig = base_rig->config;
-    s.rig_source = base_rig->source;
   }
   if (yaml.empty()) return s;
   YAML::Node root;

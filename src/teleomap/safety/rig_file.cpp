@@ -17,17 +17,6 @@ namespace teleomap::safety {
 
 RigConfig paperRigConfig() { return RigConfig{}; }
 
-RigConfig designedRigConfig() {
-  // Chosen with `teleomap rig lingxi5 --obstacle-size 0.05` and the random-scene property test
-  // (docs/safety.md, "The designed rig"): rings 0.1 m apart close the gaps between rings, the
-  // tip ring the rounded gripper end, and 26 deg cones sampled by 9 rays the gaps around a ring.
-  RigConfig c;
-  c.ring_spacing = 0.10;
-  c.tip_ring_sensors = 8;
-  c.cone_half_angle = 0.45;
-  c.rays_per_sensor = 9;
-  return c;
-}
 
 std::vector<std::string> builtinRigNames() { return {"designed", "paper"}; }
 
