@@ -36,6 +36,8 @@
 #include "teleomap/mapping/table_synthesis.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/protocol.hpp"
+#include "teleomap/runtime/robot_protocol.hpp"
+#include "teleomap/runtime/session.hpp"
 #include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/safety/safety_filter.hpp"
 #include "teleomap/safety/sensor_rig.hpp"
@@ -108,6 +110,7 @@ struct PyMotion {
   double rate = 0.0;
   py::array_t<double> q, time;
   py::object reference_hand = py::none();
+  py::object grip = py::none();
 };
 
 PyMotion loadMotion(const std::string& name_or_path, double rate, bool left_arm,
@@ -146,6 +149,7 @@ PyMotion loadMotion(const std::string& name_or_path, double rate, bool left_arm,
   if (!clip.reference_hand.empty()) {
     m.reference_hand = rowsArray(clip.reference_hand, 3);
   }
+  if (clip.grip.size() == clip.size()) m.grip = py::array_t<double>(n, clip.grip.data());
   return m;
 }
 
@@ -284,7 +288,8 @@ class PyMapper {
 py::dict synthesizeTable(const std::string& robot, const std::string& tip,
                          const std::string& habitual_name, int samples, int segments,
                          std::uint64_t seed, double scale, double margin, double min_contribution,
-                         double natural_share) {
+                         double natural_share, bool keep_samples,
+                         const std::vector<Eigen::MatrixXd>& probe_paths) {
   tmap::SynthesisResult res;
   {
     py::gil_scoped_release release;  // seconds for thousands of samples
@@ -305,6 +310,11 @@ py::dict synthesizeTable(const std::string& robot, const std::string& tip,
     o.limit_margin = margin;
     o.min_contribution = min_contribution;
     o.natural_share = natural_share;
+    o.keep_samples = keep_samples;
+    for (const Eigen::MatrixXd& path : probe_paths) {
+      auto& p = o.probe_paths.emplace_back();
+      for (Eigen::Index r = 0; r < path.rows(); ++r) p.push_back(path.row(r).transpose());
+    }
     res = tmap::synthesizeTable(master, slave, profile, habitual, o);
   }
   py::dict d;
@@ -317,6 +327,18 @@ py::dict synthesizeTable(const std::string& robot, const std::string& tip,
   d["scale"] = res.scale;
   d["rows"] = res.rows;
   d["samples"] = res.samples;
+  const auto stack = [](const std::vector<Eigen::VectorXd>& v) {
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(v.size()), v.empty() ? 0 : v.front().size());
+    for (size_t i = 0; i < v.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
+    return m;
+  };
+  if (keep_samples) {
+    d["sample_master"] = stack(res.sample_master);
+    d["sample_slave"] = stack(res.sample_slave);
+  }
+  py::list probes;
+  for (const auto& p : res.probe_targets) probes.append(stack(p));
+  d["probe_targets"] = probes;
   return d;
 }
 
@@ -349,14 +371,52 @@ py::dict decodeInput(const py::bytes& datagram) {
   if (e != tr::DecodeError::None) {
     throw teleomap::InputError("decode_input: " + std::string(tr::toString(e)));
   }
-  static constexpr const char* kKinds[] = {"angles", "status", "clutch", "unclutch"};
+  static constexpr const char* kKinds[] = {"angles", "status", "clutch", "unclutch", "hello", "welcome"};
   py::dict d;
   d["type"] = kKinds[static_cast<int>(msg.kind)];
   d["seq"] = msg.seq;
   d["t"] = msg.t;
   d["q"] = std::vector<double>(msg.q.begin(), msg.q.begin() + msg.count);
+  if (msg.has_grip) d["grip"] = msg.grip;
   return d;
 }
+
+// The sender's side of a session (docs/runtime.md, "Sessions and replay"): hello, welcome, then
+// every datagram sealed with the session key and numbered from 1.
+class PySessionClient {
+ public:
+  explicit PySessionClient(const py::object& key) : client_(toOptionalKey(key)) {}
+  py::bytes hello() {
+    std::array<std::uint8_t, 256> buf{};
+    const std::size_t n = client_.hello(buf);
+    return py::bytes(reinterpret_cast<const char*>(buf.data()), n);
+  }
+  bool acceptWelcome(const py::bytes& datagram) { return client_.acceptWelcome(bytesOf(datagram)); }
+  bool established() const { return client_.established(); }
+  std::uint64_t nextSeq() { return client_.nextSeq(); }
+  py::bytes seal(const py::bytes& payload) const {
+    std::array<std::uint8_t, tr::kMaxRobotDatagram + tr::kAuthTagBytes> buf{};
+    const std::size_t n = client_.seal(bytesOf(payload), buf);
+    if (n == 0) throw teleomap::InputError("seal: the payload is larger than 4096 bytes");
+    return py::bytes(reinterpret_cast<const char*>(buf.data()), n);
+  }
+  py::object open(const py::bytes& datagram) const {
+    std::span<const std::uint8_t> payload;
+    if (!client_.open(bytesOf(datagram), payload)) return py::none();
+    return py::bytes(reinterpret_cast<const char*>(payload.data()), payload.size());
+  }
+
+ private:
+  static std::optional<tr::AuthKey> toOptionalKey(const py::object& key) {
+    if (key.is_none()) return std::nullopt;
+    const auto b = bytesOf(key.cast<py::bytes>());
+    tr::AuthKey k{};
+    if (b.size() != k.size()) throw teleomap::InputError("SessionClient: expected 32 key bytes, got " + std::to_string(b.size()));
+    std::copy(b.begin(), b.end(), k.begin());
+    return k;
+  }
+  tr::SessionClient client_;
+};
 
 class PyAuthenticator {
  public:
@@ -595,6 +655,9 @@ PYBIND11_MODULE(teleomap, m) {
       .def_readonly("time", &PyMotion::time, "(N,) [s] from 0, strictly increasing.")
       .def_readonly("reference_hand", &PyMotion::reference_hand,
                     "(N, 3) [m] palm centre in the shoulder frame when the source knows it, else None.")
+      .def_readonly("grip", &PyMotion::grip,
+                    "(N,) grasp aperture 0 (closed) .. 1 (open) when the source has one (thumb and index bones, "
+                    "a CSV grip column), else None.")
       .def("__len__", [](const PyMotion& mo) { return mo.time.shape(0); });
   m.def("load_motion", &loadMotion, py::arg("name_or_path"), py::arg("rate") = 0.0,
         py::arg("left_arm") = false, py::arg("joints") = std::nullopt,
@@ -631,14 +694,18 @@ PYBIND11_MODULE(teleomap, m) {
         py::arg("habitual") = "", py::arg("samples") = 2500, py::arg("segments") = 3,
         py::arg("seed") = 1, py::arg("scale") = 0.0, py::arg("margin") = 0.05,
         py::arg("min_contribution") = 0.03, py::arg("natural_share") = 1.0,
+        py::arg("keep_samples") = false, py::arg("probe_paths") = std::vector<Eigen::MatrixXd>{},
         "A mapping table for any serial arm, as `teleomap synthesize ROBOT` writes it "
         "(docs/mapping.md, Table synthesis): robot a URDF or built-in name; tip link ('' = the "
         "profile's); habitual workspace ('' = the robot's own, else operator_habitual); samples; "
         "segments per master joint; seed; scale palm -> tool (0 = automatic); margin [rad] inside "
         "the limits; min_contribution [rad]; natural_share of the samples drawn around the "
-        "middle of the habitual ranges (the rest uniform). Returns {yaml, slave_joints, residual_rms [rad], "
+        "middle of the habitual ranges (the rest uniform); keep_samples: also return the fit samples "
+        "and their targets; probe_paths: (N, 7) operator paths [rad] whose targets to return (for "
+        "studies of the table form). Returns {yaml, slave_joints, residual_rms [rad], "
         "residual_max [rad], tool_error_rms [m], target_tool_error_rms [m], scale, rows, "
-        "samples}. The GIL is released.");
+        "samples, probe_targets (one (N, nq) array per probe path), and with keep_samples "
+        "sample_master (S, 7) and sample_slave (S, nq)}. The GIL is released.");
   py::class_<tmap::HabitualWorkspace>(m, "HabitualWorkspace", "Joint ranges the operator uses.")
       .def_readonly("name", &tmap::HabitualWorkspace::name)
       .def_readonly("source", &tmap::HabitualWorkspace::source);
@@ -835,6 +902,18 @@ PYBIND11_MODULE(teleomap, m) {
           const tr::AuthKey k = tr::loadAuthKey(path);
           return py::bytes(reinterpret_cast<const char*>(k.data()), k.size());
         }, py::arg("path"), "A key file of 64 hexadecimal characters to its 32 bytes.");
+  py::class_<PySessionClient>(m, "SessionClient",
+                              "The sender's side of a serve session: send hello(), pass the answer to "
+                              "accept_welcome(), then seal() every datagram numbered with next_seq().")
+      .def(py::init<const py::object&>(), py::arg("key") = py::none(), "key: the 32 pre-shared bytes, or None")
+      .def("hello", &PySessionClient::hello, "A new hello datagram (a fresh nonce), tagged with the key.")
+      .def("accept_welcome", &PySessionClient::acceptWelcome, py::arg("datagram"),
+           "True when the datagram is the valid welcome answering the last hello.")
+      .def_property_readonly("established", &PySessionClient::established)
+      .def("next_seq", &PySessionClient::nextSeq, "The session's next sequence number (1, 2, ...).")
+      .def("seal", &PySessionClient::seal, py::arg("payload"), "payload + its tag under the session key.")
+      .def("open", &PySessionClient::open, py::arg("datagram"),
+           "The payload of a datagram from serve tagged with the session key, else None.");
   py::class_<PyAuthenticator>(m, "Authenticator",
                               "Pre-shared-key datagram authentication (libsodium crypto_auth).")
       .def(py::init<const py::bytes&>(), py::arg("key"))

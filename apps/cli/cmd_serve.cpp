@@ -13,6 +13,7 @@
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/control_loop.hpp"
+#include "teleomap/runtime/suit_streams.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/sim/report_writer.hpp"
 
@@ -47,7 +48,13 @@ struct ServeOptions {
   std::string scene;
   bool no_safety = false;
   std::string rig;
-  ImportFlags import;  // a replayed recording
+  std::string robot_listen;   // "": no robot stream
+  double robot_timeout = 0.1;
+  std::string on_robot_loss = "hold";
+  double robot_max_age = 0.05;
+  ImportFlags import;  // a replayed recording, or a suit's skeleton
+  std::string format = "teleomap";  // --input: the datagrams' format
+  std::string skeleton;             // --skeleton FILE.bvh (Axis Neuron streams)
 };
 
 void printSummary(const runtime::ControlLoop& loop, double rate) {
@@ -64,6 +71,16 @@ void printSummary(const runtime::ControlLoop& loop, double rate) {
     }
   }
   fmt::print("\nalarm datagrams sent {}", s.alarms_sent);
+  if (loop.robotPort() != 0) {
+    fmt::print("\nrobot stream: {} accepted, {} readings, {} sessions, {} losses", s.robot.accepted(), s.robot_readings,
+               s.robot_sessions, s.robot_losses);
+    for (std::size_t v = 1; v < runtime::kVerdictCount; ++v) {
+      if (s.robot.by_verdict[v] > 0) {
+        fmt::print(", {} {}", s.robot.by_verdict[v], runtime::toString(static_cast<runtime::Verdict>(v)));
+      }
+    }
+  }
+  if (s.grip_no_source > 0) fmt::print("\ngripper held for want of an aperture in {} cycles", s.grip_no_source);
   fmt::print("\ncommands sent {}, send failures {}, watchdog stops {}, log records dropped {}, "
              "limit violations {}\n",
              s.commands_sent, s.send_failures, s.watchdog_stops, s.log_dropped, s.limit_violations);
@@ -98,6 +115,14 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--mapping", o->mapping, "table or baseline")->capture_default_str();
   sub->add_option("--table", o->table, "Mapping table file or name (default: <robot>_table1)");
   sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str()->check(finiteIn(1.0, 2.5, "m"));
+  sub->add_option("--input", o->format,
+                  "The format of the datagrams: teleomap (our angles, docs/runtime.md), xsens (MVN network "
+                  "streaming, pose quaternions), noitom-binary or noitom-ascii (Axis Neuron BVH broadcast; needs "
+                  "--skeleton)")
+      ->capture_default_str();
+  sub->add_option("--skeleton", o->skeleton,
+                  "noitom-*: the BVH file of the broadcast skeleton (joint order, offsets, channels, as Axis "
+                  "Neuron exports it); its frames, if any, fit the references as `convert` would");
   addImportOptions(sub, o->import);
   sub->add_option("--range-margin", o->margin, "Accepted excess over the master joint limits [rad]")
       ->capture_default_str()
@@ -110,6 +135,17 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--scene", o->scene, "Simulate the proximity sensors against this scene (file or built-in)");
   sub->add_option("--rig", o->rig, "Sensor rig file or built-in rig (designed = the default, paper = the paper's three rings)");
   sub->add_flag("--no-safety", o->no_safety, "Run without the safety layer (mapping only)");
+  sub->add_option("--robot-listen", o->robot_listen, "Where the robot's state and proximity readings arrive, HOST:PORT "
+                                                     "(docs/runtime.md, 'Robot stream'); default: none");
+  sub->add_option("--robot-timeout", o->robot_timeout, "The robot stream is lost (and a reading void) after this long "
+                                                       "without a valid robot datagram [s]")
+      ->capture_default_str()
+      ->check(finiteIn(1e-3, 10, "s"));
+  sub->add_option("--on-robot-loss", o->on_robot_loss, "hold (the command stays) or stop (the watchdog's stop ramp)")
+      ->capture_default_str();
+  sub->add_option("--robot-max-age", o->robot_max_age, "Robot datagrams later than this beyond the fastest are stale [s]")
+      ->capture_default_str()
+      ->check(finiteIn(1e-4, 10, "s"));
   sub->add_option("--viewer", o->viewer, "Serve the live 3D view on http://127.0.0.1:PORT/index.html (0 = any free port)")
       ->check(finiteIn(0, 65535));
   sub->callback([o, &runner] {
@@ -152,6 +188,16 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       }
       if (!o->alarms_to.empty()) c.alarms_to = runtime::parseEndpoint(o->alarms_to, "--alarms-to");
       if (!o->key.empty()) c.key = runtime::loadAuthKey(o->key);
+      if (!o->robot_listen.empty()) c.robot_listen = runtime::parseEndpoint(o->robot_listen, "--robot-listen");
+      c.robot_timeout = o->robot_timeout;
+      c.robot_max_age = o->robot_max_age;
+      if (o->on_robot_loss == "hold") {
+        c.on_robot_loss = runtime::RobotLossPolicy::Hold;
+      } else if (o->on_robot_loss == "stop") {
+        c.on_robot_loss = runtime::RobotLossPolicy::Stop;
+      } else {
+        throw InputError("--on-robot-loss: '" + o->on_robot_loss + "' is neither hold nor stop");
+      }
       const Eigen::VectorXd lo = pipeline.master().lowerLimits(), hi = pipeline.master().upperLimits();
       c.input_limits.lower.assign(lo.data(), lo.data() + lo.size());
       c.input_limits.upper.assign(hi.data(), hi.data() + hi.size());
@@ -163,6 +209,32 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
           throw InputError(fmt::format("--initial-slave: {} values, the robot has {} joints",
                                        c.initial_slave.size(), pipeline.slaveDof()));
         }
+      }
+      // A suit's stream: the decoder (skeleton, references) is made here, before the loop runs.
+      const runtime::InputFormat format = runtime::parseInputFormat(o->format);
+      std::unique_ptr<runtime::SuitDecoder> suit;
+      if (format != runtime::InputFormat::Teleomap) {
+        if (o->input != "udp") throw InputError("--input " + o->format + ": reads UDP; give no recording to replay");
+        io::MotionLoadOptions mo;
+        mo.stature = o->stature;
+        applyImportOptions(o->import, mo);
+        // --calibration-pose is the posture of live calibrations ({"type":"calibrate"}), unless a
+        // calibration frame of the --skeleton file is given.
+        const std::string live_pose = mo.calibration_frame >= 0 ? std::string("tpose") : mo.calibration_pose;
+        if (mo.calibration_frame < 0) mo.calibration_pose.clear();
+        if (format == runtime::InputFormat::Xsens) {
+          if (!o->skeleton.empty()) throw InputError("--skeleton: xsens streams the MVN segment model; no skeleton file");
+          suit = runtime::SuitDecoder::xsens(mo);
+        } else {
+          if (o->skeleton.empty()) throw InputError("--input " + o->format + ": give the broadcast's skeleton (--skeleton FILE.bvh)");
+          suit = runtime::SuitDecoder::noitom(o->skeleton, format == runtime::InputFormat::NoitomAscii, mo);
+        }
+        saveCalibrationIfAsked(o->import, suit->arm().report(), o->skeleton.empty() ? "xsens" : o->skeleton, mo);
+        suit->enableLiveCalibration(live_pose, o->import.save_calibration);
+        fmt::print("{} skeleton ({} joints):\n{}", o->format, suit->arm().joints(), describeImport(suit->arm().report()));
+        c.suit = suit.get();
+      } else if (!o->skeleton.empty()) {
+        throw InputError("--skeleton: only for --input noitom-binary|noitom-ascii");
       }
       human::MotionClip clip;
       if (o->input != "udp") {
@@ -187,13 +259,31 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       std::signal(SIGTERM, onSignal);
       if (c.replay) {
         fmt::print("replaying {} ({} frames) at {}x, {} Hz\n", clip.source, clip.size(), o->speed, o->rate);
+        if (pipeline.gripper().present() && clip.grip.size() != clip.size()) {
+          fmt::print(stderr, "teleomap: warning: {} has no grasp aperture ({}): the gripper '{}' holds\n", clip.source,
+                     clip.grip_source.empty() ? "the source has none" : clip.grip_source, pipeline.gripper().spec().joint);
+        }
       } else {
-        fmt::print("listening on {}:{} at {} Hz{}\n", c.listen.host, loop.listenPort(), o->rate,
-                   c.key ? ", authenticated" : "");
+        fmt::print("listening on {}:{} at {} Hz{}{}\n", c.listen.host, loop.listenPort(), o->rate,
+                   c.key ? ", authenticated" : "", suit ? fmt::format(", {} stream", o->format) : std::string());
+      }
+      if (c.robot_listen) {
+        fmt::print("robot stream on {}:{} (on loss: {})\n", c.robot_listen->host, loop.robotPort(), o->on_robot_loss);
       }
       std::fflush(stdout);
       loop.run(g_stop);
       printSummary(loop, o->rate);
+      if (suit) {
+        fmt::print("{} stream: {} frames decoded, {} live calibrations{}", o->format, suit->counters().by_reason[0],
+                   suit->calibrations(),
+                   o->import.save_calibration.empty() ? std::string() : " (saved to " + o->import.save_calibration + ")");
+        for (std::size_t e = 1; e < runtime::kSuitErrorCount; ++e) {
+          if (suit->counters().by_reason[e] > 0) {
+            fmt::print(", {} {}", suit->counters().by_reason[e], runtime::toString(static_cast<runtime::SuitError>(e)));
+          }
+        }
+        fmt::print("\n");
+      }
       return 0;
     };
   });

@@ -20,5 +20,6 @@ void registerMotionCommand(CLI::App& app, Runner& runner);
 void registerConvertCommand(CLI::App& app, Runner& runner);
 void registerSynthesizeCommand(CLI::App& app, Runner& runner);
 void registerRigCommand(CLI::App& app, Runner& runner);
+void registerRobotSimCommand(CLI::App& app, Runner& runner);
 
 }  // namespace teleomap::cli

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   teleomap::cli::registerConvertCommand(app, runner);
   teleomap::cli::registerSynthesizeCommand(app, runner);
   teleomap::cli::registerRigCommand(app, runner);
+  teleomap::cli::registerRobotSimCommand(app, runner);
 
   try {
     app.parse(argc, argv);

@@ -76,6 +76,7 @@ def test_motion_builtin_and_csv_agree(tmp_path):
     assert teleomap.load_motion("kite", rate=50.0).rate == 50.0
     cmu = teleomap.load_motion("cmu_141_16_wave_hello")  # a skeleton knows the hand's positions
     assert cmu.reference_hand.shape == (len(cmu), 3) and np.isfinite(cmu.reference_hand).all()
+    assert cmu.grip is None  # its finger bones have zero length: no grasp aperture
     assert "kite" in teleomap.builtin_motions()
 
 
@@ -116,6 +117,19 @@ def mapped_like_cli(motion, start_at_mapped=True):
     _, mapped, _ = mapper.update(motion.q[0], dt0)
     mapper.engage(mapped)
     return mapper, dt0
+
+
+def test_grasp_aperture_from_the_thumb_and_index_bones():
+    clip = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "mocap", "cmu_13_26_direct_traffic_wave.bvh")
+    m = teleomap.load_motion(clip)
+    assert m.grip.shape == (len(m),)
+    # Frame 0 is the converter's T-pose (thumb and index 45 deg apart: 0.7 of 10..60 deg); the
+    # capture keeps them 27.6 deg apart (0.35).
+    assert abs(m.grip[0] - 0.7) < 1e-6 and abs(m.grip[1] - 0.351) < 2e-3
+    d = teleomap.decode_input(b'{"seq": 1, "t": 0, "q": [0, 0, 0, 0, 0, 0, 0], "grip": 0.25}')
+    assert d["grip"] == 0.25
+    with pytest.raises(teleomap.InputError, match="out_of_range"):
+        teleomap.decode_input(b'{"seq": 1, "t": 0, "q": [0], "grip": 2}')
 
 
 @pytest.mark.parametrize("name", ["kite", "wrist_wrestling", "cmu_141_16_wave_hello"])
@@ -327,13 +341,28 @@ def test_python_suit_bridge_drives_serve(tmp_path):
     motion = teleomap.load_motion("kite")
     slave = teleomap.load_robot("lingxi5")
     commands = []
+    session = teleomap.SessionClient(bytes.fromhex(key_hex))
     try:
         time.sleep(0.5)  # serve binds its socket
+        tx.settimeout(1.0)
+        tx.sendto(session.hello(), ("127.0.0.1", listen_port))
+        welcome = tx.recv(65536)
+        assert not teleomap.SessionClient(bytes.fromhex(key_hex)).accept_welcome(welcome)  # not its hello
+        assert session.accept_welcome(welcome) and session.established
+        hello = teleomap.decode_input(auth.verify(teleomap.SessionClient(bytes.fromhex(key_hex)).hello()))
+        assert hello["type"] == "hello"
         t0 = time.monotonic()
         for i in range(250):
             q = motion.q[i % len(motion)].tolist()
-            tx.sendto(auth.sign(teleomap.encode_angles(i + 1, time.monotonic() - t0, q)),
+            tx.sendto(session.seal(teleomap.encode_angles(session.next_seq(), time.monotonic() - t0, q)),
                       ("127.0.0.1", listen_port))
+            if i == 120:  # a status request: the reply is tagged with the session key, echoes its seq
+                seq = session.next_seq()
+                tx.sendto(session.seal(json.dumps({"type": "status", "seq": seq}).encode()), ("127.0.0.1", listen_port))
+                reply = tx.recv(65536)
+                assert auth.verify(reply) is None  # not the pre-shared key's tag
+                status = json.loads(session.open(reply))
+                assert status["type"] == "status" and status["seq"] == seq
             if i == 100:  # an unsigned datagram is refused
                 tx.sendto(teleomap.encode_angles(10_000, 0.0, q), ("127.0.0.1", listen_port))
             deadline = t0 + (i + 1) * 0.01

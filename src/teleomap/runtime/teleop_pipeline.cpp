@@ -1,5 +1,6 @@
 #include "teleomap/runtime/teleop_pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -36,6 +37,7 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
   palm_link_ = master_draw_.back();
   profile_ = mapping::loadRobotProfile(config.robot, slave_);
   tool_link_ = slave_.linkIndex(profile_.tip_link);
+  if (profile_.gripper.present()) gripper_ = mapping::Gripper(profile_.gripper);
   if (kind_ == MappingKind::Table) {
     // The robot's own defaults (its profile), never another robot's.
     const std::string table = config.table.empty() ? profile_.table : config.table;
@@ -81,11 +83,13 @@ void TeleopPipeline::engage(const Eigen::VectorXd& q_slave) {
   if (baseline_) baseline_->reset(q_slave);
   last_command_ = q_slave;
   slave_fk_current_ = false;
+  gripper_.engage();
 }
 
 void TeleopPipeline::setClutch(bool on) {
   if (on == clutched_) return;
   clutched_ = on;
+  gripper_.setClutch(on);
   if (mapper_) {
     if (on) {
       mapper_->clutch();
@@ -93,6 +97,11 @@ void TeleopPipeline::setClutch(bool on) {
       mapper_->release();
     }
   }
+}
+
+void TeleopPipeline::setFeedback(std::span<const double> measured_q, std::span<const safety::Reading> readings) {
+  measured_ = measured_q;
+  real_readings_ = readings;
 }
 
 PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, double dt,
@@ -123,6 +132,8 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
     }
   }
   applySafety(target_, t, dt, q_command, status);
+  // Not held by a proximity stop: what the sensors see near the tool is often the object to grasp.
+  status.grip = gripper_.step(aperture_, dt);
   last_command_ = q_command;
   slave_fk_current_ = false;
   return status;
@@ -131,9 +142,23 @@ PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, d
 void TeleopPipeline::applySafety(const Eigen::VectorXd& target, double t, double dt, Eigen::Ref<Eigen::VectorXd> q_command,
                                  PipelineStatus& status) noexcept {
   if (filter_) {
-    // The sensors read at the pose the slave is in: the previous command.
-    if (proximity_) {
-      proximity_->readFromPoses(slaveData(), *scene_, t, readings_);
+    // The sensors read at the pose the slave is in: the measured one when the robot reports it,
+    // else the previous command. Real readings, when the robot sends them, replace the simulated.
+    const bool measured = measured_.size() == static_cast<std::size_t>(slave_.nq());
+    if (measured) {
+      filter_->setSensingPose(Eigen::Map<const Eigen::VectorXd>(measured_.data(), slave_.nq()));
+    } else {
+      filter_->clearSensingPose();
+    }
+    const bool real = real_readings_.size() == readings_.size() && !readings_.empty();
+    if (real) {
+      std::copy(real_readings_.begin(), real_readings_.end(), readings_.begin());
+    } else if (proximity_) {
+      if (measured) {
+        proximity_->read(Eigen::Map<const Eigen::VectorXd>(measured_.data(), slave_.nq()), *scene_, t, readings_);
+      } else {
+        proximity_->readFromPoses(slaveData(), *scene_, t, readings_);
+      }
     }
     const safety::SafetyResult& sr = filter_->update(q_command, target, readings_, dt);
     safety_result_ = &sr;
@@ -173,6 +198,7 @@ PipelineStatus TeleopPipeline::guard(const Eigen::VectorXd& target, double t, do
                                      Eigen::Ref<Eigen::VectorXd> q_command) noexcept {
   PipelineStatus status;
   applySafety(target, t, dt, q_command, status);
+  status.grip = gripper_.hold();  // the watchdog stops the arm: the gripper holds
   last_command_ = q_command;
   slave_fk_current_ = false;
   return status;
@@ -196,6 +222,8 @@ void TeleopPipeline::startEngagedAt(const human::ArmAngles& q_human, double dt, 
   }
   engage(q_command);  // from rest at the mapped pose: the filter's history starts here
   step(q_human, 0.0, dt, q_command);
+  // ... and the gripper at the operator's aperture (it holds where it starts without one).
+  if (aperture_ >= 0.0) gripper_.reset(gripper_.positionFor(aperture_));
 }
 
 const kinematics::Data& TeleopPipeline::masterData() const {
