@@ -10,6 +10,7 @@
 #include "import_options.hpp"
 #include "live_viewer.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/suit_streams.hpp"
@@ -46,6 +47,7 @@ struct ServeOptions {
   std::string initial;
   std::string scene;
   bool no_safety = false;
+  std::string rig;
   std::string robot_listen;   // "": no robot stream
   double robot_timeout = 0.1;
   std::string on_robot_loss = "hold";
@@ -131,6 +133,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--initial-slave", o->initial, "The slave's pose at start, comma-separated [rad] "
                                                  "(default: all zero); the engage ramp starts there");
   sub->add_option("--scene", o->scene, "Simulate the proximity sensors against this scene (file or built-in)");
+  sub->add_option("--rig", o->rig, "Sensor rig file or built-in rig (designed = the default, paper = the paper's three rings)");
   sub->add_flag("--no-safety", o->no_safety, "Run without the safety layer (mapping only)");
   sub->add_option("--robot-listen", o->robot_listen, "Where the robot's state and proximity readings arrive, HOST:PORT "
                                                      "(docs/runtime.md, 'Robot stream'); default: none");
@@ -159,8 +162,17 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       tc.table = o->table;
       tc.stature = o->stature;
       tc.scene = o->scene;
+      if (!o->rig.empty()) {
+        try {
+          const safety::RigFile rig = safety::loadRig(o->rig);
+          tc.safety = runtime::parseSafetySettings("", "--rig", &rig);
+        } catch (const InputError& e) {
+          throw InputError(std::string("--rig: ") + e.what());
+        }
+      }
       tc.safety.enabled = !o->no_safety;
       runtime::TeleopPipeline pipeline(tc);
+      for (const auto& w : kinematics::fittedCollisionWarnings(pipeline.slave())) fmt::print(stderr, "teleomap: warning: {}\n", w);
 
       runtime::ServeConfig c;
       c.rate = o->rate;
