@@ -134,6 +134,8 @@ void registerSynthesizeCommand(CLI::App& app, Runner& runner) {
                   "Grid per joint of the pairwise terms (rows of one master joint weighted by another's angle); "
                   "0 = an additive table")
       ->capture_default_str()->check(CLI::Range(0, 4));
+  sub->add_option("--pair-min-contribution", o->synth.pair_min_contribution,
+                  "Drop a pairwise term whose values stay within this [rad]")->capture_default_str();
   sub->add_option("--pair-ridge", o->synth.pair_ridge, "Penalty on the pairwise terms' values (per sample)")
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "Sampling seed (the result is deterministic for a seed)")->capture_default_str();

@@ -106,8 +106,8 @@ class JointGroupMapper {
     double k, d, q0, lo, hi;
     bool has_range, top_inclusive;
     Condition condition;
-    int weight_master = -1;  // -1: weight 1
-    double w_lo = 0, w_peak = 0, w_hi = 0;
+    int weight = -1;  // index into weights_ (-1: weight 1)
+    int weight_end = 0;  // one past the last row of this group with the same weight
     int group_end = 0;  // one past the last row of this row's (master joint, segment) group
   };
   MappingTable table_;
@@ -115,6 +115,13 @@ class JointGroupMapper {
   SlaveLimits limits_;
   MapperOptions options_;
   std::vector<Row> rows_;
+  // The distinct row weights (master joint and hat): computed once per evaluation, before the rows.
+  struct Weight {
+    int master;
+    double lo, peak, hi;
+  };
+  std::vector<Weight> weight_specs_;
+  mutable std::vector<double> weights_;
   Eigen::VectorXd master_lower_, master_upper_;
   Eigen::VectorXd slave_offset_;
   int elbow_link_ = -1, shoulder_link_ = -1;

@@ -41,6 +41,7 @@ struct SynthesisOptions {
   std::uint64_t seed = 1;          // [-] sampling seed
   int segments = 3;                // [-] piecewise segments per master joint (1..8)
   int pair_segments = 2;           // [-] grid of the pairwise terms per joint (0 = none: additive, 1..4)
+  double pair_min_contribution = 0.03;  // [rad] a pairwise term whose values stay within this is dropped
   double pair_ridge = 1e-3;        // [-] penalty on the pairwise values, per sample (they are many: keeps
                                    //     the fit from following the sampling noise)
   double limit_margin = 0.05;      // [rad] targets kept this far inside the slave's position limits

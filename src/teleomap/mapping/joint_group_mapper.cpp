@@ -60,8 +60,15 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
     }
   }
   for (const MappingRow& r : table_.rows) {
-    Row row{r.master, r.slave, r.k, r.d, r.q0, r.range_lower, r.range_upper, r.has_range, false, r.condition,
-            r.weight_master, r.weight_lo, r.weight_peak, r.weight_hi};
+    Row row{r.master, r.slave, r.k, r.d, r.q0, r.range_lower, r.range_upper, r.has_range, false, r.condition};
+    if (r.weight_master >= 0) {
+      const auto same = [&](const Weight& w) {
+        return w.master == r.weight_master && w.lo == r.weight_lo && w.peak == r.weight_peak && w.hi == r.weight_hi;
+      };
+      auto it = std::find_if(weight_specs_.begin(), weight_specs_.end(), same);
+      if (it == weight_specs_.end()) it = weight_specs_.insert(it, Weight{r.weight_master, r.weight_lo, r.weight_peak, r.weight_hi});
+      row.weight = static_cast<int>(it - weight_specs_.begin());
+    }
     row.top_inclusive = r.has_range && r.range_upper >= table_.coverageUpper(r.master);
     rows_.push_back(row);
   }
@@ -70,8 +77,8 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   std::stable_sort(rows_.begin(), rows_.end(), [](const Row& a, const Row& b) {
     if (a.master != b.master) return a.master < b.master;
     if (a.has_range != b.has_range) return !a.has_range;
-    if (!a.has_range) return false;
-    return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi;  // weighted rows may use other segments
+    if (a.has_range && (a.lo != b.lo || a.hi != b.hi)) return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi;
+    return a.weight < b.weight;  // rows of one weight together: a zero weight skips them all
   });
   for (size_t i = 0; i < rows_.size();) {
     size_t e = i + 1;
@@ -80,8 +87,15 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
       ++e;
     }
     for (size_t k = i; k < e; ++k) rows_[k].group_end = static_cast<int>(e);
+    for (size_t k = i; k < e;) {
+      size_t f = k + 1;
+      while (f < e && rows_[f].weight == rows_[k].weight) ++f;
+      for (size_t m = k; m < f; ++m) rows_[m].weight_end = static_cast<int>(f);
+      k = f;
+    }
     i = e;
   }
+  weights_.assign(weight_specs_.size(), 1.0);
   uses_condition_ = table_.usesElbowCondition();
   elbow_link_ = master_.linkIndex(table_.condition.elbow_link);
   shoulder_link_ = master_.linkIndex(table_.condition.shoulder_link);
@@ -182,6 +196,11 @@ void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool
   const double* x_of = q.data();
   for (Eigen::Index i = 0; i < out.size(); ++i) o[i] = slave_offset_[i];
   const Condition state = elbow_above ? Condition::ElbowAboveShoulder : Condition::ElbowBelowShoulder;
+  double* w = weights_.data();
+  for (size_t k = 0; k < weight_specs_.size(); ++k) {
+    const Weight& s = weight_specs_[k];
+    w[k] = hatWeight(x_of[s.master], s.lo, s.peak, s.hi);
+  }
   const Row* rows = rows_.data();
   const int n = static_cast<int>(rows_.size());
   for (int i = 0; i < n;) {
@@ -191,11 +210,18 @@ void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool
       i = g.group_end;  // the whole segment is inactive
       continue;
     }
-    for (; i < g.group_end; ++i) {
-      const Row& r = rows[i];
-      if (r.condition != Condition::None && r.condition != state) continue;
-      const double v = r.k * (x - r.q0) + r.d;
-      o[r.slave] += r.weight_master < 0 ? v : v * hatWeight(x_of[r.weight_master], r.w_lo, r.w_peak, r.w_hi);
+    while (i < g.group_end) {
+      const Row& first = rows[i];
+      const double wr = first.weight < 0 ? 1.0 : w[first.weight];
+      if (wr == 0.0) {  // a hat is 0 over most of its master's range: skip its rows
+        i = first.weight_end;
+        continue;
+      }
+      for (const int end = first.weight_end; i < end; ++i) {
+        const Row& r = rows[i];
+        if (r.condition != Condition::None && r.condition != state) continue;
+        o[r.slave] += wr * (r.k * (x - r.q0) + r.d);
+      }
     }
   }
 }

@@ -268,7 +268,7 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
                                 {"min contribution", o.min_contribution}, {"posture weight", o.posture_weight},
                                 {"orientation weight", o.orientation_weight}, {"smoothness", o.smoothness},
                                 {"derivative weight", o.derivative_weight}, {"continuity weight", o.continuity_weight},
-                                {"pair ridge", o.pair_ridge}}) {
+                                {"pair ridge", o.pair_ridge}, {"pair min contribution", o.pair_min_contribution}}) {
     if (!std::isfinite(v) || v < 0) throw InputError(fmt::format("{}: {} must be a finite number >= 0", name, v));
   }
   if (!std::isfinite(o.auto_scale) || o.auto_scale <= 0) {
@@ -659,7 +659,7 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
           if (c < 0) continue;
           double lo = 0, hi = 0;
           for (int m = 0; m < K2 * K2; ++m) lo = std::min(lo, theta[c + m]), hi = std::max(hi, theta[c + m]);
-          if (hi - lo < o.min_contribution) {
+          if (hi - lo < o.pair_min_contribution) {
             pair_active[static_cast<size_t>(st)][static_cast<size_t>(i)][static_cast<size_t>(p)] = false;
             changed = true;
           }
