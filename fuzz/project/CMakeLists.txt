@@ -29,6 +29,7 @@ target_link_libraries(teleomap_fuzzlib PUBLIC Eigen3::Eigen urdfdom::urdfdom_mod
 # they need, so that NLopt, KDL and the rest stay out of the fuzz build.
 add_library(teleomap_fuzzlib_config STATIC "${ROOT}/src/teleomap/mapping/mapping_table.cpp"
   "${ROOT}/src/teleomap/mapping/habitual_workspace.cpp" "${ROOT}/src/teleomap/mapping/robot_profile.cpp"
+  "${ROOT}/src/teleomap/mapping/gripper.cpp"
   "${ROOT}/src/teleomap/sim/scene_yaml.cpp" "${ROOT}/src/teleomap/sim/scene.cpp"
   "${ROOT}/src/teleomap/runtime/protocol.cpp" "${ROOT}/src/teleomap/runtime/robot_protocol.cpp"
   "${ROOT}/src/teleomap/runtime/suit_streams.cpp")
