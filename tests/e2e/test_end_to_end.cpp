@@ -3,6 +3,7 @@
 // pipeline run offline on the same clip).
 #include <gtest/gtest.h>
 #include "support/paths.hpp"
+#include "support/processes.hpp"
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -24,47 +25,14 @@
 #include "teleomap/sim/serve_log.hpp"
 #include "teleomap/sim/sim_runner.hpp"
 
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
 
-pid_t spawn(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  return pid;
-}
 
-int waitFor(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
-std::uint16_t freePort() {
-  teleomap::runtime::UdpSocket s;
-  s.bind({"127.0.0.1", 0});
-  return s.boundPort();
-}
 
-std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cells.push_back(c);
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
   const fs::path clip_path = fs::path(teleomap::test::testDataDir()) / "mocap" / "cmu_141_16_wave_hello.bvh";
@@ -86,21 +54,21 @@ TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
   for (Eigen::Index k = 0; k < sim.command.front().size(); ++k) {
     initial += (k ? "," : "") + std::to_string(sim.command.front()[k]);
   }
-  const std::uint16_t in_port = freePort(), out_port = freePort();
+  const std::uint16_t in_port = teleomap::test::freeUdpPort(), out_port = teleomap::test::freeUdpPort();
   const std::string cli = teleomap::test::cliPath();
   const std::string client = (fs::path(cli).parent_path().parent_path() / "examples" / "01_stream_recording").string();
-  const pid_t server = spawn({cli, "serve", "udp", "--listen", "127.0.0.1:" + std::to_string(in_port), "--send",
+  const pid_t server = teleomap::test::spawnProcess({cli, "serve", "udp", "--listen", "127.0.0.1:" + std::to_string(in_port), "--send",
                               "127.0.0.1:" + std::to_string(out_port), "--rate", "500", "--initial-slave", initial, "--log",
                               (dir / "serve.csv").string()});
   ASSERT_GT(server, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
-  const pid_t streamer = spawn({client, clip_path.string(), "--frame-rate", "60", "--hold-first", "1", "--to",
+  const pid_t streamer = teleomap::test::spawnProcess({client, clip_path.string(), "--frame-rate", "60", "--hold-first", "1", "--to",
                                 "127.0.0.1:" + std::to_string(in_port), "--listen", std::to_string(out_port),
                                 "--commands", (dir / "commands.jsonl").string()});
   ASSERT_GT(streamer, 0);
-  EXPECT_EQ(waitFor(streamer), 0);
+  EXPECT_EQ(teleomap::test::waitProcess(streamer), 0);
   kill(server, SIGINT);
-  EXPECT_EQ(waitFor(server), 0);
+  EXPECT_EQ(teleomap::test::waitProcess(server), 0);
 
   // The commands that came back: all inside the slave's limits.
   std::ifstream cmds(dir / "commands.jsonl");
@@ -123,7 +91,7 @@ TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
     const auto it = frame_of.find({sim.human[c].data(), sim.human[c].data() + 7});
     if (it != frame_of.end()) sim_cycle_of_frame[it->second] = c;
   }
-  const auto rows = readCsv(dir / "serve.csv");
+  const auto rows = teleomap::test::readCsvCells(dir / "serve.csv");
   ASSERT_GT(rows.size(), 100u);
   std::vector<double> deviations;
   const std::size_t nq = static_cast<std::size_t>(slave_lo.size());
@@ -163,8 +131,8 @@ TEST(EndToEnd, StreamedClipGivesTheCommandsOfSim) {
   // The session's log makes the same report as a simulation.
   const teleomap::sim::SimResult from_log = teleomap::sim::readServeLog(dir / "serve.csv");
   EXPECT_EQ(from_log.time.size(), rows.size() - 1);
-  const pid_t reporter = spawn({cli, "report", (dir / "serve.csv").string(), "--out", (dir / "report").string()});
-  EXPECT_EQ(waitFor(reporter), 0);
+  const pid_t reporter = teleomap::test::spawnProcess({cli, "report", (dir / "serve.csv").string(), "--out", (dir / "report").string()});
+  EXPECT_EQ(teleomap::test::waitProcess(reporter), 0);
   EXPECT_TRUE(fs::exists(dir / "report" / "index.html"));
   EXPECT_TRUE(fs::exists(dir / "report" / "data.js"));
 }
@@ -218,7 +186,7 @@ TEST(EndToEnd, AlarmDatagramsReachTheWearable) {
     initial.append(std::to_string(sim.command.front()[k]));
   }
   ASSERT_GT(sim.metrics.alarms, 0);
-  const pid_t server = spawn({cli, "serve", "kite", "--table", "lingxi5_table1", "--scene", "fig8b_wall", "--no-send",
+  const pid_t server = teleomap::test::spawnProcess({cli, "serve", "kite", "--table", "lingxi5_table1", "--scene", "fig8b_wall", "--no-send",
                               "--speed", "2", "--rate", "200", "--key", key.string(), "--listen", "127.0.0.1:0",
                               "--initial-slave", initial, "--alarms-to", "127.0.0.1:" + std::to_string(wearable.boundPort())});
   ASSERT_GT(server, 0);

@@ -17,36 +17,18 @@
 #include <thread>
 
 #include "support/paths.hpp"
+#include "support/processes.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/udp.hpp"
 #include "teleomap/sim/sim_runner.hpp"
 
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
 
-pid_t spawnProcess(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  return pid;
-}
 
-int waitProcess(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
-std::uint16_t unusedPort() {
-  teleomap::runtime::UdpSocket s;
-  s.bind({"127.0.0.1", 0});
-  return s.boundPort();
-}
 
 }  // namespace
 
@@ -79,21 +61,21 @@ TEST(EndToEnd, StreamedApertureDrivesTheGripperAsInSim) {
   for (Eigen::Index k = 0; k < sim.command.front().size(); ++k) {
     initial += (k ? "," : "") + std::to_string(sim.command.front()[k]);
   }
-  const std::uint16_t in_port = unusedPort(), out_port = unusedPort();
+  const std::uint16_t in_port = teleomap::test::freeUdpPort(), out_port = teleomap::test::freeUdpPort();
   const std::string cli = teleomap::test::cliPath();
   const std::string client = (fs::path(cli).parent_path().parent_path() / "examples" / "01_stream_recording").string();
-  const pid_t server = spawnProcess({cli, "serve", "udp", "--listen", "127.0.0.1:" + std::to_string(in_port), "--send",
+  const pid_t server = teleomap::test::spawnProcess({cli, "serve", "udp", "--listen", "127.0.0.1:" + std::to_string(in_port), "--send",
                                      "127.0.0.1:" + std::to_string(out_port), "--rate", "500", "--initial-slave", initial,
                                      "--log", (dir / "serve.csv").string()});
   ASSERT_GT(server, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
-  const pid_t streamer = spawnProcess({client, motion.string(), "--binary", "--hold-first", "1", "--to",
+  const pid_t streamer = teleomap::test::spawnProcess({client, motion.string(), "--binary", "--hold-first", "1", "--to",
                                        "127.0.0.1:" + std::to_string(in_port), "--listen", std::to_string(out_port),
                                        "--commands", (dir / "commands.jsonl").string()});
   ASSERT_GT(streamer, 0);
-  EXPECT_EQ(waitProcess(streamer), 0);
+  EXPECT_EQ(teleomap::test::waitProcess(streamer), 0);
   kill(server, SIGINT);
-  EXPECT_EQ(waitProcess(server), 0);
+  EXPECT_EQ(teleomap::test::waitProcess(server), 0);
 
   // Every command datagram carries the gripper, inside its limits.
   std::ifstream cmds(dir / "commands.jsonl");

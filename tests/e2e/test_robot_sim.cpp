@@ -21,41 +21,19 @@
 #include <thread>
 
 #include "support/paths.hpp"
+#include "support/processes.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/udp.hpp"
 #include "teleomap/sim/scenario.hpp"
 #include "teleomap/sim/sim_runner.hpp"
 
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
 
-pid_t spawnTo(const std::vector<std::string>& args, const fs::path& out) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
-}
 
-int waitFor(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
-std::uint16_t freePort() {
-  teleomap::runtime::UdpSocket s;
-  s.bind({"127.0.0.1", 0});
-  return s.boundPort();
-}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -64,20 +42,6 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cells.push_back(c);
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 struct ThreeRun {
   fs::path dir;
@@ -117,31 +81,31 @@ ThreeRun runThree(const std::string& name, const std::vector<std::string>& robot
   std::ofstream(key) << "a0a1a2a3a4a5a6a7a8a9aaabacadaeafb0b1b2b3b4b5b6b7b8b9babbbcbdbebf\n";
   const std::string cli = teleomap::test::cliPath();
   const std::string client = (fs::path(cli).parent_path().parent_path() / "examples" / "01_stream_recording").string();
-  const std::string in = "127.0.0.1:" + std::to_string(freePort()), rp = "127.0.0.1:" + std::to_string(freePort()),
-                    cmd = "127.0.0.1:" + std::to_string(freePort());
+  const std::string in = "127.0.0.1:" + std::to_string(teleomap::test::freeUdpPort()), rp = "127.0.0.1:" + std::to_string(teleomap::test::freeUdpPort()),
+                    cmd = "127.0.0.1:" + std::to_string(teleomap::test::freeUdpPort());
   const std::string initial = initialPose();
   std::vector<std::string> serve = {cli, "serve", "udp", "--listen", in, "--send", cmd, "--robot-listen", rp,
                                     "--table", "lingxi5_table1", "--rate", "200", "--key", key.string(),
                                     "--initial-slave", initial, "--log", (run.dir / "serve.csv").string()};
   serve.insert(serve.end(), serve_extra.begin(), serve_extra.end());
-  const pid_t server = spawnTo(serve, run.dir / "serve.out");
+  const pid_t server = teleomap::test::spawnProcess(serve, run.dir / "serve.out");
   std::vector<std::string> robot = {cli, "robot-sim", "--server", rp, "--listen", cmd, "--scene", "fig8b_wall",
                                     "--rate", "500", "--time-constant", "0.01", "--key", key.string(), "--initial", initial,
                                     "--summary", (run.dir / "robot.json").string()};
   robot.insert(robot.end(), robot_faults.begin(), robot_faults.end());
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const pid_t sim = spawnTo(robot, run.dir / "robot.out");
+  const pid_t sim = teleomap::test::spawnProcess(robot, run.dir / "robot.out");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  const pid_t streamer = spawnTo({client, "kite", "--hold-first", "1", "--to", in, "--key", key.string()}, run.dir / "client.out");
+  const pid_t streamer = teleomap::test::spawnProcess({client, "kite", "--hold-first", "1", "--to", in, "--key", key.string()}, run.dir / "client.out");
   if (server <= 0 || sim <= 0 || streamer <= 0) return run;
-  run.client_rc = waitFor(streamer);
+  run.client_rc = teleomap::test::waitProcess(streamer);
   kill(server, SIGINT);
-  run.serve_rc = waitFor(server);
+  run.serve_rc = teleomap::test::waitProcess(server);
   kill(sim, SIGINT);
-  run.robot_rc = waitFor(sim);
+  run.robot_rc = teleomap::test::waitProcess(sim);
   run.serve_out = slurp(run.dir / "serve.out");
   if (fs::exists(run.dir / "robot.json")) run.robot = nlohmann::json::parse(slurp(run.dir / "robot.json"));
-  run.log = readCsv(run.dir / "serve.csv");
+  run.log = teleomap::test::readCsvCells(run.dir / "serve.csv");
   return run;
 }
 
@@ -261,26 +225,26 @@ TEST(RobotSim, RobotReopensItsSessionWhenServeRestarts) {
   const fs::path key = dir / "key";
   std::ofstream(key) << "0f0e0d0c0b0a09080706050403020100f0e0d0c0b0a090807060504030201000\n";
   const std::string cli = teleomap::test::cliPath();
-  const std::string in = "127.0.0.1:" + std::to_string(freePort()), rp = "127.0.0.1:" + std::to_string(freePort()),
-                    cmd = "127.0.0.1:" + std::to_string(freePort());
+  const std::string in = "127.0.0.1:" + std::to_string(teleomap::test::freeUdpPort()), rp = "127.0.0.1:" + std::to_string(teleomap::test::freeUdpPort()),
+                    cmd = "127.0.0.1:" + std::to_string(teleomap::test::freeUdpPort());
   auto serveFor = [&](const std::string& name, const std::string& seconds) {
-    return spawnTo({cli, "serve", "udp", "--listen", in, "--send", cmd, "--robot-listen", rp, "--rate", "200", "--key",
+    return teleomap::test::spawnProcess({cli, "serve", "udp", "--listen", in, "--send", cmd, "--robot-listen", rp, "--rate", "200", "--key",
                     key.string(), "--duration", seconds},
                    dir / name);
   };
   const pid_t first = serveFor("serve1.out", "2");
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const pid_t robot = spawnTo({cli, "robot-sim", "--server", rp, "--listen", cmd, "--key", key.string(), "--summary",
+  const pid_t robot = teleomap::test::spawnProcess({cli, "robot-sim", "--server", rp, "--listen", cmd, "--key", key.string(), "--summary",
                                (dir / "robot.json").string()},
                               dir / "robot.out");
   ASSERT_GT(first, 0);
   ASSERT_GT(robot, 0);
-  EXPECT_EQ(waitFor(first), 0);
+  EXPECT_EQ(teleomap::test::waitProcess(first), 0);
   const pid_t second = serveFor("serve2.out", "3");
   ASSERT_GT(second, 0);
-  EXPECT_EQ(waitFor(second), 0);
+  EXPECT_EQ(teleomap::test::waitProcess(second), 0);
   kill(robot, SIGINT);
-  EXPECT_EQ(waitFor(robot), 0);
+  EXPECT_EQ(teleomap::test::waitProcess(robot), 0);
   const std::string out1 = slurp(dir / "serve1.out"), out2 = slurp(dir / "serve2.out");
   EXPECT_NE(out1.find("1 sessions"), std::string::npos) << out1;
   EXPECT_NE(out2.find("1 sessions"), std::string::npos) << out2 << slurp(dir / "robot.out");

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "support/paths.hpp"
+#include "support/processes.hpp"
 #include "teleomap/io/calibration.hpp"
 #include "teleomap/io/live_skeleton.hpp"
 #include "teleomap/io/mocap_import.hpp"
@@ -23,48 +24,15 @@
 #include "teleomap/runtime/udp.hpp"
 #include "teleomap/sim/sim_runner.hpp"
 
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
 namespace tio = teleomap::io;
 
-pid_t spawn(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  return pid;
-}
 
-int waitFor(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
-std::uint16_t freePort() {
-  teleomap::runtime::UdpSocket s;
-  s.bind({"127.0.0.1", 0});
-  return s.boundPort();
-}
 
-std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cells.push_back(c);
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 // The frame of `clip` nearest to q (max-abs over the seven angles) and its distance.
 std::pair<std::size_t, double> nearestFrame(const teleomap::human::MotionClip& clip, const double* q) {
@@ -114,26 +82,26 @@ void runAndCompare(const SuitRun& run, const std::string& clip_path, const teleo
     const auto [f, d] = nearestFrame(expected, sim.human[c].data());
     if (d < 1e-6) sim_cycle[f] = static_cast<long>(c);  // the CSV round trip keeps ~1e-9
   }
-  const std::uint16_t in_port = freePort(), out_port = freePort();
+  const std::uint16_t in_port = teleomap::test::freeUdpPort(), out_port = teleomap::test::freeUdpPort();
   const std::string in_addr = "127.0.0.1:" + std::to_string(in_port), out_addr = "127.0.0.1:" + std::to_string(out_port);
   const std::string cli = teleomap::test::cliPath();
   const std::string sender = (fs::path(cli).parent_path().parent_path() / "examples" / run.sender).string();
   std::vector<std::string> serve = {cli, "serve", "udp", "--listen", in_addr, "--send", out_addr, "--rate", "500", "--initial-slave", initial,
                                     "--log", (dir / "serve.csv").string()};
   serve.insert(serve.end(), run.serve_args.begin(), run.serve_args.end());
-  const pid_t server = spawn(serve);
+  const pid_t server = teleomap::test::spawnProcess(serve);
   ASSERT_GT(server, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(600));
   std::vector<std::string> send = {sender, clip_path, "--hold-first", "1", "--speed", std::to_string(kSpeed), "--to", in_addr,
                                    "--listen", std::to_string(out_port), "--commands", (dir / "commands.jsonl").string()};
   send.insert(send.end(), run.sender_args.begin(), run.sender_args.end());
-  const pid_t streamer = spawn(send);
+  const pid_t streamer = teleomap::test::spawnProcess(send);
   ASSERT_GT(streamer, 0);
-  EXPECT_EQ(waitFor(streamer), 0);
+  EXPECT_EQ(teleomap::test::waitProcess(streamer), 0);
   kill(server, SIGINT);
-  EXPECT_EQ(waitFor(server), 0);
+  EXPECT_EQ(teleomap::test::waitProcess(server), 0);
 
-  const auto rows = readCsv(dir / "serve.csv");
+  const auto rows = teleomap::test::readCsvCells(dir / "serve.csv");
   ASSERT_GT(rows.size(), 100u);
   const std::size_t nq = static_cast<std::size_t>(sim.command.front().size());
   ASSERT_EQ(rows[0][9 + nq + 2], "engaging");
