@@ -197,7 +197,7 @@ int runMap(const MapOptions& o) {
 void registerMapCommand(CLI::App& app, Runner& runner) {
   auto o = std::make_shared<MapOptions>();
   CLI::App* sub = app.add_subcommand(
-      "map", "Run a motion through the joint-group mapping (paper Table 1) or the Cartesian "
+      "map", "Run a motion through the joint-group mapping (the robot's table: its profile's synthesized default, or the paper's Table 1 with --table lingxi5_table1) or the Cartesian "
              "forward-inverse baseline; write slave joint angles and end-effector path (slave.csv) "
              "and similarity/smoothness/timing metrics (metrics.json).");
   sub->add_option("INPUT", o->input, "Motion: built-in name (wrist_wrestling, lucky_cat, kite, ...), "

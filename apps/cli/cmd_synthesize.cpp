@@ -118,7 +118,7 @@ int runSynthesize(const SynthesizeCliOptions& o) {
 void registerSynthesizeCommand(CLI::App& app, Runner& runner) {
   auto o = std::make_shared<SynthesizeCliOptions>();
   CLI::App* sub = app.add_subcommand(
-      "synthesize", "Write a mapping table (Eq. 1 rows, piecewise segments) for any serial arm from its URDF, "
+      "synthesize", "Write a mapping table (Eq. 1 rows, piecewise segments, rows weighted by a second operator joint) for any serial arm from its URDF, "
                     "fitted over the operator's habitual workspace so that the slave follows the operator; "
                     "prints the fit residual per joint and the metrics on the shipped motions.");
   sub->add_option("ROBOT", o->robot, "Slave robot: URDF file or built-in name")->required();
