@@ -115,12 +115,9 @@ class JointGroupMapper {
   SlaveLimits limits_;
   MapperOptions options_;
   std::vector<Row> rows_;
-  // The distinct row weights (master joint and hat): computed once per evaluation, before the rows.
-  struct Weight {
-    int master;
-    double lo, peak, hi;
-  };
-  std::vector<Weight> weight_specs_;
+  // One table row per distinct weight (master joint and hat), by index into table_.rows (an
+  // index survives a copy of the mapper): the weights are computed once per evaluation.
+  std::vector<std::size_t> weight_rows_;
   mutable std::vector<double> weights_;
   Eigen::VectorXd master_lower_, master_upper_;
   Eigen::VectorXd slave_offset_;

@@ -95,6 +95,8 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
 
 /// The weight of a row at master angles q (1 without a weight).
 double rowWeight(const MappingRow& r, const double* q) noexcept;
+/// Whether two rows carry the same weight (the same master joint and hat, or both none).
+bool sameWeight(const MappingRow& a, const MappingRow& b) noexcept;
 /// A hat weight: 0 at lo, 1 at peak, 0 at hi, linear between; a half hat (lo == peak or
 /// peak == hi) stays 1 beyond its peak. Inline: the mapper calls it per weighted row per cycle.
 inline double hatWeight(double x, double lo, double peak, double hi) noexcept {

@@ -62,12 +62,10 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   for (const MappingRow& r : table_.rows) {
     Row row{r.master, r.slave, r.k, r.d, r.q0, r.range_lower, r.range_upper, r.has_range, false, r.condition};
     if (r.weight_master >= 0) {
-      const auto same = [&](const Weight& w) {
-        return w.master == r.weight_master && w.lo == r.weight_lo && w.peak == r.weight_peak && w.hi == r.weight_hi;
-      };
-      auto it = std::find_if(weight_specs_.begin(), weight_specs_.end(), same);
-      if (it == weight_specs_.end()) it = weight_specs_.insert(it, Weight{r.weight_master, r.weight_lo, r.weight_peak, r.weight_hi});
-      row.weight = static_cast<int>(it - weight_specs_.begin());
+      const auto it = std::find_if(weight_rows_.begin(), weight_rows_.end(),
+                                   [&](std::size_t w) { return sameWeight(table_.rows[w], r); });
+      row.weight = static_cast<int>(it - weight_rows_.begin());
+      if (it == weight_rows_.end()) weight_rows_.push_back(static_cast<std::size_t>(&r - table_.rows.data()));
     }
     row.top_inclusive = r.has_range && r.range_upper >= table_.coverageUpper(r.master);
     rows_.push_back(row);
@@ -95,7 +93,7 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
     }
     i = e;
   }
-  weights_.assign(weight_specs_.size(), 1.0);
+  weights_.assign(weight_rows_.size(), 1.0);
   uses_condition_ = table_.usesElbowCondition();
   elbow_link_ = master_.linkIndex(table_.condition.elbow_link);
   shoulder_link_ = master_.linkIndex(table_.condition.shoulder_link);
@@ -197,10 +195,7 @@ void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool
   for (Eigen::Index i = 0; i < out.size(); ++i) o[i] = slave_offset_[i];
   const Condition state = elbow_above ? Condition::ElbowAboveShoulder : Condition::ElbowBelowShoulder;
   double* w = weights_.data();
-  for (size_t k = 0; k < weight_specs_.size(); ++k) {
-    const Weight& s = weight_specs_[k];
-    w[k] = hatWeight(x_of[s.master], s.lo, s.peak, s.hi);
-  }
+  for (size_t k = 0; k < weight_rows_.size(); ++k) w[k] = rowWeight(table_.rows[weight_rows_[k]], x_of);
   const Row* rows = rows_.data();
   const int n = static_cast<int>(rows_.size());
   for (int i = 0; i < n;) {

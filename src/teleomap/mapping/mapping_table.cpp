@@ -193,11 +193,6 @@ double rowsAt(const MappingTable& t, const Eigen::VectorXd& q, Condition state, 
   return v;
 }
 
-bool sameWeight(const MappingRow& a, const MappingRow& b) {
-  return a.weight_master == b.weight_master &&
-         (a.weight_master < 0 || (a.weight_lo == b.weight_lo && a.weight_peak == b.weight_peak && a.weight_hi == b.weight_hi));
-}
-
 // Continuity across the elbow condition: on points where the operator's elbow passes shoulder
 // height (found by bisection between seeded random poses inside the table's coverage and the
 // master's limits), the rows of both states must agree. A jump there is a warning with its size
@@ -268,88 +263,89 @@ void validateSegments(MappingTable& t) {
       weight_groups.push_back(&r);
     }
   }
-  for (const MappingRow* group : weight_groups)
-  for (int j = 0; j < t.masterNq(); ++j) {
-    std::vector<const MappingRow*> ranged;
-    const MappingRow* unranged = nullptr;
-    for (const auto& r : t.rows) {
-      if (r.master != j || !sameWeight(r, *group)) continue;
-      (r.has_range ? ranged.push_back(&r) : void(unranged = &r));
-    }
-    if (ranged.empty()) continue;
-    if (unranged != nullptr) {
-      throw InputError(fmt::format(
-          "{}: master joint {} ({}) mixes rows with a range (row {}) and without (row {}); give every "
-          "row of a piecewise joint its segment",
-          t.source, j + 1, t.master_joints[static_cast<size_t>(j)], ranged.front()->source_row,
-          unranged->source_row));
-    }
-    // Distinct segments, sorted.
-    struct Seg { double lo, hi; int row; };
-    std::vector<Seg> segs;
-    for (const auto* r : ranged) {
-      const bool same = std::any_of(segs.begin(), segs.end(), [&](const Seg& s) {
-        return std::abs(s.lo - r->range_lower) < kTol && std::abs(s.hi - r->range_upper) < kTol;
-      });
-      if (!same) segs.push_back({r->range_lower, r->range_upper, r->source_row});
-    }
-    std::sort(segs.begin(), segs.end(), [](const Seg& a, const Seg& b) { return a.lo < b.lo; });
-    for (size_t s = 1; s < segs.size(); ++s) {
-      const Seg& a = segs[s - 1];
-      const Seg& b = segs[s];
-      if (b.lo < a.hi - kTol) {
-        throw InputError(fmt::format(
-            "{}: master joint {} ({}): segment [{:.6g}, {:.6g}] (row {}) overlaps [{:.6g}, {:.6g}] "
-            "(row {})", t.source, j + 1, t.master_joints[static_cast<size_t>(j)], b.lo, b.hi, b.row,
-            a.lo, a.hi, a.row));
+  for (const MappingRow* group : weight_groups) {
+    for (int j = 0; j < t.masterNq(); ++j) {
+      std::vector<const MappingRow*> ranged;
+      const MappingRow* unranged = nullptr;
+      for (const auto& r : t.rows) {
+        if (r.master != j || !sameWeight(r, *group)) continue;
+        (r.has_range ? ranged.push_back(&r) : void(unranged = &r));
       }
-      if (b.lo > a.hi + kTol) {
+      if (ranged.empty()) continue;
+      if (unranged != nullptr) {
         throw InputError(fmt::format(
-            "{}: master joint {} ({}): gap between segment [{:.6g}, {:.6g}] (row {}) and "
-            "[{:.6g}, {:.6g}] (row {})", t.source, j + 1, t.master_joints[static_cast<size_t>(j)],
-            a.lo, a.hi, a.row, b.lo, b.hi, b.row));
+            "{}: master joint {} ({}) mixes rows with a range (row {}) and without (row {}); give every "
+            "row of a piecewise joint its segment",
+            t.source, j + 1, t.master_joints[static_cast<size_t>(j)], ranged.front()->source_row,
+            unranged->source_row));
       }
-      // Continuity at the boundary, per slave joint and condition state.
-      const double at = a.hi;
-      const bool cond = std::any_of(ranged.begin(), ranged.end(),
-                                    [](const MappingRow* r) { return r->condition != Condition::None; });
-      const std::vector<Condition> states =
-          cond ? std::vector<Condition>{Condition::ElbowAboveShoulder, Condition::ElbowBelowShoulder}
-               : std::vector<Condition>{Condition::None};
-      for (Condition state : states) {
-        for (int i = 0; i < t.slaveNq(); ++i) {
-          double left = 0.0, right = 0.0;
-          std::vector<int> rows_involved;
-          for (const auto* r : ranged) {
-            if (r->slave != i || !compatible(r->condition, state)) continue;
-            const double v = r->k * (at - r->q0) + r->d;
-            if (std::abs(r->range_upper - a.hi) < kTol && std::abs(r->range_lower - a.lo) < kTol) {
-              left += v;
-              rows_involved.push_back(r->source_row);
-            } else if (std::abs(r->range_lower - b.lo) < kTol && std::abs(r->range_upper - b.hi) < kTol) {
-              right += v;
-              rows_involved.push_back(r->source_row);
+      // Distinct segments, sorted.
+      struct Seg { double lo, hi; int row; };
+      std::vector<Seg> segs;
+      for (const auto* r : ranged) {
+        const bool same = std::any_of(segs.begin(), segs.end(), [&](const Seg& s) {
+          return std::abs(s.lo - r->range_lower) < kTol && std::abs(s.hi - r->range_upper) < kTol;
+        });
+        if (!same) segs.push_back({r->range_lower, r->range_upper, r->source_row});
+      }
+      std::sort(segs.begin(), segs.end(), [](const Seg& a, const Seg& b) { return a.lo < b.lo; });
+      for (size_t s = 1; s < segs.size(); ++s) {
+        const Seg& a = segs[s - 1];
+        const Seg& b = segs[s];
+        if (b.lo < a.hi - kTol) {
+          throw InputError(fmt::format(
+              "{}: master joint {} ({}): segment [{:.6g}, {:.6g}] (row {}) overlaps [{:.6g}, {:.6g}] "
+              "(row {})", t.source, j + 1, t.master_joints[static_cast<size_t>(j)], b.lo, b.hi, b.row,
+              a.lo, a.hi, a.row));
+        }
+        if (b.lo > a.hi + kTol) {
+          throw InputError(fmt::format(
+              "{}: master joint {} ({}): gap between segment [{:.6g}, {:.6g}] (row {}) and "
+              "[{:.6g}, {:.6g}] (row {})", t.source, j + 1, t.master_joints[static_cast<size_t>(j)],
+              a.lo, a.hi, a.row, b.lo, b.hi, b.row));
+        }
+        // Continuity at the boundary, per slave joint and condition state.
+        const double at = a.hi;
+        const bool cond = std::any_of(ranged.begin(), ranged.end(),
+                                      [](const MappingRow* r) { return r->condition != Condition::None; });
+        const std::vector<Condition> states =
+            cond ? std::vector<Condition>{Condition::ElbowAboveShoulder, Condition::ElbowBelowShoulder}
+                 : std::vector<Condition>{Condition::None};
+        for (Condition state : states) {
+          for (int i = 0; i < t.slaveNq(); ++i) {
+            double left = 0.0, right = 0.0;
+            std::vector<int> rows_involved;
+            for (const auto* r : ranged) {
+              if (r->slave != i || !compatible(r->condition, state)) continue;
+              const double v = r->k * (at - r->q0) + r->d;
+              if (std::abs(r->range_upper - a.hi) < kTol && std::abs(r->range_lower - a.lo) < kTol) {
+                left += v;
+                rows_involved.push_back(r->source_row);
+              } else if (std::abs(r->range_lower - b.lo) < kTol && std::abs(r->range_upper - b.hi) < kTol) {
+                right += v;
+                rows_involved.push_back(r->source_row);
+              }
             }
-          }
-          const double jump = std::abs(right - left);
-          if (jump > kMaxSegmentJump) {
-            throw InputError(fmt::format(
-                "{}: jump of {:.3g} rad on slave joint {} ({}) where segments of master joint {} ({}) meet at "
-                "{:.6g} rad{}; at most {} rad is accepted (a warning), make the segments meet",
-                t.source, jump, i + 1, t.slave_joints[static_cast<size_t>(i)], j + 1,
-                t.master_joints[static_cast<size_t>(j)], at,
-                state == Condition::None ? "" : fmt::format(", with {}", toString(state)), kMaxSegmentJump));
-          }
-          if (jump > kWarnSegmentJump) {
-            t.discontinuities.push_back({j, i, at, jump, state});
-            std::string rows_text;
-            for (int rr : rows_involved) rows_text += fmt::format("{}{}", rows_text.empty() ? "" : ", ", rr);
-            t.warnings.push_back(fmt::format(
-                "{}: discontinuity of {:.3g} rad on slave joint {} ({}) where segments of master joint "
-                "{} ({}) meet at {:.6g} rad (rows {}){}",
-                t.source, jump, i + 1, t.slave_joints[static_cast<size_t>(i)], j + 1,
-                t.master_joints[static_cast<size_t>(j)], at, rows_text,
-                state == Condition::None ? "" : fmt::format(", with {}", toString(state))));
+            const double jump = std::abs(right - left);
+            if (jump > kMaxSegmentJump) {
+              throw InputError(fmt::format(
+                  "{}: jump of {:.3g} rad on slave joint {} ({}) where segments of master joint {} ({}) meet at "
+                  "{:.6g} rad{}; at most {} rad is accepted (a warning), make the segments meet",
+                  t.source, jump, i + 1, t.slave_joints[static_cast<size_t>(i)], j + 1,
+                  t.master_joints[static_cast<size_t>(j)], at,
+                  state == Condition::None ? "" : fmt::format(", with {}", toString(state)), kMaxSegmentJump));
+            }
+            if (jump > kWarnSegmentJump) {
+              t.discontinuities.push_back({j, i, at, jump, state});
+              std::string rows_text;
+              for (int rr : rows_involved) rows_text += fmt::format("{}{}", rows_text.empty() ? "" : ", ", rr);
+              t.warnings.push_back(fmt::format(
+                  "{}: discontinuity of {:.3g} rad on slave joint {} ({}) where segments of master joint "
+                  "{} ({}) meet at {:.6g} rad (rows {}){}",
+                  t.source, jump, i + 1, t.slave_joints[static_cast<size_t>(i)], j + 1,
+                  t.master_joints[static_cast<size_t>(j)], at, rows_text,
+                  state == Condition::None ? "" : fmt::format(", with {}", toString(state))));
+            }
           }
         }
       }
@@ -493,6 +489,11 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
   validateSegments(t);
   checkConditionContinuity(t, *master);
   return t;
+}
+
+bool sameWeight(const MappingRow& a, const MappingRow& b) noexcept {
+  return a.weight_master == b.weight_master &&
+         (a.weight_master < 0 || (a.weight_lo == b.weight_lo && a.weight_peak == b.weight_peak && a.weight_hi == b.weight_hi));
 }
 
 double rowWeight(const MappingRow& r, const double* q) noexcept {
