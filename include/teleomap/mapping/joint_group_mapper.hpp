@@ -13,6 +13,7 @@
 // Not thread-safe: one mapper per control loop.
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "teleomap/kinematics/data.hpp"
@@ -61,6 +62,25 @@ struct MapResult {
   MapStatus status;
 };
 
+namespace detail {
+/// The table compiled for the cycle (built by the mapper's constructor). Rows of one master
+/// joint, segment, weight and condition are linear in that joint: they sum to one slope and one
+/// intercept per slave joint (k and d - k q0 added up), a "group".
+struct CompiledTable {
+  struct Segment {
+    int master;
+    double lo, hi;   // [rad] active for lo <= x < hi
+    int first, end;  // its groups
+  };
+  std::vector<Segment> segments;
+  std::vector<int> weight;     // per group: index into the mapper's weights (0: weight 1)
+  std::vector<int> condition;  // per group: 0 none, 1 elbow above, 2 elbow below the shoulder
+  std::vector<int> coef;       // per group: offset into coefs (lanes slopes, then lanes intercepts)
+  std::vector<double> coefs;
+  int lanes = 0;               // slave joints padded to 4 or 8 (more joints: their own count)
+};
+}  // namespace detail
+
 class JointGroupMapper {
  public:
   /// `master` is the operator's arm model (for the elbow condition), `slave` the robot. Throws
@@ -101,22 +121,19 @@ class JointGroupMapper {
 
  private:
   enum class State { NotEngaged, Engaging, Tracking, Clutched };
-  struct Row {
-    int master, slave;
-    double k, d, q0, lo, hi;
-    bool has_range, top_inclusive;
-    Condition condition;
-    int weight = -1;  // index into weights_ (-1: weight 1)
-    int weight_end = 0;  // one past the last row of this group with the same weight
-    int group_end = 0;  // one past the last row of this row's (master joint, segment) group
+  // A distinct row weight: w = min(1, max(0, min(left_a x + left_b, right_a x + right_b))).
+  struct Hat {
+    int master;
+    double left_a, left_b, right_a, right_b;
   };
   MappingTable table_;
   kinematics::Model master_;
   SlaveLimits limits_;
   MapperOptions options_;
-  std::vector<Row> rows_;
-  // One table row per distinct weight (master joint and hat), by index into table_.rows (an
-  // index survives a copy of the mapper): the weights are computed once per evaluation.
+  std::vector<Hat> hats_;
+  detail::CompiledTable compiled_;
+  // One table row per distinct weight (master joint and hat), by index into table_.rows; its
+  // value per evaluation in weights_[1 + i] (weights_[0] = 1: rows without a weight).
   std::vector<std::size_t> weight_rows_;
   mutable std::vector<double> weights_;
   Eigen::VectorXd master_lower_, master_upper_;

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <tuple>
 
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/fast_math.hpp"
@@ -59,41 +61,77 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
                                    table_.master_joints[static_cast<size_t>(j)]));
     }
   }
-  for (const MappingRow& r : table_.rows) {
-    Row row{r.master, r.slave, r.k, r.d, r.q0, r.range_lower, r.range_upper, r.has_range, false, r.condition};
-    if (r.weight_master >= 0) {
-      const auto it = std::find_if(weight_rows_.begin(), weight_rows_.end(),
-                                   [&](std::size_t w) { return sameWeight(table_.rows[w], r); });
-      row.weight = static_cast<int>(it - weight_rows_.begin());
-      if (it == weight_rows_.end()) weight_rows_.push_back(static_cast<std::size_t>(&r - table_.rows.data()));
+  // The table compiled for the cycle. Rows of one master joint, segment, weight and condition are
+  // linear in that joint: they sum to one slope and one intercept per slave joint (k and
+  // d - k q0 added up), a "group". A cycle tests each segment once (the segment of a joint
+  // changes rarely: a well-predicted branch) and sums all groups of an active segment densely,
+  // a zero weight or the other condition multiplying by 0: per-row branches on weights and
+  // conditions were most of the cycle, mispredicted as the operator moves.
+  weights_.push_back(1.0);  // slot 0: the weight of rows without one
+  std::vector<int> weight_of(table_.rows.size(), 0);
+  for (std::size_t i = 0; i < table_.rows.size(); ++i) {
+    const MappingRow& r = table_.rows[i];
+    if (r.weight_master < 0) continue;
+    const auto it = std::find_if(weight_rows_.begin(), weight_rows_.end(),
+                                 [&](std::size_t w) { return sameWeight(table_.rows[w], r); });
+    weight_of[i] = 1 + static_cast<int>(it - weight_rows_.begin());
+    if (it != weight_rows_.end()) continue;
+    weight_rows_.push_back(i);
+    weights_.push_back(1.0);
+    // hatWeight as min(1, max(0, min(left, right))) with each side a line a x + b (+inf for a
+    // side without a ramp): the same values without branches.
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    Hat h{r.weight_master, 0.0, inf, 0.0, inf};
+    if (r.weight_peak > r.weight_lo) {
+      h.left_a = 1.0 / (r.weight_peak - r.weight_lo);
+      h.left_b = -r.weight_lo * h.left_a;
     }
-    row.top_inclusive = r.has_range && r.range_upper >= table_.coverageUpper(r.master);
-    rows_.push_back(row);
+    if (r.weight_hi > r.weight_peak) {
+      h.right_a = -1.0 / (r.weight_hi - r.weight_peak);
+      h.right_b = -r.weight_hi * h.right_a;
+    }
+    hats_.push_back(h);
   }
-  // Rows grouped by master joint and segment, so that a cycle tests each segment once and skips
-  // the rows of inactive segments (a synthesised table has ~100 rows, of which ~30 are active).
-  std::stable_sort(rows_.begin(), rows_.end(), [](const Row& a, const Row& b) {
-    if (a.master != b.master) return a.master < b.master;
-    if (a.has_range != b.has_range) return !a.has_range;
-    if (a.has_range && (a.lo != b.lo || a.hi != b.hi)) return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi;
-    return a.weight < b.weight;  // rows of one weight together: a zero weight skips them all
-  });
-  for (size_t i = 0; i < rows_.size();) {
-    size_t e = i + 1;
-    while (e < rows_.size() && rows_[e].master == rows_[i].master && rows_[e].has_range == rows_[i].has_range &&
-           (!rows_[i].has_range || (rows_[e].lo == rows_[i].lo && rows_[e].hi == rows_[i].hi))) {
-      ++e;
+  std::vector<std::size_t> order(table_.rows.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto key = [&](std::size_t i) {
+    const MappingRow& r = table_.rows[i];
+    return std::make_tuple(r.master, r.has_range, r.has_range ? r.range_lower : 0.0,
+                           r.has_range ? r.range_upper : 0.0, weight_of[i], static_cast<int>(r.condition));
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  detail::CompiledTable& t = compiled_;
+  t.lanes = ns <= 4 ? 4 : ns <= 8 ? 8 : ns;  // padded with zeros to a fixed width where it fits
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t e = i + 1;
+    while (e < order.size() && key(order[e]) == key(order[i])) ++e;
+    const MappingRow& r = table_.rows[order[i]];
+    double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+    if (r.has_range) {
+      lo = r.range_lower;
+      // The top segment includes its upper end: x <= hi is x < the next double above hi.
+      hi = r.range_upper >= table_.coverageUpper(r.master)
+               ? std::nextafter(r.range_upper, std::numeric_limits<double>::infinity())
+               : r.range_upper;
     }
-    for (size_t k = i; k < e; ++k) rows_[k].group_end = static_cast<int>(e);
-    for (size_t k = i; k < e;) {
-      size_t f = k + 1;
-      while (f < e && rows_[f].weight == rows_[k].weight) ++f;
-      for (size_t m = k; m < f; ++m) rows_[m].weight_end = static_cast<int>(f);
-      k = f;
+    if (t.segments.empty() || t.segments.back().master != r.master || t.segments.back().lo != lo ||
+        t.segments.back().hi != hi) {
+      t.segments.push_back(detail::CompiledTable::Segment{r.master, lo, hi, static_cast<int>(t.weight.size()), 0});
     }
+    const int coef = static_cast<int>(t.coefs.size());
+    t.coefs.resize(t.coefs.size() + 2 * static_cast<std::size_t>(t.lanes), 0.0);
+    for (std::size_t k = i; k < e; ++k) {
+      const MappingRow& row = table_.rows[order[k]];
+      t.coefs[static_cast<std::size_t>(coef + row.slave)] += row.k;
+      t.coefs[static_cast<std::size_t>(coef + t.lanes + row.slave)] += row.d - row.k * row.q0;
+    }
+    t.weight.push_back(weight_of[order[i]]);
+    t.condition.push_back(r.condition == Condition::ElbowAboveShoulder ? 1
+                          : r.condition == Condition::ElbowBelowShoulder ? 2 : 0);
+    t.coef.push_back(coef);
+    t.segments.back().end = static_cast<int>(t.weight.size());
     i = e;
   }
-  weights_.assign(weight_rows_.size(), 1.0);
   uses_condition_ = table_.usesElbowCondition();
   elbow_link_ = master_.linkIndex(table_.condition.elbow_link);
   shoulder_link_ = master_.linkIndex(table_.condition.shoulder_link);
@@ -188,36 +226,87 @@ double JointGroupMapper::elbowHeight(const Eigen::Ref<const Eigen::VectorXd>& q)
   return linkOriginHeight(master_, elbow_link_, q) - linkOriginHeight(master_, shoulder_link_, q);
 }
 
+namespace {
+
+using V4 = double __attribute__((vector_size(32)));  // GCC/Clang vector: 4 doubles
+
+// Eq. 1 over the compiled groups: per active segment, the slope and intercept sums weighted
+// over its groups, then x * slope + intercept; V vectors of 4 slave joints (V = 1: up to 4
+// joints, V = 2: up to 8). Built for AVX2/FMA too where the CPU has it (GCC picks the variant
+// when the library loads); the default variant is SSE2.
+template <int V>
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
+void sumGroups(const detail::CompiledTable& t, const double* x_of, const double* w, int wrong_condition,
+               double* out, int ns) noexcept {
+  V4 o[V] = {};
+  for (const auto& seg : t.segments) {
+    const double x = x_of[seg.master];
+    if (!(x >= seg.lo && x < seg.hi)) continue;  // a NaN angle matches no segment
+    // Two sets of sums, even and odd groups, so that consecutive groups do not wait on each
+    // other's additions.
+    V4 k0[V] = {}, c0[V] = {}, k1[V] = {}, c1[V] = {};
+    const auto add = [&](int g, V4* k, V4* c) {
+      const double wr = t.condition[static_cast<std::size_t>(g)] == wrong_condition
+                            ? 0.0
+                            : w[t.weight[static_cast<std::size_t>(g)]];
+      const double* kg = t.coefs.data() + t.coef[static_cast<std::size_t>(g)];
+      for (int v = 0; v < V; ++v) {
+        V4 kv, cv;  // unaligned loads (memcpy: no aliasing or alignment assumptions)
+        std::memcpy(&kv, kg + 4 * v, sizeof kv);
+        std::memcpy(&cv, kg + 4 * (V + v), sizeof cv);
+        k[v] += wr * kv;
+        c[v] += wr * cv;
+      }
+    };
+    int g = seg.first;
+    for (; g + 1 < seg.end; g += 2) {
+      add(g, k0, c0);
+      add(g + 1, k1, c1);
+    }
+    if (g < seg.end) add(g, k0, c0);
+    for (int v = 0; v < V; ++v) o[v] += x * (k0[v] + k1[v]) + (c0[v] + c1[v]);
+  }
+  for (int s = 0; s < ns; ++s) out[s] += o[s / 4][s % 4];
+}
+
+// More than 8 slave joints: the same, scalar.
+void sumGroupsScalar(const detail::CompiledTable& t, const double* x_of, const double* w, int wrong_condition,
+                     double* out, int ns) noexcept {
+  for (const auto& seg : t.segments) {
+    const double x = x_of[seg.master];
+    if (!(x >= seg.lo && x < seg.hi)) continue;
+    for (int g = seg.first; g < seg.end; ++g) {
+      const double wr = t.condition[static_cast<std::size_t>(g)] == wrong_condition
+                            ? 0.0
+                            : w[t.weight[static_cast<std::size_t>(g)]];
+      const double* kg = t.coefs.data() + t.coef[static_cast<std::size_t>(g)];
+      for (int s = 0; s < ns; ++s) out[s] += wr * (kg[s] * x + kg[t.lanes + s]);
+    }
+  }
+}
+
+}  // namespace
+
 void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool elbow_above,
                                 Eigen::Ref<Eigen::VectorXd> out) const noexcept {
   double* o = out.data();
   const double* x_of = q.data();
-  for (Eigen::Index i = 0; i < out.size(); ++i) o[i] = slave_offset_[i];
-  const Condition state = elbow_above ? Condition::ElbowAboveShoulder : Condition::ElbowBelowShoulder;
+  const int ns = static_cast<int>(out.size());
+  for (int i = 0; i < ns; ++i) o[i] = slave_offset_[i];
   double* w = weights_.data();
-  for (size_t k = 0; k < weight_rows_.size(); ++k) w[k] = rowWeight(table_.rows[weight_rows_[k]], x_of);
-  const Row* rows = rows_.data();
-  const int n = static_cast<int>(rows_.size());
-  for (int i = 0; i < n;) {
-    const Row& g = rows[i];
-    const double x = x_of[g.master];
-    if (g.has_range && !(x >= g.lo && (x < g.hi || (g.top_inclusive && x <= g.hi)))) {
-      i = g.group_end;  // the whole segment is inactive
-      continue;
-    }
-    while (i < g.group_end) {
-      const Row& first = rows[i];
-      const double wr = first.weight < 0 ? 1.0 : w[first.weight];
-      if (wr == 0.0) {  // a hat is 0 over most of its master's range: skip its rows
-        i = first.weight_end;
-        continue;
-      }
-      for (const int end = first.weight_end; i < end; ++i) {
-        const Row& r = rows[i];
-        if (r.condition != Condition::None && r.condition != state) continue;
-        o[r.slave] += wr * (r.k * (x - r.q0) + r.d);
-      }
-    }
+  const int nh = static_cast<int>(hats_.size());
+  for (int k = 0; k < nh; ++k) {
+    const Hat& h = hats_[static_cast<std::size_t>(k)];
+    const double x = x_of[h.master];
+    w[k + 1] = std::min(1.0, std::max(0.0, std::min(h.left_a * x + h.left_b, h.right_a * x + h.right_b)));
+  }
+  const int wrong_condition = elbow_above ? 2 : 1;
+  switch (compiled_.lanes) {
+    case 4: sumGroups<1>(compiled_, x_of, w, wrong_condition, o, ns); break;
+    case 8: sumGroups<2>(compiled_, x_of, w, wrong_condition, o, ns); break;
+    default: sumGroupsScalar(compiled_, x_of, w, wrong_condition, o, ns);
   }
 }
 
