@@ -31,6 +31,8 @@ struct ServeOptions {
   bool no_send = false;
   std::string alarms_to;  // "": no alarm datagrams
   double rate = 500.0;
+  double max_rate = 0.0;  // 0: 4 x rate, at most 4000
+  int realtime_priority = 0;
   double watchdog = 0.1;
   std::string key;
   std::string log;
@@ -59,7 +61,8 @@ struct ServeOptions {
 
 void printSummary(const runtime::ControlLoop& loop, double rate) {
   const runtime::ServeSummary& s = loop.summary();
-  fmt::print("cycles {} at {:.0f} Hz, overruns {}\n", s.stats.cycles, rate, s.stats.overruns);
+  fmt::print("cycles {} at {:.0f} Hz ({} of them at once for a fresh datagram), overruns {}\n", s.stats.cycles, rate,
+             s.stats.input_cycles, s.stats.overruns);
   fmt::print("cycle time [us]  p50 {:.1f}  p99 {:.1f}  max {:.1f}\n", s.stats.compute.percentile(0.5) * 1e6,
              s.stats.compute.percentile(0.99) * 1e6, s.stats.compute.max() * 1e6);
   fmt::print("wake jitter [us] p50 {:.1f}  p99 {:.1f}  max {:.1f}\n", s.stats.jitter.percentile(0.5) * 1e6,
@@ -101,6 +104,15 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--alarms-to", o->alarms_to, "Where alarm events for the operator's wearable go, HOST:PORT (one "
                                                "JSON datagram per raise or clear; docs/runtime.md); default: none");
   sub->add_option("--rate", o->rate, "Control rate [Hz], 1..1000")->capture_default_str()->check(finiteIn(1, 1000, "Hz"));
+  sub->add_option("--max-rate", o->max_rate, "The most cycles per second [Hz], 0..4000: a fresh operator datagram is "
+                                             "mapped at once, no sooner than 1/max-rate after the last cycle; 0 = 4 x "
+                                             "--rate (at most 4000); <= --rate: the fixed grid only")
+      ->capture_default_str()
+      ->check(finiteIn(0, 4000, "Hz"));
+  sub->add_option("--realtime-priority", o->realtime_priority, "Run the loop under SCHED_FIFO at this priority, "
+                                                               "1..99 (needs CAP_SYS_NICE); 0 = the normal scheduler")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 99));
   sub->add_option("--watchdog", o->watchdog, "Stop and hold when no valid input for this long [s]")
       ->capture_default_str()
       ->check(finiteIn(1e-3, 10, "s"));
@@ -176,6 +188,8 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
 
       runtime::ServeConfig c;
       c.rate = o->rate;
+      c.max_rate = o->max_rate > 0.0 && o->max_rate < 1.0 ? 1.0 : o->max_rate;  // below 1 Hz: the grid only
+      c.realtime_priority = o->realtime_priority;
       c.watchdog_timeout = o->watchdog;
       c.duration = o->duration;
       c.replay_speed = o->speed;
@@ -273,6 +287,10 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       std::fflush(stdout);
       loop.run(g_stop);
       printSummary(loop, o->rate);
+      if (o->realtime_priority > 0 && !loop.summary().realtime) {
+        fmt::print(stderr, "teleomap: warning: --realtime-priority was refused (needs CAP_SYS_NICE); the loop ran "
+                           "under the normal scheduler\n");
+      }
       if (suit) {
         fmt::print("{} stream: {} frames decoded, {} live calibrations{}", o->format, suit->counters().by_reason[0],
                    suit->calibrations(),

@@ -1,8 +1,11 @@
 // Issue 13's latency target, measured over loopback at 1 kHz: operator datagram in -> the command
-// that carries it out, p50/p99/max printed with the loop's wake-up jitter. The loop runs on a fixed
-// grid, so a datagram waits for the next cycle (up to one period, 1 ms at 1 kHz) before it is
-// mapped: the bound asserted is that plus the cycle and the loopback (docs/runtime.md, "Latency").
+// that carries it out, p50/p99/max printed with the loop's wake-up jitter. The loop wakes on the
+// operator's socket and maps a fresh datagram at once (no sooner than 1/max_rate after the last
+// cycle), so a datagram no longer waits for the grid (docs/runtime.md, "Latency"). Also here: the
+// cycle-rate bound under a flood, and the velocity limit at the input-woken cycles' real dt.
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <atomic>
@@ -39,6 +42,13 @@ class IdentityPipeline : public tr::CyclePipeline {
   Eigen::VectorXd lower_, upper_;
 };
 
+// SCHED_FIFO for a test thread when the machine grants it (root or CAP_SYS_NICE); else unchanged.
+bool realtime(int priority) {
+  sched_param sp{};
+  sp.sched_priority = priority;
+  return pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
+}
+
 TEST(Latency, DatagramInToCommandOutAt1kHz) {
   IdentityPipeline pipeline;
   tr::UdpSocket robot;
@@ -49,6 +59,10 @@ TEST(Latency, DatagramInToCommandOutAt1kHz) {
   c.send_to = tr::Endpoint{"127.0.0.1", robot.boundPort()};
   c.input_limits.lower.assign(7, -2.0);
   c.input_limits.upper.assign(7, 2.0);
+  // As a robot's loop runs: under SCHED_FIFO, so that the shared machine's builds do not delay its
+  // wake-ups; the suit and the robot (the test's threads) too, so that they do not delay the
+  // measurement. Without the privilege everything runs normally (printed).
+  c.realtime_priority = 20;
   tr::ControlLoop loop(c, pipeline);
   const sockaddr_in server = tr::toSockaddr({"127.0.0.1", loop.listenPort()});
   std::atomic<bool> stop{false};
@@ -58,6 +72,7 @@ TEST(Latency, DatagramInToCommandOutAt1kHz) {
   std::mutex mu;
   std::atomic<bool> done{false};
   std::thread receiver([&] {
+    realtime(10);
     std::uint8_t buf[4096];
     int next = 0;  // the first datagram whose command has not been seen yet
     while (!done) {
@@ -80,6 +95,9 @@ TEST(Latency, DatagramInToCommandOutAt1kHz) {
     }
   });
   tr::UdpSocket suit;
+  std::atomic<bool> sender_rt{false};
+  std::thread sender([&] {
+  sender_rt = realtime(10);
   for (int i = 0; i < kDatagrams; ++i) {
     char buf[512];
     const double q[7] = {1e-4 * (i + 1), 0, 0, 0, 0, 0, 0};
@@ -92,6 +110,8 @@ TEST(Latency, DatagramInToCommandOutAt1kHz) {
     suit.send({reinterpret_cast<std::uint8_t*>(buf), n}, server);
     std::this_thread::sleep_for(std::chrono::microseconds(2000 + 137 * (i % 7)));  // off the loop's grid
   }
+  });
+  sender.join();
   std::this_thread::sleep_for(50ms);
   done = true;
   receiver.join();
@@ -101,16 +121,117 @@ TEST(Latency, DatagramInToCommandOutAt1kHz) {
   std::sort(latency.begin(), latency.end());
   auto pct = [&](double p) { return latency[static_cast<std::size_t>(p * static_cast<double>(latency.size() - 1))] * 1e6; };
   const auto& st = loop.summary().stats;
-  std::printf("datagram in -> command out at 1 kHz [us]: p50 %.0f  p99 %.0f  max %.0f (%zu datagrams)\n", pct(0.5),
-              pct(0.99), latency.back() * 1e6, latency.size());
+  std::printf("datagram in -> command out at 1 kHz [us]: p50 %.0f  p99 %.0f  max %.0f (%zu datagrams; loop %s, test "
+              "threads %s)\n", pct(0.5), pct(0.99), latency.back() * 1e6, latency.size(),
+              loop.summary().realtime ? "SCHED_FIFO" : "normal scheduler", sender_rt ? "SCHED_FIFO" : "normal scheduler");
   std::printf("wake-up jitter [us]: p50 %.1f  p99 %.1f  max %.1f; cycle [us] p50 %.1f p99 %.1f\n",
               st.jitter.percentile(0.5) * 1e6, st.jitter.percentile(0.99) * 1e6, st.jitter.max() * 1e6,
               st.compute.percentile(0.5) * 1e6, st.compute.percentile(0.99) * 1e6);
   RecordProperty("latency_p99_us", std::to_string(pct(0.99)));
-  // At most one period of waiting for the cycle plus the cycle and the loopback; a shared test
-  // machine adds scheduling delays, hence the margin (the measured values are printed).
-  EXPECT_LT(pct(0.5), 1000.0);
-  EXPECT_LT(pct(0.99), 3000.0);
+  // Issue 13's target. Measured 0.28-0.30 ms p99 on the shared 2-core machine (docs/runtime.md):
+  // the wait of a datagram that arrives within 1/max_rate (0.25 ms) of the last cycle, plus the
+  // cycle and the loopback. p50: a loop that waited for its 1 kHz grid would show about 0.5 ms.
+  EXPECT_LT(pct(0.99), 1000.0);
+  EXPECT_LT(pct(0.5), 300.0);
+  EXPECT_GT(st.input_cycles, static_cast<std::uint64_t>(kDatagrams / 2));
+}
+
+// The slave follows the master's first angle at 2 rad/s, with the dt the loop gives it.
+class SpeedLimitedPipeline : public IdentityPipeline {
+ public:
+  tr::PipelineStatus step(const teleomap::human::ArmAngles& q, double, double dt, Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
+    cmd[0] += std::clamp(q[0] - cmd[0], -kSpeed * dt, kSpeed * dt);
+    return {};
+  }
+  static constexpr double kSpeed = 2.0;  // [rad/s]
+};
+
+// A flood of valid datagrams (20,000/s, each a jump of 1.5 rad) runs input-woken cycles, but never
+// more than max_rate per second, and every command moves within the velocity limit over the real
+// time since the one before (each command's `t` is its cycle's wake-up). A flood of garbage runs
+// no extra cycles at all.
+TEST(Latency, AFloodCannotRunCyclesFasterThanMaxRate) {
+  SpeedLimitedPipeline pipeline;
+  tr::UdpSocket robot;
+  robot.bind({"127.0.0.1", 0});
+  tr::ServeConfig c;
+  c.rate = 500;  // max_rate: 4 x 500 = 2000 Hz
+  c.listen = {"127.0.0.1", 0};
+  c.send_to = tr::Endpoint{"127.0.0.1", robot.boundPort()};
+  c.input_limits.lower.assign(7, -2.0);
+  c.input_limits.upper.assign(7, 2.0);
+  c.watchdog_timeout = 1.0;  // the garbage phase must not stop and restart the slave
+  tr::ControlLoop loop(c, pipeline);
+  const sockaddr_in server = tr::toSockaddr({"127.0.0.1", loop.listenPort()});
+  std::atomic<bool> stop{false};
+  std::thread run([&] { loop.run(stop); });
+  std::vector<std::pair<double, double>> commands;  // (t, q)
+  std::atomic<bool> done{false};
+  std::thread receiver([&] {
+    std::uint8_t buf[4096];
+    while (!done) {
+      if (!robot.waitReadable(0.05)) continue;
+      sockaddr_in from{};
+      bool trunc = false;
+      long n;
+      while ((n = robot.receive(buf, from, trunc)) >= 0) {
+        const std::string s(reinterpret_cast<char*>(buf), static_cast<std::size_t>(n));
+        const auto t = s.find("\"t\":"), q = s.find("\"q\":[");
+        if (t != std::string::npos && q != std::string::npos) {
+          commands.emplace_back(std::stod(s.substr(t + 4)), std::stod(s.substr(q + 5)));
+        }
+      }
+    }
+  });
+  tr::UdpSocket suit;
+  std::uint64_t seq = 0;
+  const auto flood = [&](double seconds, bool valid) {
+    const double until = tr::monotonicSeconds() + seconds;
+    while (tr::monotonicSeconds() < until) {
+      for (int i = 0; i < 5; ++i) {  // 5 every 250 us: batches faster than the 2000 Hz bound
+        char buf[512];
+        ++seq;
+        const double q[7] = {seq % 2 == 0 ? 0.75 : -0.75, 0, 0, 0, 0, 0, 0};
+        std::size_t n = tr::encodeJsonAngles(seq, tr::monotonicSeconds(), q, buf);
+        if (!valid) buf[0] = 'x';  // malformed
+        suit.send({reinterpret_cast<std::uint8_t*>(buf), n}, server);
+      }
+      std::this_thread::sleep_for(250us);
+    }
+  };
+  const double t0 = tr::monotonicSeconds();
+  flood(1.0, true);
+  const double t1 = tr::monotonicSeconds();
+  const std::uint64_t cycles_valid = loop.summary().stats.cycles, woken_valid = loop.summary().stats.input_cycles;
+  flood(0.5, false);
+  const double t2 = tr::monotonicSeconds();
+  const std::uint64_t cycles_garbage = loop.summary().stats.cycles - cycles_valid;
+  const std::uint64_t woken_garbage = loop.summary().stats.input_cycles - woken_valid;
+  std::this_thread::sleep_for(50ms);
+  done = true;
+  receiver.join();
+  stop = true;
+  run.join();
+  std::printf("valid flood: %llu cycles in %.2f s (%llu input-woken); garbage flood: %llu cycles in %.2f s (%llu woken)\n",
+              static_cast<unsigned long long>(cycles_valid), t1 - t0, static_cast<unsigned long long>(woken_valid),
+              static_cast<unsigned long long>(cycles_garbage), t2 - t1, static_cast<unsigned long long>(woken_garbage));
+  // The bound: at most 2000 cycles per second (the loop started just before t0; 5 % for the edges).
+  EXPECT_LE(static_cast<double>(cycles_valid), 2000.0 * (t1 - t0) * 1.05 + 20.0);
+  EXPECT_GT(woken_valid, 1000u);  // and it did wake on the datagrams, faster than the 500 Hz grid
+  EXPECT_EQ(woken_garbage, 0u);  // garbage is drained, no cycle for it
+  EXPECT_LE(static_cast<double>(cycles_garbage), 500.0 * (t2 - t1) * 1.05 + 20.0);
+  ASSERT_GT(commands.size(), 1000u);
+  double min_gap = 1.0, worst_speed = 0.0;
+  for (std::size_t i = 1; i < commands.size(); ++i) {
+    const double gap = commands[i].first - commands[i - 1].first;
+    min_gap = std::min(min_gap, gap);
+    if (gap > 0) worst_speed = std::max(worst_speed, std::abs(commands[i].second - commands[i - 1].second) / gap);
+  }
+  std::printf("commands: %zu, smallest gap %.1f us (bound 500), fastest step %.4f rad/s (limit %.1f)\n", commands.size(),
+              min_gap * 1e6, worst_speed, SpeedLimitedPipeline::kSpeed);
+  EXPECT_GE(min_gap, 1.0 / 2000.0 - 1e-6);
+  EXPECT_LE(worst_speed, SpeedLimitedPipeline::kSpeed * (1.0 + 1e-9));
+  EXPECT_EQ(loop.summary().limit_violations, 0u);
 }
 
 }  // namespace

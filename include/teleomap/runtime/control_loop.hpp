@@ -32,7 +32,15 @@ enum class RobotLossPolicy : std::uint8_t {
 class SuitDecoder;  // suit_streams.hpp
 
 struct ServeConfig {
-  double rate = 500.0;              // [Hz] control rate, 1..1000
+  double rate = 500.0;              // [Hz] control rate, 1..1000: a cycle at least every 1/rate
+  /// [Hz] the most cycles per second: a fresh operator datagram is mapped at once (the loop polls
+  /// its socket until the next grid deadline), but never sooner than 1/max_rate after the last
+  /// cycle, so a flood cannot run the loop faster. 0 = min(4 x rate, 4000); <= rate: the fixed grid
+  /// only (every datagram waits for the next period). docs/runtime.md, "The loop".
+  double max_rate = 0.0;
+  /// SCHED_FIFO priority of the loop's thread while it cycles, 1..99 (needs CAP_SYS_NICE; refused:
+  /// the normal scheduler, reported as ServeSummary::realtime = false); 0 = the normal scheduler.
+  int realtime_priority = 0;
   double watchdog_timeout = 0.1;    // [s] no valid input for this long: stop and hold
   double stop_deceleration = 3.0;   // [rad/s^2] of the watchdog stop ramp
   Endpoint listen{"127.0.0.1", 47001};   // master angles arrive here
@@ -63,6 +71,7 @@ std::string_view toString(LoopState s);
 
 struct ServeSummary {
   CycleStats stats;
+  bool realtime = false;               // the loop cycled under SCHED_FIFO (ServeConfig::realtime_priority)
   InputCounters input;
   std::uint64_t commands_sent = 0;
   std::uint64_t alarms_sent = 0;       // alarm datagrams to the wearable
@@ -129,6 +138,10 @@ class ControlLoop {
   void drainRobot(double now);
   void prepareFeedback(double now);
   void cycle(double now, double dt);
+  /// Wait for the next cycle: until `scheduled` (the grid; moved to `earliest` if before it), or,
+  /// waking on the operator's socket from `earliest` on, until a fresh datagram is drained. True
+  /// for an input-woken cycle.
+  bool waitNext(double& scheduled, double earliest, double min_spacing);
   void sendCommand(double now);
   void sendAlarms(double now);
   enum class Signer : std::uint8_t { Psk, Operator, Robot };
@@ -138,6 +151,8 @@ class ControlLoop {
 
   ServeConfig config_;
   CyclePipeline& pipeline_;
+  double max_rate_ = 0.0;  // [Hz] resolved config_.max_rate
+  bool wake_on_input_ = false;
   UdpSocket socket_;
   std::optional<Authenticator> auth_;
   SessionServer session_;  // the operator's stream

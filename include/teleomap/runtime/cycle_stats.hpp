@@ -23,9 +23,10 @@ class LatencyHistogram {
 
 struct CycleStats {
   LatencyHistogram compute;   // time from wake-up to the command sent
-  LatencyHistogram jitter;    // |actual wake-up - scheduled wake-up|
+  LatencyHistogram jitter;    // |actual wake-up - scheduled wake-up| of the cycles on the grid
   std::uint64_t cycles = 0;
   std::uint64_t overruns = 0; // cycles whose work ended after the next period started
+  std::uint64_t input_cycles = 0;  // cycles run at once for a fresh operator datagram (not on the grid)
 };
 
 }  // namespace teleomap::runtime

@@ -35,6 +35,8 @@ class UdpSocket {
   bool send(std::span<const std::uint8_t> data, const sockaddr_in& to);
   /// Wait up to `timeout_s` for a datagram to arrive (for tests and clients, not the loop).
   bool waitReadable(double timeout_s);
+  /// The descriptor, for the loop's poll (ppoll with its deadline); -1 before set-up.
+  int fd() const { return fd_; }
 
  private:
   int fd_ = -1;

@@ -1,5 +1,9 @@
 #include "teleomap/runtime/control_loop.hpp"
 
+#include <poll.h>
+#include <pthread.h>
+#include <sched.h>
+#include <sys/prctl.h>
 #include <time.h>
 
 #include <algorithm>
@@ -41,6 +45,8 @@ double monotonicSeconds() {
 }
 
 namespace {
+
+constexpr double kMaxCycleRate = 4000.0;  // [Hz] the cap of ServeConfig::max_rate
 
 void sleepUntil(double t) {
   timespec ts{};
@@ -111,6 +117,14 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   if (!(config_.rate >= 1.0 && config_.rate <= 1000.0)) {
     throw InputError("--rate: " + std::to_string(config_.rate) + " Hz is outside [1, 1000] Hz");
   }
+  if (!(config_.max_rate == 0.0 || (config_.max_rate >= 1.0 && config_.max_rate <= kMaxCycleRate))) {
+    throw InputError("--max-rate: " + std::to_string(config_.max_rate) + " Hz is outside [1, 4000] Hz (0 = 4 x --rate)");
+  }
+  if (config_.realtime_priority < 0 || config_.realtime_priority > 99) {
+    throw InputError("--realtime-priority: must be in [0, 99] (0 = the normal scheduler)");
+  }
+  max_rate_ = config_.max_rate > 0.0 ? config_.max_rate : std::min(4.0 * config_.rate, kMaxCycleRate);
+  wake_on_input_ = config_.replay == nullptr && max_rate_ > config_.rate;
   if (!(config_.watchdog_timeout > 0.0 && config_.watchdog_timeout <= 10.0)) {
     throw InputError("--watchdog: the timeout must be in (0, 10] s");
   }
@@ -578,7 +592,8 @@ std::size_t ControlLoop::formatStatus(std::span<char> out, std::optional<std::ui
   w.put("{\"type\":\"status\",");
   if (reply_to) w.put("\"seq\":").num(*reply_to).put(",");
   w.put("\"state\":\"").put(toString(state_)).put("\",\"rate_hz\":").num(config_.rate)
-      .put(",\"cycles\":").num(s.cycles).put(",\"overruns\":").num(s.overruns)
+      .put(",\"max_rate_hz\":").num(max_rate_).put(",\"cycles\":").num(s.cycles)
+      .put(",\"input_cycles\":").num(s.input_cycles).put(",\"overruns\":").num(s.overruns)
       .put(",\"compute_us\":{\"p50\":").num(s.compute.percentile(0.5) * 1e6)
       .put(",\"p99\":").num(s.compute.percentile(0.99) * 1e6).put(",\"max\":").num(s.compute.max() * 1e6)
       .put("},\"jitter_us\":{\"p50\":").num(s.jitter.percentile(0.5) * 1e6)
@@ -627,16 +642,42 @@ void ControlLoop::start() {
   start_ = monotonicSeconds();
 }
 
+// The loop's schedule (docs/runtime.md, "The loop"): a cycle on a fixed grid every period, and,
+// between grid deadlines, one at once for a fresh operator datagram (polling the operator's socket
+// until the deadline) but never sooner than 1/max_rate after the last cycle; after such a cycle the
+// grid restarts from it. Each cycle's dt is the real time since the last one (at most one period,
+// at least 1/max_rate), so the velocity limits hold at any cycle rate.
 void ControlLoop::cycles(const std::atomic<bool>& stop) {
   const double period = 1.0 / config_.rate;
+  const double min_spacing = 1.0 / max_rate_;
+  // The kernel's default 50 us timer slack would add itself to every wake-up (this thread only).
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  // A shared machine's other work delays a normally scheduled thread's wake-up by milliseconds at
+  // times; a real-time priority makes the loop preempt it (docs/runtime.md, "Latency").
+  int old_policy = SCHED_OTHER;
+  sched_param old_param{};
+  pthread_getschedparam(pthread_self(), &old_policy, &old_param);
+  if (config_.realtime_priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = config_.realtime_priority;
+    summary_.realtime = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
+  }
   double scheduled = monotonicSeconds();
+  double last = scheduled - period;
+  bool input_woken = false;
   while (!stop.load(std::memory_order_relaxed)) {
     const double wake = monotonicSeconds();
-    summary_.stats.jitter.record(std::abs(wake - scheduled));
+    if (input_woken) {
+      ++summary_.stats.input_cycles;
+    } else {
+      summary_.stats.jitter.record(std::abs(wake - scheduled));
+    }
+    const double dt = std::clamp(wake - last, 1e-6, period);
+    last = wake;
     drainInput(wake);
     drainRobot(wake);
     prepareFeedback(wake);
-    cycle(wake, period);
+    cycle(wake, dt);
     sendCommand(wake);
     sendAlarms(wake);
     logCycle(wake);
@@ -650,12 +691,41 @@ void ControlLoop::cycles(const std::atomic<bool>& stop) {
         state_ == LoopState::Holding) {
       break;  // the recording is over and the slave has come to rest
     }
-    scheduled += period;
+    scheduled = input_woken ? wake + period : scheduled + period;
     if (done > scheduled) {
       ++summary_.stats.overruns;
       while (scheduled < done) scheduled += period;  // skip missed periods, stay on the grid
     }
+    input_woken = waitNext(scheduled, wake + min_spacing, min_spacing);
+  }
+  if (summary_.realtime) pthread_setschedparam(pthread_self(), old_policy, &old_param);
+}
+
+bool ControlLoop::waitNext(double& scheduled, double earliest, double min_spacing) {
+  if (!wake_on_input_) {
     sleepUntil(scheduled);
+    return false;
+  }
+  // The bound holds for the grid's cycles too: one due right after a late one waits.
+  scheduled = std::max(scheduled, earliest);
+  for (;;) {
+    double now = monotonicSeconds();
+    if (now >= scheduled) return false;
+    pollfd p{socket_.fd(), POLLIN, 0};
+    const double wait = scheduled - now;
+    timespec ts{};
+    ts.tv_sec = static_cast<time_t>(wait);
+    ts.tv_nsec = static_cast<long>((wait - static_cast<double>(ts.tv_sec)) * 1e9);
+    if (ppoll(&p, 1, &ts, nullptr) <= 0) continue;  // the deadline (or a signal): checked above
+    // The rate bound: nothing, not even a drain, before `earliest` (a flood waits here).
+    if (monotonicSeconds() < earliest) sleepUntil(std::min(earliest, scheduled));
+    now = monotonicSeconds();
+    if (now >= scheduled) return false;  // the grid's cycle drains it
+    drainInput(now);
+    if (fresh_) return true;
+    // Garbage, a duplicate, a status request: answered, no cycle; drained again no sooner than
+    // a cycle could run, so that a flood of them costs at most max_rate drains per second.
+    earliest = now + min_spacing;
   }
 }
 
