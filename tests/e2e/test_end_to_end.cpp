@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "teleomap/io/motion_source.hpp"
+#include "teleomap/runtime/alarm_stream.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/udp.hpp"
 #include "teleomap/core/error.hpp"
@@ -162,8 +163,11 @@ TEST(ServeLog, MalformedLogsNameTheFileAndLine) {
 }  // namespace
 
 // Issue 13, item 3: alarms reach the operator's wearable as datagrams (raise and clear, the place
-// on the arm, level, distance), signed when a key is set; the example receiver turns them into
-// motor actions.
+// on the arm, level, distance), in the run's alarm session and signed; the example receiver turns
+// them into motor actions. Item 4 for this stream: the test sits where an attacker would, between
+// serve and the example wearable, forwards two server runs live and then plays its recordings of
+// both: the example takes every live event once and refuses every replayed one (run 2's as
+// replayed, run 1's as an old session).
 TEST(EndToEnd, AlarmDatagramsReachTheWearable) {
   namespace tr = teleomap::runtime;
   const fs::path dir = fs::temp_directory_path() / ("teleomap_alarms_" + std::to_string(::getpid()));
@@ -174,9 +178,16 @@ TEST(EndToEnd, AlarmDatagramsReachTheWearable) {
     k << "000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f\n";
   }
   fs::permissions(key, fs::perms::owner_read | fs::perms::owner_write);
-  tr::UdpSocket wearable;
-  wearable.bind({"127.0.0.1", 0});
+  tr::UdpSocket tap;  // serve's --alarms-to: the attacker's position on the network
+  tap.bind({"127.0.0.1", 0});
   const std::string cli = teleomap::test::cliPath();
+  const std::string example = (fs::path(cli).parent_path().parent_path() / "examples" / "02_alarm_receiver").string();
+  const std::uint16_t wearable_port = teleomap::test::freeUdpPort();
+  const sockaddr_in wearable = tr::toSockaddr({"127.0.0.1", wearable_port});
+  const fs::path wearable_out = dir / "wearable.txt";
+  const pid_t receiver = teleomap::test::spawnProcess(
+      {example, "--listen", std::to_string(wearable_port), "--key", key.string(), "--seconds", "60"}, wearable_out);
+  ASSERT_GT(receiver, 0);
   // Table 1's kite crosses the Fig. 8(b) wall behind the base: the sensors see it, alarms follow.
   // The slave starts where sim starts, at the mapped pose of the first frame.
   const teleomap::sim::SimResult sim = teleomap::sim::runScenario(teleomap::sim::loadScenario("kite_wall_table1"));
@@ -186,49 +197,89 @@ TEST(EndToEnd, AlarmDatagramsReachTheWearable) {
     initial.append(std::to_string(sim.command.front()[k]));
   }
   ASSERT_GT(sim.metrics.alarms, 0);
-  const pid_t server = teleomap::test::spawnProcess({cli, "serve", "kite", "--table", "lingxi5_table1", "--scene", "fig8b_wall", "--no-send",
-                              "--speed", "2", "--rate", "200", "--key", key.string(), "--listen", "127.0.0.1:0",
-                              "--initial-slave", initial, "--alarms-to", "127.0.0.1:" + std::to_string(wearable.boundPort())});
-  ASSERT_GT(server, 0);
-  const tr::Authenticator auth(tr::loadAuthKey(key));
+  const tr::AuthKey psk = tr::loadAuthKey(key);
+  tr::AlarmReceiver checker(psk);  // the test's own check of what serve sends
+  std::vector<std::vector<std::vector<std::uint8_t>>> runs;
   int raised = 0, cleared = 0, bad = 0;
   std::set<std::string> places;
-  std::array<std::uint8_t, 2048> buf{};
-  const auto t0 = std::chrono::steady_clock::now();
-  int status = 0;
-  bool done = false;
-  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
-    if (!done && waitpid(server, &status, WNOHANG) == server) done = true;
-    if (!wearable.waitReadable(0.2)) {
-      if (done) break;
-      continue;
+  for (int run = 0; run < 2; ++run) {
+    const pid_t server = teleomap::test::spawnProcess(
+        {cli, "serve", "kite", "--table", "lingxi5_table1", "--scene", "fig8b_wall", "--no-send", "--speed", "4",
+         "--rate", "200", "--key", key.string(), "--listen", "127.0.0.1:0", "--initial-slave", initial,
+         "--alarms-to", "127.0.0.1:" + std::to_string(tap.boundPort())});
+    ASSERT_GT(server, 0);
+    runs.emplace_back();
+    std::array<std::uint8_t, 2048> buf{};
+    const auto t0 = std::chrono::steady_clock::now();
+    int status = 0;
+    bool done = false;
+    while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
+      if (!done && waitpid(server, &status, WNOHANG) == server) done = true;
+      if (!tap.waitReadable(0.2)) {
+        if (done) break;
+        continue;
+      }
+      sockaddr_in from{};
+      bool truncated = false;
+      const long n = tap.receive(buf, from, truncated);
+      if (n <= 0) continue;
+      const std::span<const std::uint8_t> d(buf.data(), static_cast<std::size_t>(n));
+      tap.send(d, wearable);  // forwarded live
+      runs.back().emplace_back(d.begin(), d.end());
+      tr::AlarmEvent e;
+      const tr::AlarmVerdict v = checker.accept(d, tr::unixSeconds(), e);
+      if (v != tr::AlarmVerdict::Accepted && v != tr::AlarmVerdict::NewSession) {
+        ++bad;
+        continue;
+      }
+      EXPECT_EQ(v == tr::AlarmVerdict::NewSession, runs.back().size() == 1) << "one session per run";
+      EXPECT_EQ(e.seq, runs.back().size()) << "numbered from 1 in each run";
+      EXPECT_TRUE(e.level == "caution" || e.level == "stop") << e.level;
+      EXPECT_GT(e.distance, 0.0);
+      EXPECT_FALSE(e.site.empty());
+      places.insert(e.site);
+      (e.raised ? raised : cleared) += 1;
     }
-    sockaddr_in from{};
-    bool truncated = false;
-    const long n = wearable.receive(buf, from, truncated);
-    if (n <= 0) continue;
-    std::span<const std::uint8_t> payload;
-    if (!auth.verify({buf.data(), static_cast<std::size_t>(n)}, payload)) {
-      ++bad;
-      continue;
+    if (!done) {
+      kill(server, SIGTERM);
+      waitpid(server, &status, 0);
     }
-    const auto j = nlohmann::json::parse(payload.begin(), payload.end());
-    ASSERT_EQ(j["type"], "alarm");
-    EXPECT_TRUE(j["level"] == "caution" || j["level"] == "stop") << j.dump();
-    EXPECT_GT(j["distance"].get<double>(), 0.0);
-    EXPECT_FALSE(j["site"].get<std::string>().empty());
-    places.insert(j["site"].get<std::string>());
-    (j["event"] == "raise" ? raised : cleared) += 1;
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   }
-  if (!done) {
-    kill(server, SIGTERM);
-    waitpid(server, &status, 0);
+  // The attacker plays both recordings: run 1 (an old run, after the restart) and run 2 (this run).
+  std::size_t recorded = 0;
+  for (const auto& run : runs) {
+    for (const auto& d : run) {
+      tap.send(d, wearable);
+      ++recorded;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
   }
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(receiver, SIGTERM);  // the example prints its summary and exits
+  EXPECT_EQ(teleomap::test::waitProcess(receiver), 0);
   EXPECT_EQ(bad, 0);
   EXPECT_GT(raised, 0);
   EXPECT_GT(cleared, 0);  // the kite moves away from the wall again
   EXPECT_FALSE(places.empty());
-  std::printf("alarm datagrams: %d raised, %d cleared, %zu places on the arm\n", raised, cleared, places.size());
+  ASSERT_EQ(runs.size(), 2u);
+  ASSERT_FALSE(runs[0].empty());
+  ASSERT_FALSE(runs[1].empty());
+  std::printf("alarm datagrams: %d raised, %d cleared, %zu places on the arm; replayed %zu (run 1: %zu, run 2: %zu)\n",
+              raised, cleared, places.size(), recorded, runs[0].size(), runs[1].size());
+  std::ifstream in(wearable_out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::printf("the example wearable's last lines:\n%s", text.substr(text.size() > 500 ? text.size() - 500 : 0).c_str());
+  // Every live event taken once, every replayed one refused, for the reason of its attack.
+  const std::size_t live = runs[0].size() + runs[1].size();
+  EXPECT_NE(text.find(std::to_string(live) + " alarm events, " + std::to_string(recorded) + " datagrams refused, " +
+                      std::to_string(runs[1].size()) + " replayed, " + std::to_string(runs[0].size()) + " old_session\n"),
+            std::string::npos)
+      << text;
+  std::size_t sessions = 0;
+  for (std::size_t at = text.find("new alarm session"); at != std::string::npos; at = text.find("new alarm session", at + 1)) {
+    ++sessions;
+  }
+  EXPECT_EQ(sessions, 2u);
   fs::remove_all(dir);
 }

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "teleomap/human/motion_clip.hpp"
+#include "teleomap/runtime/alarm_stream.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/cycle_stats.hpp"
 #include "teleomap/runtime/input_validator.hpp"
@@ -144,7 +145,7 @@ class ControlLoop {
   bool waitNext(double& scheduled, double earliest, double min_spacing);
   void sendCommand(double now);
   void sendAlarms(double now);
-  enum class Signer : std::uint8_t { Psk, Operator, Robot };
+  enum class Signer : std::uint8_t { Psk, Operator, Robot, Alarm };
   void sendSigned(std::size_t len, const sockaddr_in& to, std::uint64_t& sent, Signer signer = Signer::Psk);
   void logCycle(double now);
   void loggerMain();
@@ -158,7 +159,7 @@ class ControlLoop {
   SessionServer session_;  // the operator's stream
   std::optional<sockaddr_in> send_addr_;
   std::optional<sockaddr_in> alarm_addr_;
-  std::uint64_t alarm_seq_ = 0;
+  std::optional<AlarmSender> alarms_;  // the alarm stream's session (one per run)
   InputValidator validator_;
   ServeSummary summary_;
   StateSnapshot snapshot_;

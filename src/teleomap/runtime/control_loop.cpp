@@ -159,7 +159,10 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   static_assert(kMaxSuitDatagram + 64 <= 8192 + 64, "rx_ holds a suit datagram");
   if (config_.key) auth_.emplace(*config_.key);
   if (config_.send_to) send_addr_ = toSockaddr(*config_.send_to);
-  if (config_.alarms_to) alarm_addr_ = toSockaddr(*config_.alarms_to);
+  if (config_.alarms_to) {
+    alarm_addr_ = toSockaddr(*config_.alarms_to);
+    alarms_.emplace(config_.key);
+  }
   if (config_.replay == nullptr) socket_.bind(config_.listen);
   if (config_.robot_listen) {
     if (!(config_.robot_timeout > 0.0 && config_.robot_timeout <= 10.0)) {
@@ -504,17 +507,20 @@ void ControlLoop::sendCommand(double now) {
 }
 
 // One datagram per alarm event, for the buzzer or LED on the operator's arm at the place that
-// matches the sensor (paper section 4; docs/runtime.md, "Alarm datagrams"). Signed like the
-// commands when a key is set; allocation-free (the fixed tx buffer).
+// matches the sensor (paper section 4; docs/runtime.md, "Alarm datagrams"). In the run's alarm
+// session (its id, its start, a sequence from 1) and tagged with that session's key when a key is
+// set, so that no recording of this or another run is taken again; allocation-free (the fixed tx
+// buffer).
 void ControlLoop::sendAlarms(double now) {
   if (!alarm_addr_) return;
   for (const AlarmNotice& a : status_.alarms) {
     FixedWriter w(tx_);
-    w.put("{\"type\":\"alarm\",\"seq\":").num(alarm_seq_++).put(",\"t\":").num(now - start_)
+    w.put("{\"type\":\"alarm\",\"session\":\"").put(alarms_->sessionHex()).put("\",\"run_start_us\":")
+        .num(alarms_->runStartMicros()).put(",\"seq\":").num(alarms_->nextSeq()).put(",\"t\":").num(now - start_)
         .put(",\"event\":\"").put(a.raised ? "raise" : "clear").put("\",\"level\":\"").put(toString(a.level))
         .put("\",\"site\":\"").put(a.human_place).put("\",\"sensor\":").num(a.sensor).put(",\"link\":\"")
         .put(a.link).put("\",\"distance\":").num(a.distance).put("}");
-    sendSigned(w.size(), *alarm_addr_, summary_.alarms_sent);
+    sendSigned(w.size(), *alarm_addr_, summary_.alarms_sent, Signer::Alarm);
   }
 }
 
@@ -526,6 +532,9 @@ void ControlLoop::sendSigned(std::size_t len, const sockaddr_in& to, std::uint64
   std::span<const std::uint8_t> out(reinterpret_cast<const std::uint8_t*>(tx_.data()), len);
   if (signer == Signer::Operator) {
     const std::size_t n = session_.sign(out, signed_tx_);
+    out = std::span<const std::uint8_t>(signed_tx_.data(), n);
+  } else if (signer == Signer::Alarm) {
+    const std::size_t n = alarms_->seal(out, signed_tx_);  // the alarm session's key
     out = std::span<const std::uint8_t>(signed_tx_.data(), n);
   } else if (signer == Signer::Robot && robot_session_ && robot_session_->established()) {
     const std::size_t n = robot_session_->sign(out, signed_tx_);  // the robot's session key
@@ -640,6 +649,7 @@ void ControlLoop::run(const std::atomic<bool>& stop) {
 void ControlLoop::start() {
   if (!config_.log_path.empty() && !logger_.joinable()) logger_ = std::thread([this] { loggerMain(); });
   start_ = monotonicSeconds();
+  if (alarms_) alarms_->begin();  // the alarms' `t` counts from here, on the real-time clock from its start
 }
 
 // The loop's schedule (docs/runtime.md, "The loop"): a cycle on a fixed grid every period, and,
