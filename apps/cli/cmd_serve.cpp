@@ -95,7 +95,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   auto o = std::make_shared<ServeOptions>();
   CLI::App* sub = app.add_subcommand(
       "serve", "Real-time teleoperation: master angles in (UDP, or a replayed recording), mapping and "
-               "safety at a fixed rate, slave commands out (UDP). Protocol: docs/runtime.md.");
+               "safety at a fixed rate and at once for each fresh datagram, slave commands out (UDP). Protocol: docs/runtime.md.");
   sub->add_option("INPUT", o->input, "'udp' to listen for datagrams, or a recording / built-in motion to replay")
       ->capture_default_str();
   sub->add_option("--listen", o->listen, "Where master datagrams arrive, HOST:PORT")->capture_default_str();
@@ -188,7 +188,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
 
       runtime::ServeConfig c;
       c.rate = o->rate;
-      c.max_rate = o->max_rate > 0.0 && o->max_rate < 1.0 ? 1.0 : o->max_rate;  // below 1 Hz: the grid only
+      c.max_rate = o->max_rate;
       c.realtime_priority = o->realtime_priority;
       c.watchdog_timeout = o->watchdog;
       c.duration = o->duration;

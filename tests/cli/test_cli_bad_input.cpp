@@ -229,6 +229,9 @@ TEST(BadInput, ServeOptionsChecked) {
   expectUsageError("serve still --no-send --robot-timeout 0", {"--robot-timeout"});
   expectUsageError("serve still --no-send --robot-max-age -1", {"--robot-max-age"});
   expectUsageError("serve still --no-send --on-robot-loss coast", {"--on-robot-loss", "coast"});
+  expectUsageError("serve still --no-send --max-rate nan", {"--max-rate"});
+  expectUsageError("serve still --no-send --max-rate 5000", {"--max-rate"});
+  expectUsageError("serve still --no-send --realtime-priority 100", {"--realtime-priority"});
 }
 
 TEST(BadInput, RobotSimOptionsChecked) {

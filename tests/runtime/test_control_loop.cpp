@@ -467,6 +467,16 @@ TEST(ControlLoop, BadSettingsFailUpFront) {
   c.initial_slave = Eigen::VectorXd::Zero(p.slaveDof());
   c.initial_slave[0] = std::nan("");
   EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError);
+  for (const double bad : {std::nan(""), -1.0, 4001.0}) {  // the cycle-rate bound
+    c = baseConfig(1);
+    c.max_rate = bad;
+    EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError) << "max_rate " << bad;
+  }
+  for (const int bad : {-1, 100}) {
+    c = baseConfig(1);
+    c.realtime_priority = bad;
+    EXPECT_THROW(tr::ControlLoop(c, p), teleomap::InputError) << "realtime_priority " << bad;
+  }
 }
 
 }  // namespace

@@ -117,8 +117,8 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   if (!(config_.rate >= 1.0 && config_.rate <= 1000.0)) {
     throw InputError("--rate: " + std::to_string(config_.rate) + " Hz is outside [1, 1000] Hz");
   }
-  if (!(config_.max_rate == 0.0 || (config_.max_rate >= 1.0 && config_.max_rate <= kMaxCycleRate))) {
-    throw InputError("--max-rate: " + std::to_string(config_.max_rate) + " Hz is outside [1, 4000] Hz (0 = 4 x --rate)");
+  if (!(config_.max_rate >= 0.0 && config_.max_rate <= kMaxCycleRate)) {
+    throw InputError("--max-rate: " + std::to_string(config_.max_rate) + " Hz is outside [0, 4000] Hz (0 = 4 x --rate)");
   }
   if (config_.realtime_priority < 0 || config_.realtime_priority > 99) {
     throw InputError("--realtime-priority: must be in [0, 99] (0 = the normal scheduler)");
@@ -655,8 +655,8 @@ void ControlLoop::start() {
 // The loop's schedule (docs/runtime.md, "The loop"): a cycle on a fixed grid every period, and,
 // between grid deadlines, one at once for a fresh operator datagram (polling the operator's socket
 // until the deadline) but never sooner than 1/max_rate after the last cycle; after such a cycle the
-// grid restarts from it. Each cycle's dt is the real time since the last one (at most one period,
-// at least 1/max_rate), so the velocity limits hold at any cycle rate.
+// grid restarts from it. Each cycle's dt is the real time since the last one (at most four
+// periods, at least 1/max_rate), so the velocity limits hold at any cycle rate.
 void ControlLoop::cycles(const std::atomic<bool>& stop) {
   const double period = 1.0 / config_.rate;
   const double min_spacing = 1.0 / max_rate_;
@@ -682,7 +682,9 @@ void ControlLoop::cycles(const std::atomic<bool>& stop) {
     } else {
       summary_.stats.jitter.record(std::abs(wake - scheduled));
     }
-    const double dt = std::clamp(wake - last, 1e-6, period);
+    // Real elapsed time, so that a late cycle catches up within the velocity limits; at most four
+    // periods, so that after a stall (an overrun) the command still moves by a bounded step.
+    const double dt = std::clamp(wake - last, 1e-6, 4.0 * period);
     last = wake;
     drainInput(wake);
     drainRobot(wake);
