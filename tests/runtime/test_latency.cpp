@@ -146,26 +146,29 @@ class SpeedLimitedPipeline : public IdentityPipeline {
   static constexpr double kSpeed = 2.0;  // [rad/s]
 };
 
-// A flood of valid datagrams (20,000/s, each a jump of 1.5 rad) runs input-woken cycles, but never
-// more than max_rate per second, and every command moves within the velocity limit over the real
-// time since the one before (each command's `t` is its cycle's wake-up). A flood of garbage runs
-// no extra cycles at all.
-TEST(Latency, AFloodCannotRunCyclesFasterThanMaxRate) {
+struct FloodRun {
+  tr::ServeSummary summary;
+  double seconds = 0.0;
+  std::vector<std::pair<double, double>> commands;  // (t, q) of every command received
+};
+
+// One loop at --rate 500 (max_rate: 4 x 500 = 2000 Hz), flooded for `seconds` with 20,000
+// datagrams/s in batches of 5 every 250 us (faster than the bound), valid (each a jump of 1.5 rad)
+// or malformed.
+FloodRun flood(double seconds, bool valid) {
   SpeedLimitedPipeline pipeline;
   tr::UdpSocket robot;
   robot.bind({"127.0.0.1", 0});
   tr::ServeConfig c;
-  c.rate = 500;  // max_rate: 4 x 500 = 2000 Hz
+  c.rate = 500;
   c.listen = {"127.0.0.1", 0};
   c.send_to = tr::Endpoint{"127.0.0.1", robot.boundPort()};
   c.input_limits.lower.assign(7, -2.0);
   c.input_limits.upper.assign(7, 2.0);
-  c.watchdog_timeout = 1.0;  // the garbage phase must not stop and restart the slave
   tr::ControlLoop loop(c, pipeline);
   const sockaddr_in server = tr::toSockaddr({"127.0.0.1", loop.listenPort()});
   std::atomic<bool> stop{false};
-  std::thread run([&] { loop.run(stop); });
-  std::vector<std::pair<double, double>> commands;  // (t, q)
+  FloodRun r;
   std::atomic<bool> done{false};
   std::thread receiver([&] {
     std::uint8_t buf[4096];
@@ -178,60 +181,65 @@ TEST(Latency, AFloodCannotRunCyclesFasterThanMaxRate) {
         const std::string s(reinterpret_cast<char*>(buf), static_cast<std::size_t>(n));
         const auto t = s.find("\"t\":"), q = s.find("\"q\":[");
         if (t != std::string::npos && q != std::string::npos) {
-          commands.emplace_back(std::stod(s.substr(t + 4)), std::stod(s.substr(q + 5)));
+          r.commands.emplace_back(std::stod(s.substr(t + 4)), std::stod(s.substr(q + 5)));
         }
       }
     }
   });
+  const double t0 = tr::monotonicSeconds();
+  std::thread run([&] { loop.run(stop); });
   tr::UdpSocket suit;
   std::uint64_t seq = 0;
-  const auto flood = [&](double seconds, bool valid) {
-    const double until = tr::monotonicSeconds() + seconds;
-    while (tr::monotonicSeconds() < until) {
-      for (int i = 0; i < 5; ++i) {  // 5 every 250 us: batches faster than the 2000 Hz bound
-        char buf[512];
-        ++seq;
-        const double q[7] = {seq % 2 == 0 ? 0.75 : -0.75, 0, 0, 0, 0, 0, 0};
-        std::size_t n = tr::encodeJsonAngles(seq, tr::monotonicSeconds(), q, buf);
-        if (!valid) buf[0] = 'x';  // malformed
-        suit.send({reinterpret_cast<std::uint8_t*>(buf), n}, server);
-      }
-      std::this_thread::sleep_for(250us);
+  while (tr::monotonicSeconds() < t0 + seconds) {
+    for (int i = 0; i < 5; ++i) {
+      char buf[512];
+      ++seq;
+      const double q[7] = {seq % 2 == 0 ? 0.75 : -0.75, 0, 0, 0, 0, 0, 0};
+      std::size_t n = tr::encodeJsonAngles(seq, tr::monotonicSeconds(), q, buf);
+      if (!valid) buf[0] = 'x';  // malformed
+      suit.send({reinterpret_cast<std::uint8_t*>(buf), n}, server);
     }
-  };
-  const double t0 = tr::monotonicSeconds();
-  flood(1.0, true);
-  const double t1 = tr::monotonicSeconds();
-  const std::uint64_t cycles_valid = loop.summary().stats.cycles, woken_valid = loop.summary().stats.input_cycles;
-  flood(0.5, false);
-  const double t2 = tr::monotonicSeconds();
-  const std::uint64_t cycles_garbage = loop.summary().stats.cycles - cycles_valid;
-  const std::uint64_t woken_garbage = loop.summary().stats.input_cycles - woken_valid;
+    std::this_thread::sleep_for(250us);
+  }
+  stop = true;
+  run.join();
+  r.seconds = tr::monotonicSeconds() - t0;
   std::this_thread::sleep_for(50ms);
   done = true;
   receiver.join();
-  stop = true;
-  run.join();
+  r.summary = loop.summary();
+  return r;
+}
+
+// A flood of valid datagrams runs input-woken cycles, but never more than max_rate per second,
+// and every command moves within the velocity limit over the real time since the one before (each
+// command's `t` is its cycle's wake-up). A flood of garbage runs no extra cycle at all.
+TEST(Latency, AFloodCannotRunCyclesFasterThanMaxRate) {
+  const FloodRun v = flood(1.0, true);
+  const FloodRun g = flood(0.5, false);
+  const auto& sv = v.summary.stats;
+  const auto& sg = g.summary.stats;
   std::printf("valid flood: %llu cycles in %.2f s (%llu input-woken); garbage flood: %llu cycles in %.2f s (%llu woken)\n",
-              static_cast<unsigned long long>(cycles_valid), t1 - t0, static_cast<unsigned long long>(woken_valid),
-              static_cast<unsigned long long>(cycles_garbage), t2 - t1, static_cast<unsigned long long>(woken_garbage));
-  // The bound: at most 2000 cycles per second (the loop started just before t0; 5 % for the edges).
-  EXPECT_LE(static_cast<double>(cycles_valid), 2000.0 * (t1 - t0) * 1.05 + 20.0);
-  EXPECT_GT(woken_valid, 1000u);  // and it did wake on the datagrams, faster than the 500 Hz grid
-  EXPECT_EQ(woken_garbage, 0u);  // garbage is drained, no cycle for it
-  EXPECT_LE(static_cast<double>(cycles_garbage), 500.0 * (t2 - t1) * 1.05 + 20.0);
-  ASSERT_GT(commands.size(), 1000u);
+              static_cast<unsigned long long>(sv.cycles), v.seconds, static_cast<unsigned long long>(sv.input_cycles),
+              static_cast<unsigned long long>(sg.cycles), g.seconds, static_cast<unsigned long long>(sg.input_cycles));
+  // The bound: at most 2000 cycles per second (1 % and one cycle for the edges).
+  EXPECT_LE(static_cast<double>(sv.cycles), 2000.0 * v.seconds * 1.01 + 1.0);
+  EXPECT_GT(sv.input_cycles, 1000u);  // and it did wake on the datagrams, faster than the 500 Hz grid
+  EXPECT_EQ(sg.input_cycles, 0u);     // garbage is drained, no cycle for it
+  EXPECT_LE(static_cast<double>(sg.cycles), 500.0 * g.seconds * 1.01 + 1.0);
+  EXPECT_GT(g.summary.input.by_verdict[static_cast<std::size_t>(tr::Verdict::Malformed)], 5000u);
+  ASSERT_GT(v.commands.size(), 1000u);
   double min_gap = 1.0, worst_speed = 0.0;
-  for (std::size_t i = 1; i < commands.size(); ++i) {
-    const double gap = commands[i].first - commands[i - 1].first;
+  for (std::size_t i = 1; i < v.commands.size(); ++i) {
+    const double gap = v.commands[i].first - v.commands[i - 1].first;
     min_gap = std::min(min_gap, gap);
-    if (gap > 0) worst_speed = std::max(worst_speed, std::abs(commands[i].second - commands[i - 1].second) / gap);
+    if (gap > 0) worst_speed = std::max(worst_speed, std::abs(v.commands[i].second - v.commands[i - 1].second) / gap);
   }
-  std::printf("commands: %zu, smallest gap %.1f us (bound 500), fastest step %.4f rad/s (limit %.1f)\n", commands.size(),
+  std::printf("commands: %zu, smallest gap %.1f us (bound 500), fastest step %.4f rad/s (limit %.1f)\n", v.commands.size(),
               min_gap * 1e6, worst_speed, SpeedLimitedPipeline::kSpeed);
   EXPECT_GE(min_gap, 1.0 / 2000.0 - 1e-6);
   EXPECT_LE(worst_speed, SpeedLimitedPipeline::kSpeed * (1.0 + 1e-9));
-  EXPECT_EQ(loop.summary().limit_violations, 0u);
+  EXPECT_EQ(v.summary.limit_violations, 0u);
 }
 
 }  // namespace
