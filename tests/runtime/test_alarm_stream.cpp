@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstring>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/protocol.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/kdl_oracle.hpp"
 
 namespace tr = teleomap::runtime;
 using namespace std::chrono_literals;
@@ -153,6 +155,38 @@ TEST(AlarmStream, WithoutAKeySessionAndSequenceAreStillChecked) {
   EXPECT_EQ(offer(wearable, alarmDatagram(run1, 0.2)), tr::AlarmVerdict::OldSession);
   const std::string junk = "{\"type\":\"alarm\",\"seq\":1}";
   EXPECT_EQ(offer(wearable, Bytes(junk.begin(), junk.end())), tr::AlarmVerdict::Malformed);
+}
+
+// Damaged and random datagrams (a byte flipped, cut short, random bytes, with the genuine session
+// id in front): never taken, never a crash; the genuine run still is afterwards.
+TEST(AlarmStream, DamagedAndRandomDatagramsAreNeverTaken) {
+  const tr::AuthKey key = alarmKey();
+  tr::AlarmSender run(key);
+  tr::AlarmReceiver wearable(key);
+  const Bytes good = alarmDatagram(run, 0.5);
+  std::mt19937_64 rng(teleomap::test::testSeed(13));
+  const int n = teleomap::test::testCount(20000);
+  const std::string prefix = std::string("{\"type\":\"alarm\",\"session\":\"") + std::string(run.sessionHex()) + "\"";
+  for (int i = 0; i < n; ++i) {
+    Bytes d;
+    switch (i % 3) {
+      case 0:  // one byte of the genuine datagram changed
+        d = good;
+        d[rng() % d.size()] ^= static_cast<std::uint8_t>(1 + rng() % 255);
+        break;
+      case 1:  // cut short
+        d.assign(good.begin(), good.begin() + static_cast<long>(rng() % good.size()));
+        break;
+      default:  // random bytes after a genuine session id
+        d.assign(prefix.begin(), prefix.end());
+        for (std::size_t k = 0, len = rng() % 300; k < len; ++k) d.push_back(static_cast<std::uint8_t>(rng()));
+        break;
+    }
+    const tr::AlarmVerdict v = offer(wearable, d);
+    ASSERT_TRUE(v == tr::AlarmVerdict::BadAuth || v == tr::AlarmVerdict::Malformed) << "case " << i << ": " << tr::toString(v);
+  }
+  EXPECT_FALSE(wearable.following());
+  EXPECT_EQ(offer(wearable, good), tr::AlarmVerdict::NewSession);
 }
 
 // The loop's side: each ControlLoop is a run with its own alarm session; a recording of run 1
