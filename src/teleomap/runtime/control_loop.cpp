@@ -1,5 +1,9 @@
 #include "teleomap/runtime/control_loop.hpp"
 
+#include <poll.h>
+#include <pthread.h>
+#include <sched.h>
+#include <sys/prctl.h>
 #include <time.h>
 
 #include <algorithm>
@@ -41,6 +45,8 @@ double monotonicSeconds() {
 }
 
 namespace {
+
+constexpr double kMaxCycleRate = 4000.0;  // [Hz] the cap of ServeConfig::max_rate
 
 void sleepUntil(double t) {
   timespec ts{};
@@ -111,6 +117,14 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   if (!(config_.rate >= 1.0 && config_.rate <= 1000.0)) {
     throw InputError("--rate: " + std::to_string(config_.rate) + " Hz is outside [1, 1000] Hz");
   }
+  if (!(config_.max_rate >= 0.0 && config_.max_rate <= kMaxCycleRate)) {
+    throw InputError("--max-rate: " + std::to_string(config_.max_rate) + " Hz is outside [0, 4000] Hz (0 = 4 x --rate)");
+  }
+  if (config_.realtime_priority < 0 || config_.realtime_priority > 99) {
+    throw InputError("--realtime-priority: must be in [0, 99] (0 = the normal scheduler)");
+  }
+  max_rate_ = config_.max_rate > 0.0 ? config_.max_rate : std::min(4.0 * config_.rate, kMaxCycleRate);
+  wake_on_input_ = config_.replay == nullptr && max_rate_ > config_.rate;
   if (!(config_.watchdog_timeout > 0.0 && config_.watchdog_timeout <= 10.0)) {
     throw InputError("--watchdog: the timeout must be in (0, 10] s");
   }
@@ -145,7 +159,10 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   static_assert(kMaxSuitDatagram + 64 <= 8192 + 64, "rx_ holds a suit datagram");
   if (config_.key) auth_.emplace(*config_.key);
   if (config_.send_to) send_addr_ = toSockaddr(*config_.send_to);
-  if (config_.alarms_to) alarm_addr_ = toSockaddr(*config_.alarms_to);
+  if (config_.alarms_to) {
+    alarm_addr_ = toSockaddr(*config_.alarms_to);
+    alarms_.emplace(config_.key);
+  }
   if (config_.replay == nullptr) socket_.bind(config_.listen);
   if (config_.robot_listen) {
     if (!(config_.robot_timeout > 0.0 && config_.robot_timeout <= 10.0)) {
@@ -490,17 +507,20 @@ void ControlLoop::sendCommand(double now) {
 }
 
 // One datagram per alarm event, for the buzzer or LED on the operator's arm at the place that
-// matches the sensor (paper section 4; docs/runtime.md, "Alarm datagrams"). Signed like the
-// commands when a key is set; allocation-free (the fixed tx buffer).
+// matches the sensor (paper section 4; docs/runtime.md, "Alarm datagrams"). In the run's alarm
+// session (its id, its start, a sequence from 1) and tagged with that session's key when a key is
+// set, so that no recording of this or another run is taken again; allocation-free (the fixed tx
+// buffer).
 void ControlLoop::sendAlarms(double now) {
   if (!alarm_addr_) return;
   for (const AlarmNotice& a : status_.alarms) {
     FixedWriter w(tx_);
-    w.put("{\"type\":\"alarm\",\"seq\":").num(alarm_seq_++).put(",\"t\":").num(now - start_)
+    w.put("{\"type\":\"alarm\",\"session\":\"").put(alarms_->sessionHex()).put("\",\"run_start_us\":")
+        .num(alarms_->runStartMicros()).put(",\"seq\":").num(alarms_->nextSeq()).put(",\"t\":").num(now - start_)
         .put(",\"event\":\"").put(a.raised ? "raise" : "clear").put("\",\"level\":\"").put(toString(a.level))
         .put("\",\"site\":\"").put(a.human_place).put("\",\"sensor\":").num(a.sensor).put(",\"link\":\"")
         .put(a.link).put("\",\"distance\":").num(a.distance).put("}");
-    sendSigned(w.size(), *alarm_addr_, summary_.alarms_sent);
+    sendSigned(w.size(), *alarm_addr_, summary_.alarms_sent, Signer::Alarm);
   }
 }
 
@@ -512,6 +532,9 @@ void ControlLoop::sendSigned(std::size_t len, const sockaddr_in& to, std::uint64
   std::span<const std::uint8_t> out(reinterpret_cast<const std::uint8_t*>(tx_.data()), len);
   if (signer == Signer::Operator) {
     const std::size_t n = session_.sign(out, signed_tx_);
+    out = std::span<const std::uint8_t>(signed_tx_.data(), n);
+  } else if (signer == Signer::Alarm) {
+    const std::size_t n = alarms_->seal(out, signed_tx_);  // the alarm session's key
     out = std::span<const std::uint8_t>(signed_tx_.data(), n);
   } else if (signer == Signer::Robot && robot_session_ && robot_session_->established()) {
     const std::size_t n = robot_session_->sign(out, signed_tx_);  // the robot's session key
@@ -578,7 +601,8 @@ std::size_t ControlLoop::formatStatus(std::span<char> out, std::optional<std::ui
   w.put("{\"type\":\"status\",");
   if (reply_to) w.put("\"seq\":").num(*reply_to).put(",");
   w.put("\"state\":\"").put(toString(state_)).put("\",\"rate_hz\":").num(config_.rate)
-      .put(",\"cycles\":").num(s.cycles).put(",\"overruns\":").num(s.overruns)
+      .put(",\"max_rate_hz\":").num(max_rate_).put(",\"cycles\":").num(s.cycles)
+      .put(",\"input_cycles\":").num(s.input_cycles).put(",\"overruns\":").num(s.overruns)
       .put(",\"compute_us\":{\"p50\":").num(s.compute.percentile(0.5) * 1e6)
       .put(",\"p99\":").num(s.compute.percentile(0.99) * 1e6).put(",\"max\":").num(s.compute.max() * 1e6)
       .put("},\"jitter_us\":{\"p50\":").num(s.jitter.percentile(0.5) * 1e6)
@@ -625,18 +649,47 @@ void ControlLoop::run(const std::atomic<bool>& stop) {
 void ControlLoop::start() {
   if (!config_.log_path.empty() && !logger_.joinable()) logger_ = std::thread([this] { loggerMain(); });
   start_ = monotonicSeconds();
+  if (alarms_) alarms_->begin();  // the alarms' `t` counts from here, on the real-time clock from its start
 }
 
+// The loop's schedule (docs/runtime.md, "The loop"): a cycle on a fixed grid every period, and,
+// between grid deadlines, one at once for a fresh operator datagram (polling the operator's socket
+// until the deadline) but never sooner than 1/max_rate after the last cycle; after such a cycle the
+// grid restarts from it. Each cycle's dt is the real time since the last one (at most four
+// periods, at least 1/max_rate), so the velocity limits hold at any cycle rate.
 void ControlLoop::cycles(const std::atomic<bool>& stop) {
   const double period = 1.0 / config_.rate;
+  const double min_spacing = 1.0 / max_rate_;
+  // The kernel's default 50 us timer slack would add itself to every wake-up (this thread only).
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  // A shared machine's other work delays a normally scheduled thread's wake-up by milliseconds at
+  // times; a real-time priority makes the loop preempt it (docs/runtime.md, "Latency").
+  int old_policy = SCHED_OTHER;
+  sched_param old_param{};
+  pthread_getschedparam(pthread_self(), &old_policy, &old_param);
+  if (config_.realtime_priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = config_.realtime_priority;
+    summary_.realtime = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
+  }
   double scheduled = monotonicSeconds();
+  double last = scheduled - period;
+  bool input_woken = false;
   while (!stop.load(std::memory_order_relaxed)) {
     const double wake = monotonicSeconds();
-    summary_.stats.jitter.record(std::abs(wake - scheduled));
+    if (input_woken) {
+      ++summary_.stats.input_cycles;
+    } else {
+      summary_.stats.jitter.record(std::abs(wake - scheduled));
+    }
+    // Real elapsed time, so that a late cycle catches up within the velocity limits; at most four
+    // periods, so that after a stall (an overrun) the command still moves by a bounded step.
+    const double dt = std::clamp(wake - last, 1e-6, 4.0 * period);
+    last = wake;
     drainInput(wake);
     drainRobot(wake);
     prepareFeedback(wake);
-    cycle(wake, period);
+    cycle(wake, dt);
     sendCommand(wake);
     sendAlarms(wake);
     logCycle(wake);
@@ -650,12 +703,41 @@ void ControlLoop::cycles(const std::atomic<bool>& stop) {
         state_ == LoopState::Holding) {
       break;  // the recording is over and the slave has come to rest
     }
-    scheduled += period;
+    scheduled = input_woken ? wake + period : scheduled + period;
     if (done > scheduled) {
       ++summary_.stats.overruns;
       while (scheduled < done) scheduled += period;  // skip missed periods, stay on the grid
     }
+    input_woken = waitNext(scheduled, wake + min_spacing, min_spacing);
+  }
+  if (summary_.realtime) pthread_setschedparam(pthread_self(), old_policy, &old_param);
+}
+
+bool ControlLoop::waitNext(double& scheduled, double earliest, double min_spacing) {
+  if (!wake_on_input_) {
     sleepUntil(scheduled);
+    return false;
+  }
+  // The bound holds for the grid's cycles too: one due right after a late one waits.
+  scheduled = std::max(scheduled, earliest);
+  for (;;) {
+    double now = monotonicSeconds();
+    if (now >= scheduled) return false;
+    pollfd p{socket_.fd(), POLLIN, 0};
+    const double wait = scheduled - now;
+    timespec ts{};
+    ts.tv_sec = static_cast<time_t>(wait);
+    ts.tv_nsec = static_cast<long>((wait - static_cast<double>(ts.tv_sec)) * 1e9);
+    if (ppoll(&p, 1, &ts, nullptr) <= 0) continue;  // the deadline (or a signal): checked above
+    // The rate bound: nothing, not even a drain, before `earliest` (a flood waits here).
+    if (monotonicSeconds() < earliest) sleepUntil(std::min(earliest, scheduled));
+    now = monotonicSeconds();
+    if (now >= scheduled) return false;  // the grid's cycle drains it
+    drainInput(now);
+    if (fresh_) return true;
+    // Garbage, a duplicate, a status request: answered, no cycle; drained again no sooner than
+    // a cycle could run, so that a flood of them costs at most max_rate drains per second.
+    earliest = now + min_spacing;
   }
 }
 
