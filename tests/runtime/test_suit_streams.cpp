@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <random>
 #include <thread>
 #include <cstring>
 #include <filesystem>
@@ -175,6 +176,187 @@ TEST(SuitStreams, XsensDamagedDatagramsAreRejectedByReason) {
   EXPECT_EQ(c[static_cast<std::size_t>(tr::SuitError::NotFinite)], 1u);
 }
 
+// ---- Xsens joint angles (type 20)
+
+TEST(SuitStreams, XsensJointAngleConventionRoundTripsAndFlexesForward) {
+  // The ZXY decomposition and its inverse agree on random rotations (the y angle kept within
+  // +-90 deg, where the sequence is unique).
+  std::mt19937 rng(20);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Quaterniond q = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+    const auto a = tr::mvnJointAnglesOf(q);
+    EXPECT_LE(std::abs(a[0]), 90.0 + 1e-9);
+    worst = std::max(worst, q.angularDistance(tr::mvnJointRotation(a[0], a[1], a[2])));
+  }
+  EXPECT_LT(worst, 1e-9);
+  // Meaning of the axes (ISB: z flexion about the lateral axis, x abduction about the forward
+  // axis, y axial rotation about the segment's own long axis), on a segment hanging down (-z):
+  const Eigen::Vector3d down(0, 0, -1);
+  EXPECT_TRUE((tr::mvnJointRotation(0, 0, 90) * down).isApprox(Eigen::Vector3d(1, 0, 0), 1e-12));  // flexion: forward
+  EXPECT_TRUE((tr::mvnJointRotation(90, 0, 0) * down).isApprox(Eigen::Vector3d(0, 1, 0), 1e-12));  // x: sideways (+y)
+  EXPECT_TRUE((tr::mvnJointRotation(0, 90, 0) * down).isApprox(down, 1e-12));                      // y: about the segment
+  // Order: z first (outermost), then x, then y.
+  const Eigen::Quaterniond zxy = Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()) *
+                                 Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ());
+  const double deg = 180.0 / M_PI;
+  EXPECT_LT(zxy.angularDistance(tr::mvnJointRotation(0.2 * deg, 0.1 * deg, 0.3 * deg)), 1e-12);
+}
+
+// A clip streamed as joint angles decodes to the file import of what those angles convey (the
+// clip's segment rotations on the MVN model's segment lengths, io::mvnOnModel), frame by frame;
+// and to the pose stream's angles of that same skeleton.
+TEST(SuitStreams, XsensJointAngleStreamGivesThePoseStreamsAnglesOnTheModel) {
+  for (const char* clip : {"cmu_141_16_wave_hello.bvh", "cmu_13_26_direct_traffic_wave.bvh"}) {
+    const MvnFixture f = mvnFixture(clip);
+    const tio::SkeletonAnimation model = tio::mvnOnModel(f.mvn);
+    tio::MotionLoadOptions o;
+    o.calibration_file = f.calibration;
+    const teleomap::human::MotionClip expected = tio::extractArmMotion(model, o);
+    auto joint_dec = tr::SuitDecoder::xsens(o);
+    auto pose_dec = tr::SuitDecoder::xsens(o);
+    std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
+    std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+    std::array<std::uint8_t, 2048> buf{};
+    double worst_file = 0, worst_pose = 0;
+    for (int i = 0; i < f.mvn.frames(); ++i) {
+      tr::mvnJointAngles(f.mvn, i, joints);
+      tr::MvnHeader h;
+      h.sample_counter = static_cast<std::uint32_t>(i);
+      h.time_code = static_cast<std::uint32_t>(std::lround(1000 * f.mvn.time[static_cast<std::size_t>(i)]));
+      const std::size_t n = tr::encodeMvnJointAngles(h, joints, buf);
+      ASSERT_EQ(n, tr::kMvnHeaderBytes + 22 * tr::kMvnJointItemBytes);
+      ASSERT_EQ(std::string(reinterpret_cast<const char*>(buf.data()), 6), "MXTP20");
+      tr::InputMessage jm, pm;
+      ASSERT_EQ(joint_dec->decode({buf.data(), n}, 0.0, jm), tr::SuitError::None) << clip << " frame " << i;
+      EXPECT_EQ(jm.seq, static_cast<std::uint64_t>(i));
+      EXPECT_NEAR(jm.t, f.mvn.time[static_cast<std::size_t>(i)], 1e-3);
+      tr::mvnSegmentPoses(model, i, seg);
+      const std::size_t pn = tr::encodeMvnPose(h, seg, buf);
+      ASSERT_EQ(pose_dec->decode({buf.data(), pn}, 0.0, pm), tr::SuitError::None);
+      worst_file = std::max(worst_file, maxDiff(expected.q[static_cast<std::size_t>(i)], jm.q, 0, 7));
+      double d = 0;
+      for (std::size_t k = 0; k < 7; ++k) d = std::max(d, std::abs(jm.q[k] - pm.q[k]));
+      worst_pose = std::max(worst_pose, d);
+    }
+    // float32 degrees on the wire (~1e-7 rad per angle, chained over 8 joints from the pelvis),
+    // float32 positions and quaternions on the pose stream: both agree to 1e-4 rad.
+    EXPECT_LT(worst_file, 1e-4) << clip;
+    EXPECT_LT(worst_pose, 1e-4) << clip;
+    RecordProperty(std::string("xsens_joint_angles_vs_file_rad_") + clip, std::to_string(worst_file));
+    RecordProperty(std::string("xsens_joint_angles_vs_pose_rad_") + clip, std::to_string(worst_pose));
+  }
+}
+
+// The same clip as the suit records it (its own segment lengths and shoulder geometry, which the
+// pose stream sends and the joint angles do not). CMU's arm bones lie along their segments' axes in
+// the rest pose as the model's do (only the clavicle differs, and it moves the shoulder, not the
+// arm's direction): the two streams give the same angles. A rig whose upper-arm bone is tilted in
+// its segment (here by 0.1 rad) gives upper-arm directions that differ by that tilt.
+TEST(SuitStreams, XsensJointAnglesAgainstThePoseStreamOfTheRecording) {
+  const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  const tio::SkeletonAnimation model = tio::mvnSkeleton();
+  for (const char* name : {"RightForeArm", "RightHand"}) {  // the upper arm's and the forearm's bone
+    const std::size_t j = static_cast<std::size_t>(f.mvn.jointIndex(name));
+    const Eigen::Vector3d a = f.mvn.joints[j].rest_translation, b = model.joints[j].rest_translation;
+    EXPECT_LT(std::acos(std::min(1.0, a.normalized().dot(b.normalized()))), 1e-6) << name;
+  }
+  auto upperArm = [](const std::array<double, tr::kMaxAngles>& q) {
+    return Eigen::Vector3d(std::cos(q[1]) * std::cos(q[0]), std::sin(q[1]), std::cos(q[1]) * std::sin(q[0]));
+  };
+  for (const double tilt : {0.0, 0.1}) {
+    tio::SkeletonAnimation rec = f.mvn;
+    const std::size_t fa = static_cast<std::size_t>(rec.jointIndex("RightForeArm"));
+    const Eigen::AngleAxisd turn(tilt, Eigen::Vector3d::UnitX());
+    for (int i = 0; i < rec.frames(); ++i) {
+      Eigen::Vector3d& t = rec.translation[static_cast<std::size_t>(i) * rec.joints.size() + fa];
+      t = turn * t;
+    }
+    tio::MotionLoadOptions o;
+    o.calibration_file = f.calibration;
+    auto joint_dec = tr::SuitDecoder::xsens(o);
+    auto pose_dec = tr::SuitDecoder::xsens(o);
+    std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
+    std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+    std::array<std::uint8_t, 2048> buf{};
+    std::array<double, 7> worst{};
+    double direction = 0;
+    for (int i = 0; i < rec.frames(); ++i) {
+      tr::mvnJointAngles(rec, i, joints);
+      tr::InputMessage jm, pm;
+      ASSERT_EQ(joint_dec->decode({buf.data(), tr::encodeMvnJointAngles({}, joints, buf)}, 0.0, jm), tr::SuitError::None);
+      tr::mvnSegmentPoses(rec, i, seg);
+      ASSERT_EQ(pose_dec->decode({buf.data(), tr::encodeMvnPose({}, seg, buf)}, 0.0, pm), tr::SuitError::None);
+      for (std::size_t k = 0; k < 7; ++k) worst[k] = std::max(worst[k], std::abs(jm.q[k] - pm.q[k]));
+      direction = std::max(direction, std::acos(std::min(1.0, upperArm(jm.q).dot(upperArm(pm.q)))));
+    }
+    const double q14 = std::max({worst[0], worst[1], worst[2], worst[3]});
+    const double q57 = std::max({worst[4], worst[5], worst[6]});
+    if (tilt == 0.0) {
+      EXPECT_LT(q14, 1e-4);
+      EXPECT_LT(q57, 1e-4);
+      RecordProperty("xsens_joint_vs_pose_q1_q4_rad", std::to_string(q14));
+      RecordProperty("xsens_joint_vs_pose_q5_q7_rad", std::to_string(q57));
+    } else {
+      EXPECT_NEAR(direction, tilt, 0.01) << "upper-arm direction difference";
+      RecordProperty("xsens_tilted_bone_direction_rad", std::to_string(direction));
+      RecordProperty("xsens_tilted_bone_q1_q7_rad", std::to_string(std::max(q14, q57)));
+    }
+  }
+}
+
+TEST(SuitStreams, XsensDamagedJointAngleDatagramsAreRejectedByReason) {
+  const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  auto dec = tr::SuitDecoder::xsens({});
+  std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
+  tr::mvnJointAngles(f.mvn, 10, joints);
+  std::array<std::uint8_t, 4096> good{};
+  const std::size_t n = tr::encodeMvnJointAngles({}, joints, good);
+  tr::InputMessage m;
+  auto decode = [&](const std::vector<std::uint8_t>& b) { return dec->decode(b, 0.0, m); };
+  const std::vector<std::uint8_t> base(good.begin(), good.begin() + static_cast<long>(n));
+  constexpr std::size_t H = tr::kMvnHeaderBytes, J = tr::kMvnJointItemBytes;
+  EXPECT_EQ(decode(base), tr::SuitError::None);
+  tr::InputMessage first = m;
+  EXPECT_EQ(decode({base.begin(), base.end() - 6}), tr::SuitError::Truncated);
+  auto longer = base;
+  longer.resize(base.size() + J);
+  EXPECT_EQ(decode(longer), tr::SuitError::Oversized);
+  // 21 joints, header consistent: the right wrist is missing.
+  std::array<tr::MvnJointAngle, 21> fewer_joints;
+  std::copy_n(joints.begin(), 21, fewer_joints.begin());
+  std::array<std::uint8_t, 4096> fewer{};
+  EXPECT_EQ(dec->decode({fewer.data(), tr::encodeMvnJointAngles({}, fewer_joints, fewer)}, 0.0, m), tr::SuitError::WrongSegmentCount);
+  auto dup = base;  // the L4L3 item claims to be L5S1 again (parent 1, child 2)
+  std::copy_n(base.begin() + H, 8, dup.begin() + H + J);
+  EXPECT_EQ(decode(dup), tr::SuitError::BadSegment);
+  auto bad_id = base;
+  bad_id[H + 4 + 2] = 99;  // child segment 99 of 23
+  EXPECT_EQ(decode(bad_id), tr::SuitError::BadSegment);
+  auto nan = base;
+  for (std::size_t k = 0; k < 4; ++k) nan[H + 9 * J + 8 + k] = 0xFF;  // a NaN angle of the right elbow
+  EXPECT_EQ(decode(nan), tr::SuitError::NotFinite);
+  auto huge = base;
+  const float big = 1e6f;
+  std::uint32_t bits;
+  std::memcpy(&bits, &big, 4);
+  for (int k = 0; k < 4; ++k) huge[H + 8 * J + 12 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(bits >> (24 - 8 * k));
+  EXPECT_EQ(decode(huge), tr::SuitError::BadRotation);
+  EXPECT_EQ(dec->counters().by_reason[0], 1u);
+  // Items that are no joint of the model (an ergonomic angle T8 -> Head; a finger joint when the
+  // header announces finger segments) are skipped: the same frame's angles.
+  std::array<tr::MvnJointAngle, tr::kMvnJoints + 2> more;
+  std::copy(joints.begin(), joints.end(), more.begin());
+  more[22] = {256 * 5, 256 * 7, {10, 20, 30}};
+  more[23] = {256 * 11, 256 * 24, {1, 2, 3}};
+  tr::MvnHeader h;
+  h.finger_segments = 40;
+  std::array<std::uint8_t, 4096> extra{};
+  ASSERT_EQ(dec->decode({extra.data(), tr::encodeMvnJointAngles(h, more, extra)}, 0.0, m), tr::SuitError::None);
+  for (std::size_t k = 0; k < 7; ++k) EXPECT_NEAR(m.q[k], first.q[k], 1e-12);
+}
+
 TEST(SuitStreams, NoitomBroadcastGivesTheImportersAnglesFrameByFrame) {
   for (const bool ascii : {false, true}) {
     const std::string path = clipPath("cmu_141_16_wave_hello.bvh");
@@ -273,10 +455,16 @@ TEST(SuitStreams, DecodingAllocatesNothing) {
   const std::size_t bn = tr::encodeNeuronBinary(1, v, false, false, bb);
   char ab[tr::kMaxSuitDatagram];
   const std::size_t an = tr::encodeNeuronAscii(0, "Avatar00", v, ab);
+  std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
+  tr::mvnJointAngles(f.mvn, 100, joints);
+  std::array<std::uint8_t, 2048> jb{};
+  const std::size_t jn = tr::encodeMvnJointAngles({}, joints, jb);
   tr::InputMessage m;
   teleomap::test::AllocationCounter counter;
   for (int i = 0; i < 50; ++i) {
     ASSERT_EQ(x->decode({xb.data(), xn}, 0, m), tr::SuitError::None);
+    ASSERT_EQ(x->decode({jb.data(), jn}, 0, m), tr::SuitError::None);
+    ASSERT_EQ(x->decode({jb.data(), jn - 4}, 0, m), tr::SuitError::Truncated);
     ASSERT_EQ(nb->decode({bb.data(), bn}, 0, m), tr::SuitError::None);
     ASSERT_EQ(na->decode({reinterpret_cast<const std::uint8_t*>(ab), an}, 0, m), tr::SuitError::None);
     ASSERT_EQ(x->decode({xb.data(), xn - 3}, 0, m), tr::SuitError::Truncated);

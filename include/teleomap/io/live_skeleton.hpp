@@ -20,6 +20,8 @@ namespace teleomap::io {
 /// network streaming protocol numbers them.
 inline constexpr std::size_t kMvnSegments = 23;
 const std::array<const char*, kMvnSegments>& mvnSegmentNames();
+/// The parent segment index (0-based) of each MVN segment, -1 for the pelvis; parents come first.
+const std::array<int, kMvnSegments>& mvnSegmentParents();
 
 /// The MVN model as a skeleton: segment names, parents, and a rest pose standing in a T-pose
 /// (Z up, x forward, metres, 1.75 m tall) with every segment's axes along the world's: MVN gives
@@ -32,6 +34,12 @@ SkeletonAnimation mvnSkeleton();
 /// them; hips, spine, neck, head, legs, feet, toes by common names), in metres (the importer's
 /// unit detection) and Z up. Throws InputError naming the segment it cannot place.
 SkeletonAnimation asMvnSegments(const SkeletonAnimation& recording, const MotionLoadOptions& options = {});
+
+/// What an MVN joint-angle stream (type 20) conveys of an animation in MVN segments: each
+/// segment's rotation relative to its parent, on the built-in model's segment offsets
+/// (mvnSkeleton()), the pelvis at the model's rest position with the identity rotation (the joint
+/// angles carry no global pose). The live joint-angle decoder reconstructs exactly this skeleton.
+SkeletonAnimation mvnOnModel(const SkeletonAnimation& mvn);
 
 /// The live decomposition of one skeleton.
 class LiveArm {

@@ -1,7 +1,7 @@
 #pragma once
 // Live streams of real motion-capture suits for `teleomap serve --input ...` (docs/runtime.md,
 // "Suit streams"): Xsens MVN network streaming (pose datagrams "MXTP02": segment positions and
-// quaternions, big-endian) and the Axis Neuron / Axis Studio BVH broadcast (the binary form with
+// quaternions; joint-angle datagrams "MXTP20": each joint's ZXY Euler angles; big-endian) and the Axis Neuron / Axis Studio BVH broadcast (the binary form with
 // its 0xDDFF ... 0xEEFF header and float32 channel values, little-endian, and the ASCII form
 // "0 Avatar00 v1 v2 ... ||"), decoded into the seven arm angles by the file importer's own
 // decomposition (io/live_skeleton.hpp). One decoder is chosen at start-up (no virtual call);
@@ -35,11 +35,11 @@ enum class SuitError : std::uint8_t {
   Truncated,          // shorter than its header says, or cut inside an item / value
   Oversized,          // longer than its header says, or than kMaxSuitDatagram
   BadMagic,           // not this suit's datagram (no "MXTP", no 0xDDFF/0xEEFF tokens, not "N NAME ... ||")
-  WrongType,          // an MVN message type other than 02 (pose quaternions)
-  WrongSegmentCount,  // not the skeleton's segments / channel count
-  BadSegment,         // segment id out of range or given twice
+  WrongType,          // an MVN message type other than 02 (pose quaternions) and 20 (joint angles)
+  WrongSegmentCount,  // not the skeleton's segments / joints / channel count
+  BadSegment,         // segment (or joint's point) id out of range, or given twice
   NotFinite,          // NaN or infinity in a value
-  BadRotation,        // a quaternion far from unit length
+  BadRotation,        // a quaternion far from unit length, a joint angle beyond +-720 deg
   Degenerate,         // the arm's bones collapse (zero length) in this frame
   OtherCharacter,     // MVN: another character id than the one being followed (not a fault)
   Continuation,       // MVN: a later datagram of a split sample (props, fingers: not needed)
@@ -82,6 +82,36 @@ std::size_t encodeMvnPose(MvnHeader header, std::span<const MvnSegmentPose> segm
 /// The 23 segment poses of one frame of an animation in MVN segments (io::asMvnSegments), as a
 /// suit streams them (float32, metres, Z up), for senders and tests.
 void mvnSegmentPoses(const io::SkeletonAnimation& mvn, int frame, std::array<MvnSegmentPose, io::kMvnSegments>& out);
+
+// Joint angles (type 20): per joint the parent's and the child's connection point ids (256 *
+// segment id + the segment's local point id) and three float32 angles [deg] "around the segment
+// x, y, z axes". Read as MVN's joint angles (its user manual, "Joint angles"): the child
+// segment's rotation relative to the parent, R = R_parent^T R_child, as the Euler sequence ZXY
+// (R = Rz(z) Rx(x) Ry(y)) in the ISB-style segment axes X forward, Y up (along the segment),
+// Z right, which in the calibration pose coincide for all segments; in the pose datagram's
+// segment axes (x forward, y left, z up) that is R = Ry(-z) Rx(x) Rz(y). docs/runtime.md states
+// what is assumed and what happens when it is wrong.
+inline constexpr std::size_t kMvnJointItemBytes = 20;
+inline constexpr std::size_t kMvnJoints = 22;  // body joints: one per segment but the pelvis
+
+struct MvnJointAngle {
+  std::uint32_t parent_point = 0;
+  std::uint32_t child_point = 0;
+  std::array<float, 3> angles{};  // [deg] x, y, z
+};
+
+/// The relative rotation (in the pose datagram's segment axes) of joint angles x, y, z [deg], and back
+/// (the y angle of the ZXY sequence within +-90 deg). Allocation-free.
+Eigen::Quaterniond mvnJointRotation(double x_deg, double y_deg, double z_deg) noexcept;
+std::array<double, 3> mvnJointAnglesOf(const Eigen::Quaterniond& relative);
+
+/// A joint-angle datagram (type "20"; header.type is ignored); items and payload size are set
+/// from `joints`. Returns the bytes written, 0 when `out` is too small.
+std::size_t encodeMvnJointAngles(MvnHeader header, std::span<const MvnJointAngle> joints, std::span<std::uint8_t> out);
+
+/// The 22 body joints' angles of one frame of an animation in MVN segments, in MVN's joint order
+/// (L5S1 ... LeftBallFoot: by child segment id 2..23), local point id 0 on both sides.
+void mvnJointAngles(const io::SkeletonAnimation& mvn, int frame, std::array<MvnJointAngle, kMvnJoints>& out);
 
 // ---- Noitom Axis Neuron BVH broadcast
 inline constexpr std::size_t kNeuronHeaderBytes = 64;
@@ -137,6 +167,8 @@ class SuitDecoder {
  private:
   SuitDecoder(InputFormat format, const io::SkeletonAnimation& skeleton, const io::MotionLoadOptions& options);
   SuitError decodeXsens(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
+  SuitError xsensPose(const std::uint8_t* items, std::size_t count, std::size_t max_id) noexcept;
+  SuitError xsensJointAngles(const std::uint8_t* items, std::size_t count, std::size_t max_id) noexcept;
   SuitError decodeNeuronBinary(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
   SuitError decodeNeuronAscii(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
   SuitError neuronFrame(const float* values, InputMessage& out) noexcept;
@@ -152,6 +184,9 @@ class SuitDecoder {
   // Xsens: LiveArm joint of each MVN segment id - 1; the segments seen in this datagram.
   std::array<int, io::kMvnSegments> segment_joint_{};
   std::array<unsigned char, io::kMvnSegments> seen_{};
+  // Xsens joint angles: each segment's relative rotation and the model's offset from its parent.
+  std::array<Eigen::Quaterniond, io::kMvnSegments> relative_{};
+  std::array<Eigen::Vector3d, io::kMvnSegments> segment_offset_{};
   int character_ = -1;  // the first character id seen is the one followed
   // Noitom: channels per joint, rest offsets, one frame's values.
   io::BvhLayout layout_;

@@ -44,6 +44,7 @@ int findByNames(const SkeletonAnimation& a, std::initializer_list<const char*> n
 }  // namespace
 
 const std::array<const char*, kMvnSegments>& mvnSegmentNames() { return kMvnNames; }
+const std::array<int, kMvnSegments>& mvnSegmentParents() { return kMvnParent; }
 
 SkeletonAnimation mvnSkeleton() {
   // T-pose global positions [m] (x forward, y left, z up); the right side, mirrored for the left.
@@ -160,6 +161,28 @@ SkeletonAnimation asMvnSegments(const SkeletonAnimation& rec, const MotionLoadOp
       local(s, lr, lp);
       out.rotation.push_back(lr);
       out.translation.push_back(lp);
+    }
+  }
+  return out;
+}
+
+SkeletonAnimation mvnOnModel(const SkeletonAnimation& mvn) {
+  if (mvn.joints.size() != kMvnSegments) throw InputError(mvn.source + ": not an animation of the 23 MVN segments");
+  SkeletonAnimation out = mvnSkeleton();
+  out.source = mvn.source + " (on the MVN model)";
+  out.rate = mvn.rate;
+  out.time = mvn.time;
+  out.rotation.clear();
+  out.translation.clear();
+  std::vector<Eigen::Quaterniond> r;
+  std::vector<Eigen::Vector3d> p;
+  for (int i = 0; i < mvn.frames(); ++i) {
+    globalPose(mvn, i, r, p);
+    for (size_t s = 0; s < kMvnSegments; ++s) {
+      const int pa = kMvnParent[s];
+      out.rotation.push_back(pa < 0 ? Eigen::Quaterniond::Identity()
+                                    : Eigen::Quaterniond(r[static_cast<size_t>(pa)].conjugate() * r[s]).normalized());
+      out.translation.push_back(out.joints[s].rest_translation);
     }
   }
   return out;

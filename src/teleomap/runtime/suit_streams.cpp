@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <chrono>
@@ -121,6 +122,67 @@ void mvnSegmentPoses(const io::SkeletonAnimation& mvn, int frame, std::array<Mvn
     out[s].quaternion = {static_cast<float>(q.w()), static_cast<float>(q.x()), static_cast<float>(q.y()),
                          static_cast<float>(q.z())};
     for (int k = 0; k < 3; ++k) out[s].position[static_cast<std::size_t>(k)] = static_cast<float>(p[s][k]);
+  }
+}
+
+Eigen::Quaterniond mvnJointRotation(double x_deg, double y_deg, double z_deg) noexcept {
+  // Ry(-z) Rx(x) Rz(y): the ZXY sequence about the ISB axes Z = -y, X = x, Y = z of the pose
+  // datagram's segment axes (half angles, one sin/cos pair each).
+  constexpr double kHalf = 0.5 * 3.14159265358979323846 / 180.0;
+  const double cz = std::cos(kHalf * z_deg), sz = std::sin(kHalf * z_deg);
+  const double cx = std::cos(kHalf * x_deg), sx = std::sin(kHalf * x_deg);
+  const double cy = std::cos(kHalf * y_deg), sy = std::sin(kHalf * y_deg);
+  return Eigen::Quaterniond(cz, 0, -sz, 0) * Eigen::Quaterniond(cx, sx, 0, 0) * Eigen::Quaterniond(cy, 0, 0, sy);
+}
+
+std::array<double, 3> mvnJointAnglesOf(const Eigen::Quaterniond& relative) {
+  // C^T R C with C = [x, z, -y] (the ISB axes in the pose datagram's), then R = Rz(a) Rx(b) Ry(c).
+  Eigen::Matrix3d c;
+  c << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  const Eigen::Matrix3d r = c.transpose() * relative.normalized().toRotationMatrix() * c;
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  const double x = std::asin(std::clamp(r(2, 1), -1.0, 1.0));
+  const double y = std::atan2(-r(2, 0), r(2, 2));
+  const double z = std::atan2(-r(0, 1), r(1, 1));
+  return {kDeg * x, kDeg * y, kDeg * z};
+}
+
+std::size_t encodeMvnJointAngles(MvnHeader h, std::span<const MvnJointAngle> joints, std::span<std::uint8_t> out) {
+  const std::size_t payload = joints.size() * kMvnJointItemBytes;
+  if (joints.size() > 255) return 0;
+  h.type = {'2', '0'};
+  // The header as the pose datagram's (no items), then the joints.
+  std::array<std::uint8_t, kMvnHeaderBytes> head{};
+  encodeMvnPose(h, {}, head);
+  if (kMvnHeaderBytes + payload > out.size()) return 0;
+  std::uint8_t* p = out.data();
+  std::memcpy(p, head.data(), kMvnHeaderBytes);
+  p[11] = static_cast<std::uint8_t>(joints.size());
+  p[22] = static_cast<std::uint8_t>(payload >> 8);
+  p[23] = static_cast<std::uint8_t>(payload);
+  std::uint8_t* q = p + kMvnHeaderBytes;
+  for (const MvnJointAngle& j : joints) {
+    putBe32(q, j.parent_point);
+    putBe32(q + 4, j.child_point);
+    for (int k = 0; k < 3; ++k) putBe32(q + 8 + 4 * k, std::bit_cast<std::uint32_t>(j.angles[static_cast<std::size_t>(k)]));
+    q += kMvnJointItemBytes;
+  }
+  return kMvnHeaderBytes + payload;
+}
+
+void mvnJointAngles(const io::SkeletonAnimation& mvn, int frame, std::array<MvnJointAngle, kMvnJoints>& out) {
+  if (mvn.joints.size() != io::kMvnSegments) throw InputError(mvn.source + ": not an animation of the 23 MVN segments");
+  std::vector<Eigen::Quaterniond> r;
+  std::vector<Eigen::Vector3d> p;
+  io::globalPose(mvn, frame, r, p);
+  const auto& parent = io::mvnSegmentParents();
+  for (std::size_t s = 1; s < io::kMvnSegments; ++s) {
+    const std::size_t pa = static_cast<std::size_t>(parent[s]);
+    MvnJointAngle& j = out[s - 1];
+    j.parent_point = static_cast<std::uint32_t>(256 * (pa + 1));
+    j.child_point = static_cast<std::uint32_t>(256 * (s + 1));
+    const auto a = mvnJointAnglesOf(r[pa].conjugate() * r[s]);
+    for (std::size_t k = 0; k < 3; ++k) j.angles[k] = static_cast<float>(a[k]);
   }
 }
 
@@ -260,7 +322,11 @@ void SuitDecoder::calibrationWorker() {
 
 std::unique_ptr<SuitDecoder> SuitDecoder::xsens(const io::MotionLoadOptions& options) {
   std::unique_ptr<SuitDecoder> d(new SuitDecoder(InputFormat::Xsens, io::mvnSkeleton(), options));
-  for (std::size_t s = 0; s < io::kMvnSegments; ++s) d->segment_joint_[s] = d->arm_.jointIndex(io::mvnSegmentNames()[s]);
+  const io::SkeletonAnimation model = io::mvnSkeleton();
+  for (std::size_t s = 0; s < io::kMvnSegments; ++s) {
+    d->segment_joint_[s] = d->arm_.jointIndex(io::mvnSegmentNames()[s]);
+    d->segment_offset_[s] = model.joints[s].rest_translation;
+  }
   return d;
 }
 
@@ -334,7 +400,10 @@ SuitError SuitDecoder::finish(InputMessage& out) noexcept {
 SuitError SuitDecoder::decodeXsens(std::span<const std::uint8_t> b, InputMessage& out) noexcept {
   if (b.size() < kMvnHeaderBytes) return b.size() >= 4 && std::memcmp(b.data(), "MXTP", 4) != 0 ? SuitError::BadMagic : SuitError::Truncated;
   if (std::memcmp(b.data(), "MXTP", 4) != 0) return SuitError::BadMagic;
-  if (b[4] != '0' || b[5] != '2') return SuitError::WrongType;
+  const bool pose = b[4] == '0' && b[5] == '2';
+  const bool joint_angles = b[4] == '2' && b[5] == '0';
+  if (!pose && !joint_angles) return SuitError::WrongType;
+  const std::size_t item_bytes = pose ? kMvnPoseItemBytes : kMvnJointItemBytes;
   const std::uint8_t* h = b.data();
   const std::uint32_t sample = be32(h + 6);
   const std::uint8_t datagram = h[10];
@@ -345,21 +414,30 @@ SuitError SuitDecoder::decodeXsens(std::span<const std::uint8_t> b, InputMessage
   const std::size_t payload_field = be16(h + 22);
   const std::size_t payload = b.size() - kMvnHeaderBytes;
   // The payload size (0 from MVN before 2019) and the item count must both match the datagram.
-  const std::size_t declared = payload_field != 0 ? payload_field : items * kMvnPoseItemBytes;
-  if (declared > payload || items * kMvnPoseItemBytes > payload) return SuitError::Truncated;
-  if (declared < payload || items * kMvnPoseItemBytes < payload) return SuitError::Oversized;
+  const std::size_t declared = payload_field != 0 ? payload_field : items * item_bytes;
+  if (declared > payload || items * item_bytes > payload) return SuitError::Truncated;
+  if (declared < payload || items * item_bytes < payload) return SuitError::Oversized;
   if (character_ >= 0 && character != character_) return SuitError::OtherCharacter;
   if ((datagram & 0x7F) != 0) return SuitError::Continuation;
   if (body != 0 && body != io::kMvnSegments) return SuitError::WrongSegmentCount;
-  const std::size_t max_id = io::kMvnSegments + props + fingers;
+  const std::size_t max_id = std::max<std::size_t>(io::kMvnSegments + props + fingers, io::kMvnSegments);
+  const SuitError e = pose ? xsensPose(h + kMvnHeaderBytes, items, max_id) : xsensJointAngles(h + kMvnHeaderBytes, items, max_id);
+  if (e != SuitError::None) return e;
+  if (character_ < 0) character_ = character;
+  out.seq = sample;
+  out.t = 1e-3 * static_cast<double>(time_code);
+  return finish(out);
+}
+
+SuitError SuitDecoder::xsensPose(const std::uint8_t* items, std::size_t count, std::size_t max_id) noexcept {
   seen_.fill(0);
   auto rot = arm_.globalRotations();
   auto pos = arm_.globalPositions();
   std::size_t body_seen = 0;
-  for (std::size_t i = 0; i < items; ++i) {
-    const std::uint8_t* q = h + kMvnHeaderBytes + i * kMvnPoseItemBytes;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint8_t* q = items + i * kMvnPoseItemBytes;
     const std::int32_t id = static_cast<std::int32_t>(be32(q));
-    if (id < 1 || static_cast<std::size_t>(id) > std::max<std::size_t>(max_id, io::kMvnSegments)) return SuitError::BadSegment;
+    if (id < 1 || static_cast<std::size_t>(id) > max_id) return SuitError::BadSegment;
     float v[7];
     for (int k = 0; k < 7; ++k) v[k] = beFloat(q + 4 + 4 * k);
     for (float x : v) {
@@ -378,10 +456,49 @@ SuitError SuitDecoder::decodeXsens(std::span<const std::uint8_t> b, InputMessage
     pos[j] = Eigen::Vector3d(v[0], v[1], v[2]);
   }
   if (body_seen != io::kMvnSegments) return SuitError::WrongSegmentCount;
-  if (character_ < 0) character_ = character;
-  out.seq = sample;
-  out.t = 1e-3 * static_cast<double>(time_code);
-  return finish(out);
+  return SuitError::None;
+}
+
+SuitError SuitDecoder::xsensJointAngles(const std::uint8_t* items, std::size_t count, std::size_t max_id) noexcept {
+  // A joint is an item whose child segment's parent in the MVN model is its parent segment; other
+  // pairs (MVN's ergonomic angles such as T8_Head, finger and prop joints) are checked and skipped.
+  const auto& parent = io::mvnSegmentParents();
+  seen_.fill(0);
+  std::size_t joints = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint8_t* q = items + i * kMvnJointItemBytes;
+    const std::uint32_t parent_seg = be32(q) >> 8, child_seg = be32(q + 4) >> 8;
+    if (parent_seg > max_id || child_seg < 1 || child_seg > max_id) return SuitError::BadSegment;
+    float v[3];
+    for (int k = 0; k < 3; ++k) {
+      v[k] = beFloat(q + 8 + 4 * k);
+      if (!std::isfinite(v[k])) return SuitError::NotFinite;
+      if (!(std::abs(v[k]) <= 720.0f)) return SuitError::BadRotation;  // Euler angles lie within +-180 deg
+    }
+    if (child_seg > io::kMvnSegments) continue;
+    const std::size_t s = child_seg - 1;
+    if (parent[s] < 0 || static_cast<std::uint32_t>(parent[s] + 1) != parent_seg) continue;
+    if (seen_[s]) return SuitError::BadSegment;
+    seen_[s] = 1;
+    ++joints;
+    relative_[s] = mvnJointRotation(v[0], v[1], v[2]);
+  }
+  if (joints != kMvnJoints) return SuitError::WrongSegmentCount;
+  // The model's segments from the pelvis (identity, at its rest position) outwards, parents first.
+  auto rot = arm_.globalRotations();
+  auto pos = arm_.globalPositions();
+  for (std::size_t s = 0; s < io::kMvnSegments; ++s) {
+    const std::size_t j = static_cast<std::size_t>(segment_joint_[s]);
+    if (parent[s] < 0) {
+      rot[j] = Eigen::Quaterniond::Identity();
+      pos[j] = segment_offset_[s];
+      continue;
+    }
+    const std::size_t a = static_cast<std::size_t>(segment_joint_[static_cast<std::size_t>(parent[s])]);
+    pos[j] = pos[a] + rot[a] * segment_offset_[s];
+    rot[j] = rot[a] * relative_[s];
+  }
+  return SuitError::None;
 }
 
 SuitError SuitDecoder::neuronFrame(const float* values, InputMessage& out) noexcept {
