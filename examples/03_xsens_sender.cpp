@@ -1,7 +1,9 @@
 // Example 03: stream a recording to `teleomap serve --input xsens` as an Xsens MVN suit does:
 // MVN network streaming pose datagrams ("MXTP02": 24-byte header, then per segment its id, position
 // [m] and orientation quaternion, big-endian float32, Z up), one datagram per frame at the
-// recording's frame rate, the 23 body segments of the MVN model (docs/runtime.md, "Suit streams").
+// recording's frame rate, the 23 body segments of the MVN model (docs/runtime.md, "Suit streams");
+// with --joint-angles, joint-angle datagrams instead ("MXTP20": per joint the parent's and child's
+// point ids and the ZXY Euler angles [deg], big-endian float32, MVN's 22 body joints).
 //
 //   teleomap serve udp --input xsens --listen 127.0.0.1:9763 &
 //   03_xsens_sender data/mocap/cmu_141_16_wave_hello.bvh --to 127.0.0.1:9763 --hold-first 2
@@ -9,7 +11,7 @@
 // Options: --to HOST:PORT (default 127.0.0.1:9763, MVN's default port), --speed X, --hold-first S
 // (send the first frame for S seconds first), --listen PORT --commands FILE (save the commands that
 // come back), --calibration-out FILE (the references the file import of this motion as MVN segments
-// uses: give it to serve with --calibration for the file's angles exactly).
+// uses: give it to serve with --calibration for the file's angles exactly), --joint-angles.
 #include <fmt/core.h>
 
 #include <chrono>
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
   std::string input, to = "127.0.0.1:9763", commands_file, calibration_out;
   double speed = 1.0, hold_first = 0.0;
   int listen_port = -1;
+  bool joint_angles = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -48,10 +51,11 @@ int main(int argc, char** argv) {
     else if (a == "--listen") listen_port = std::stoi(next());
     else if (a == "--commands") commands_file = next();
     else if (a == "--calibration-out") calibration_out = next();
+    else if (a == "--joint-angles") joint_angles = true;
     else if (input.empty() && a[0] != '-') input = a;
     else {
       fmt::print(stderr, "usage: 03_xsens_sender RECORDING [--to HOST:PORT] [--speed X] [--hold-first S] "
-                         "[--listen PORT --commands FILE] [--calibration-out FILE]\n");
+                         "[--listen PORT --commands FILE] [--calibration-out FILE] [--joint-angles]\n");
       return 2;
     }
   }
@@ -90,6 +94,7 @@ int main(int argc, char** argv) {
       }
     };
     std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+    std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
     const double hold_period = 1.0 / std::max(1.0, mvn.rate);
     const auto holds = static_cast<std::size_t>(hold_first / hold_period);
     const auto start = std::chrono::steady_clock::now() + std::chrono::duration<double>(hold_first);
@@ -101,18 +106,24 @@ int main(int argc, char** argv) {
       } else {
         std::this_thread::sleep_until(start + std::chrono::duration<double>(mvn.time[frame] / speed));
       }
-      tr::mvnSegmentPoses(mvn, static_cast<int>(frame), seg);
       tr::MvnHeader h;
       h.sample_counter = static_cast<std::uint32_t>(f);
       h.time_code = static_cast<std::uint32_t>(1000.0 * (tr::monotonicSeconds() - t0));  // [ms] the suit's clock
-      const std::size_t n = tr::encodeMvnPose(h, seg, buf);
+      std::size_t n = 0;
+      if (joint_angles) {
+        tr::mvnJointAngles(mvn, static_cast<int>(frame), joints);
+        n = tr::encodeMvnJointAngles(h, joints, buf);
+      } else {
+        tr::mvnSegmentPoses(mvn, static_cast<int>(frame), seg);
+        n = tr::encodeMvnPose(h, seg, buf);
+      }
       sock.send({buf, n}, server);
       drain();
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     drain();
-    fmt::print("sent {} MVN pose datagrams of {} at {}x; received {} commands\n", holds + mvn.time.size(), rec.source,
-               speed, received);
+    fmt::print("sent {} MVN {} datagrams of {} at {}x; received {} commands\n", holds + mvn.time.size(),
+               joint_angles ? "joint-angle" : "pose", rec.source, speed, received);
   } catch (const teleomap::InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;

@@ -166,6 +166,29 @@ TEST(SuitEndToEnd, XsensStreamGivesTheCommandsOfSim) {
                 clip_path, expected, (dir / "expected.csv").string(), slow, dir);
 }
 
+// The same clip as joint-angle datagrams (type 20): compared with the same file import and sim
+// run as the pose stream, at the same bounds. That holds because CMU's arm bones lie along their
+// segments' axes as the MVN model's do (the joint angles carry no segment lengths: the decoder
+// uses the model's; tests/runtime/test_suit_streams.cpp shows the two streams' angles agree to
+// 2e-6 rad on this clip and what a tilted bone changes).
+TEST(SuitEndToEnd, XsensJointAngleStreamGivesTheCommandsOfSim) {
+  const std::string clip_path = (fs::path(teleomap::test::testDataDir()) / "mocap" / "cmu_141_16_wave_hello.bvh").string();
+  const fs::path dir = fs::temp_directory_path() / "teleomap_e2e_xsens_joint_angles";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const tio::SkeletonAnimation mvn = tio::asMvnSegments(tio::readBvhFile(clip_path));
+  tio::ExtractionReport rep;
+  const teleomap::human::MotionClip expected = tio::extractArmMotion(mvn, {}, &rep);
+  tio::writeCalibration(tio::calibrationFromReport(rep, "e2e", false), (dir / "mvn.json").string());
+  tio::writeMotionCsv(expected, (dir / "expected.csv").string());
+  tio::MotionLoadOptions slow;
+  slow.frame_rate_override = expected.rate * kSpeed;
+  const std::string margin = "3.1";
+  runAndCompare({"xsens_joint_angles", {"--input", "xsens", "--calibration", (dir / "mvn.json").string(), "--range-margin", margin},
+                 {"--joint-angles"}, "03_xsens_sender"},
+                clip_path, expected, (dir / "expected.csv").string(), slow, dir);
+}
+
 TEST(SuitEndToEnd, NoitomBinaryAndAsciiStreamsGiveTheCommandsOfSim) {
   const std::string clip_path = (fs::path(teleomap::test::testDataDir()) / "mocap" / "cmu_141_16_wave_hello.bvh").string();
   // The broadcast's skeleton is the clip's own HIERARCHY; its frames fit the references exactly as
