@@ -47,6 +47,43 @@ void xsensLive(benchmark::State& state) {
 }
 BENCHMARK(xsensLive)->Name("suit/xsens_clip/teleomap")->Unit(benchmark::kMillisecond);
 
+// The same clip as joint-angle datagrams (type 20): 22 joints' Euler angles to the model's segments.
+void xsensJointAnglesLive(benchmark::State& state) {
+  const auto& mvn = mvnClip();
+  auto dec = tr::SuitDecoder::xsens({});
+  std::vector<std::vector<std::uint8_t>> datagrams;
+  std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
+  for (int i = 0; i < mvn.frames(); ++i) {
+    tr::mvnJointAngles(mvn, i, joints);
+    tr::MvnHeader h;
+    h.sample_counter = static_cast<std::uint32_t>(i);
+    std::vector<std::uint8_t> b(2048);
+    b.resize(tr::encodeMvnJointAngles(h, joints, b));
+    datagrams.push_back(std::move(b));
+  }
+  tr::InputMessage m;
+  for (auto _ : state) {
+    for (const auto& d : datagrams) {
+      const auto e = dec->decode(d, 0.0, m);
+      benchmark::DoNotOptimize(e);
+      benchmark::DoNotOptimize(m.q.data());
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(datagrams.size()));
+}
+BENCHMARK(xsensJointAnglesLive)->Name("suit/xsens_joint_angles_clip/teleomap")->Unit(benchmark::kMillisecond);
+
+// The file importer on what the joint angles convey (the clip's rotations on the model, io::mvnOnModel), per frame.
+void xsensJointAnglesFileImport(benchmark::State& state) {
+  const tio::SkeletonAnimation model = tio::mvnOnModel(mvnClip());
+  for (auto _ : state) {
+    const auto clip = tio::extractArmMotion(model, {});
+    benchmark::DoNotOptimize(clip.q.data());
+  }
+  state.SetItemsProcessed(state.iterations() * model.frames());
+}
+BENCHMARK(xsensJointAnglesFileImport)->Name("suit/xsens_joint_angles_clip/file_import")->Unit(benchmark::kMillisecond);
+
 // The file importer on the same motion (as MVN segments), per frame.
 void xsensFileImport(benchmark::State& state) {
   const auto& mvn = mvnClip();

@@ -1,4 +1,4 @@
-// libFuzzer target: the Xsens MVN pose-datagram decoder ("MXTP02", big-endian) must return a reason or seven finite angles,
+// libFuzzer target: the Xsens MVN decoder (pose datagrams "MXTP02", joint-angle datagrams "MXTP20"; big-endian) must return a reason or seven finite angles,
 // never crash, read out of bounds or allocate (the decoder runs inside the control cycle).
 #include <cmath>
 #include <cstddef>

@@ -629,6 +629,40 @@ TEST(SuitStreams, LiveCalibrationFixesTheHandReferenceAndIsSaved) {
   EXPECT_THROW(tr::SuitDecoder::xsens({})->enableLiveCalibration("/nonexistent/pose.csv", ""), teleomap::InputError);
 }
 
+// The same with joint angles: all joints at zero (the model's calibration pose) but the wrist,
+// turned as above; the calibration frame is rebuilt from the joint angles, all segments.
+TEST(SuitStreams, LiveCalibrationWorksOnAJointAngleStream) {
+  const Eigen::Quaterniond turned(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+  std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
+  tr::mvnJointAngles(tio::mvnSkeleton(), 0, joints);
+  const auto wrist = tr::mvnJointAnglesOf(turned);
+  for (std::size_t k = 0; k < 3; ++k) joints[9].angles[k] = static_cast<float>(wrist[k]);  // 9: RightWrist (child 11)
+  ASSERT_EQ(joints[9].child_point, 256u * 11);
+  std::array<std::uint8_t, 2048> buf{};
+  const std::size_t n = tr::encodeMvnJointAngles({}, joints, buf);
+  tr::InputMessage tpose, before, after;
+  tr::mvnJointAngles(tio::mvnSkeleton(), 0, joints);
+  std::array<std::uint8_t, 2048> zero{};
+  ASSERT_EQ(tr::SuitDecoder::xsens({})->decode({zero.data(), tr::encodeMvnJointAngles({}, joints, zero)}, 0, tpose), tr::SuitError::None);
+  EXPECT_NEAR(tpose.q[4], M_PI / 2, 1e-6);
+  auto dec = tr::SuitDecoder::xsens({});
+  dec->enableLiveCalibration("tpose", "");
+  ASSERT_EQ(dec->decode({buf.data(), n}, 0, before), tr::SuitError::None);
+  double wrist_before = 0;
+  for (std::size_t k = 4; k < 7; ++k) wrist_before = std::max(wrist_before, std::abs(before.q[k] - tpose.q[k]));
+  EXPECT_GT(wrist_before, 0.3);
+  ASSERT_TRUE(dec->requestCalibration());
+  for (int i = 0; i < 400 && dec->calibrations() == 0; ++i) {
+    ASSERT_EQ(dec->decode({buf.data(), n}, 0, after), tr::SuitError::None);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(dec->calibrations(), 1u);
+  ASSERT_EQ(dec->decode({buf.data(), n}, 0, after), tr::SuitError::None);
+  for (std::size_t k = 4; k < 7; ++k) EXPECT_NEAR(after.q[k], tpose.q[k], 1e-5) << "q" << k + 1;
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(after.q[k], before.q[k], 1e-5) << "q" << k + 1;
+  EXPECT_EQ(dec->calibrationFailures(), 0u);
+}
+
 TEST(SuitStreams, BadSetUpFailsWithAClearError) {
   EXPECT_THROW(tr::parseInputFormat("mvn"), teleomap::InputError);
   EXPECT_EQ(tr::parseInputFormat("noitom-ascii"), tr::InputFormat::NoitomAscii);

@@ -184,9 +184,13 @@ class SuitDecoder {
   // Xsens: LiveArm joint of each MVN segment id - 1; the segments seen in this datagram.
   std::array<int, io::kMvnSegments> segment_joint_{};
   std::array<unsigned char, io::kMvnSegments> seen_{};
-  // Xsens joint angles: each segment's relative rotation and the model's offset from its parent.
-  std::array<Eigen::Quaterniond, io::kMvnSegments> relative_{};
+  // Xsens joint angles: each segment's angles [deg], the model's offset from its parent, whether
+  // the arm's angles depend on it (only those are rebuilt per frame; all for a calibration frame).
+  std::array<std::array<float, 3>, io::kMvnSegments> joint_deg_{};
   std::array<Eigen::Vector3d, io::kMvnSegments> segment_offset_{};
+  std::array<unsigned char, io::kMvnSegments> segment_in_chain_{};
+  bool joint_angle_frame_ = false;  // the frame in the arm's arrays came from joint angles
+  void rebuildFromJointAngles(bool all_segments) noexcept;
   int character_ = -1;  // the first character id seen is the one followed
   // Noitom: channels per joint, rest offsets, one frame's values.
   io::BvhLayout layout_;

@@ -327,6 +327,11 @@ std::unique_ptr<SuitDecoder> SuitDecoder::xsens(const io::MotionLoadOptions& opt
     d->segment_joint_[s] = d->arm_.jointIndex(io::mvnSegmentNames()[s]);
     d->segment_offset_[s] = model.joints[s].rest_translation;
   }
+  for (const int j : d->arm_.chain()) {
+    for (std::size_t s = 0; s < io::kMvnSegments; ++s) {
+      if (d->segment_joint_[s] == j) d->segment_in_chain_[s] = 1;
+    }
+  }
   return d;
 }
 
@@ -382,6 +387,7 @@ SuitError SuitDecoder::finish(InputMessage& out) noexcept {
   if (arm_.angles(q) != io::ArmFrameStatus::Ok) return SuitError::Degenerate;
   if (state_.load(std::memory_order_acquire) == 3) {  // a calibration was asked for: this frame (a copy)
     if (format_ == InputFormat::Xsens) {
+      if (joint_angle_frame_) rebuildFromJointAngles(true);  // the segments the arm does not need, too
       auto r = arm_.globalRotations();
       auto p = arm_.globalPositions();
       std::copy(r.begin(), r.end(), snap_r_.begin());
@@ -456,6 +462,7 @@ SuitError SuitDecoder::xsensPose(const std::uint8_t* items, std::size_t count, s
     pos[j] = Eigen::Vector3d(v[0], v[1], v[2]);
   }
   if (body_seen != io::kMvnSegments) return SuitError::WrongSegmentCount;
+  joint_angle_frame_ = false;
   return SuitError::None;
 }
 
@@ -481,13 +488,20 @@ SuitError SuitDecoder::xsensJointAngles(const std::uint8_t* items, std::size_t c
     if (seen_[s]) return SuitError::BadSegment;
     seen_[s] = 1;
     ++joints;
-    relative_[s] = mvnJointRotation(v[0], v[1], v[2]);
+    joint_deg_[s] = {v[0], v[1], v[2]};
   }
   if (joints != kMvnJoints) return SuitError::WrongSegmentCount;
+  rebuildFromJointAngles(false);
+  return SuitError::None;
+}
+
+void SuitDecoder::rebuildFromJointAngles(bool all_segments) noexcept {
   // The model's segments from the pelvis (identity, at its rest position) outwards, parents first.
+  const auto& parent = io::mvnSegmentParents();
   auto rot = arm_.globalRotations();
   auto pos = arm_.globalPositions();
   for (std::size_t s = 0; s < io::kMvnSegments; ++s) {
+    if (!all_segments && !segment_in_chain_[s]) continue;
     const std::size_t j = static_cast<std::size_t>(segment_joint_[s]);
     if (parent[s] < 0) {
       rot[j] = Eigen::Quaterniond::Identity();
@@ -495,10 +509,11 @@ SuitError SuitDecoder::xsensJointAngles(const std::uint8_t* items, std::size_t c
       continue;
     }
     const std::size_t a = static_cast<std::size_t>(segment_joint_[static_cast<std::size_t>(parent[s])]);
+    const auto& d = joint_deg_[s];
     pos[j] = pos[a] + rot[a] * segment_offset_[s];
-    rot[j] = rot[a] * relative_[s];
+    rot[j] = (rot[a] * mvnJointRotation(d[0], d[1], d[2])).normalized();
   }
-  return SuitError::None;
+  joint_angle_frame_ = true;
 }
 
 SuitError SuitDecoder::neuronFrame(const float* values, InputMessage& out) noexcept {
