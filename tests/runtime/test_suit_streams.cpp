@@ -408,6 +408,12 @@ TEST(SuitStreams, NoitomDamagedDatagramsAreRejectedByReason) {
   auto tail = base;
   tail[62] = 0;
   EXPECT_EQ(bin->decode(tail, 0, m), tr::SuitError::BadMagic);
+  auto version = base;
+  version[5] = 2;  // DataVersion major 2
+  EXPECT_EQ(bin->decode(version, 0, m), tr::SuitError::WrongVersion);
+  version[5] = 1;
+  version[2] = 7;  // build 7 of version 1: fine
+  EXPECT_EQ(bin->decode(version, 0, m), tr::SuitError::None);
   std::vector<float> fewer(v.begin(), v.end() - 3);
   const std::size_t nf = tr::encodeNeuronBinary(2, fewer, false, false, buf);
   EXPECT_EQ(bin->decode({buf.data(), nf}, 0, m), tr::SuitError::WrongSegmentCount);

@@ -43,6 +43,7 @@ enum class SuitError : std::uint8_t {
   Degenerate,         // the arm's bones collapse (zero length) in this frame
   OtherCharacter,     // MVN: another character id than the one being followed (not a fault)
   Continuation,       // MVN: a later datagram of a split sample (props, fingers: not needed)
+  WrongVersion,       // Axis Neuron binary: a data format major version other than 1
   Count_
 };
 inline constexpr std::size_t kSuitErrorCount = static_cast<std::size_t>(SuitError::Count_);

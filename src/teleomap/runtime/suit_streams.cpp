@@ -78,6 +78,7 @@ std::string_view toString(SuitError e) {
     case SuitError::Degenerate: return "degenerate_arm";
     case SuitError::OtherCharacter: return "other_character";
     case SuitError::Continuation: return "continuation";
+    case SuitError::WrongVersion: return "wrong_version";
     case SuitError::Count_: break;
   }
   return "unknown";
@@ -533,6 +534,9 @@ SuitError SuitDecoder::decodeNeuronBinary(std::span<const std::uint8_t> b, Input
   if (b.size() < kNeuronHeaderBytes) return SuitError::Truncated;
   const std::uint8_t* h = b.data();
   if (le16(h + 62) != kNeuronEndToken) return SuitError::BadMagic;
+  // DataVersion (build, revision, minor, major): the SDK's header documents 1.x (e.g. 1.0.0.2);
+  // another major version may lay the header out otherwise.
+  if (h[5] != 1) return SuitError::WrongVersion;
   const std::size_t count = le16(h + 6);
   const bool with_ref = h[9] != 0;
   const std::size_t have = (b.size() - kNeuronHeaderBytes) / 4;
