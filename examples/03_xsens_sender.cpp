@@ -11,7 +11,8 @@
 // Options: --to HOST:PORT (default 127.0.0.1:9763, MVN's default port), --speed X, --hold-first S
 // (send the first frame for S seconds first), --listen PORT --commands FILE (save the commands that
 // come back), --calibration-out FILE (the references the file import of this motion as MVN segments
-// uses: give it to serve with --calibration for the file's angles exactly), --joint-angles.
+// uses: give it to serve with --calibration for the file's angles exactly), --joint-angles,
+// --joint-zero npose|tpose (the pose in which the joint angles are 0; serve's --mvn-joint-zero).
 #include <fmt/core.h>
 
 #include <chrono>
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   double speed = 1.0, hold_first = 0.0;
   int listen_port = -1;
   bool joint_angles = false;
+  std::string joint_zero = "npose";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -52,10 +54,11 @@ int main(int argc, char** argv) {
     else if (a == "--commands") commands_file = next();
     else if (a == "--calibration-out") calibration_out = next();
     else if (a == "--joint-angles") joint_angles = true;
+    else if (a == "--joint-zero") joint_zero = next();
     else if (input.empty() && a[0] != '-') input = a;
     else {
       fmt::print(stderr, "usage: 03_xsens_sender RECORDING [--to HOST:PORT] [--speed X] [--hold-first S] "
-                         "[--listen PORT --commands FILE] [--calibration-out FILE] [--joint-angles]\n");
+                         "[--listen PORT --commands FILE] [--calibration-out FILE] [--joint-angles [--joint-zero npose|tpose]]\n");
       return 2;
     }
   }
@@ -67,6 +70,7 @@ int main(int argc, char** argv) {
     const std::string ext = std::filesystem::path(input).extension().string();
     const tio::SkeletonAnimation rec = ext == ".bvh" || ext == ".BVH" ? tio::readBvhFile(input) : tio::readWithAssimp(input);
     const tio::SkeletonAnimation mvn = tio::asMvnSegments(rec);
+    const tr::MvnJointZero zero = tr::parseMvnJointZero(joint_zero);
     if (!calibration_out.empty()) {
       tio::ExtractionReport rep;
       tio::extractArmMotion(mvn, {}, &rep);
@@ -111,7 +115,7 @@ int main(int argc, char** argv) {
       h.time_code = static_cast<std::uint32_t>(1000.0 * (tr::monotonicSeconds() - t0));  // [ms] the suit's clock
       std::size_t n = 0;
       if (joint_angles) {
-        tr::mvnJointAngles(mvn, static_cast<int>(frame), joints);
+        tr::mvnJointAngles(mvn, static_cast<int>(frame), joints, zero);
         n = tr::encodeMvnJointAngles(h, joints, buf);
       } else {
         tr::mvnSegmentPoses(mvn, static_cast<int>(frame), seg);

@@ -55,6 +55,7 @@ struct ServeOptions {
   ImportFlags import;  // a replayed recording, or a suit's skeleton
   std::string format = "teleomap";  // --input: the datagrams' format
   std::string skeleton;             // --skeleton FILE.bvh (Axis Neuron streams)
+  std::string mvn_joint_zero = "npose";  // xsens joint-angle datagrams: the pose where the angles are 0
 };
 
 void printSummary(const runtime::ControlLoop& loop, double rate) {
@@ -117,8 +118,12 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--stature", o->stature, "Operator stature [m]")->capture_default_str()->check(finiteIn(1.0, 2.5, "m"));
   sub->add_option("--input", o->format,
                   "The format of the datagrams: teleomap (our angles, docs/runtime.md), xsens (MVN network "
-                  "streaming, pose quaternions), noitom-binary or noitom-ascii (Axis Neuron BVH broadcast; needs "
-                  "--skeleton)")
+                  "streaming: pose quaternions or joint angles), noitom-binary or noitom-ascii (Axis Neuron BVH "
+                  "broadcast; needs --skeleton)")
+      ->capture_default_str();
+  sub->add_option("--mvn-joint-zero", o->mvn_joint_zero,
+                  "xsens joint-angle datagrams: the pose in which MVN's joint angles are 0, npose (arms down, MVN's "
+                  "anatomical axes) or tpose (docs/runtime.md)")
       ->capture_default_str();
   sub->add_option("--skeleton", o->skeleton,
                   "noitom-*: the BVH file of the broadcast skeleton (joint order, offsets, channels, as Axis "
@@ -224,7 +229,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
         if (mo.calibration_frame < 0) mo.calibration_pose.clear();
         if (format == runtime::InputFormat::Xsens) {
           if (!o->skeleton.empty()) throw InputError("--skeleton: xsens streams the MVN segment model; no skeleton file");
-          suit = runtime::SuitDecoder::xsens(mo);
+          suit = runtime::SuitDecoder::xsens(mo, runtime::parseMvnJointZero(o->mvn_joint_zero));
         } else {
           if (o->skeleton.empty()) throw InputError("--input " + o->format + ": give the broadcast's skeleton (--skeleton FILE.bvh)");
           suit = runtime::SuitDecoder::noitom(o->skeleton, format == runtime::InputFormat::NoitomAscii, mo);

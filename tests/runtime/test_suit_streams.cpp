@@ -306,6 +306,49 @@ TEST(SuitStreams, XsensJointAnglesAgainstThePoseStreamOfTheRecording) {
   }
 }
 
+// The angles' zero pose: the model's T-pose reads as zero everywhere but at the shoulders (npose,
+// the default: arms held out 90 deg about the forward axis, -x on the right, +x on the left), as
+// zero everywhere with tpose. A stream sent with one zero and read with the other puts the arms
+// elsewhere (the error a wrong --mvn-joint-zero makes).
+TEST(SuitStreams, XsensJointAngleZeroPose) {
+  const tio::SkeletonAnimation model = tio::mvnSkeleton();
+  std::array<tr::MvnJointAngle, tr::kMvnJoints> n, t;
+  tr::mvnJointAngles(model, 0, n, tr::MvnJointZero::NPose);
+  tr::mvnJointAngles(model, 0, t, tr::MvnJointZero::TPose);
+  for (std::size_t j = 0; j < tr::kMvnJoints; ++j) {
+    const std::uint32_t child = n[j].child_point / 256;
+    const double x = child == 9 ? -90.0 : child == 13 ? 90.0 : 0.0;  // RightUpperArm, LeftUpperArm
+    EXPECT_NEAR(n[j].angles[0], x, 1e-4) << "joint to segment " << child;
+    EXPECT_NEAR(n[j].angles[1], 0.0, 1e-4) << "joint to segment " << child;
+    EXPECT_NEAR(n[j].angles[2], 0.0, 1e-4) << "joint to segment " << child;
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(t[j].angles[k], 0.0, 1e-4);
+  }
+  EXPECT_EQ(tr::parseMvnJointZero("tpose"), tr::MvnJointZero::TPose);
+  EXPECT_THROW(tr::parseMvnJointZero("apose"), teleomap::InputError);
+  const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  tio::MotionLoadOptions o;
+  o.calibration_file = f.calibration;
+  std::array<std::uint8_t, 2048> buf{};
+  double same = 0, crossed = 0;
+  for (const auto zero : {tr::MvnJointZero::NPose, tr::MvnJointZero::TPose}) {
+    auto right = tr::SuitDecoder::xsens(o, zero);
+    const auto other_zero = zero == tr::MvnJointZero::NPose ? tr::MvnJointZero::TPose : tr::MvnJointZero::NPose;
+    auto wrong = tr::SuitDecoder::xsens(o, other_zero);
+    for (int i = 0; i < f.mvn.frames(); i += 7) {
+      tr::mvnJointAngles(f.mvn, i, n, zero);
+      const std::size_t len = tr::encodeMvnJointAngles({}, n, buf);
+      tr::InputMessage a, b;
+      ASSERT_EQ(right->decode({buf.data(), len}, 0, a), tr::SuitError::None);
+      ASSERT_EQ(wrong->decode({buf.data(), len}, 0, b), tr::SuitError::None);
+      same = std::max(same, maxDiff(f.expected.q[static_cast<std::size_t>(i)], a.q, 0, 7));
+      crossed = std::max(crossed, maxDiff(f.expected.q[static_cast<std::size_t>(i)], b.q, 0, 4));
+    }
+  }
+  EXPECT_LT(same, 1e-4);
+  EXPECT_GT(crossed, 0.5);
+  RecordProperty("xsens_wrong_joint_zero_q1_q4_rad", std::to_string(crossed));
+}
+
 TEST(SuitStreams, XsensDamagedJointAngleDatagramsAreRejectedByReason) {
   const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
   auto dec = tr::SuitDecoder::xsens({});

@@ -92,6 +92,17 @@ void mvnSegmentPoses(const io::SkeletonAnimation& mvn, int frame, std::array<Mvn
 // Z right, which in the calibration pose coincide for all segments; in the pose datagram's
 // segment axes (x forward, y left, z up) that is R = Ry(-z) Rx(x) Rz(y). docs/runtime.md states
 // what is assumed and what happens when it is wrong.
+//
+// The angles' zero: MVN defines the segment axes in the neutral pose (standing, arms down), so all
+// joint angles are 0 in the N-pose (NPose, the default), while the pose datagram's quaternions are
+// taken to be the identity in the model's T-pose (docs/motion-sources.md). With NPose each arm
+// segment's frame is turned by the fixed N-to-T-pose rotation D (the upper arm, forearm and hand
+// held out sideways: Rx(-90 deg) on the right, Rx(+90 deg) on the left) before the model's
+// decomposition: R_T = D_parent R_N D_child^T. TPose: the angles' zero is the T-pose (D = I).
+enum class MvnJointZero : std::uint8_t { NPose, TPose };
+std::string_view toString(MvnJointZero z);
+/// npose or tpose; throws InputError naming the option and the choices.
+MvnJointZero parseMvnJointZero(const std::string& s);
 inline constexpr std::size_t kMvnJointItemBytes = 20;
 inline constexpr std::size_t kMvnJoints = 22;  // body joints: one per segment but the pelvis
 
@@ -112,7 +123,8 @@ std::size_t encodeMvnJointAngles(MvnHeader header, std::span<const MvnJointAngle
 
 /// The 22 body joints' angles of one frame of an animation in MVN segments, in MVN's joint order
 /// (L5S1 ... LeftBallFoot: by child segment id 2..23), local point id 0 on both sides.
-void mvnJointAngles(const io::SkeletonAnimation& mvn, int frame, std::array<MvnJointAngle, kMvnJoints>& out);
+void mvnJointAngles(const io::SkeletonAnimation& mvn, int frame, std::array<MvnJointAngle, kMvnJoints>& out,
+                    MvnJointZero zero = MvnJointZero::NPose);
 
 // ---- Noitom Axis Neuron BVH broadcast
 inline constexpr std::size_t kNeuronHeaderBytes = 64;
@@ -134,7 +146,8 @@ class SuitDecoder {
  public:
   /// Xsens MVN: the built-in MVN segment model; references from options (a calibration file, or
   /// the model's T-pose). Throws InputError.
-  static std::unique_ptr<SuitDecoder> xsens(const io::MotionLoadOptions& options);
+  /// `zero`: the joint-angle datagrams' zero pose (above); pose datagrams do not depend on it.
+  static std::unique_ptr<SuitDecoder> xsens(const io::MotionLoadOptions& options, MvnJointZero zero = MvnJointZero::NPose);
   /// Axis Neuron: the skeleton (joint order, offsets, channels) from a BVH file; references fitted
   /// on its frames as `teleomap convert` would (or its rest pose when it has none; or options'
   /// calibration). Throws InputError naming the file.
@@ -190,6 +203,7 @@ class SuitDecoder {
   std::array<std::array<float, 3>, io::kMvnSegments> joint_deg_{};
   std::array<Eigen::Vector3d, io::kMvnSegments> segment_offset_{};
   std::array<unsigned char, io::kMvnSegments> segment_in_chain_{};
+  std::array<Eigen::Quaterniond, io::kMvnSegments> zero_turn_{};  // D per segment (identity: none)
   bool joint_angle_frame_ = false;  // the frame in the arm's arrays came from joint angles
   void rebuildFromJointAngles(bool all_segments) noexcept;
   int character_ = -1;  // the first character id seen is the one followed

@@ -126,6 +126,27 @@ void mvnSegmentPoses(const io::SkeletonAnimation& mvn, int frame, std::array<Mvn
   }
 }
 
+std::string_view toString(MvnJointZero z) { return z == MvnJointZero::NPose ? "npose" : "tpose"; }
+
+MvnJointZero parseMvnJointZero(const std::string& s) {
+  if (s == "npose") return MvnJointZero::NPose;
+  if (s == "tpose") return MvnJointZero::TPose;
+  throw InputError(fmt::format("--mvn-joint-zero: '{}' is not a pose; give npose or tpose", s));
+}
+
+namespace {
+// D of each MVN segment (above): the arms' upper arm, forearm and hand, from hanging to sideways.
+std::array<Eigen::Quaterniond, io::kMvnSegments> zeroTurns(MvnJointZero zero) {
+  std::array<Eigen::Quaterniond, io::kMvnSegments> d;
+  d.fill(Eigen::Quaterniond::Identity());
+  if (zero == MvnJointZero::NPose) {
+    for (std::size_t s : {8u, 9u, 10u}) d[s] = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX());  // right
+    for (std::size_t s : {12u, 13u, 14u}) d[s] = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());  // left
+  }
+  return d;
+}
+}  // namespace
+
 Eigen::Quaterniond mvnJointRotation(double x_deg, double y_deg, double z_deg) noexcept {
   // Ry(-z) Rx(x) Rz(y): the ZXY sequence about the ISB axes Z = -y, X = x, Y = z of the pose
   // datagram's segment axes (half angles, one sin/cos pair each).
@@ -171,18 +192,21 @@ std::size_t encodeMvnJointAngles(MvnHeader h, std::span<const MvnJointAngle> joi
   return kMvnHeaderBytes + payload;
 }
 
-void mvnJointAngles(const io::SkeletonAnimation& mvn, int frame, std::array<MvnJointAngle, kMvnJoints>& out) {
+void mvnJointAngles(const io::SkeletonAnimation& mvn, int frame, std::array<MvnJointAngle, kMvnJoints>& out,
+                    MvnJointZero zero) {
   if (mvn.joints.size() != io::kMvnSegments) throw InputError(mvn.source + ": not an animation of the 23 MVN segments");
   std::vector<Eigen::Quaterniond> r;
   std::vector<Eigen::Vector3d> p;
   io::globalPose(mvn, frame, r, p);
   const auto& parent = io::mvnSegmentParents();
+  const auto d = zeroTurns(zero);
   for (std::size_t s = 1; s < io::kMvnSegments; ++s) {
     const std::size_t pa = static_cast<std::size_t>(parent[s]);
     MvnJointAngle& j = out[s - 1];
     j.parent_point = static_cast<std::uint32_t>(256 * (pa + 1));
     j.child_point = static_cast<std::uint32_t>(256 * (s + 1));
-    const auto a = mvnJointAnglesOf(r[pa].conjugate() * r[s]);
+    // R_N = D_parent^T R_T D_child (the inverse of the decoder's turn).
+    const auto a = mvnJointAnglesOf(d[pa].conjugate() * (r[pa].conjugate() * r[s]) * d[s]);
     for (std::size_t k = 0; k < 3; ++k) j.angles[k] = static_cast<float>(a[k]);
   }
 }
@@ -321,8 +345,9 @@ void SuitDecoder::calibrationWorker() {
   }
 }
 
-std::unique_ptr<SuitDecoder> SuitDecoder::xsens(const io::MotionLoadOptions& options) {
+std::unique_ptr<SuitDecoder> SuitDecoder::xsens(const io::MotionLoadOptions& options, MvnJointZero zero) {
   std::unique_ptr<SuitDecoder> d(new SuitDecoder(InputFormat::Xsens, io::mvnSkeleton(), options));
+  d->zero_turn_ = zeroTurns(zero);
   const io::SkeletonAnimation model = io::mvnSkeleton();
   for (std::size_t s = 0; s < io::kMvnSegments; ++s) {
     d->segment_joint_[s] = d->arm_.jointIndex(io::mvnSegmentNames()[s]);
@@ -512,7 +537,9 @@ void SuitDecoder::rebuildFromJointAngles(bool all_segments) noexcept {
     const std::size_t a = static_cast<std::size_t>(segment_joint_[static_cast<std::size_t>(parent[s])]);
     const auto& d = joint_deg_[s];
     pos[j] = pos[a] + rot[a] * segment_offset_[s];
-    rot[j] = (rot[a] * mvnJointRotation(d[0], d[1], d[2])).normalized();
+    const Eigen::Quaterniond relative =
+        zero_turn_[static_cast<std::size_t>(parent[s])] * mvnJointRotation(d[0], d[1], d[2]) * zero_turn_[s].conjugate();
+    rot[j] = (rot[a] * relative).normalized();
   }
   joint_angle_frame_ = true;
 }
