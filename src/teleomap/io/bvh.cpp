@@ -229,6 +229,15 @@ SkeletonAnimation parseBvhImpl(const std::string& text, const std::string& src, 
   const size_t frames = static_cast<size_t>(nf);
   const size_t nj = anim.joints.size();
   anim.rate = 1.0 / dt;
+  // The whole clip's arrays at once (a 1-minute clip at 120 fps: 7200 x joints entries), but no
+  // more than the text can hold (a huge Frames: on a short file fails below, as truncated).
+  size_t nchannels = 0;
+  for (const ParsedJoint& j : pj) nchannels += j.channels.size();
+  const size_t fit = std::min(frames, text.size() / std::max<size_t>(1, 2 * nchannels));
+  anim.time.reserve(fit);
+  anim.rotation.reserve(fit * nj);
+  anim.translation.reserve(fit * nj);
+  if (layout) layout->frame_values.reserve(fit * nchannels);
   for (size_t i = 0; i < frames; ++i) {
     anim.time.push_back(static_cast<double>(i) * dt);
     for (size_t j = 0; j < nj; ++j) {
