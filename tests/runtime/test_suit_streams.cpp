@@ -426,6 +426,42 @@ TEST(SuitStreams, NoitomBroadcastGivesTheImportersAnglesFrameByFrame) {
   }
 }
 
+// The broadcast of a skeleton with finger bones carries the grasp aperture of the file import
+// (io::graspAperture on the same thumb and index tips), frame by frame; one without finger
+// geometry carries none (the gripper holds).
+TEST(SuitStreams, NoitomBroadcastCarriesTheGraspAperture) {
+  for (const char* clip : {"cmu_13_26_direct_traffic_wave.bvh", "cmu_141_16_wave_hello.bvh"}) {
+    const std::string path = clipPath(clip);
+    const std::string text = teleomap::readTextFile(path);
+    tio::BvhLayout layout;
+    tio::parseBvhWithLayout(text, path, layout);
+    const teleomap::human::MotionClip expected = tio::loadMocapMotion(path);
+    auto dec = tr::SuitDecoder::noitomFromText(text, path, false, {});
+    EXPECT_EQ(dec->hasGrip(), !expected.grip.empty()) << clip << ": " << dec->gripSource();
+    const std::size_t nv = static_cast<std::size_t>(layout.total);
+    std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+    double worst = 0;
+    std::size_t with_grip = 0;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      const std::span<const float> v(layout.frame_values.data() + i * nv, nv);
+      tr::InputMessage m;
+      ASSERT_EQ(dec->decode({buf.data(), tr::encodeNeuronBinary(static_cast<std::uint32_t>(i), v, false, false, buf)}, 0.0, m),
+                tr::SuitError::None);
+      if (!m.has_grip) continue;
+      ++with_grip;
+      ASSERT_FALSE(expected.grip.empty());
+      worst = std::max(worst, std::abs(m.grip - expected.grip[i]));
+    }
+    if (expected.grip.empty()) {
+      EXPECT_EQ(with_grip, 0u) << clip;
+    } else {
+      EXPECT_EQ(with_grip, expected.size()) << clip;
+      EXPECT_LT(worst, 1e-5) << clip;  // float32 channel values
+      RecordProperty(std::string("noitom_grip_max_diff_") + clip, std::to_string(worst));
+    }
+  }
+}
+
 TEST(SuitStreams, NoitomDamagedDatagramsAreRejectedByReason) {
   const std::string path = clipPath("cmu_141_16_wave_hello.bvh");
   const std::string text = teleomap::readTextFile(path);

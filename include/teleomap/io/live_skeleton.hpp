@@ -67,6 +67,9 @@ class LiveArm {
   /// The needed joints and their ancestors, parents before children: the only joints a frame's
   /// angles depend on (a BVH stream's decoder reads only their channels).
   const std::vector<int>& chain() const { return chain_; }
+  /// Also forward `joints` and their ancestors (e.g. the thumb and index tips of the grasp
+  /// aperture). Set-up only (allocates).
+  void extendChain(const std::vector<int>& joints);
 
   /// The angles of the frame in the global arrays; the previous frame's angles pick the branch
   /// and fill what the pose leaves open, as in the file import. Nothing changes on a degenerate arm.

@@ -177,6 +177,10 @@ class SuitDecoder {
   const SuitCounters& counters() const { return counters_; }
   const io::LiveArm& arm() const { return arm_; }
   std::size_t valuesPerFrame() const { return values_.size(); }  // Noitom: channel values per frame
+  /// Noitom: where each frame's grasp aperture comes from (io::graspAperture on the skeleton's
+  /// thumb and index), or why there is none (then decoded frames carry no grip and the gripper holds).
+  const std::string& gripSource() const { return grip_source_; }
+  bool hasGrip() const { return grip_thumb_ >= 0; }
 
  private:
   SuitDecoder(InputFormat format, const io::SkeletonAnimation& skeleton, const io::MotionLoadOptions& options);
@@ -213,6 +217,10 @@ class SuitDecoder {
   std::vector<std::size_t> offset_;  // each joint's first value in a frame
   std::vector<float> values_;
   std::uint64_t local_seq_ = 0;
+  // Noitom grasp aperture: hand, thumb tip, index tip joints (-1: none) and the closed/open angles [rad].
+  int grip_hand_ = -1, grip_thumb_ = -1, grip_index_ = -1;
+  double grip_closed_ = 0, grip_open_ = 1;
+  std::string grip_source_;
   // Live calibration: the skeleton, the options of the start-up fit, the snapshot (copied in the
   // cycle), the fitted references (written by the worker, taken by the cycle). state_: 0 idle,
   // 3 asked (the next decoded frame is copied), 1 frame copied (the worker's turn), 2 references

@@ -207,22 +207,32 @@ LiveArm::LiveArm(const SkeletonAnimation& skeleton, const MotionLoadOptions& opt
   body_ = report_.body;
   needed_.assign(nj, 0);
   for (int j : {ua_, fa_, hd_, end_, body_}) needed_[static_cast<size_t>(j)] = 1;
-  std::vector<unsigned char> in_chain(nj, 0);
-  for (size_t j = 0; j < nj; ++j) {
-    if (!needed_[j]) continue;
-    for (int a = static_cast<int>(j); a >= 0 && !in_chain[static_cast<size_t>(a)]; a = parent_[static_cast<size_t>(a)]) {
-      in_chain[static_cast<size_t>(a)] = 1;
-    }
-  }
-  for (size_t j = 0; j < nj; ++j) {
-    if (in_chain[j]) chain_.push_back(static_cast<int>(j));
-  }
+  extendChain({});
   left_arm_ = options.left_arm;
   setReferences(referencesFrom(report_));
   const kinematics::Model arm = human::loadHumanArm();
   lower_ = arm.lowerLimits();
   upper_ = arm.upperLimits();
   previous_.setZero();
+}
+
+void LiveArm::extendChain(const std::vector<int>& joints) {
+  const size_t nj = names_.size();
+  std::vector<unsigned char> in_chain(nj, 0);
+  auto mark = [&](int j) {
+    for (int a = j; a >= 0 && !in_chain[static_cast<size_t>(a)]; a = parent_[static_cast<size_t>(a)]) in_chain[static_cast<size_t>(a)] = 1;
+  };
+  for (const int j : chain_) mark(j);
+  for (size_t j = 0; j < nj; ++j) {
+    if (needed_[j]) mark(static_cast<int>(j));
+  }
+  for (const int j : joints) {
+    if (j >= 0 && static_cast<size_t>(j) < nj) mark(j);
+  }
+  chain_.clear();
+  for (size_t j = 0; j < nj; ++j) {  // parents come before children (SkeletonJoint)
+    if (in_chain[j]) chain_.push_back(static_cast<int>(j));
+  }
 }
 
 LiveArm::References LiveArm::referencesFrom(const ExtractionReport& rep) const {

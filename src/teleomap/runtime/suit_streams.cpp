@@ -12,6 +12,7 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/io/calibration.hpp"
+#include "teleomap/io/grasp_aperture.hpp"
 
 namespace teleomap::runtime {
 
@@ -383,6 +384,20 @@ std::unique_ptr<SuitDecoder> SuitDecoder::noitomFromText(const std::string& text
     offset += d->layout_.channels[j].size();
   }
   d->values_.assign(static_cast<std::size_t>(d->layout_.total) + 6, 0.0f);  // + a reference bone
+  // The grasp aperture, as the file import reads it (io::graspAperture): Axis Neuron's avatar has
+  // finger bones; the thumb and index tips are then forwarded with the arm every frame.
+  const io::GraspAperture g = io::graspAperture(anim, d->arm_.report().joints[3], {options.grip_closed_deg, options.grip_open_deg});
+  if (g.missing.empty()) {
+    d->grip_hand_ = g.hand;
+    d->grip_thumb_ = g.thumb_tip;
+    d->grip_index_ = g.index_tip;
+    d->grip_closed_ = options.grip_closed_deg * M_PI / 180.0;
+    d->grip_open_ = options.grip_open_deg * M_PI / 180.0;
+    d->grip_source_ = g.source;
+    d->arm_.extendChain({g.thumb_tip, g.index_tip});
+  } else {
+    d->grip_source_ = "none, the gripper holds (" + g.missing + ")";
+  }
   return d;
 }
 
@@ -553,7 +568,18 @@ SuitError SuitDecoder::neuronFrame(const float* values, InputMessage& out) noexc
     io::bvhLocalTransform(layout_.channels[j], values + offset_[j], rest_[j], lr[j], lp[j]);
   }
   arm_.forward();
-  return finish(out);
+  const SuitError e = finish(out);
+  if (e == SuitError::None && grip_thumb_ >= 0) {
+    auto p = arm_.globalPositions();
+    const Eigen::Vector3d h = p[static_cast<std::size_t>(grip_hand_)];
+    const Eigen::Vector3d a = p[static_cast<std::size_t>(grip_thumb_)] - h, b = p[static_cast<std::size_t>(grip_index_)] - h;
+    const double angle = std::atan2(a.cross(b).norm(), a.dot(b));  // as io::graspAperture
+    if (std::isfinite(angle)) {
+      out.has_grip = true;
+      out.grip = std::clamp((angle - grip_closed_) / (grip_open_ - grip_closed_), 0.0, 1.0);
+    }
+  }
+  return e;
 }
 
 SuitError SuitDecoder::decodeNeuronBinary(std::span<const std::uint8_t> b, InputMessage& out) noexcept {
