@@ -573,6 +573,10 @@ TEST(SuitStreams, ControlLoopCountsDamagedSuitDatagramsAndAllocatesNothing) {
   c.send_to = tr::Endpoint{"127.0.0.1", receiver.boundPort()};
   c.input_limits.lower.assign(7, -6.0);
   c.input_limits.upper.assign(7, 6.0);
+  // The sender's suit clock runs at 5 ms per datagram whatever the scheduler does; on a loaded
+  // machine its sleeps run long and the validator would call later datagrams stale (measured: 24
+  // and 30 of 80 at load 10). Staleness is not what this test is about.
+  c.input_limits.max_age = 10.0;
   c.suit = dec.get();
   tr::ControlLoop loop(c, pipeline);
   const sockaddr_in server = tr::toSockaddr({"127.0.0.1", loop.listenPort()});
