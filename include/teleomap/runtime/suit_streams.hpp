@@ -1,9 +1,9 @@
 #pragma once
 // Live streams of real motion-capture suits for `teleomap serve --input ...` (docs/runtime.md,
 // "Suit streams"): Xsens MVN network streaming (pose datagrams "MXTP02": segment positions and
-// quaternions; joint-angle datagrams "MXTP20": each joint's ZXY Euler angles; big-endian) and the Axis Neuron / Axis Studio BVH broadcast (the binary form with
-// its 0xDDFF ... 0xEEFF header and float32 channel values, little-endian, and the ASCII form
-// "0 Avatar00 v1 v2 ... ||"), decoded into the seven arm angles by the file importer's own
+// quaternions; joint-angle datagrams "MXTP20": each joint's ZXY Euler angles; big-endian) and the
+// Axis Neuron / Axis Studio BVH broadcast (the binary form with its 0xDDFF ... 0xEEFF header and
+// float32 channel values, little-endian, and the ASCII form "0 Avatar00 v1 v2 ... ||"), decoded into the seven arm angles by the file importer's own
 // decomposition (io/live_skeleton.hpp). One decoder is chosen at start-up (no virtual call);
 // decode() allocates nothing and never throws.
 #include <array>
@@ -89,7 +89,7 @@ void mvnSegmentPoses(const io::SkeletonAnimation& mvn, int frame, std::array<Mvn
 // x, y, z axes". Read as MVN's joint angles (its user manual, "Joint angles"): the child
 // segment's rotation relative to the parent, R = R_parent^T R_child, as the Euler sequence ZXY
 // (R = Rz(z) Rx(x) Ry(y)) in the ISB-style segment axes X forward, Y up (along the segment),
-// Z right, which in the calibration pose coincide for all segments; in the pose datagram's
+// Z right, which in the neutral pose coincide for all segments; in the pose datagram's
 // segment axes (x forward, y left, z up) that is R = Ry(-z) Rx(x) Rz(y). docs/runtime.md states
 // what is assumed and what happens when it is wrong.
 //
