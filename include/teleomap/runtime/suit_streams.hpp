@@ -5,8 +5,8 @@
 // Axis Neuron / Axis Studio BVH broadcast (the binary form with its 0xDDFF ... 0xEEFF header and
 // float32 channel values, little-endian, and the ASCII form "0 Avatar00 v1 v2 ... ||"), decoded
 // into the seven arm angles by the file importer's own decomposition (io/live_skeleton.hpp),
-// with the grasp aperture where the broadcast skeleton has fingers. One decoder is chosen at start-up (no virtual call);
-// decode() allocates nothing and never throws.
+// with the grasp aperture where the broadcast skeleton has fingers. One decoder is chosen at
+// start-up (no virtual call); decode() allocates nothing and never throws.
 #include <array>
 #include <atomic>
 #include <cstddef>
