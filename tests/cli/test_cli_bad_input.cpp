@@ -256,6 +256,7 @@ TEST(BadInput, ServeSuitOptionsChecked) {
   expectUsageError("serve udp --input xsens --calibration " + cal, {"cal.json", "joints"});
   const std::string key = s.write("key.hex", std::string(64, 'a'));
   expectUsageError("serve udp --input xsens --key " + key, {"--key", "sign"});
+  expectUsageError("serve udp --input xsens --mvn-joint-zero apose", {"--mvn-joint-zero", "'apose'", "npose", "tpose"});
 }
 
 // GET `path` from 127.0.0.1:port; the status line and the body.
