@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <random>
 #include <thread>
 #include <cstring>
 #include <filesystem>
@@ -175,6 +176,230 @@ TEST(SuitStreams, XsensDamagedDatagramsAreRejectedByReason) {
   EXPECT_EQ(c[static_cast<std::size_t>(tr::SuitError::NotFinite)], 1u);
 }
 
+// ---- Xsens joint angles (type 20)
+
+TEST(SuitStreams, XsensJointAngleConventionRoundTripsAndFlexesForward) {
+  // The ZXY decomposition and its inverse agree on random rotations (the y angle kept within
+  // +-90 deg, where the sequence is unique).
+  std::mt19937 rng(20);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Quaterniond q = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+    const auto a = tr::mvnJointAnglesOf(q);
+    EXPECT_LE(std::abs(a[0]), 90.0 + 1e-9);
+    worst = std::max(worst, q.angularDistance(tr::mvnJointRotation(a[0], a[1], a[2])));
+  }
+  EXPECT_LT(worst, 1e-9);
+  // Meaning of the axes (ISB: z flexion about the lateral axis, x abduction about the forward
+  // axis, y axial rotation about the segment's own long axis), on a segment hanging down (-z):
+  const Eigen::Vector3d down(0, 0, -1);
+  EXPECT_TRUE((tr::mvnJointRotation(0, 0, 90) * down).isApprox(Eigen::Vector3d(1, 0, 0), 1e-12));  // flexion: forward
+  EXPECT_TRUE((tr::mvnJointRotation(90, 0, 0) * down).isApprox(Eigen::Vector3d(0, 1, 0), 1e-12));  // x: sideways (+y)
+  EXPECT_TRUE((tr::mvnJointRotation(0, 90, 0) * down).isApprox(down, 1e-12));                      // y: about the segment
+  // Order: z first (outermost), then x, then y.
+  const Eigen::Quaterniond zxy = Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()) *
+                                 Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ());
+  const double deg = 180.0 / M_PI;
+  EXPECT_LT(zxy.angularDistance(tr::mvnJointRotation(0.2 * deg, 0.1 * deg, 0.3 * deg)), 1e-12);
+}
+
+// A clip streamed as joint angles decodes to the file import of what those angles convey (the
+// clip's segment rotations on the MVN model's segment lengths, io::mvnOnModel), frame by frame;
+// and to the pose stream's angles of that same skeleton.
+TEST(SuitStreams, XsensJointAngleStreamGivesThePoseStreamsAnglesOnTheModel) {
+  for (const char* clip : {"cmu_141_16_wave_hello.bvh", "cmu_13_26_direct_traffic_wave.bvh"}) {
+    const MvnFixture f = mvnFixture(clip);
+    const tio::SkeletonAnimation model = tio::mvnOnModel(f.mvn);
+    tio::MotionLoadOptions o;
+    o.calibration_file = f.calibration;
+    const teleomap::human::MotionClip expected = tio::extractArmMotion(model, o);
+    auto joint_dec = tr::SuitDecoder::xsens(o);
+    auto pose_dec = tr::SuitDecoder::xsens(o);
+    std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
+    std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+    std::array<std::uint8_t, 2048> buf{};
+    double worst_file = 0, worst_pose = 0;
+    for (int i = 0; i < f.mvn.frames(); ++i) {
+      tr::mvnJointAngles(f.mvn, i, joints);
+      tr::MvnHeader h;
+      h.sample_counter = static_cast<std::uint32_t>(i);
+      h.time_code = static_cast<std::uint32_t>(std::lround(1000 * f.mvn.time[static_cast<std::size_t>(i)]));
+      const std::size_t n = tr::encodeMvnJointAngles(h, joints, buf);
+      ASSERT_EQ(n, tr::kMvnHeaderBytes + 22 * tr::kMvnJointItemBytes);
+      ASSERT_EQ(std::string(reinterpret_cast<const char*>(buf.data()), 6), "MXTP20");
+      tr::InputMessage jm, pm;
+      ASSERT_EQ(joint_dec->decode({buf.data(), n}, 0.0, jm), tr::SuitError::None) << clip << " frame " << i;
+      EXPECT_EQ(jm.seq, static_cast<std::uint64_t>(i));
+      EXPECT_NEAR(jm.t, f.mvn.time[static_cast<std::size_t>(i)], 1e-3);
+      tr::mvnSegmentPoses(model, i, seg);
+      const std::size_t pn = tr::encodeMvnPose(h, seg, buf);
+      ASSERT_EQ(pose_dec->decode({buf.data(), pn}, 0.0, pm), tr::SuitError::None);
+      worst_file = std::max(worst_file, maxDiff(expected.q[static_cast<std::size_t>(i)], jm.q, 0, 7));
+      double d = 0;
+      for (std::size_t k = 0; k < 7; ++k) d = std::max(d, std::abs(jm.q[k] - pm.q[k]));
+      worst_pose = std::max(worst_pose, d);
+    }
+    // float32 degrees on the wire (~1e-7 rad per angle, chained over 8 joints from the pelvis),
+    // float32 positions and quaternions on the pose stream: both agree to 1e-4 rad.
+    EXPECT_LT(worst_file, 1e-4) << clip;
+    EXPECT_LT(worst_pose, 1e-4) << clip;
+    RecordProperty(std::string("xsens_joint_angles_vs_file_rad_") + clip, std::to_string(worst_file));
+    RecordProperty(std::string("xsens_joint_angles_vs_pose_rad_") + clip, std::to_string(worst_pose));
+  }
+}
+
+// The same clip as the suit records it (its own segment lengths and shoulder geometry, which the
+// pose stream sends and the joint angles do not). CMU's arm bones lie along their segments' axes in
+// the rest pose as the model's do (only the clavicle differs, and it moves the shoulder, not the
+// arm's direction): the two streams give the same angles. A rig whose upper-arm bone is tilted in
+// its segment (here by 0.1 rad) gives upper-arm directions that differ by that tilt.
+TEST(SuitStreams, XsensJointAnglesAgainstThePoseStreamOfTheRecording) {
+  const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  const tio::SkeletonAnimation model = tio::mvnSkeleton();
+  for (const char* name : {"RightForeArm", "RightHand"}) {  // the upper arm's and the forearm's bone
+    const std::size_t j = static_cast<std::size_t>(f.mvn.jointIndex(name));
+    const Eigen::Vector3d a = f.mvn.joints[j].rest_translation, b = model.joints[j].rest_translation;
+    EXPECT_LT(std::acos(std::min(1.0, a.normalized().dot(b.normalized()))), 1e-6) << name;
+  }
+  auto upperArm = [](const std::array<double, tr::kMaxAngles>& q) {
+    return Eigen::Vector3d(std::cos(q[1]) * std::cos(q[0]), std::sin(q[1]), std::cos(q[1]) * std::sin(q[0]));
+  };
+  for (const double tilt : {0.0, 0.1}) {
+    tio::SkeletonAnimation rec = f.mvn;
+    const std::size_t fa = static_cast<std::size_t>(rec.jointIndex("RightForeArm"));
+    const Eigen::AngleAxisd turn(tilt, Eigen::Vector3d::UnitX());
+    for (int i = 0; i < rec.frames(); ++i) {
+      Eigen::Vector3d& t = rec.translation[static_cast<std::size_t>(i) * rec.joints.size() + fa];
+      t = turn * t;
+    }
+    tio::MotionLoadOptions o;
+    o.calibration_file = f.calibration;
+    auto joint_dec = tr::SuitDecoder::xsens(o);
+    auto pose_dec = tr::SuitDecoder::xsens(o);
+    std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
+    std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+    std::array<std::uint8_t, 2048> buf{};
+    std::array<double, 7> worst{};
+    double direction = 0;
+    for (int i = 0; i < rec.frames(); ++i) {
+      tr::mvnJointAngles(rec, i, joints);
+      tr::InputMessage jm, pm;
+      ASSERT_EQ(joint_dec->decode({buf.data(), tr::encodeMvnJointAngles({}, joints, buf)}, 0.0, jm), tr::SuitError::None);
+      tr::mvnSegmentPoses(rec, i, seg);
+      ASSERT_EQ(pose_dec->decode({buf.data(), tr::encodeMvnPose({}, seg, buf)}, 0.0, pm), tr::SuitError::None);
+      for (std::size_t k = 0; k < 7; ++k) worst[k] = std::max(worst[k], std::abs(jm.q[k] - pm.q[k]));
+      direction = std::max(direction, std::acos(std::min(1.0, upperArm(jm.q).dot(upperArm(pm.q)))));
+    }
+    const double q14 = std::max({worst[0], worst[1], worst[2], worst[3]});
+    const double q57 = std::max({worst[4], worst[5], worst[6]});
+    if (tilt == 0.0) {
+      EXPECT_LT(q14, 1e-4);
+      EXPECT_LT(q57, 1e-4);
+      RecordProperty("xsens_joint_vs_pose_q1_q4_rad", std::to_string(q14));
+      RecordProperty("xsens_joint_vs_pose_q5_q7_rad", std::to_string(q57));
+    } else {
+      EXPECT_NEAR(direction, tilt, 0.01) << "upper-arm direction difference";
+      RecordProperty("xsens_tilted_bone_direction_rad", std::to_string(direction));
+      RecordProperty("xsens_tilted_bone_q1_q7_rad", std::to_string(std::max(q14, q57)));
+    }
+  }
+}
+
+// The angles' zero pose: the model's T-pose reads as zero everywhere but at the shoulders (npose,
+// the default: arms held out 90 deg about the forward axis, -x on the right, +x on the left), as
+// zero everywhere with tpose. A stream sent with one zero and read with the other puts the arms
+// elsewhere (the error a wrong --mvn-joint-zero makes).
+TEST(SuitStreams, XsensJointAngleZeroPose) {
+  const tio::SkeletonAnimation model = tio::mvnSkeleton();
+  std::array<tr::MvnJointAngle, tr::kMvnJoints> n, t;
+  tr::mvnJointAngles(model, 0, n, tr::MvnJointZero::NPose);
+  tr::mvnJointAngles(model, 0, t, tr::MvnJointZero::TPose);
+  for (std::size_t j = 0; j < tr::kMvnJoints; ++j) {
+    const std::uint32_t child = n[j].child_point / 256;
+    const double x = child == 9 ? -90.0 : child == 13 ? 90.0 : 0.0;  // RightUpperArm, LeftUpperArm
+    EXPECT_NEAR(n[j].angles[0], x, 1e-4) << "joint to segment " << child;
+    EXPECT_NEAR(n[j].angles[1], 0.0, 1e-4) << "joint to segment " << child;
+    EXPECT_NEAR(n[j].angles[2], 0.0, 1e-4) << "joint to segment " << child;
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(t[j].angles[k], 0.0, 1e-4);
+  }
+  EXPECT_EQ(tr::parseMvnJointZero("tpose"), tr::MvnJointZero::TPose);
+  EXPECT_THROW(tr::parseMvnJointZero("apose"), teleomap::InputError);
+  const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  tio::MotionLoadOptions o;
+  o.calibration_file = f.calibration;
+  std::array<std::uint8_t, 2048> buf{};
+  double same = 0, crossed = 0;
+  for (const auto zero : {tr::MvnJointZero::NPose, tr::MvnJointZero::TPose}) {
+    auto right = tr::SuitDecoder::xsens(o, zero);
+    const auto other_zero = zero == tr::MvnJointZero::NPose ? tr::MvnJointZero::TPose : tr::MvnJointZero::NPose;
+    auto wrong = tr::SuitDecoder::xsens(o, other_zero);
+    for (int i = 0; i < f.mvn.frames(); i += 7) {
+      tr::mvnJointAngles(f.mvn, i, n, zero);
+      const std::size_t len = tr::encodeMvnJointAngles({}, n, buf);
+      tr::InputMessage a, b;
+      ASSERT_EQ(right->decode({buf.data(), len}, 0, a), tr::SuitError::None);
+      ASSERT_EQ(wrong->decode({buf.data(), len}, 0, b), tr::SuitError::None);
+      same = std::max(same, maxDiff(f.expected.q[static_cast<std::size_t>(i)], a.q, 0, 7));
+      crossed = std::max(crossed, maxDiff(f.expected.q[static_cast<std::size_t>(i)], b.q, 0, 4));
+    }
+  }
+  EXPECT_LT(same, 1e-4);
+  EXPECT_GT(crossed, 0.5);
+  RecordProperty("xsens_wrong_joint_zero_q1_q4_rad", std::to_string(crossed));
+}
+
+TEST(SuitStreams, XsensDamagedJointAngleDatagramsAreRejectedByReason) {
+  const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  auto dec = tr::SuitDecoder::xsens({});
+  std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
+  tr::mvnJointAngles(f.mvn, 10, joints);
+  std::array<std::uint8_t, 4096> good{};
+  const std::size_t n = tr::encodeMvnJointAngles({}, joints, good);
+  tr::InputMessage m;
+  auto decode = [&](const std::vector<std::uint8_t>& b) { return dec->decode(b, 0.0, m); };
+  const std::vector<std::uint8_t> base(good.begin(), good.begin() + static_cast<long>(n));
+  constexpr std::size_t H = tr::kMvnHeaderBytes, J = tr::kMvnJointItemBytes;
+  EXPECT_EQ(decode(base), tr::SuitError::None);
+  tr::InputMessage first = m;
+  EXPECT_EQ(decode({base.begin(), base.end() - 6}), tr::SuitError::Truncated);
+  auto longer = base;
+  longer.resize(base.size() + J);
+  EXPECT_EQ(decode(longer), tr::SuitError::Oversized);
+  // 21 joints, header consistent: the right wrist is missing.
+  std::array<tr::MvnJointAngle, 21> fewer_joints;
+  std::copy_n(joints.begin(), 21, fewer_joints.begin());
+  std::array<std::uint8_t, 4096> fewer{};
+  EXPECT_EQ(dec->decode({fewer.data(), tr::encodeMvnJointAngles({}, fewer_joints, fewer)}, 0.0, m), tr::SuitError::WrongSegmentCount);
+  auto dup = base;  // the L4L3 item claims to be L5S1 again (parent 1, child 2)
+  std::copy_n(base.begin() + H, 8, dup.begin() + H + J);
+  EXPECT_EQ(decode(dup), tr::SuitError::BadSegment);
+  auto bad_id = base;
+  bad_id[H + 4 + 2] = 99;  // child segment 99 of 23
+  EXPECT_EQ(decode(bad_id), tr::SuitError::BadSegment);
+  auto nan = base;
+  for (std::size_t k = 0; k < 4; ++k) nan[H + 9 * J + 8 + k] = 0xFF;  // a NaN angle of the right elbow
+  EXPECT_EQ(decode(nan), tr::SuitError::NotFinite);
+  auto huge = base;
+  const float big = 1e6f;
+  std::uint32_t bits;
+  std::memcpy(&bits, &big, 4);
+  for (int k = 0; k < 4; ++k) huge[H + 8 * J + 12 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(bits >> (24 - 8 * k));
+  EXPECT_EQ(decode(huge), tr::SuitError::BadRotation);
+  EXPECT_EQ(dec->counters().by_reason[0], 1u);
+  // Items that are no joint of the model (an ergonomic angle T8 -> Head; a finger joint when the
+  // header announces finger segments) are skipped: the same frame's angles.
+  std::array<tr::MvnJointAngle, tr::kMvnJoints + 2> more;
+  std::copy(joints.begin(), joints.end(), more.begin());
+  more[22] = {256 * 5, 256 * 7, {10, 20, 30}};
+  more[23] = {256 * 11, 256 * 24, {1, 2, 3}};
+  tr::MvnHeader h;
+  h.finger_segments = 40;
+  std::array<std::uint8_t, 4096> extra{};
+  ASSERT_EQ(dec->decode({extra.data(), tr::encodeMvnJointAngles(h, more, extra)}, 0.0, m), tr::SuitError::None);
+  for (std::size_t k = 0; k < 7; ++k) EXPECT_NEAR(m.q[k], first.q[k], 1e-12);
+}
+
 TEST(SuitStreams, NoitomBroadcastGivesTheImportersAnglesFrameByFrame) {
   for (const bool ascii : {false, true}) {
     const std::string path = clipPath("cmu_141_16_wave_hello.bvh");
@@ -198,6 +423,42 @@ TEST(SuitStreams, NoitomBroadcastGivesTheImportersAnglesFrameByFrame) {
     // The broadcast carries the file's values as float32 (~1e-5 deg): the angles agree to that.
     EXPECT_LT(worst, 1e-5) << (ascii ? "ascii" : "binary");
     RecordProperty(ascii ? "noitom_ascii_max_rad" : "noitom_binary_max_rad", std::to_string(worst));
+  }
+}
+
+// The broadcast of a skeleton with finger bones carries the grasp aperture of the file import
+// (io::graspAperture on the same thumb and index tips), frame by frame; one without finger
+// geometry carries none (the gripper holds).
+TEST(SuitStreams, NoitomBroadcastCarriesTheGraspAperture) {
+  for (const char* clip : {"cmu_13_26_direct_traffic_wave.bvh", "cmu_141_16_wave_hello.bvh"}) {
+    const std::string path = clipPath(clip);
+    const std::string text = teleomap::readTextFile(path);
+    tio::BvhLayout layout;
+    tio::parseBvhWithLayout(text, path, layout);
+    const teleomap::human::MotionClip expected = tio::loadMocapMotion(path);
+    auto dec = tr::SuitDecoder::noitomFromText(text, path, false, {});
+    EXPECT_EQ(dec->hasGrip(), !expected.grip.empty()) << clip << ": " << dec->gripSource();
+    const std::size_t nv = static_cast<std::size_t>(layout.total);
+    std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+    double worst = 0;
+    std::size_t with_grip = 0;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      const std::span<const float> v(layout.frame_values.data() + i * nv, nv);
+      tr::InputMessage m;
+      ASSERT_EQ(dec->decode({buf.data(), tr::encodeNeuronBinary(static_cast<std::uint32_t>(i), v, false, false, buf)}, 0.0, m),
+                tr::SuitError::None);
+      if (!m.has_grip) continue;
+      ++with_grip;
+      ASSERT_FALSE(expected.grip.empty());
+      worst = std::max(worst, std::abs(m.grip - expected.grip[i]));
+    }
+    if (expected.grip.empty()) {
+      EXPECT_EQ(with_grip, 0u) << clip;
+    } else {
+      EXPECT_EQ(with_grip, expected.size()) << clip;
+      EXPECT_LT(worst, 1e-5) << clip;  // float32 channel values
+      RecordProperty(std::string("noitom_grip_max_diff_") + clip, std::to_string(worst));
+    }
   }
 }
 
@@ -226,6 +487,12 @@ TEST(SuitStreams, NoitomDamagedDatagramsAreRejectedByReason) {
   auto tail = base;
   tail[62] = 0;
   EXPECT_EQ(bin->decode(tail, 0, m), tr::SuitError::BadMagic);
+  auto version = base;
+  version[5] = 2;  // DataVersion major 2
+  EXPECT_EQ(bin->decode(version, 0, m), tr::SuitError::WrongVersion);
+  version[5] = 1;
+  version[2] = 7;  // build 7 of version 1: fine
+  EXPECT_EQ(bin->decode(version, 0, m), tr::SuitError::None);
   std::vector<float> fewer(v.begin(), v.end() - 3);
   const std::size_t nf = tr::encodeNeuronBinary(2, fewer, false, false, buf);
   EXPECT_EQ(bin->decode({buf.data(), nf}, 0, m), tr::SuitError::WrongSegmentCount);
@@ -273,10 +540,16 @@ TEST(SuitStreams, DecodingAllocatesNothing) {
   const std::size_t bn = tr::encodeNeuronBinary(1, v, false, false, bb);
   char ab[tr::kMaxSuitDatagram];
   const std::size_t an = tr::encodeNeuronAscii(0, "Avatar00", v, ab);
+  std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
+  tr::mvnJointAngles(f.mvn, 100, joints);
+  std::array<std::uint8_t, 2048> jb{};
+  const std::size_t jn = tr::encodeMvnJointAngles({}, joints, jb);
   tr::InputMessage m;
   teleomap::test::AllocationCounter counter;
   for (int i = 0; i < 50; ++i) {
     ASSERT_EQ(x->decode({xb.data(), xn}, 0, m), tr::SuitError::None);
+    ASSERT_EQ(x->decode({jb.data(), jn}, 0, m), tr::SuitError::None);
+    ASSERT_EQ(x->decode({jb.data(), jn - 4}, 0, m), tr::SuitError::Truncated);
     ASSERT_EQ(nb->decode({bb.data(), bn}, 0, m), tr::SuitError::None);
     ASSERT_EQ(na->decode({reinterpret_cast<const std::uint8_t*>(ab), an}, 0, m), tr::SuitError::None);
     ASSERT_EQ(x->decode({xb.data(), xn - 3}, 0, m), tr::SuitError::Truncated);
@@ -300,6 +573,10 @@ TEST(SuitStreams, ControlLoopCountsDamagedSuitDatagramsAndAllocatesNothing) {
   c.send_to = tr::Endpoint{"127.0.0.1", receiver.boundPort()};
   c.input_limits.lower.assign(7, -6.0);
   c.input_limits.upper.assign(7, 6.0);
+  // The sender's suit clock runs at 5 ms per datagram whatever the scheduler does; on a loaded
+  // machine its sleeps run long and the validator would call later datagrams stale (measured: 24
+  // and 30 of 80 at load 10). Staleness is not what this test is about.
+  c.input_limits.max_age = 10.0;
   c.suit = dec.get();
   tr::ControlLoop loop(c, pipeline);
   const sockaddr_in server = tr::toSockaddr({"127.0.0.1", loop.listenPort()});
@@ -439,6 +716,40 @@ TEST(SuitStreams, LiveCalibrationFixesTheHandReferenceAndIsSaved) {
   for (int k = 0; k < 7; ++k) EXPECT_NEAR(again.q[static_cast<std::size_t>(k)], after.q[static_cast<std::size_t>(k)], 1e-9);
   EXPECT_EQ(dec->calibrationFailures(), 0u);
   EXPECT_THROW(tr::SuitDecoder::xsens({})->enableLiveCalibration("/nonexistent/pose.csv", ""), teleomap::InputError);
+}
+
+// The same with joint angles: all joints at zero (the model's calibration pose) but the wrist,
+// turned as above; the calibration frame is rebuilt from the joint angles, all segments.
+TEST(SuitStreams, LiveCalibrationWorksOnAJointAngleStream) {
+  const Eigen::Quaterniond turned(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+  std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
+  tr::mvnJointAngles(tio::mvnSkeleton(), 0, joints);
+  const auto wrist = tr::mvnJointAnglesOf(turned);
+  for (std::size_t k = 0; k < 3; ++k) joints[9].angles[k] = static_cast<float>(wrist[k]);  // 9: RightWrist (child 11)
+  ASSERT_EQ(joints[9].child_point, 256u * 11);
+  std::array<std::uint8_t, 2048> buf{};
+  const std::size_t n = tr::encodeMvnJointAngles({}, joints, buf);
+  tr::InputMessage tpose, before, after;
+  tr::mvnJointAngles(tio::mvnSkeleton(), 0, joints);
+  std::array<std::uint8_t, 2048> zero{};
+  ASSERT_EQ(tr::SuitDecoder::xsens({})->decode({zero.data(), tr::encodeMvnJointAngles({}, joints, zero)}, 0, tpose), tr::SuitError::None);
+  EXPECT_NEAR(tpose.q[4], M_PI / 2, 1e-6);
+  auto dec = tr::SuitDecoder::xsens({});
+  dec->enableLiveCalibration("tpose", "");
+  ASSERT_EQ(dec->decode({buf.data(), n}, 0, before), tr::SuitError::None);
+  double wrist_before = 0;
+  for (std::size_t k = 4; k < 7; ++k) wrist_before = std::max(wrist_before, std::abs(before.q[k] - tpose.q[k]));
+  EXPECT_GT(wrist_before, 0.3);
+  ASSERT_TRUE(dec->requestCalibration());
+  for (int i = 0; i < 400 && dec->calibrations() == 0; ++i) {
+    ASSERT_EQ(dec->decode({buf.data(), n}, 0, after), tr::SuitError::None);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(dec->calibrations(), 1u);
+  ASSERT_EQ(dec->decode({buf.data(), n}, 0, after), tr::SuitError::None);
+  for (std::size_t k = 4; k < 7; ++k) EXPECT_NEAR(after.q[k], tpose.q[k], 1e-5) << "q" << k + 1;
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(after.q[k], before.q[k], 1e-5) << "q" << k + 1;
+  EXPECT_EQ(dec->calibrationFailures(), 0u);
 }
 
 TEST(SuitStreams, BadSetUpFailsWithAClearError) {

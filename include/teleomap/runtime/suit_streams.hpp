@@ -1,11 +1,12 @@
 #pragma once
 // Live streams of real motion-capture suits for `teleomap serve --input ...` (docs/runtime.md,
 // "Suit streams"): Xsens MVN network streaming (pose datagrams "MXTP02": segment positions and
-// quaternions, big-endian) and the Axis Neuron / Axis Studio BVH broadcast (the binary form with
-// its 0xDDFF ... 0xEEFF header and float32 channel values, little-endian, and the ASCII form
-// "0 Avatar00 v1 v2 ... ||"), decoded into the seven arm angles by the file importer's own
-// decomposition (io/live_skeleton.hpp). One decoder is chosen at start-up (no virtual call);
-// decode() allocates nothing and never throws.
+// quaternions; joint-angle datagrams "MXTP20": each joint's ZXY Euler angles; big-endian) and the
+// Axis Neuron / Axis Studio BVH broadcast (the binary form with its 0xDDFF ... 0xEEFF header and
+// float32 channel values, little-endian, and the ASCII form "0 Avatar00 v1 v2 ... ||"), decoded
+// into the seven arm angles by the file importer's own decomposition (io/live_skeleton.hpp),
+// with the grasp aperture where the broadcast skeleton has fingers. One decoder is chosen at
+// start-up (no virtual call); decode() allocates nothing and never throws.
 #include <array>
 #include <atomic>
 #include <cstddef>
@@ -35,14 +36,15 @@ enum class SuitError : std::uint8_t {
   Truncated,          // shorter than its header says, or cut inside an item / value
   Oversized,          // longer than its header says, or than kMaxSuitDatagram
   BadMagic,           // not this suit's datagram (no "MXTP", no 0xDDFF/0xEEFF tokens, not "N NAME ... ||")
-  WrongType,          // an MVN message type other than 02 (pose quaternions)
-  WrongSegmentCount,  // not the skeleton's segments / channel count
-  BadSegment,         // segment id out of range or given twice
+  WrongType,          // an MVN message type other than 02 (pose quaternions) and 20 (joint angles)
+  WrongSegmentCount,  // not the skeleton's segments / joints / channel count
+  BadSegment,         // segment (or joint's point) id out of range, or given twice
   NotFinite,          // NaN or infinity in a value
-  BadRotation,        // a quaternion far from unit length
+  BadRotation,        // a quaternion far from unit length, a joint angle beyond +-720 deg
   Degenerate,         // the arm's bones collapse (zero length) in this frame
   OtherCharacter,     // MVN: another character id than the one being followed (not a fault)
   Continuation,       // MVN: a later datagram of a split sample (props, fingers: not needed)
+  WrongVersion,       // Axis Neuron binary: a data format major version other than 1
   Count_
 };
 inline constexpr std::size_t kSuitErrorCount = static_cast<std::size_t>(SuitError::Count_);
@@ -83,6 +85,48 @@ std::size_t encodeMvnPose(MvnHeader header, std::span<const MvnSegmentPose> segm
 /// suit streams them (float32, metres, Z up), for senders and tests.
 void mvnSegmentPoses(const io::SkeletonAnimation& mvn, int frame, std::array<MvnSegmentPose, io::kMvnSegments>& out);
 
+// Joint angles (type 20): per joint the parent's and the child's connection point ids (256 *
+// segment id + the segment's local point id) and three float32 angles [deg] "around the segment
+// x, y, z axes". Read as MVN's joint angles (its user manual, "Joint angles"): the child
+// segment's rotation relative to the parent, R = R_parent^T R_child, as the Euler sequence ZXY
+// (R = Rz(z) Rx(x) Ry(y)) in the ISB-style segment axes X forward, Y up (along the segment),
+// Z right, which in the neutral pose coincide for all segments; in the pose datagram's
+// segment axes (x forward, y left, z up) that is R = Ry(-z) Rx(x) Rz(y). docs/runtime.md states
+// what is assumed and what happens when it is wrong.
+//
+// The angles' zero: MVN defines the segment axes in the neutral pose (standing, arms down), so all
+// joint angles are 0 in the N-pose (NPose, the default), while the pose datagram's quaternions are
+// taken to be the identity in the model's T-pose (docs/motion-sources.md). With NPose each arm
+// segment's frame is turned by the fixed N-to-T-pose rotation D (the upper arm, forearm and hand
+// held out sideways: Rx(-90 deg) on the right, Rx(+90 deg) on the left) before the model's
+// decomposition: R_T = D_parent R_N D_child^T. TPose: the angles' zero is the T-pose (D = I).
+enum class MvnJointZero : std::uint8_t { NPose, TPose };
+std::string_view toString(MvnJointZero z);
+/// npose or tpose; throws InputError naming the option and the choices.
+MvnJointZero parseMvnJointZero(const std::string& s);
+inline constexpr std::size_t kMvnJointItemBytes = 20;
+inline constexpr std::size_t kMvnJoints = 22;  // body joints: one per segment but the pelvis
+
+struct MvnJointAngle {
+  std::uint32_t parent_point = 0;
+  std::uint32_t child_point = 0;
+  std::array<float, 3> angles{};  // [deg] x, y, z
+};
+
+/// The relative rotation (in the pose datagram's segment axes) of joint angles x, y, z [deg], and back
+/// (the y angle of the ZXY sequence within +-90 deg). Allocation-free.
+Eigen::Quaterniond mvnJointRotation(double x_deg, double y_deg, double z_deg) noexcept;
+std::array<double, 3> mvnJointAnglesOf(const Eigen::Quaterniond& relative);
+
+/// A joint-angle datagram (type "20"; header.type is ignored); items and payload size are set
+/// from `joints`. Returns the bytes written, 0 when `out` is too small.
+std::size_t encodeMvnJointAngles(MvnHeader header, std::span<const MvnJointAngle> joints, std::span<std::uint8_t> out);
+
+/// The 22 body joints' angles of one frame of an animation in MVN segments, in MVN's joint order
+/// (L5S1 ... LeftBallFoot: by child segment id 2..23), local point id 0 on both sides.
+void mvnJointAngles(const io::SkeletonAnimation& mvn, int frame, std::array<MvnJointAngle, kMvnJoints>& out,
+                    MvnJointZero zero = MvnJointZero::NPose);
+
 // ---- Noitom Axis Neuron BVH broadcast
 inline constexpr std::size_t kNeuronHeaderBytes = 64;
 inline constexpr std::uint16_t kNeuronStartToken = 0xDDFF;
@@ -103,7 +147,8 @@ class SuitDecoder {
  public:
   /// Xsens MVN: the built-in MVN segment model; references from options (a calibration file, or
   /// the model's T-pose). Throws InputError.
-  static std::unique_ptr<SuitDecoder> xsens(const io::MotionLoadOptions& options);
+  /// `zero`: the joint-angle datagrams' zero pose (above); pose datagrams do not depend on it.
+  static std::unique_ptr<SuitDecoder> xsens(const io::MotionLoadOptions& options, MvnJointZero zero = MvnJointZero::NPose);
   /// Axis Neuron: the skeleton (joint order, offsets, channels) from a BVH file; references fitted
   /// on its frames as `teleomap convert` would (or its rest pose when it has none; or options'
   /// calibration). Throws InputError naming the file.
@@ -133,10 +178,16 @@ class SuitDecoder {
   const SuitCounters& counters() const { return counters_; }
   const io::LiveArm& arm() const { return arm_; }
   std::size_t valuesPerFrame() const { return values_.size(); }  // Noitom: channel values per frame
+  /// Noitom: where each frame's grasp aperture comes from (io::graspAperture on the skeleton's
+  /// thumb and index), or why there is none (then decoded frames carry no grip and the gripper holds).
+  const std::string& gripSource() const { return grip_source_; }
+  bool hasGrip() const { return grip_thumb_ >= 0; }
 
  private:
   SuitDecoder(InputFormat format, const io::SkeletonAnimation& skeleton, const io::MotionLoadOptions& options);
   SuitError decodeXsens(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
+  SuitError xsensPose(const std::uint8_t* items, std::size_t count, std::size_t max_id) noexcept;
+  SuitError xsensJointAngles(const std::uint8_t* items, std::size_t count, std::size_t max_id) noexcept;
   SuitError decodeNeuronBinary(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
   SuitError decodeNeuronAscii(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
   SuitError neuronFrame(const float* values, InputMessage& out) noexcept;
@@ -152,6 +203,14 @@ class SuitDecoder {
   // Xsens: LiveArm joint of each MVN segment id - 1; the segments seen in this datagram.
   std::array<int, io::kMvnSegments> segment_joint_{};
   std::array<unsigned char, io::kMvnSegments> seen_{};
+  // Xsens joint angles: each segment's angles [deg], the model's offset from its parent, whether
+  // the arm's angles depend on it (only those are rebuilt per frame; all for a calibration frame).
+  std::array<std::array<float, 3>, io::kMvnSegments> joint_deg_{};
+  std::array<Eigen::Vector3d, io::kMvnSegments> segment_offset_{};
+  std::array<unsigned char, io::kMvnSegments> segment_in_chain_{};
+  std::array<Eigen::Quaterniond, io::kMvnSegments> zero_turn_{};  // D per segment (identity: none)
+  bool joint_angle_frame_ = false;  // the frame in the arm's arrays came from joint angles
+  void rebuildFromJointAngles(bool all_segments) noexcept;
   int character_ = -1;  // the first character id seen is the one followed
   // Noitom: channels per joint, rest offsets, one frame's values.
   io::BvhLayout layout_;
@@ -159,6 +218,10 @@ class SuitDecoder {
   std::vector<std::size_t> offset_;  // each joint's first value in a frame
   std::vector<float> values_;
   std::uint64_t local_seq_ = 0;
+  // Noitom grasp aperture: hand, thumb tip, index tip joints (-1: none) and the closed/open angles [rad].
+  int grip_hand_ = -1, grip_thumb_ = -1, grip_index_ = -1;
+  double grip_closed_ = 0, grip_open_ = 1;
+  std::string grip_source_;
   // Live calibration: the skeleton, the options of the start-up fit, the snapshot (copied in the
   // cycle), the fitted references (written by the worker, taken by the cycle). state_: 0 idle,
   // 3 asked (the next decoded frame is copied), 1 frame copied (the worker's turn), 2 references
