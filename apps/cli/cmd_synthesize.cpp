@@ -151,9 +151,11 @@ void registerSynthesizeCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--auto-scale", o->synth.auto_scale, "Share of the slave's tool spread the automatic scale uses")
       ->capture_default_str();
   sub->add_option("--posture-weight", o->synth.posture_weight,
-                  "Weight of upper-arm and forearm alignment with the operator's in the targets")->capture_default_str();
+                  "Weight of upper-arm and forearm alignment with the operator's in the targets (default: the "
+                  "robot profile's synthesis: value, else 0.05)");
   sub->add_option("--orientation-weight", o->synth.orientation_weight,
-                  "Weight of the tool pointing and rolling as the hand does in the targets")->capture_default_str();
+                  "Weight of the tool pointing and rolling as the hand does in the targets (default: the robot "
+                  "profile's synthesis: value, else 0.05)");
   sub->add_option("--joint-weight", o->synth.joint_weight,
                   "Joint-space share of the fit, in (0, 1); the rest is tool position")->capture_default_str();
   sub->add_option("--derivative-weight", o->synth.derivative_weight,

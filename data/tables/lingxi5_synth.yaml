@@ -4,7 +4,7 @@
 name: lingxi5_synth
 master_model: human_right_arm
 slave_model: lingxi5
-synthesis: {samples: 6000, seed: 1, segments: 3, natural: 1, scale: 1.3448, centre: mid_range, pair_segments: 2, limit_margin: 0.05, tip: tool_link, habitual: lingxi5_habitual}
+synthesis: {samples: 6000, seed: 1, segments: 3, natural: 1, scale: 1.3448, centre: mid_range, pair_segments: 2, posture_weight: 0.05, orientation_weight: 0.05, limit_margin: 0.05, tip: tool_link, habitual: lingxi5_habitual}
 slave_offset:
   base_yaw: -0.37112466
   shoulder_pitch: -1.78087567

@@ -331,3 +331,28 @@ TEST(RobotProfile, FromTextNamesFileLineAndKey) {
   EXPECT_EQ(p.tip_link, "wrist_link");
   EXPECT_TRUE(p.derived_counterparts);  // the counterparts not declared come from the URDF
 }
+
+// `synthesis:` in a profile: the target weights synthesize uses for that arm; checked at load.
+TEST(RobotProfile, SynthesisWeightsAreReadAndChecked) {
+  const tmap::RobotProfile none = tmap::loadRobotProfileFromString("tip: tool_link\n", "a.yaml", slave());
+  EXPECT_EQ(none.posture_weight, 0.05);
+  EXPECT_EQ(none.orientation_weight, 0.05);
+  const tmap::RobotProfile p = tmap::loadRobotProfileFromString(
+      "synthesis: {posture_weight: 0.01, orientation_weight: 0.02}\n", "a.yaml", slave());
+  EXPECT_EQ(p.posture_weight, 0.01);
+  EXPECT_EQ(p.orientation_weight, 0.02);
+  for (const char* bad : {"synthesis: {posture_weight: -1}\n", "synthesis: {posture_weight: .nan}\n",
+                          "synthesis: {orientation_weight: heavy}\n", "synthesis: {posture_wieght: 0.1}\n",
+                          "synthesis: [0.1]\n"}) {
+    try {
+      tmap::loadRobotProfileFromString(bad, "arm.profile.yaml", slave());
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const teleomap::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("arm.profile.yaml:1"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("synthesis"), std::string::npos) << e.what();
+    }
+  }
+  // The shipped arms: UR5 and JACO2 carry their own (docs/mapping.md), lingxi5 the default.
+  EXPECT_EQ(tmap::loadRobotProfile("ur5", tk::loadUrdfModel(tk::resolveRobot("ur5"))).posture_weight, 0.01);
+  EXPECT_EQ(tmap::loadRobotProfile("jaco2", tk::loadUrdfModel(tk::resolveRobot("jaco2"))).orientation_weight, 0.02);
+}

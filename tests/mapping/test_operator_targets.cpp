@@ -38,17 +38,17 @@ const Target kTargets[] = {
     {"lingxi5", "cmu_141_16_wave_hello", 0.80, 0.05, 0.35, true},
     {"lingxi5", "cmu_16_11_walk_veer_left", 0.80, 0.05, 0.45, false},
     {"ur5", "wrist_wrestling", 0.80, 0.05, 0.35, true},
-    {"ur5", "lucky_cat", 0.80, 0.05, 0.40, false},
+    {"ur5", "lucky_cat", 0.80, 0.05, 0.35, true},
     {"ur5", "kite", 0.80, 0.05, 0.35, true},
     {"ur5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.35, true},
     {"ur5", "cmu_141_16_wave_hello", 0.80, 0.05, 0.35, true},
-    {"ur5", "cmu_16_11_walk_veer_left", 0.80, 0.05, 0.38, false},
+    {"ur5", "cmu_16_11_walk_veer_left", 0.80, 0.05, 0.35, true},
     {"jaco2", "wrist_wrestling", 0.80, 0.05, 0.35, true},
-    {"jaco2", "lucky_cat", 0.80, 0.05, 0.52, false},
+    {"jaco2", "lucky_cat", 0.80, 0.05, 0.42, false},
     {"jaco2", "kite", 0.80, 0.05, 0.35, true},
     {"jaco2", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.35, true},
     {"jaco2", "cmu_141_16_wave_hello", 0.80, 0.05, 0.35, true},
-    {"jaco2", "cmu_16_11_walk_veer_left", 0.63, 0.16, 0.40, false},
+    {"jaco2", "cmu_16_11_walk_veer_left", 0.80, 0.05, 0.35, true},
 };
 
 tmap::ClipRun run(const std::string& robot, const std::string& motion, const std::string& table = "") {

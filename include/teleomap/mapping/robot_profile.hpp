@@ -30,6 +30,10 @@ struct RobotProfile {
   std::string forearm_from, forearm_to;      // ... and the forearm counterpart
   bool derived_counterparts = false;         // true when guessed from the URDF (no profile)
   GripperSpec gripper;                       // the end effector's gripper; joint "" = none
+  // `synthesis:` the target weights `teleomap synthesize` uses for this arm unless told otherwise
+  // (docs/mapping.md, "Table synthesis": how they were chosen).
+  double posture_weight = 0.05;      // [-] upper arm and forearm alignment with the operator's
+  double orientation_weight = 0.05;  // [-] tool orientation following the hand's
 };
 
 /// The profile of `robot` (a built-in name or a URDF path; `model` is that robot loaded).

@@ -26,6 +26,7 @@
 // Deterministic for a seed. Nothing but the URDFs (and the profile, when there is one) is used.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,10 @@ struct SynthesisOptions {
                                    //     slave's tool (over its habitual ranges) and the operator's palm
   double auto_scale = 0.8;         // [-] share of the slave's spread used by the automatic scale
   double min_contribution = 0.03;  // [rad] smaller effects of a master joint on a slave joint are dropped
-  double posture_weight = 0.05;    // [-] upper arm and forearm alignment in the target (per segment)
-  double orientation_weight = 0.05; // [-] tool orientation following the hand's in the target
+  // [-] upper arm and forearm alignment in the target (per segment), and the tool's orientation
+  // following the hand's; unset: the robot profile's (`synthesis:` in its profile), else 0.05.
+  std::optional<double> posture_weight;
+  std::optional<double> orientation_weight;
   double joint_weight = 0.05;      // [-] joint-space share of the fit (the rest is tool position)
   double derivative_weight = 1.0;  // [-] the tool's response to each operator joint (direction of motion)
   double smoothness = 1e-3;

@@ -202,9 +202,31 @@ RobotProfile loadRobotProfileFromString(const std::string& yaml, const std::stri
       have_fore = true;
     } else if (key == "gripper") {
       p.gripper = parseGripper(v, at);
+    } else if (key == "synthesis") {
+      if (!v.IsMap()) throw InputError(fmt::format("{}: synthesis must be a map (posture_weight, orientation_weight)", at(v)));
+      for (const auto& sv : v) {
+        const std::string sk = sv.first.IsScalar() ? sv.first.Scalar() : std::string("(not a name)");
+        double* field = sk == "posture_weight" ? &p.posture_weight : sk == "orientation_weight" ? &p.orientation_weight : nullptr;
+        if (field == nullptr) {
+          throw InputError(fmt::format("{}: synthesis: unknown key '{}' (known: posture_weight, orientation_weight)",
+                                       at(sv.first), sk));
+        }
+        double x = -1.0;
+        if (sv.second.IsScalar()) {
+          try {
+            x = sv.second.as<double>();
+          } catch (const YAML::Exception&) {
+            x = -1.0;
+          }
+        }
+        if (!std::isfinite(x) || x < 0) {
+          throw InputError(fmt::format("{}: synthesis: {} must be a finite number >= 0", at(sv.second), sk));
+        }
+        *field = x;
+      }
     } else {
       throw InputError(fmt::format("{}: unknown key '{}' (known: robot, description, tip, table, habitual, upper_arm, "
-                                   "forearm, gripper)", at(kv.first), key));
+                                   "forearm, gripper, synthesis)", at(kv.first), key));
     }
   }
   if (p.tip_link.empty()) p.tip_link = model.links().back().name;

@@ -106,8 +106,8 @@ class TargetSolver {
     double c = (p(tip_) - goal).squaredNorm() / (length_ * length_);
     const Vector3d u = p(ub_) - p(ua_), f = p(fb_) - p(fa_);
     const double nu = u.norm(), nf = f.norm();
-    if (nu > 1e-9) c += o_.posture_weight * (1.0 - u.dot(h.upper_dir) / nu);
-    if (nf > 1e-9) c += o_.posture_weight * (1.0 - f.dot(h.fore_dir) / nf);
+    if (nu > 1e-9) c += *o_.posture_weight * (1.0 - u.dot(h.upper_dir) / nu);
+    if (nf > 1e-9) c += *o_.posture_weight * (1.0 - f.dot(h.fore_dir) / nf);
     if (orient) {
       // The tool points as the hand points, and rolls as the hand rolls about that direction
       // (the roll compared in the plane across the tool's direction: smooth for arms that cannot
@@ -116,8 +116,8 @@ class TargetSolver {
       const Vector3d x_t = t.col(0), y_t = t.col(1), x_h = h.hand.col(0);
       Vector3d y_h = h.hand.col(1) - h.hand.col(1).dot(x_t) * x_t;
       const double ny = y_h.norm();
-      c += o_.orientation_weight * (1.0 - x_t.dot(x_h));
-      if (ny > 1e-6) c += o_.orientation_weight * (1.0 - y_t.dot(y_h) / ny);
+      c += *o_.orientation_weight * (1.0 - x_t.dot(x_h));
+      if (ny > 1e-6) c += *o_.orientation_weight * (1.0 - y_t.dot(y_h) / ny);
     }
     c += 1e-4 * (q - warm).squaredNorm();
     return c;
@@ -258,15 +258,18 @@ std::string num(double v) {
 
 SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematics::Model& slave,
                                 const RobotProfile& prof, const HabitualWorkspace& habitual,
-                                const SynthesisOptions& o) {
+                                const SynthesisOptions& options) {
+  SynthesisOptions o = options;
+  if (!o.posture_weight) o.posture_weight = prof.posture_weight;
+  if (!o.orientation_weight) o.orientation_weight = prof.orientation_weight;
   if (o.samples < 50 || o.samples > 200000) throw InputError(fmt::format("samples: {} is outside [50, 200000]", o.samples));
   if (o.test_samples < 1 || o.test_samples > 200000) throw InputError(fmt::format("test samples: {} is outside [1, 200000]", o.test_samples));
   if (!(o.natural_share >= 0 && o.natural_share <= 1)) throw InputError(fmt::format("natural share: {} is outside [0, 1]", o.natural_share));
   if (o.segments < 1 || o.segments > 8) throw InputError(fmt::format("segments: {} is outside [1, 8]", o.segments));
   if (o.pair_segments < 0 || o.pair_segments > 4) throw InputError(fmt::format("pair segments: {} is outside [0, 4]", o.pair_segments));
   for (const auto& [name, v] : {std::pair{"limit margin", o.limit_margin}, {"scale", o.scale},
-                                {"min contribution", o.min_contribution}, {"posture weight", o.posture_weight},
-                                {"orientation weight", o.orientation_weight}, {"smoothness", o.smoothness},
+                                {"min contribution", o.min_contribution}, {"posture weight", *o.posture_weight},
+                                {"orientation weight", *o.orientation_weight}, {"smoothness", o.smoothness},
                                 {"derivative weight", o.derivative_weight}, {"continuity weight", o.continuity_weight},
                                 {"pair ridge", o.pair_ridge}, {"pair min contribution", o.pair_min_contribution}}) {
     if (!std::isfinite(v) || v < 0) throw InputError(fmt::format("{}: {} must be a finite number >= 0", name, v));
@@ -715,8 +718,9 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   y += "# rather than edit by hand. Angles in rad.\n";
   y += fmt::format("name: {}_synth\nmaster_model: {}\nslave_model: {}\n", slave.name(), "human_right_arm", slave.name());
   y += fmt::format("synthesis: {{samples: {}, seed: {}, segments: {}, natural: {}, scale: {:.4f}, centre: {}, "
-                   "pair_segments: {}, limit_margin: {}, tip: {}, habitual: {}}}\n", o.samples, o.seed, K, o.natural_share, scale,
-                   centre_choice == 0 ? "shoulder" : "mid_range", K2, o.limit_margin, prof.tip_link, habitual.name);
+                   "pair_segments: {}, posture_weight: {}, orientation_weight: {}, limit_margin: {}, tip: {}, habitual: {}}}\n",
+                   o.samples, o.seed, K, o.natural_share, scale, centre_choice == 0 ? "shoulder" : "mid_range", K2,
+                   *o.posture_weight, *o.orientation_weight, o.limit_margin, prof.tip_link, habitual.name);
   y += "slave_offset:\n";
   for (int i = 0; i < ns; ++i) {
     y += fmt::format("  {}: {}\n", slave.coordinateName(i), num(theta[const_col[0][static_cast<size_t>(i)]]));
