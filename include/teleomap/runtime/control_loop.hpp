@@ -160,6 +160,7 @@ class ControlLoop {
   std::optional<sockaddr_in> send_addr_;
   std::optional<sockaddr_in> alarm_addr_;
   std::optional<AlarmSender> alarms_;  // the alarm stream's session (one per run)
+  std::optional<CommandSender> commands_;  // the command stream's session (one per run)
   InputValidator validator_;
   ServeSummary summary_;
   StateSnapshot snapshot_;
@@ -168,7 +169,6 @@ class ControlLoop {
   double latest_grip_ = std::numeric_limits<double>::quiet_NaN();  // operator's aperture; NaN: none
   bool fresh_ = false;
   double last_valid_time_ = -1e300;
-  std::uint64_t out_seq_ = 0;
   Eigen::VectorXd command_, previous_command_, stop_velocity_, lower_, upper_;
   Eigen::VectorXd ramp_;  // the stop ramp's next pose, before the safety filter
   PipelineStatus status_;

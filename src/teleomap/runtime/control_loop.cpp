@@ -158,7 +158,10 @@ ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
   if (config_.suit && config_.replay) throw InputError("a suit stream and a replayed recording exclude each other");
   static_assert(kMaxSuitDatagram + 64 <= 8192 + 64, "rx_ holds a suit datagram");
   if (config_.key) auth_.emplace(*config_.key);
-  if (config_.send_to) send_addr_ = toSockaddr(*config_.send_to);
+  if (config_.send_to) {
+    send_addr_ = toSockaddr(*config_.send_to);
+    commands_.emplace(config_.key);
+  }
   if (config_.alarms_to) {
     alarm_addr_ = toSockaddr(*config_.alarms_to);
     alarms_.emplace(config_.key);
@@ -473,7 +476,10 @@ void ControlLoop::cycle(double now, double dt) {
 void ControlLoop::sendCommand(double now) {
   if (!send_addr_) return;
   FixedWriter w(tx_);
-  w.put("{\"seq\":").num(out_seq_++).put(",\"t\":").num(now - start_).put(",\"state\":\"")
+  // In the run's command session (docs/runtime.md, "Command datagrams"), like the alarms.
+  w.put("{\"type\":\"command\",\"session\":\"").put(commands_->sessionHex()).put("\",\"run_start_us\":")
+      .num(commands_->runStartMicros()).put(",\"seq\":").num(commands_->nextSeq()).put(",\"t\":").num(now - start_)
+      .put(",\"state\":\"")
       .put(toString(state_)).put("\",\"q\":[");
   for (Eigen::Index j = 0; j < command_.size(); ++j) {
     if (j > 0) w.put(",");
@@ -538,6 +544,11 @@ void ControlLoop::sendSigned(std::size_t len, const sockaddr_in& to, std::uint64
     out = std::span<const std::uint8_t>(signed_tx_.data(), n);
   } else if (signer == Signer::Robot && robot_session_ && robot_session_->established()) {
     const std::size_t n = robot_session_->sign(out, signed_tx_);  // the robot's session key
+    out = std::span<const std::uint8_t>(signed_tx_.data(), n);
+  } else if (signer == Signer::Robot) {
+    // No robot session: the command session's key (a copy without a key), never K itself, so that
+    // no recorded run's commands verify as this run's.
+    const std::size_t n = commands_->seal(out, signed_tx_);
     out = std::span<const std::uint8_t>(signed_tx_.data(), n);
   } else if (auth_) {
     const std::size_t n = auth_->sign(out, signed_tx_);
@@ -650,6 +661,7 @@ void ControlLoop::start() {
   if (!config_.log_path.empty() && !logger_.joinable()) logger_ = std::thread([this] { loggerMain(); });
   start_ = monotonicSeconds();
   if (alarms_) alarms_->begin();  // the alarms' `t` counts from here, on the real-time clock from its start
+  if (commands_) commands_->begin();  // the commands' too
 }
 
 // The loop's schedule (docs/runtime.md, "The loop"): a cycle on a fixed grid every period, and,
