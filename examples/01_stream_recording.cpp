@@ -13,6 +13,11 @@
 // its datagrams from 1 in that session, so it can be run again and again against one server. With
 // a key the session is required (exit 1 if the server does not answer); without one, a server
 // that does not know sessions (an older teleomap) is streamed to without one after 1 s.
+//
+// With --listen it stands in for a robot without a session of its own: every command goes through
+// runtime::CommandReceiver (the tag of the server run's command session with a key, each command
+// once and in order, never one of an older server run), and only the commands it takes are
+// counted and saved (without their tag); the refusals are printed by reason.
 #include <fmt/core.h>
 
 #include <chrono>
@@ -26,6 +31,7 @@
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/protocol.hpp"
+#include "teleomap/runtime/server_stream.hpp"
 #include "teleomap/runtime/session.hpp"
 #include "teleomap/runtime/udp.hpp"
 
@@ -87,16 +93,23 @@ int main(int argc, char** argv) {
       rx->bind({"127.0.0.1", static_cast<std::uint16_t>(listen_port)});
       if (!commands_file.empty()) commands.open(commands_file);
     }
-    std::uint8_t buf[2048], sig[2048 + 64];
-    std::size_t received = 0;
+    std::uint8_t buf[2048], sig[2048 + 64], rbuf[4096 + 64];
+    std::size_t received = 0, refused = 0;
+    tr::CommandReceiver checker(key);
     auto drain = [&] {
       if (!rx) return;
       sockaddr_in from{};
       bool trunc = false;
       long n;
-      while ((n = rx->receive({buf, sizeof buf}, from, trunc)) >= 0) {
+      while ((n = rx->receive({rbuf, sizeof rbuf}, from, trunc)) >= 0) {
+        tr::StreamHeader h;
+        const tr::StreamVerdict v = checker.accept({rbuf, static_cast<std::size_t>(n)}, tr::unixSeconds(), h);
+        if (trunc || (v != tr::StreamVerdict::Accepted && v != tr::StreamVerdict::NewSession)) {
+          ++refused;
+          continue;
+        }
         ++received;
-        if (commands) commands.write(reinterpret_cast<char*>(buf), n) << '\n';
+        if (commands) commands.write(reinterpret_cast<const char*>(h.payload.data()), static_cast<std::streamsize>(h.payload.size())) << '\n';
       }
     };
     const auto start = std::chrono::steady_clock::now() + std::chrono::duration<double>(hold_first);
@@ -122,6 +135,14 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     drain();
     fmt::print("sent {} frames of {} at {}x; received {} commands\n", clip.size(), clip.source, speed, received);
+    if (refused > 0) {
+      fmt::print("refused {} commands:", refused);
+      for (std::size_t v = 2; v < tr::kStreamVerdictCount; ++v) {
+        const auto verdict = static_cast<tr::StreamVerdict>(v);
+        if (checker.count(verdict) > 0) fmt::print(" {} {}", checker.count(verdict), tr::toString(verdict));
+      }
+      fmt::print("\n");
+    }
   } catch (const teleomap::InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;

@@ -35,6 +35,7 @@
 #include "teleomap/mapping/robot_profile.hpp"
 #include "teleomap/mapping/table_synthesis.hpp"
 #include "teleomap/runtime/auth.hpp"
+#include "teleomap/runtime/server_stream.hpp"
 #include "teleomap/runtime/protocol.hpp"
 #include "teleomap/runtime/robot_protocol.hpp"
 #include "teleomap/runtime/session.hpp"
@@ -416,6 +417,45 @@ class PySessionClient {
     return k;
   }
   tr::SessionClient client_;
+};
+
+// The robot's side of the command stream (docs/runtime.md, "Command datagrams"): the tag under
+// the key of the command session the datagram names, each datagram once and in order, and never
+// one of an older server run than the newest heard.
+class PyCommandReceiver {
+ public:
+  PyCommandReceiver(const py::object& key, double max_age) : receiver_(toOptionalKey(key), checkAge(max_age)) {}
+  py::tuple accept(const py::bytes& datagram, const py::object& now) {
+    const double t = now.is_none() ? tr::unixSeconds() : now.cast<double>();
+    tr::StreamHeader h;
+    const tr::StreamVerdict v = receiver_.accept(bytesOf(datagram), t, h);
+    const bool taken = v == tr::StreamVerdict::Accepted || v == tr::StreamVerdict::NewSession;
+    py::object payload = py::none();
+    if (taken) payload = py::bytes(reinterpret_cast<const char*>(h.payload.data()), h.payload.size());
+    return py::make_tuple(std::string(tr::toString(v)), payload);
+  }
+  std::uint64_t count(const std::string& verdict) const {
+    for (std::size_t i = 0; i < tr::kStreamVerdictCount; ++i) {
+      const auto v = static_cast<tr::StreamVerdict>(i);
+      if (tr::toString(v) == verdict) return receiver_.count(v);
+    }
+    throw teleomap::InputError("CommandReceiver.count: unknown verdict '" + verdict + "'");
+  }
+
+ private:
+  static double checkAge(double max_age) {
+    if (!(max_age >= 0.0 && std::isfinite(max_age))) throw teleomap::InputError("CommandReceiver: max_age must be >= 0 [s]");
+    return max_age;
+  }
+  static std::optional<tr::AuthKey> toOptionalKey(const py::object& key) {
+    if (key.is_none()) return std::nullopt;
+    const auto b = bytesOf(key.cast<py::bytes>());
+    tr::AuthKey k{};
+    if (b.size() != k.size()) throw teleomap::InputError("CommandReceiver: expected 32 key bytes, got " + std::to_string(b.size()));
+    std::copy(b.begin(), b.end(), k.begin());
+    return k;
+  }
+  tr::CommandReceiver receiver_;
 };
 
 class PyAuthenticator {
@@ -914,6 +954,15 @@ PYBIND11_MODULE(teleomap, m) {
       .def("seal", &PySessionClient::seal, py::arg("payload"), "payload + its tag under the session key.")
       .def("open", &PySessionClient::open, py::arg("datagram"),
            "The payload of a datagram from serve tagged with the session key, else None.");
+  py::class_<PyCommandReceiver>(m, "CommandReceiver",
+                                "The robot's check of serve's commands (no robot session): the tag under the "
+                                "named command session's key, each once and in order, no older server run.")
+      .def(py::init<const py::object&, double>(), py::arg("key") = py::none(), py::arg("max_age") = 0.0,
+           "key: the 32 pre-shared bytes, or None; max_age [s]: 0 = no clock check")
+      .def("accept", &PyCommandReceiver::accept, py::arg("datagram"), py::arg("now") = py::none(),
+           "(verdict, payload): verdict accepted, new_session, bad_auth, malformed, replayed, old_session "
+           "or stale; payload (the JSON without the tag) when taken, else None. now: Unix time [s].")
+      .def("count", &PyCommandReceiver::count, py::arg("verdict"), "Datagrams judged so far with that verdict.");
   py::class_<PyAuthenticator>(m, "Authenticator",
                               "Pre-shared-key datagram authentication (libsodium crypto_auth).")
       .def(py::init<const py::bytes&>(), py::arg("key"))

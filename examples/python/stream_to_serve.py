@@ -48,9 +48,10 @@ def main():
     chost, cport = a.commands.rsplit(":", 1)
     tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     session = open_session(tx, (host, int(port)), key)
-    # Commands go to the robot, tagged with the robot's session key (or the pre-shared key when
-    # no robot stream is open): this side, a stand-in for the robot's driver, checks the latter.
-    auth = teleomap.Authenticator(key) if key else None
+    # Commands go to the robot, tagged with the robot's session key, or (no robot stream open)
+    # with the key of the server run's command session: this side, a stand-in for a robot's driver
+    # without a session, checks the latter (each command once, in order, no older server run).
+    checker = teleomap.CommandReceiver(key)
     rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     rx.bind((chost, int(cport)))
     rx.setblocking(False)
@@ -69,9 +70,9 @@ def main():
         try:
             while True:
                 data = rx.recv(65536)
-                payload = auth.verify(data) if auth else data
+                verdict, payload = checker.accept(data)
                 if payload is None:
-                    print("a command with a bad tag: ignored", file=sys.stderr)
+                    print(f"a command refused ({verdict}): ignored", file=sys.stderr)
                     continue
                 last = json.loads(payload)
                 received += 1

@@ -340,7 +340,8 @@ def test_python_suit_bridge_drives_serve(tmp_path):
     tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     motion = teleomap.load_motion("kite")
     slave = teleomap.load_robot("lingxi5")
-    commands = []
+    commands, raw = [], []
+    checker = teleomap.CommandReceiver(bytes.fromhex(key_hex))
     session = teleomap.SessionClient(bytes.fromhex(key_hex))
     try:
         time.sleep(0.5)  # serve binds its socket
@@ -368,8 +369,10 @@ def test_python_suit_bridge_drives_serve(tmp_path):
             deadline = t0 + (i + 1) * 0.01
             while time.monotonic() < deadline:
                 try:
-                    payload = auth.verify(rx.recv(65536))  # serve signs its commands too
-                    assert payload is not None
+                    datagram = rx.recv(65536)
+                    raw.append(datagram)
+                    verdict, payload = checker.accept(datagram)  # serve signs its commands too
+                    assert verdict in ("accepted", "new_session"), verdict
                     commands.append(json.loads(payload))
                 except socket.timeout:
                     pass
@@ -385,6 +388,59 @@ def test_python_suit_bridge_drives_serve(tmp_path):
     counts = re.search(r"input: (\d+) accepted.*?(\d+) bad_auth", out)
     assert counts, out
     assert int(counts.group(1)) >= 200 and int(counts.group(2)) == 1, out  # the unsigned one
+    # The commands are one session of this run, numbered from 1, and none is taken twice.
+    assert checker.count("new_session") == 1 and commands[0]["seq"] == 1 and commands[0]["type"] == "command"
+    assert [c["seq"] for c in commands] == sorted({c["seq"] for c in commands})
+    assert {c["session"] for c in commands} == {commands[0]["session"]}
+    for d in raw[:20]:
+        assert checker.accept(d)[0] == "replayed"
+    assert auth.verify(raw[0]) is None  # not tagged with the pre-shared key itself
+
+
+def test_command_tag_is_the_documented_session_key(tmp_path):
+    """Commands of a run verified with Python's own BLAKE2b and HMAC (docs/runtime.md, "Command
+    datagrams"); a recording of run 1 is refused after the server restarted."""
+    import hashlib
+    import hmac
+    import socket
+    key_hex = "3c" * 32
+    key = bytes.fromhex(key_hex)
+    (tmp_path / "key").write_text(key_hex)
+
+    def one_run():
+        rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        rx.bind(("127.0.0.1", 0))
+        rx.settimeout(2.0)
+        serve = subprocess.run(
+            [CLI, "serve", "still", "--send", f"127.0.0.1:{rx.getsockname()[1]}", "--key", str(tmp_path / "key"),
+             "--rate", "100", "--duration", "0.3", "--no-safety", "--listen", "127.0.0.1:0"],
+            capture_output=True, text=True, timeout=60)
+        assert serve.returncode == 0, serve.stderr
+        rx.settimeout(0.2)
+        got = []
+        try:
+            while True:
+                got.append(rx.recv(65536))
+        except socket.timeout:
+            pass
+        rx.close()
+        return got
+
+    run1 = one_run()
+    assert len(run1) > 5
+    payload, tag = run1[0][:-32], run1[0][-32:]
+    first = json.loads(payload)
+    assert first["type"] == "command" and first["seq"] == 1
+    kc = hashlib.blake2b(b"teleomap commands v1" + bytes.fromhex(first["session"]), key=key, digest_size=32).digest()
+    assert tag == hmac.new(kc, payload, hashlib.sha512).digest()[:32]
+    run2 = one_run()  # the server restarted
+    robot = teleomap.CommandReceiver(key)
+    assert [robot.accept(d)[0] for d in run1] == ["new_session"] + ["accepted"] * (len(run1) - 1)
+    assert robot.accept(run2[0])[0] == "new_session"
+    assert all(robot.accept(d) == ("old_session", None) for d in run1)
+    assert robot.accept(run2[1])[0] == "accepted"
+    assert robot.accept(run2[1])[0] == "replayed"
+    assert robot.accept(run1[1][:-1] + bytes([run1[1][-1] ^ 1]))[0] == "bad_auth"
 
 
 # ---- sim: against `teleomap sim` on the same scenario
