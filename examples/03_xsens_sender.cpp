@@ -12,9 +12,15 @@
 // (send the first frame for S seconds first), --listen PORT --commands FILE (save the commands that
 // come back), --calibration-out FILE (the references the file import of this motion as MVN segments
 // uses: give it to serve with --calibration for the file's angles exactly), --joint-angles,
-// --joint-zero npose|tpose (the pose in which the joint angles are 0; serve's --mvn-joint-zero).
+// --joint-zero npose|tpose (the pose in which the joint angles are 0; serve's --mvn-joint-zero),
+// --fingers (pose datagrams also carry MVN's 40 finger-tracking segments after the body segments,
+// header "40 finger segments", from the recording's thumb and index bones: serve then derives the
+// grasp aperture; the CMU clips with finger geometry have them), --split (with --fingers: the
+// finger segments in a second datagram of the sample, datagram counters 0x00 and 0x81, as MVN
+// splits a sample too large for one datagram).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +30,7 @@
 
 #include "teleomap/core/error.hpp"
 #include "teleomap/io/calibration.hpp"
+#include "teleomap/io/grasp_aperture.hpp"
 #include "teleomap/io/live_skeleton.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/suit_streams.hpp"
@@ -36,7 +43,7 @@ int main(int argc, char** argv) {
   std::string input, to = "127.0.0.1:9763", commands_file, calibration_out;
   double speed = 1.0, hold_first = 0.0;
   int listen_port = -1;
-  bool joint_angles = false;
+  bool joint_angles = false, fingers = false, split = false;
   std::string joint_zero = "npose";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -55,21 +62,28 @@ int main(int argc, char** argv) {
     else if (a == "--calibration-out") calibration_out = next();
     else if (a == "--joint-angles") joint_angles = true;
     else if (a == "--joint-zero") joint_zero = next();
+    else if (a == "--fingers") fingers = true;
+    else if (a == "--split") split = true;
     else if (input.empty() && a[0] != '-') input = a;
     else {
       fmt::print(stderr, "usage: 03_xsens_sender RECORDING [--to HOST:PORT] [--speed X] [--hold-first S] "
-                         "[--listen PORT --commands FILE] [--calibration-out FILE] [--joint-angles [--joint-zero npose|tpose]]\n");
+                         "[--listen PORT --commands FILE] [--calibration-out FILE] [--joint-angles [--joint-zero npose|tpose]] "
+                         "[--fingers [--split]]\n");
       return 2;
     }
   }
-  if (input.empty() || !(speed > 0) || !(hold_first >= 0)) {
+  if (input.empty() || !(speed > 0) || !(hold_first >= 0) || (fingers && joint_angles) || (split && !fingers)) {
     fmt::print(stderr, "usage: 03_xsens_sender RECORDING [options]\n");
     return 2;
   }
   try {
     const std::string ext = std::filesystem::path(input).extension().string();
     const tio::SkeletonAnimation rec = ext == ".bvh" || ext == ".BVH" ? tio::readBvhFile(input) : tio::readWithAssimp(input);
-    const tio::SkeletonAnimation mvn = tio::asMvnSegments(rec);
+    const tio::SkeletonAnimation mvn = tio::asMvnSegments(rec, {}, fingers);
+    if (fingers && !tio::graspAperture(rec, tio::findArmJoints(rec, false)[3]).missing.empty()) {
+      fmt::print(stderr, "error: --fingers: {}: {}\n", input, tio::graspAperture(rec, tio::findArmJoints(rec, false)[3]).missing);
+      return 2;
+    }
     const tr::MvnJointZero zero = tr::parseMvnJointZero(joint_zero);
     if (!calibration_out.empty()) {
       tio::ExtractionReport rep;
@@ -85,7 +99,7 @@ int main(int argc, char** argv) {
       rx->bind({"127.0.0.1", static_cast<std::uint16_t>(listen_port)});
       if (!commands_file.empty()) commands.open(commands_file);
     }
-    std::uint8_t buf[2048], rbuf[4096];
+    std::uint8_t buf[tr::kMaxSuitDatagram], rbuf[4096];
     std::size_t received = 0;
     auto drain = [&] {
       if (!rx) return;
@@ -98,6 +112,8 @@ int main(int argc, char** argv) {
       }
     };
     std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+    std::array<tr::MvnSegmentPose, tio::kMvnSegments + tio::kMvnFingerSegments> all;
+    std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> finger_seg;
     std::array<tr::MvnJointAngle, tr::kMvnJoints> joints;
     const double hold_period = 1.0 / std::max(1.0, mvn.rate);
     const auto holds = static_cast<std::size_t>(hold_first / hold_period);
@@ -117,9 +133,23 @@ int main(int argc, char** argv) {
       if (joint_angles) {
         tr::mvnJointAngles(mvn, static_cast<int>(frame), joints, zero);
         n = tr::encodeMvnJointAngles(h, joints, buf);
-      } else {
+      } else if (!fingers) {
         tr::mvnSegmentPoses(mvn, static_cast<int>(frame), seg);
         n = tr::encodeMvnPose(h, seg, buf);
+      } else {
+        tr::mvnSegmentPoses(mvn, static_cast<int>(frame), seg);
+        tr::mvnFingerPoses(mvn, static_cast<int>(frame), finger_seg);
+        h.finger_segments = static_cast<std::uint8_t>(tio::kMvnFingerSegments);
+        if (split) {
+          h.datagram_counter = 0x00;
+          sock.send({buf, tr::encodeMvnPose(h, seg, buf)}, server);
+          h.datagram_counter = 0x81;
+          n = tr::encodeMvnPose(h, finger_seg, buf);
+        } else {
+          std::copy(seg.begin(), seg.end(), all.begin());
+          std::copy(finger_seg.begin(), finger_seg.end(), all.begin() + tio::kMvnSegments);
+          n = tr::encodeMvnPose(h, all, buf);
+        }
       }
       sock.send({buf, n}, server);
       drain();

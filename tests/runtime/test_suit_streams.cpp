@@ -462,6 +462,123 @@ TEST(SuitStreams, NoitomBroadcastCarriesTheGraspAperture) {
   }
 }
 
+// A gloved MVN suit's pose stream (the 40 finger-tracking segments after the body segments, MVN's
+// order and ids) carries the grasp aperture of the file import of the same clip (io::graspAperture
+// on the recording's thumb and index tips), frame by frame: in one datagram per sample, split over
+// two (then one sample late), after props (ids shifted). A clip without finger geometry, or a
+// stream without finger tracking, gives none (the gripper holds).
+TEST(SuitStreams, XsensFingerSegmentsCarryTheFileImportsGraspAperture) {
+  int clips_with_fingers = 0;
+  for (const char* clip : {"cmu_13_26_direct_traffic_wave.bvh", "cmu_141_16_wave_hello.bvh"}) {
+    const std::string path = clipPath(clip);
+    const teleomap::human::MotionClip expected = tio::loadMocapMotion(path);
+    const tio::SkeletonAnimation mvn = tio::asMvnSegments(tio::readBvhFile(path), {}, true);
+    ASSERT_EQ(mvn.joints.size(), tio::kMvnSegments + tio::kMvnFingerSegments);
+    clips_with_fingers += expected.grip.empty() ? 0 : 1;
+    for (const int mode : {0, 1, 2}) {  // 0: one datagram; 1: split (fingers in a continuation); 2: two props first
+      auto dec = tr::SuitDecoder::xsens({});
+      EXPECT_NE(dec->gripSource().find("right carpus"), std::string::npos) << dec->gripSource();
+      const int props = mode == 2 ? 2 : 0;
+      std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+      std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> fingers;
+      std::vector<tr::MvnSegmentPose> all;
+      std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+      double worst = 0;
+      std::size_t with_grip = 0;
+      for (int i = 0; i < mvn.frames(); ++i) {
+        tr::mvnSegmentPoses(mvn, i, seg);
+        tr::mvnFingerPoses(mvn, i, fingers, props);
+        tr::MvnHeader h;
+        h.sample_counter = static_cast<std::uint32_t>(i);
+        h.finger_segments = 40;
+        h.props = static_cast<std::uint8_t>(props);
+        all.assign(seg.begin(), seg.end());
+        for (int k = 0; k < props; ++k) {  // a prop: id 24 + k, at the origin
+          tr::MvnSegmentPose pr;
+          pr.id = 24 + k;
+          all.push_back(pr);
+        }
+        tr::InputMessage m;
+        if (mode == 1) {
+          h.datagram_counter = 0x00;
+          ASSERT_EQ(dec->decode({buf.data(), tr::encodeMvnPose(h, seg, buf)}, 0.0, m), tr::SuitError::None);
+          tr::InputMessage c;
+          h.datagram_counter = 0x81;
+          ASSERT_EQ(dec->decode({buf.data(), tr::encodeMvnPose(h, fingers, buf)}, 0.0, c), tr::SuitError::Continuation);
+        } else {
+          all.insert(all.end(), fingers.begin(), fingers.end());
+          const std::size_t n = tr::encodeMvnPose(h, all, buf);
+          ASSERT_EQ(n, tr::kMvnHeaderBytes + (63u + static_cast<std::size_t>(props)) * tr::kMvnPoseItemBytes);
+          ASSERT_EQ(dec->decode({buf.data(), n}, 0.0, m), tr::SuitError::None) << clip << " frame " << i;
+        }
+        ASSERT_EQ(m.count, 7);
+        if (!m.has_grip) continue;
+        ++with_grip;
+        ASSERT_FALSE(expected.grip.empty()) << clip;
+        const std::size_t of = mode == 1 ? static_cast<std::size_t>(i - 1) : static_cast<std::size_t>(i);  // split: one sample late
+        ASSERT_LT(of, expected.grip.size());
+        worst = std::max(worst, std::abs(m.grip - expected.grip[of]));
+      }
+      if (expected.grip.empty()) {
+        EXPECT_EQ(with_grip, 0u) << clip << " mode " << mode;
+        EXPECT_FALSE(dec->hasGrip());
+      } else {
+        EXPECT_EQ(with_grip, static_cast<std::size_t>(mvn.frames() - (mode == 1 ? 1 : 0))) << clip << " mode " << mode;
+        EXPECT_EQ(dec->xsensGripFrames(), with_grip);
+        EXPECT_TRUE(dec->hasGrip());
+        // float32 positions in metres (~1e-7 m on finger vectors of a few cm): the angle to ~1e-5
+        // rad, the aperture (50 deg = 0.87 rad wide) to ~1e-5.
+        EXPECT_LT(worst, 2e-5) << clip << " mode " << mode;  // measured 3e-6
+        RecordProperty(std::string("xsens_grip_max_diff_mode") + std::to_string(mode) + "_" + clip, std::to_string(worst));
+      }
+    }
+  }
+  EXPECT_EQ(clips_with_fingers, 1);  // cmu_13_26 has thumb and index geometry, cmu_141_16 not (grasp_aperture.cpp)
+  // A stream without finger tracking (header 0 finger segments) carries no aperture.
+  const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  auto dec = tr::SuitDecoder::xsens({});
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  tr::mvnSegmentPoses(f.mvn, 10, seg);
+  std::array<std::uint8_t, 2048> buf{};
+  tr::InputMessage m;
+  ASSERT_EQ(dec->decode({buf.data(), tr::encodeMvnPose({}, seg, buf)}, 0.0, m), tr::SuitError::None);
+  EXPECT_FALSE(m.has_grip);
+  EXPECT_FALSE(dec->hasGrip());
+}
+
+// The streamed arm's hand: with --left-arm the left hand's finger segments (ids 24..43) are read.
+TEST(SuitStreams, XsensLeftArmReadsTheLeftHandsFingers) {
+  const std::string path = clipPath("cmu_13_26_direct_traffic_wave.bvh");
+  const tio::SkeletonAnimation mvn = tio::asMvnSegments(tio::readBvhFile(path), {}, true);
+  tio::MotionLoadOptions lo;
+  lo.left_arm = true;
+  const teleomap::human::MotionClip expected = tio::loadMocapMotion(path, lo);
+  auto dec = tr::SuitDecoder::xsens(lo);
+  EXPECT_NE(dec->gripSource().find("left carpus"), std::string::npos) << dec->gripSource();
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> fingers;
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments + tio::kMvnFingerSegments> all;
+  std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+  std::size_t with_grip = 0;
+  double worst = 0;
+  for (int i = 0; i < mvn.frames(); i += 7) {
+    tr::mvnSegmentPoses(mvn, i, seg);
+    tr::mvnFingerPoses(mvn, i, fingers);
+    std::copy(seg.begin(), seg.end(), all.begin());
+    std::copy(fingers.begin(), fingers.end(), all.begin() + tio::kMvnSegments);
+    tr::MvnHeader h;
+    h.sample_counter = static_cast<std::uint32_t>(i);
+    h.finger_segments = 40;
+    tr::InputMessage m;
+    if (dec->decode({buf.data(), tr::encodeMvnPose(h, all, buf)}, 0.0, m) != tr::SuitError::None || !m.has_grip) continue;
+    ++with_grip;
+    if (!expected.grip.empty()) worst = std::max(worst, std::abs(m.grip - expected.grip[static_cast<std::size_t>(i)]));
+  }
+  ASSERT_FALSE(expected.grip.empty());  // the clip's left hand has thumb and index geometry too
+  EXPECT_GT(with_grip, 0u);
+  EXPECT_LT(worst, 1e-4);
+}
+
 TEST(SuitStreams, NoitomDamagedDatagramsAreRejectedByReason) {
   const std::string path = clipPath("cmu_141_16_wave_hello.bvh");
   const std::string text = teleomap::readTextFile(path);
@@ -544,6 +661,19 @@ TEST(SuitStreams, DecodingAllocatesNothing) {
   tr::mvnJointAngles(f.mvn, 100, joints);
   std::array<std::uint8_t, 2048> jb{};
   const std::size_t jn = tr::encodeMvnJointAngles({}, joints, jb);
+  // A gloved suit's sample: body and finger segments in one datagram, and split over two.
+  // (cmu_13_26 has thumb and index geometry; its body segments are not those of `seg`, which does not matter here)
+  const tio::SkeletonAnimation mvnf = tio::asMvnSegments(tio::readBvhFile(clipPath("cmu_13_26_direct_traffic_wave.bvh")), {}, true);
+  std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> fseg;
+  tr::mvnFingerPoses(mvnf, 100, fseg);
+  std::vector<tr::MvnSegmentPose> fall(seg.begin(), seg.end());
+  fall.insert(fall.end(), fseg.begin(), fseg.end());
+  tr::MvnHeader fh;
+  fh.finger_segments = 40;
+  std::array<std::uint8_t, tr::kMaxSuitDatagram> fb{}, cb{};
+  const std::size_t fnb = tr::encodeMvnPose(fh, fall, fb);
+  fh.datagram_counter = 0x81;
+  const std::size_t cn = tr::encodeMvnPose(fh, fseg, cb);
   tr::InputMessage m;
   teleomap::test::AllocationCounter counter;
   for (int i = 0; i < 50; ++i) {
@@ -553,6 +683,9 @@ TEST(SuitStreams, DecodingAllocatesNothing) {
     ASSERT_EQ(nb->decode({bb.data(), bn}, 0, m), tr::SuitError::None);
     ASSERT_EQ(na->decode({reinterpret_cast<const std::uint8_t*>(ab), an}, 0, m), tr::SuitError::None);
     ASSERT_EQ(x->decode({xb.data(), xn - 3}, 0, m), tr::SuitError::Truncated);
+    ASSERT_EQ(x->decode({fb.data(), fnb}, 0, m), tr::SuitError::None);
+    ASSERT_TRUE(m.has_grip);
+    ASSERT_EQ(x->decode({cb.data(), cn}, 0, m), tr::SuitError::Continuation);
   }
   EXPECT_EQ(counter.count(), 0u);
 }

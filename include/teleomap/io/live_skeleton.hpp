@@ -23,6 +23,16 @@ const std::array<const char*, kMvnSegments>& mvnSegmentNames();
 /// The parent segment index (0-based) of each MVN segment, -1 for the pelvis; parents come first.
 const std::array<int, kMvnSegments>& mvnSegmentParents();
 
+/// The 40 finger-tracking segments MVN streams with gloves (MVN real-time network streaming
+/// protocol specification, revision N, table 2; docs/runtime.md): the left hand's 20, then the
+/// right hand's, each hand: carpus; thumb (first) metacarpal, proximal, distal phalange; index,
+/// middle, ring, little finger (second .. fifth) metacarpal, proximal, middle, distal phalange.
+/// Their segment ids follow the body segments and props: id = 24 + props + index (0..39).
+inline constexpr std::size_t kMvnFingerSegments = 40;
+inline constexpr std::size_t kMvnFingersPerHand = 20;
+inline constexpr std::size_t kMvnCarpus = 0, kMvnThumbDistal = 3, kMvnIndexDistal = 7;  // within a hand's 20
+const std::array<const char*, kMvnFingerSegments>& mvnFingerSegmentNames();
+
 /// The MVN model as a skeleton: segment names, parents, and a rest pose standing in a T-pose
 /// (Z up, x forward, metres, 1.75 m tall) with every segment's axes along the world's: MVN gives
 /// segment orientations relative to the calibration pose, so the identity is that pose
@@ -33,7 +43,14 @@ SkeletonAnimation mvnSkeleton();
 /// recording's joint that plays its part (the arms and the torso joint as the importer finds
 /// them; hips, spine, neck, head, legs, feet, toes by common names), in metres (the importer's
 /// unit detection) and Z up. Throws InputError naming the segment it cannot place.
-SkeletonAnimation asMvnSegments(const SkeletonAnimation& recording, const MotionLoadOptions& options = {});
+/// `with_fingers`: also the 40 finger-tracking segments (joints 23..62, names as
+/// mvnFingerSegmentNames(), parents: carpus under the hand, each phalange under the previous one),
+/// from each hand's thumb and index bones as io::graspAperture finds them: the carpus at the hand
+/// joint, each finger's chain from the hand to its tip laid on the MVN segments from the tip back
+/// (distal phalange at the tip, the metacarpal at the chain's first joint); fingers the recording
+/// lacks (middle, ring, little; both fingers of a hand without usable ones) at the carpus.
+SkeletonAnimation asMvnSegments(const SkeletonAnimation& recording, const MotionLoadOptions& options = {},
+                                bool with_fingers = false);
 
 /// What an MVN joint-angle stream (type 20) conveys of an animation in MVN segments: each
 /// segment's rotation relative to its parent, on the built-in model's segment offsets

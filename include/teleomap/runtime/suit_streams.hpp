@@ -84,6 +84,12 @@ std::size_t encodeMvnPose(MvnHeader header, std::span<const MvnSegmentPose> segm
 /// The 23 segment poses of one frame of an animation in MVN segments (io::asMvnSegments), as a
 /// suit streams them (float32, metres, Z up), for senders and tests.
 void mvnSegmentPoses(const io::SkeletonAnimation& mvn, int frame, std::array<MvnSegmentPose, io::kMvnSegments>& out);
+/// The 40 finger-tracking segment poses of one frame of an animation from
+/// io::asMvnSegments(..., with_fingers = true), with MVN's ids (24 + props + index: left hand, then
+/// right), for a pose datagram after the body segments (and `props` props). Throws InputError
+/// when the animation has no finger segments.
+void mvnFingerPoses(const io::SkeletonAnimation& mvn, int frame, std::array<MvnSegmentPose, io::kMvnFingerSegments>& out,
+                    int props = 0);
 
 // Joint angles (type 20): per joint the parent's and the child's connection point ids (256 *
 // segment id + the segment's local point id) and three float32 angles [deg] "around the segment
@@ -180,13 +186,19 @@ class SuitDecoder {
   std::size_t valuesPerFrame() const { return values_.size(); }  // Noitom: channel values per frame
   /// Noitom: where each frame's grasp aperture comes from (io::graspAperture on the skeleton's
   /// thumb and index), or why there is none (then decoded frames carry no grip and the gripper holds).
+  /// Xsens: from the finger-tracking segments, when a pose stream carries them (header: 40 finger
+  /// segments); hasGrip() is then false until the first aperture is decoded.
   const std::string& gripSource() const { return grip_source_; }
-  bool hasGrip() const { return grip_thumb_ >= 0; }
+  bool hasGrip() const { return grip_thumb_ >= 0 || xsens_grips_ > 0; }
+  std::uint64_t xsensGripFrames() const { return xsens_grips_; }  // Xsens: decoded frames that carried an aperture
 
  private:
   SuitDecoder(InputFormat format, const io::SkeletonAnimation& skeleton, const io::MotionLoadOptions& options);
   SuitError decodeXsens(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
   SuitError xsensPose(const std::uint8_t* items, std::size_t count, std::size_t max_id) noexcept;
+  // The streamed arm's carpus, thumb distal and index distal phalange among the items (any
+  // datagram of a pose sample, a continuation too); the aperture once all three of one sample are in.
+  void xsensFingers(const std::uint8_t* items, std::size_t count, std::uint32_t sample, std::size_t first_finger_id) noexcept;
   SuitError xsensJointAngles(const std::uint8_t* items, std::size_t count, std::size_t max_id) noexcept;
   SuitError decodeNeuronBinary(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
   SuitError decodeNeuronAscii(std::span<const std::uint8_t> bytes, InputMessage& out) noexcept;
@@ -212,6 +224,14 @@ class SuitDecoder {
   bool joint_angle_frame_ = false;  // the frame in the arm's arrays came from joint angles
   void rebuildFromJointAngles(bool all_segments) noexcept;
   int character_ = -1;  // the first character id seen is the one followed
+  // Xsens grasp aperture: the three finger segments' positions of sample finger_sample_ (bit k of
+  // finger_seen_: position k in), the last aperture and its sample, the last decoded frame's sample.
+  std::array<Eigen::Vector3d, 3> finger_p_{};
+  unsigned finger_seen_ = 0;
+  std::uint32_t finger_sample_ = 0, grip_sample_ = 0, last_sample_ = 0;
+  bool grip_ready_ = false, have_last_sample_ = false, xsens_left_ = false;
+  double grip_value_ = 0;
+  std::uint64_t xsens_grips_ = 0;
   // Noitom: channels per joint, rest offsets, one frame's values.
   io::BvhLayout layout_;
   std::vector<Eigen::Vector3d> rest_;

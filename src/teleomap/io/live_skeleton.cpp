@@ -6,6 +6,7 @@
 #include <cctype>
 
 #include "teleomap/core/error.hpp"
+#include "teleomap/io/grasp_aperture.hpp"
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/kinematics/model.hpp"
 
@@ -21,6 +22,18 @@ constexpr std::array<const char*, kMvnSegments> kMvnNames = {
 // Parent segment index (0-based) of each MVN segment; -1 for the pelvis.
 constexpr std::array<int, kMvnSegments> kMvnParent = {-1, 0, 1, 2, 3, 4, 5, 4, 7, 8, 9, 4, 11, 12, 13,
                                                       0,  15, 16, 17, 0, 19, 20, 21};
+
+constexpr std::array<const char*, kMvnFingerSegments> kMvnFingerNames = {
+    "LeftCarpus", "LeftThumbMetacarpal", "LeftThumbProximal", "LeftThumbDistal",
+    "LeftIndexMetacarpal", "LeftIndexProximal", "LeftIndexMiddle", "LeftIndexDistal",
+    "LeftMiddleMetacarpal", "LeftMiddleProximal", "LeftMiddleMiddle", "LeftMiddleDistal",
+    "LeftRingMetacarpal", "LeftRingProximal", "LeftRingMiddle", "LeftRingDistal",
+    "LeftLittleMetacarpal", "LeftLittleProximal", "LeftLittleMiddle", "LeftLittleDistal",
+    "RightCarpus", "RightThumbMetacarpal", "RightThumbProximal", "RightThumbDistal",
+    "RightIndexMetacarpal", "RightIndexProximal", "RightIndexMiddle", "RightIndexDistal",
+    "RightMiddleMetacarpal", "RightMiddleProximal", "RightMiddleMiddle", "RightMiddleDistal",
+    "RightRingMetacarpal", "RightRingProximal", "RightRingMiddle", "RightRingDistal",
+    "RightLittleMetacarpal", "RightLittleProximal", "RightLittleMiddle", "RightLittleDistal"};
 
 std::string squash(const std::string& name) {
   const size_t colon = name.rfind(':');
@@ -45,6 +58,7 @@ int findByNames(const SkeletonAnimation& a, std::initializer_list<const char*> n
 
 const std::array<const char*, kMvnSegments>& mvnSegmentNames() { return kMvnNames; }
 const std::array<int, kMvnSegments>& mvnSegmentParents() { return kMvnParent; }
+const std::array<const char*, kMvnFingerSegments>& mvnFingerSegmentNames() { return kMvnFingerNames; }
 
 SkeletonAnimation mvnSkeleton() {
   // T-pose global positions [m] (x forward, y left, z up); the right side, mirrored for the left.
@@ -73,7 +87,7 @@ SkeletonAnimation mvnSkeleton() {
   return a;
 }
 
-SkeletonAnimation asMvnSegments(const SkeletonAnimation& rec, const MotionLoadOptions& options) {
+SkeletonAnimation asMvnSegments(const SkeletonAnimation& rec, const MotionLoadOptions& options, bool with_fingers) {
   ExtractionReport rep;
   MotionLoadOptions o = options;
   o.left_arm = false;
@@ -88,7 +102,9 @@ SkeletonAnimation asMvnSegments(const SkeletonAnimation& rec, const MotionLoadOp
   }
   const int n = static_cast<int>(chain.size());
   auto onChain = [&](int k) { return chain[static_cast<size_t>(std::clamp(k, 0, n - 1))]; };
-  std::array<int, kMvnSegments> src{};
+  const size_t total = kMvnSegments + (with_fingers ? kMvnFingerSegments : 0);
+  std::vector<int> src(total, -1), parent(kMvnParent.begin(), kMvnParent.end());
+  std::vector<std::string> names(kMvnNames.begin(), kMvnNames.end());
   src[0] = rep.root;
   src[1] = onChain(std::min(1, n - 1));
   src[2] = onChain(std::min(2, n - 1));
@@ -112,6 +128,31 @@ SkeletonAnimation asMvnSegments(const SkeletonAnimation& rec, const MotionLoadOp
   for (size_t s = 0; s < kMvnSegments; ++s) {
     if (src[s] < 0) throw InputError(fmt::format("{}: no joint plays the MVN segment {}", rec.source, kMvnNames[s]));
   }
+  if (with_fingers) {
+    for (size_t side = 0; side < 2; ++side) {  // left hand first, as MVN sends them
+      const int hand = side == 0 ? left[3] : right[3];
+      const size_t c = kMvnSegments + side * kMvnFingersPerHand;
+      for (size_t k = 0; k < kMvnFingersPerHand; ++k) {
+        names.push_back(kMvnFingerNames[side * kMvnFingersPerHand + k]);
+        src[c + k] = hand;  // at the carpus unless the recording has the finger
+        // carpus under the hand; a finger's first segment under the carpus, the others under the previous one
+        parent.push_back(k == 0 ? (side == 0 ? 14 : 10) : (k == 1 || (k >= 4 && (k - 4) % 4 == 0)) ? static_cast<int>(c) : static_cast<int>(c + k - 1));
+      }
+      const GraspAperture g = graspAperture(rec, hand);
+      if (!g.missing.empty()) continue;
+      auto lay = [&](int tip, size_t first, size_t count) {
+        std::vector<int> fc;  // hand .. tip, without the hand
+        for (int j = tip; j >= 0 && j != hand; j = rec.joints[static_cast<size_t>(j)].parent) fc.insert(fc.begin(), j);
+        const int len = static_cast<int>(fc.size());
+        for (size_t k = 0; k < count; ++k) {  // from the tip back; the metacarpal at the chain's first joint
+          const int back = static_cast<int>(count - 1 - k);
+          src[c + first + k] = fc[static_cast<size_t>(k == 0 ? 0 : std::max(0, len - 1 - back))];
+        }
+      };
+      lay(g.thumb_tip, 1, 3);
+      lay(g.index_tip, 4, 4);
+    }
+  }
   // Z up, and the joints' axes turned with the world (P G P^T): a rest pose with identity rotations
   // stays one, as MVN's calibration pose is.
   const Eigen::Matrix3d pz = Eigen::Quaterniond::FromTwoVectors(rep.up, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -125,17 +166,17 @@ SkeletonAnimation asMvnSegments(const SkeletonAnimation& rec, const MotionLoadOp
   out.time = rec.time;
   std::vector<Eigen::Quaterniond> gr;
   std::vector<Eigen::Vector3d> gp;
-  std::array<Eigen::Matrix3d, kMvnSegments> r{};
-  std::array<Eigen::Vector3d, kMvnSegments> p{};
+  std::vector<Eigen::Matrix3d> r(total);
+  std::vector<Eigen::Vector3d> p(total);
   auto segmentPose = [&](int frame) {
     globalPose(rec, frame, gr, gp);
-    for (size_t s = 0; s < kMvnSegments; ++s) {
+    for (size_t s = 0; s < total; ++s) {
       r[s] = rot * gr[static_cast<size_t>(src[s])].toRotationMatrix() * rot.transpose();
       p[s] = m * (rot * gp[static_cast<size_t>(src[s])]);
     }
   };
   auto local = [&](size_t s, Eigen::Quaterniond& lr, Eigen::Vector3d& lp) {
-    const int pa = kMvnParent[s];
+    const int pa = parent[s];
     if (pa < 0) {
       lr = Eigen::Quaterniond(r[s]);
       lp = p[s];
@@ -146,16 +187,16 @@ SkeletonAnimation asMvnSegments(const SkeletonAnimation& rec, const MotionLoadOp
     }
   };
   segmentPose(-1);
-  for (size_t s = 0; s < kMvnSegments; ++s) {
+  for (size_t s = 0; s < total; ++s) {
     SkeletonJoint j;
-    j.name = kMvnNames[s];
-    j.parent = kMvnParent[s];
+    j.name = names[s];
+    j.parent = parent[s];
     local(s, j.rest_rotation, j.rest_translation);
     out.joints.push_back(j);
   }
   for (int i = 0; i < rec.frames(); ++i) {
     segmentPose(i);
-    for (size_t s = 0; s < kMvnSegments; ++s) {
+    for (size_t s = 0; s < total; ++s) {
       Eigen::Quaterniond lr;
       Eigen::Vector3d lp;
       local(s, lr, lp);

@@ -114,7 +114,7 @@ std::size_t encodeMvnPose(MvnHeader h, std::span<const MvnSegmentPose> segments,
 }
 
 void mvnSegmentPoses(const io::SkeletonAnimation& mvn, int frame, std::array<MvnSegmentPose, io::kMvnSegments>& out) {
-  if (mvn.joints.size() != io::kMvnSegments) throw InputError(mvn.source + ": not an animation of the 23 MVN segments");
+  if (mvn.joints.size() != io::kMvnSegments && mvn.joints.size() != io::kMvnSegments + io::kMvnFingerSegments) throw InputError(mvn.source + ": not an animation of the 23 MVN segments");
   std::vector<Eigen::Quaterniond> r;
   std::vector<Eigen::Vector3d> p;
   io::globalPose(mvn, frame, r, p);
@@ -124,6 +124,24 @@ void mvnSegmentPoses(const io::SkeletonAnimation& mvn, int frame, std::array<Mvn
     out[s].quaternion = {static_cast<float>(q.w()), static_cast<float>(q.x()), static_cast<float>(q.y()),
                          static_cast<float>(q.z())};
     for (int k = 0; k < 3; ++k) out[s].position[static_cast<std::size_t>(k)] = static_cast<float>(p[s][k]);
+  }
+}
+
+void mvnFingerPoses(const io::SkeletonAnimation& mvn, int frame, std::array<MvnSegmentPose, io::kMvnFingerSegments>& out,
+                    int props) {
+  if (mvn.joints.size() != io::kMvnSegments + io::kMvnFingerSegments) {
+    throw InputError(mvn.source + ": no MVN finger segments (io::asMvnSegments with fingers)");
+  }
+  std::vector<Eigen::Quaterniond> r;
+  std::vector<Eigen::Vector3d> p;
+  io::globalPose(mvn, frame, r, p);
+  for (std::size_t k = 0; k < io::kMvnFingerSegments; ++k) {
+    const std::size_t s = io::kMvnSegments + k;
+    out[k].id = static_cast<std::int32_t>(24 + props + static_cast<int>(k));
+    const Eigen::Quaterniond q = r[s].normalized();
+    out[k].quaternion = {static_cast<float>(q.w()), static_cast<float>(q.x()), static_cast<float>(q.y()),
+                         static_cast<float>(q.z())};
+    for (int c = 0; c < 3; ++c) out[k].position[static_cast<std::size_t>(c)] = static_cast<float>(p[s][c]);
   }
 }
 
@@ -349,6 +367,14 @@ void SuitDecoder::calibrationWorker() {
 std::unique_ptr<SuitDecoder> SuitDecoder::xsens(const io::MotionLoadOptions& options, MvnJointZero zero) {
   std::unique_ptr<SuitDecoder> d(new SuitDecoder(InputFormat::Xsens, io::mvnSkeleton(), options));
   d->zero_turn_ = zeroTurns(zero);
+  d->xsens_left_ = options.left_arm;
+  d->grip_closed_ = options.grip_closed_deg * M_PI / 180.0;
+  d->grip_open_ = options.grip_open_deg * M_PI / 180.0;
+  d->grip_source_ = fmt::format(
+      "thumb-index angle at the {0} carpus (MVN finger-tracking segments: {0} carpus, first and second distal "
+      "phalange), {1:g}..{2:g} deg = closed..open, when the pose stream carries finger tracking (40 finger segments); "
+      "without it the gripper holds",
+      options.left_arm ? "left" : "right", options.grip_closed_deg, options.grip_open_deg);
   const io::SkeletonAnimation model = io::mvnSkeleton();
   for (std::size_t s = 0; s < io::kMvnSegments; ++s) {
     d->segment_joint_[s] = d->arm_.jointIndex(io::mvnSegmentNames()[s]);
@@ -465,15 +491,65 @@ SuitError SuitDecoder::decodeXsens(std::span<const std::uint8_t> b, InputMessage
   if (declared > payload || items * item_bytes > payload) return SuitError::Truncated;
   if (declared < payload || items * item_bytes < payload) return SuitError::Oversized;
   if (character_ >= 0 && character != character_) return SuitError::OtherCharacter;
-  if ((datagram & 0x7F) != 0) return SuitError::Continuation;
-  if (body != 0 && body != io::kMvnSegments) return SuitError::WrongSegmentCount;
   const std::size_t max_id = std::max<std::size_t>(io::kMvnSegments + props + fingers, io::kMvnSegments);
+  // Finger tracking (header: 40 segments, both hands; the specification allows 0 or 40): the
+  // streamed arm's hand, after the body segments, the props and (right arm) the left hand's 20.
+  const bool with_fingers = pose && fingers == io::kMvnFingerSegments;
+  const std::size_t first_finger = io::kMvnSegments + 1 + props + (xsens_left_ ? 0 : io::kMvnFingersPerHand);
+  if ((datagram & 0x7F) != 0) {  // a later datagram of a split sample: only its finger segments are read
+    if (with_fingers) xsensFingers(h + kMvnHeaderBytes, items, sample, first_finger);
+    return SuitError::Continuation;
+  }
+  if (body != 0 && body != io::kMvnSegments) return SuitError::WrongSegmentCount;
   const SuitError e = pose ? xsensPose(h + kMvnHeaderBytes, items, max_id) : xsensJointAngles(h + kMvnHeaderBytes, items, max_id);
   if (e != SuitError::None) return e;
+  if (with_fingers) xsensFingers(h + kMvnHeaderBytes, items, sample, first_finger);
   if (character_ < 0) character_ = character;
   out.seq = sample;
   out.t = 1e-3 * static_cast<double>(time_code);
-  return finish(out);
+  const SuitError f = finish(out);
+  if (f != SuitError::None) return f;
+  // This sample's aperture, or the previous sample's when its fingers came in a later datagram of
+  // it (one sample late); an older one is not used.
+  if (grip_ready_ && (grip_sample_ == sample || (have_last_sample_ && grip_sample_ == last_sample_))) {
+    out.has_grip = true;
+    out.grip = grip_value_;
+    grip_ready_ = false;
+    ++xsens_grips_;
+  }
+  last_sample_ = sample;
+  have_last_sample_ = true;
+  return f;
+}
+
+void SuitDecoder::xsensFingers(const std::uint8_t* items, std::size_t count, std::uint32_t sample,
+                               std::size_t first_finger_id) noexcept {
+  if (finger_seen_ != 0 && finger_sample_ != sample) finger_seen_ = 0;  // a sample left incomplete
+  finger_sample_ = sample;
+  const std::array<std::size_t, 3> want = {first_finger_id + io::kMvnCarpus, first_finger_id + io::kMvnThumbDistal,
+                                           first_finger_id + io::kMvnIndexDistal};
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint8_t* q = items + i * kMvnPoseItemBytes;
+    const std::uint32_t id = be32(q);
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (id != want[k]) continue;
+      const Eigen::Vector3d v(beFloat(q + 4), beFloat(q + 8), beFloat(q + 12));
+      if (!v.allFinite()) return;  // the body's own check rejects such a datagram; a continuation is only skipped
+      finger_p_[k] = v;
+      finger_seen_ |= 1u << k;
+    }
+  }
+  if (finger_seen_ != 7u) return;
+  finger_seen_ = 0;
+  // The angle at the carpus between the thumb's and the index finger's distal phalanges, as
+  // io::graspAperture measures it at the hand between the tips.
+  const Eigen::Vector3d a = finger_p_[1] - finger_p_[0], b = finger_p_[2] - finger_p_[0];
+  if (!(a.norm() > 1e-4 && b.norm() > 1e-4)) return;  // [m] a finger at the carpus (no finger tracking): no angle
+  const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
+  if (!std::isfinite(angle)) return;
+  grip_value_ = std::clamp((angle - grip_closed_) / (grip_open_ - grip_closed_), 0.0, 1.0);
+  grip_sample_ = sample;
+  grip_ready_ = true;
 }
 
 SuitError SuitDecoder::xsensPose(const std::uint8_t* items, std::size_t count, std::size_t max_id) noexcept {
