@@ -8,6 +8,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -209,3 +210,69 @@ TEST(SuitEndToEnd, NoitomBinaryAndAsciiStreamsGiveTheCommandsOfSim) {
 }
 
 }  // namespace
+
+// A gloved suit: 03_xsens_sender --fingers streams cmu_13_26 (the shipped clip with thumb and
+// index geometry) with MVN's 40 finger-tracking segments, in one datagram per sample and split
+// over two (--split); serve derives the grasp aperture from them, and each logged cycle's
+// aperture equals the file import's (io::graspAperture on the clip) for the frame its angles come
+// from (split: the previous frame's, one sample late).
+TEST(SuitEndToEnd, XsensFingerTrackingGivesTheFileImportsGraspAperture) {
+  const std::string clip_path = (fs::path(teleomap::test::testDataDir()) / "mocap" / "cmu_13_26_direct_traffic_wave.bvh").string();
+  const teleomap::human::MotionClip file = tio::loadMocapMotion(clip_path);
+  ASSERT_EQ(file.grip.size(), file.size());
+  const tio::SkeletonAnimation mvn = tio::asMvnSegments(tio::readBvhFile(clip_path));
+  tio::ExtractionReport rep;
+  const teleomap::human::MotionClip expected = tio::extractArmMotion(mvn, {}, &rep);
+  for (const bool split : {false, true}) {
+    const fs::path dir = fs::temp_directory_path() / (split ? "teleomap_e2e_xsens_fingers_split" : "teleomap_e2e_xsens_fingers");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    tio::writeCalibration(tio::calibrationFromReport(rep, "e2e", false), (dir / "mvn.json").string());
+    const std::uint16_t in_port = teleomap::test::freeUdpPort();
+    const std::string in_addr = "127.0.0.1:" + std::to_string(in_port);
+    const std::string cli = teleomap::test::cliPath();
+    const std::string sender = (fs::path(cli).parent_path().parent_path() / "examples" / "03_xsens_sender").string();
+    const pid_t server = teleomap::test::spawnProcess({cli, "serve", "udp", "--listen", in_addr, "--rate", "500", "--input", "xsens",
+                                                       "--calibration", (dir / "mvn.json").string(), "--range-margin", "3.1",
+                                                       "--log", (dir / "serve.csv").string()});
+    ASSERT_GT(server, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    std::vector<std::string> send = {sender, clip_path, "--hold-first", "1", "--speed", "2", "--to", in_addr, "--fingers"};
+    if (split) send.push_back("--split");
+    const pid_t streamer = teleomap::test::spawnProcess(send);
+    ASSERT_GT(streamer, 0);
+    EXPECT_EQ(teleomap::test::waitProcess(streamer), 0);
+    kill(server, SIGINT);
+    EXPECT_EQ(teleomap::test::waitProcess(server), 0);
+
+    const auto rows = teleomap::test::readCsvCells(dir / "serve.csv");
+    ASSERT_GT(rows.size(), 100u);
+    const auto col = std::find(rows[0].begin(), rows[0].end(), "aperture");
+    ASSERT_NE(col, rows[0].end());
+    const std::size_t ap = static_cast<std::size_t>(col - rows[0].begin());
+    std::vector<double> dev;
+    std::size_t active = 0;
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+      if (rows[r][1] != "active") continue;
+      ++active;
+      double q[7];
+      for (int k = 0; k < 7; ++k) q[k] = std::stod(rows[r][2 + static_cast<std::size_t>(k)]);
+      const auto [frame, d] = nearestFrame(expected, q);
+      if (d > 1e-4 || frame == 0) continue;  // frame 0: also the hold-first phase
+      ASSERT_FALSE(rows[r][ap].empty()) << "cycle without an aperture, row " << r;
+      dev.push_back(std::abs(std::stod(rows[r][ap]) - file.grip[split ? frame - 1 : frame]));
+    }
+    ASSERT_GT(active, 500u);
+    ASSERT_GT(dev.size(), 500u);
+    std::sort(dev.begin(), dev.end());
+    const double median = dev[dev.size() / 2], p99 = dev[dev.size() * 99 / 100];
+    // float32 positions on the wire, 9 digits in the log: 3e-6 measured in the decoder's unit test;
+    // a cycle whose angles match a neighbouring frame of the same pose (d < 1e-4) may show that
+    // frame's aperture, hence the percentile.
+    EXPECT_LT(median, 2e-5) << (split ? "split" : "one datagram");
+    EXPECT_LT(p99, 2e-5) << (split ? "split" : "one datagram");
+    ::testing::Test::RecordProperty(std::string(split ? "split" : "single") + "_aperture_median_diff", std::to_string(median));
+    ::testing::Test::RecordProperty(std::string(split ? "split" : "single") + "_aperture_p99_diff", std::to_string(p99));
+    ::testing::Test::RecordProperty(std::string(split ? "split" : "single") + "_aperture_max_diff", std::to_string(dev.back()));
+  }
+}

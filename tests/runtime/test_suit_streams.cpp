@@ -576,7 +576,7 @@ TEST(SuitStreams, XsensLeftArmReadsTheLeftHandsFingers) {
   }
   ASSERT_FALSE(expected.grip.empty());  // the clip's left hand has thumb and index geometry too
   EXPECT_GT(with_grip, 0u);
-  EXPECT_LT(worst, 1e-4);
+  EXPECT_LT(worst, 2e-5);
 }
 
 TEST(SuitStreams, NoitomDamagedDatagramsAreRejectedByReason) {
