@@ -1,4 +1,5 @@
-// libFuzzer target: the Xsens MVN decoder (pose datagrams "MXTP02", joint-angle datagrams "MXTP20"; big-endian) must return a reason or seven finite angles,
+// libFuzzer target: the Xsens MVN decoder (pose datagrams "MXTP02" with or without finger-tracking
+// segments, split samples' continuations, joint-angle datagrams "MXTP20"; big-endian) must return a reason or seven finite angles (and an aperture in [0, 1]),
 // never crash, read out of bounds or allocate (the decoder runs inside the control cycle).
 #include <cmath>
 #include <cstddef>
@@ -24,6 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (int k = 0; k < 7; ++k) {
       if (!std::isfinite(m.q[static_cast<std::size_t>(k)])) std::abort();
     }
+    // The grasp aperture from finger-tracking segments, when there is one: within [0, 1].
+    if (m.has_grip && !(m.grip >= 0.0 && m.grip <= 1.0)) std::abort();
   }
   return 0;
 }
