@@ -4,6 +4,7 @@
 // allocates nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/io/calibration.hpp"
+#include "teleomap/io/grasp_aperture.hpp"
 #include "teleomap/io/live_skeleton.hpp"
 #include "teleomap/io/mocap_import.hpp"
 #include "teleomap/runtime/control_loop.hpp"
@@ -544,6 +546,54 @@ TEST(SuitStreams, XsensFingerSegmentsCarryTheFileImportsGraspAperture) {
   ASSERT_EQ(dec->decode({buf.data(), tr::encodeMvnPose({}, seg, buf)}, 0.0, m), tr::SuitError::None);
   EXPECT_FALSE(m.has_grip);
   EXPECT_FALSE(dec->hasGrip());
+}
+
+// CMU 13_26's thumb and index never move relative to each other after frame 0 (its aperture is
+// 0.35 throughout, docs/motion-sources.md): the same clip with its thumb swung back and forth (a
+// pinch opening and closing every 2 s) checks that the streamed aperture follows the file's
+// frame by frame over the whole range.
+TEST(SuitStreams, XsensFingerSegmentsFollowAPinch) {
+  tio::SkeletonAnimation rec = tio::readBvhFile(clipPath("cmu_13_26_direct_traffic_wave.bvh"));
+  const int hand = tio::findArmJoints(rec, false)[3];
+  const tio::GraspAperture g0 = tio::graspAperture(rec, hand);
+  ASSERT_TRUE(g0.missing.empty()) << g0.missing;
+  const int thumb = rec.joints[static_cast<std::size_t>(g0.thumb_tip)].parent;  // the bone to the tip
+  ASSERT_GE(thumb, 0);
+  const Eigen::Vector3d bone = rec.joints[static_cast<std::size_t>(g0.thumb_tip)].rest_translation;
+  const Eigen::Vector3d axis = bone.cross(bone.unitOrthogonal()).normalized();  // across the thumb
+  const std::size_t nj = rec.joints.size();
+  for (int i = 0; i < rec.frames(); ++i) {
+    const double t = rec.time[static_cast<std::size_t>(i)];
+    Eigen::Quaterniond& r = rec.rotation[static_cast<std::size_t>(i) * nj + static_cast<std::size_t>(thumb)];
+    r = (r * Eigen::Quaterniond(Eigen::AngleAxisd(0.7 * std::sin(M_PI * t), axis))).normalized();
+  }
+  const tio::GraspAperture g = tio::graspAperture(rec, hand);
+  ASSERT_EQ(g.aperture.size(), static_cast<std::size_t>(rec.frames()));
+  const auto [lo, hi] = std::minmax_element(g.aperture.begin(), g.aperture.end());
+  EXPECT_LT(*lo, 0.05);  // closes
+  EXPECT_GT(*hi, 0.95);  // and opens
+  const tio::SkeletonAnimation mvn = tio::asMvnSegments(rec, {}, true);
+  auto dec = tr::SuitDecoder::xsens({});
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> fingers;
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments + tio::kMvnFingerSegments> all;
+  std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+  double worst = 0;
+  for (int i = 0; i < mvn.frames(); ++i) {
+    tr::mvnSegmentPoses(mvn, i, seg);
+    tr::mvnFingerPoses(mvn, i, fingers);
+    std::copy(seg.begin(), seg.end(), all.begin());
+    std::copy(fingers.begin(), fingers.end(), all.begin() + tio::kMvnSegments);
+    tr::MvnHeader h;
+    h.sample_counter = static_cast<std::uint32_t>(i);
+    h.finger_segments = 40;
+    tr::InputMessage m;
+    ASSERT_EQ(dec->decode({buf.data(), tr::encodeMvnPose(h, all, buf)}, 0.0, m), tr::SuitError::None) << i;
+    ASSERT_TRUE(m.has_grip) << i;
+    worst = std::max(worst, std::abs(m.grip - g.aperture[static_cast<std::size_t>(i)]));
+  }
+  EXPECT_LT(worst, 2e-5);
+  RecordProperty("xsens_pinch_grip_max_diff", std::to_string(worst));
 }
 
 // The streamed arm's hand: with --left-arm the left hand's finger segments (ids 24..43) are read.
