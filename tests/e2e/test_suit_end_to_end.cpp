@@ -237,7 +237,7 @@ TEST(SuitEndToEnd, XsensFingerTrackingGivesTheFileImportsGraspAperture) {
                                                        "--log", (dir / "serve.csv").string()});
     ASSERT_GT(server, 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(600));
-    std::vector<std::string> send = {sender, clip_path, "--hold-first", "1", "--speed", "2", "--to", in_addr, "--fingers"};
+    std::vector<std::string> send = {sender, clip_path, "--hold-first", "1", "--speed", "4", "--to", in_addr, "--fingers"};
     if (split) send.push_back("--split");
     const pid_t streamer = teleomap::test::spawnProcess(send);
     ASSERT_GT(streamer, 0);
