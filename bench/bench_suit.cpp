@@ -84,6 +84,49 @@ void xsensJointAnglesFileImport(benchmark::State& state) {
 }
 BENCHMARK(xsensJointAnglesFileImport)->Name("suit/xsens_joint_angles_clip/file_import")->Unit(benchmark::kMillisecond);
 
+// A gloved suit: CMU 13_26 (thumb and index bones) as pose datagrams with the 40 finger-tracking
+// segments (63 items), the grasp aperture read from them; against the same clip's 23-segment
+// datagrams in the same run (the cost of the finger block and the aperture).
+const tio::SkeletonAnimation& mvnFingerClip() {
+  static const tio::SkeletonAnimation a =
+      tio::asMvnSegments(tio::readBvhFile(std::string(TELEOMAP_BENCH_DATA_DIR) + "/mocap/cmu_13_26_direct_traffic_wave.bvh"), {}, true);
+  return a;
+}
+
+void xsensFingersLive(benchmark::State& state) {
+  const bool fingers = state.range(0) != 0;
+  const auto& mvn = mvnFingerClip();
+  auto dec = tr::SuitDecoder::xsens({});
+  std::vector<std::vector<std::uint8_t>> datagrams;
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> fseg;
+  std::vector<tr::MvnSegmentPose> all;
+  for (int i = 0; i < mvn.frames(); ++i) {
+    tr::mvnSegmentPoses(mvn, i, seg);
+    tr::mvnFingerPoses(mvn, i, fseg);
+    all.assign(seg.begin(), seg.end());
+    if (fingers) all.insert(all.end(), fseg.begin(), fseg.end());
+    tr::MvnHeader h;
+    h.sample_counter = static_cast<std::uint32_t>(i);
+    h.finger_segments = fingers ? 40 : 0;
+    std::vector<std::uint8_t> b(tr::kMaxSuitDatagram);
+    b.resize(tr::encodeMvnPose(h, all, b));
+    datagrams.push_back(std::move(b));
+  }
+  tr::InputMessage m;
+  for (auto _ : state) {
+    for (const auto& d : datagrams) {
+      const auto e = dec->decode(d, 0.0, m);
+      benchmark::DoNotOptimize(e);
+      benchmark::DoNotOptimize(m.q.data());
+      benchmark::DoNotOptimize(m.grip);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(datagrams.size()));
+}
+BENCHMARK(xsensFingersLive)->Name("suit/xsens_13_26/teleomap_body_only")->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(xsensFingersLive)->Name("suit/xsens_13_26/teleomap_with_fingers")->Arg(1)->Unit(benchmark::kMillisecond);
+
 // The file importer on the same motion (as MVN segments), per frame.
 void xsensFileImport(benchmark::State& state) {
   const auto& mvn = mvnClip();
