@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <thread>
 #include <cstring>
@@ -594,6 +595,57 @@ TEST(SuitStreams, XsensFingerSegmentsFollowAPinch) {
   }
   EXPECT_LT(worst, 2e-5);
   RecordProperty("xsens_pinch_grip_max_diff", std::to_string(worst));
+}
+
+// Damaged or unusual finger tracking: a NaN finger item rejects the datagram (as a body item
+// would); a NaN in a continuation only loses that sample's aperture; a finger count other than 40
+// and a late continuation give none; the body's angles are decoded throughout.
+TEST(SuitStreams, XsensDamagedFingerSegments) {
+  const tio::SkeletonAnimation mvn =
+      tio::asMvnSegments(tio::readBvhFile(clipPath("cmu_13_26_direct_traffic_wave.bvh")), {}, true);
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> fingers;
+  tr::mvnSegmentPoses(mvn, 50, seg);
+  tr::mvnFingerPoses(mvn, 50, fingers);
+  std::vector<tr::MvnSegmentPose> all(seg.begin(), seg.end());
+  all.insert(all.end(), fingers.begin(), fingers.end());
+  std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+  auto dec = tr::SuitDecoder::xsens({});
+  tr::InputMessage m;
+  auto send = [&](std::uint32_t sample, std::uint8_t counter, std::uint8_t finger_count, std::span<const tr::MvnSegmentPose> items) {
+    tr::MvnHeader h;
+    h.sample_counter = sample;
+    h.datagram_counter = counter;
+    h.finger_segments = finger_count;
+    return dec->decode({buf.data(), tr::encodeMvnPose(h, items, buf)}, 0.0, m);
+  };
+  ASSERT_EQ(send(1, 0x80, 40, all), tr::SuitError::None);
+  EXPECT_TRUE(m.has_grip);
+  std::vector<tr::MvnSegmentPose> bad = all;
+  bad[tio::kMvnSegments + 20 + 3].position[1] = std::numeric_limits<float>::quiet_NaN();  // right thumb distal
+  EXPECT_EQ(send(2, 0x80, 40, bad), tr::SuitError::NotFinite);
+  // Split, with a NaN in the continuation: this sample's aperture is lost, the body decodes.
+  ASSERT_EQ(send(3, 0x00, 40, seg), tr::SuitError::None);
+  std::vector<tr::MvnSegmentPose> bad_fingers(bad.begin() + tio::kMvnSegments, bad.end());
+  EXPECT_EQ(send(3, 0x81, 40, bad_fingers), tr::SuitError::Continuation);
+  ASSERT_EQ(send(4, 0x00, 40, seg), tr::SuitError::None);
+  EXPECT_FALSE(m.has_grip);
+  // A continuation that arrives after a later sample was decoded is too old.
+  ASSERT_EQ(send(5, 0x00, 40, seg), tr::SuitError::None);
+  EXPECT_EQ(send(4, 0x81, 40, fingers), tr::SuitError::Continuation);
+  ASSERT_EQ(send(6, 0x00, 40, seg), tr::SuitError::None);
+  EXPECT_FALSE(m.has_grip);
+  // The one just before is used, one sample late.
+  EXPECT_EQ(send(6, 0x81, 40, fingers), tr::SuitError::Continuation);
+  ASSERT_EQ(send(7, 0x00, 40, seg), tr::SuitError::None);
+  EXPECT_TRUE(m.has_grip);
+  // 20 finger segments (not the specification's 0 or 40): the body decodes, the fingers are not read.
+  std::vector<tr::MvnSegmentPose> twenty(seg.begin(), seg.end());
+  twenty.insert(twenty.end(), fingers.begin(), fingers.begin() + 20);
+  ASSERT_EQ(send(8, 0x80, 20, twenty), tr::SuitError::None);
+  EXPECT_FALSE(m.has_grip);
+  // Finger ids beyond what the header announces are bad segments, as props would be.
+  EXPECT_EQ(send(9, 0x80, 0, all), tr::SuitError::BadSegment);
 }
 
 // The streamed arm's hand: with --left-arm the left hand's finger segments (ids 24..43) are read.
