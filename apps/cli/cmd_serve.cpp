@@ -306,6 +306,8 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
             fmt::print(", {} {}", suit->counters().by_reason[e], runtime::toString(static_cast<runtime::SuitError>(e)));
           }
         }
+        // Finger tracking is only known once it streams: how many frames carried an aperture.
+        if (suit->format() == runtime::InputFormat::Xsens) fmt::print(", {} with a grasp aperture", suit->xsensGripFrames());
         fmt::print("\n");
       }
       return 0;
