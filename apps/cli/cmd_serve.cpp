@@ -251,7 +251,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
         saveCalibrationIfAsked(o->import, suit->arm().report(), o->skeleton.empty() ? "xsens" : o->skeleton, mo);
         suit->enableLiveCalibration(live_pose, o->import.save_calibration);
         fmt::print("{} skeleton ({} joints):\n{}", o->format, suit->arm().joints(), describeImport(suit->arm().report()));
-        if (format != runtime::InputFormat::Xsens) fmt::print("grasp aperture: {}\n", suit->gripSource());
+        fmt::print("grasp aperture: {}\n", suit->gripSource());
         c.suit = suit.get();
       } else if (!o->skeleton.empty()) {
         throw InputError("--skeleton: only for --input noitom-binary|noitom-ascii");
@@ -306,6 +306,8 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
             fmt::print(", {} {}", suit->counters().by_reason[e], runtime::toString(static_cast<runtime::SuitError>(e)));
           }
         }
+        // Finger tracking is only known once it streams: how many frames carried an aperture.
+        if (suit->format() == runtime::InputFormat::Xsens) fmt::print(", {} with a grasp aperture", suit->xsensGripFrames());
         fmt::print("\n");
       }
       return 0;

@@ -4,9 +4,11 @@
 // allocates nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <thread>
 #include <cstring>
@@ -17,6 +19,7 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/io/calibration.hpp"
+#include "teleomap/io/grasp_aperture.hpp"
 #include "teleomap/io/live_skeleton.hpp"
 #include "teleomap/io/mocap_import.hpp"
 #include "teleomap/runtime/control_loop.hpp"
@@ -462,6 +465,222 @@ TEST(SuitStreams, NoitomBroadcastCarriesTheGraspAperture) {
   }
 }
 
+// A gloved MVN suit's pose stream (the 40 finger-tracking segments after the body segments, MVN's
+// order and ids) carries the grasp aperture of the file import of the same clip (io::graspAperture
+// on the recording's thumb and index tips), frame by frame: in one datagram per sample, split over
+// two (then one sample late), after props (ids shifted). A clip without finger geometry, or a
+// stream without finger tracking, gives none (the gripper holds).
+TEST(SuitStreams, XsensFingerSegmentsCarryTheFileImportsGraspAperture) {
+  int clips_with_fingers = 0;
+  for (const char* clip : {"cmu_13_26_direct_traffic_wave.bvh", "cmu_141_16_wave_hello.bvh"}) {
+    const std::string path = clipPath(clip);
+    const teleomap::human::MotionClip expected = tio::loadMocapMotion(path);
+    const tio::SkeletonAnimation mvn = tio::asMvnSegments(tio::readBvhFile(path), {}, true);
+    ASSERT_EQ(mvn.joints.size(), tio::kMvnSegments + tio::kMvnFingerSegments);
+    clips_with_fingers += expected.grip.empty() ? 0 : 1;
+    for (const int mode : {0, 1, 2}) {  // 0: one datagram; 1: split (fingers in a continuation); 2: two props first
+      auto dec = tr::SuitDecoder::xsens({});
+      EXPECT_NE(dec->gripSource().find("right carpus"), std::string::npos) << dec->gripSource();
+      const int props = mode == 2 ? 2 : 0;
+      std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+      std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> fingers;
+      std::vector<tr::MvnSegmentPose> all;
+      std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+      double worst = 0;
+      std::size_t with_grip = 0;
+      for (int i = 0; i < mvn.frames(); ++i) {
+        tr::mvnSegmentPoses(mvn, i, seg);
+        tr::mvnFingerPoses(mvn, i, fingers, props);
+        tr::MvnHeader h;
+        h.sample_counter = static_cast<std::uint32_t>(i);
+        h.finger_segments = 40;
+        h.props = static_cast<std::uint8_t>(props);
+        all.assign(seg.begin(), seg.end());
+        for (int k = 0; k < props; ++k) {  // a prop: id 24 + k, at the origin
+          tr::MvnSegmentPose pr;
+          pr.id = 24 + k;
+          all.push_back(pr);
+        }
+        tr::InputMessage m;
+        if (mode == 1) {
+          h.datagram_counter = 0x00;
+          ASSERT_EQ(dec->decode({buf.data(), tr::encodeMvnPose(h, seg, buf)}, 0.0, m), tr::SuitError::None);
+          tr::InputMessage c;
+          h.datagram_counter = 0x81;
+          ASSERT_EQ(dec->decode({buf.data(), tr::encodeMvnPose(h, fingers, buf)}, 0.0, c), tr::SuitError::Continuation);
+        } else {
+          all.insert(all.end(), fingers.begin(), fingers.end());
+          const std::size_t n = tr::encodeMvnPose(h, all, buf);
+          ASSERT_EQ(n, tr::kMvnHeaderBytes + (63u + static_cast<std::size_t>(props)) * tr::kMvnPoseItemBytes);
+          ASSERT_EQ(dec->decode({buf.data(), n}, 0.0, m), tr::SuitError::None) << clip << " frame " << i;
+        }
+        ASSERT_EQ(m.count, 7);
+        if (!m.has_grip) continue;
+        ++with_grip;
+        ASSERT_FALSE(expected.grip.empty()) << clip;
+        const std::size_t of = mode == 1 ? static_cast<std::size_t>(i - 1) : static_cast<std::size_t>(i);  // split: one sample late
+        ASSERT_LT(of, expected.grip.size());
+        worst = std::max(worst, std::abs(m.grip - expected.grip[of]));
+      }
+      if (expected.grip.empty()) {
+        EXPECT_EQ(with_grip, 0u) << clip << " mode " << mode;
+        EXPECT_FALSE(dec->hasGrip());
+      } else {
+        EXPECT_EQ(with_grip, static_cast<std::size_t>(mvn.frames() - (mode == 1 ? 1 : 0))) << clip << " mode " << mode;
+        EXPECT_EQ(dec->xsensGripFrames(), with_grip);
+        EXPECT_TRUE(dec->hasGrip());
+        // float32 positions in metres (~1e-7 m on finger vectors of a few cm): the angle to ~1e-5
+        // rad, the aperture (50 deg = 0.87 rad wide) to ~1e-5.
+        EXPECT_LT(worst, 2e-5) << clip << " mode " << mode;  // measured 3e-6
+        RecordProperty(std::string("xsens_grip_max_diff_mode") + std::to_string(mode) + "_" + clip, std::to_string(worst));
+      }
+    }
+  }
+  EXPECT_EQ(clips_with_fingers, 1);  // cmu_13_26 has thumb and index geometry, cmu_141_16 not (grasp_aperture.cpp)
+  // A stream without finger tracking (header 0 finger segments) carries no aperture.
+  const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
+  auto dec = tr::SuitDecoder::xsens({});
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  tr::mvnSegmentPoses(f.mvn, 10, seg);
+  std::array<std::uint8_t, 2048> buf{};
+  tr::InputMessage m;
+  ASSERT_EQ(dec->decode({buf.data(), tr::encodeMvnPose({}, seg, buf)}, 0.0, m), tr::SuitError::None);
+  EXPECT_FALSE(m.has_grip);
+  EXPECT_FALSE(dec->hasGrip());
+}
+
+// CMU 13_26's thumb and index never move relative to each other after frame 0 (its aperture is
+// 0.35 throughout, docs/motion-sources.md): the same clip with its thumb swung back and forth (a
+// pinch opening and closing every 2 s) checks that the streamed aperture follows the file's
+// frame by frame over the whole range.
+TEST(SuitStreams, XsensFingerSegmentsFollowAPinch) {
+  tio::SkeletonAnimation rec = tio::readBvhFile(clipPath("cmu_13_26_direct_traffic_wave.bvh"));
+  const int hand = tio::findArmJoints(rec, false)[3];
+  const tio::GraspAperture g0 = tio::graspAperture(rec, hand);
+  ASSERT_TRUE(g0.missing.empty()) << g0.missing;
+  const int thumb = rec.joints[static_cast<std::size_t>(g0.thumb_tip)].parent;  // the bone to the tip
+  ASSERT_GE(thumb, 0);
+  const Eigen::Vector3d bone = rec.joints[static_cast<std::size_t>(g0.thumb_tip)].rest_translation;
+  const Eigen::Vector3d axis = bone.cross(bone.unitOrthogonal()).normalized();  // across the thumb
+  const std::size_t nj = rec.joints.size();
+  for (int i = 0; i < rec.frames(); ++i) {
+    const double t = rec.time[static_cast<std::size_t>(i)];
+    Eigen::Quaterniond& r = rec.rotation[static_cast<std::size_t>(i) * nj + static_cast<std::size_t>(thumb)];
+    r = (r * Eigen::Quaterniond(Eigen::AngleAxisd(0.7 * std::sin(M_PI * t), axis))).normalized();
+  }
+  const tio::GraspAperture g = tio::graspAperture(rec, hand);
+  ASSERT_EQ(g.aperture.size(), static_cast<std::size_t>(rec.frames()));
+  const auto [lo, hi] = std::minmax_element(g.aperture.begin(), g.aperture.end());
+  EXPECT_LT(*lo, 0.05);  // closes
+  EXPECT_GT(*hi, 0.95);  // and opens
+  const tio::SkeletonAnimation mvn = tio::asMvnSegments(rec, {}, true);
+  auto dec = tr::SuitDecoder::xsens({});
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> fingers;
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments + tio::kMvnFingerSegments> all;
+  std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+  double worst = 0;
+  for (int i = 0; i < mvn.frames(); ++i) {
+    tr::mvnSegmentPoses(mvn, i, seg);
+    tr::mvnFingerPoses(mvn, i, fingers);
+    std::copy(seg.begin(), seg.end(), all.begin());
+    std::copy(fingers.begin(), fingers.end(), all.begin() + tio::kMvnSegments);
+    tr::MvnHeader h;
+    h.sample_counter = static_cast<std::uint32_t>(i);
+    h.finger_segments = 40;
+    tr::InputMessage m;
+    ASSERT_EQ(dec->decode({buf.data(), tr::encodeMvnPose(h, all, buf)}, 0.0, m), tr::SuitError::None) << i;
+    ASSERT_TRUE(m.has_grip) << i;
+    worst = std::max(worst, std::abs(m.grip - g.aperture[static_cast<std::size_t>(i)]));
+  }
+  EXPECT_LT(worst, 2e-5);
+  RecordProperty("xsens_pinch_grip_max_diff", std::to_string(worst));
+}
+
+// Damaged or unusual finger tracking: a NaN finger item rejects the datagram (as a body item
+// would); a NaN in a continuation only loses that sample's aperture; a finger count other than 40
+// and a late continuation give none; the body's angles are decoded throughout.
+TEST(SuitStreams, XsensDamagedFingerSegments) {
+  const tio::SkeletonAnimation mvn =
+      tio::asMvnSegments(tio::readBvhFile(clipPath("cmu_13_26_direct_traffic_wave.bvh")), {}, true);
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> fingers;
+  tr::mvnSegmentPoses(mvn, 50, seg);
+  tr::mvnFingerPoses(mvn, 50, fingers);
+  std::vector<tr::MvnSegmentPose> all(seg.begin(), seg.end());
+  all.insert(all.end(), fingers.begin(), fingers.end());
+  std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+  auto dec = tr::SuitDecoder::xsens({});
+  tr::InputMessage m;
+  auto send = [&](std::uint32_t sample, std::uint8_t counter, std::uint8_t finger_count, std::span<const tr::MvnSegmentPose> items) {
+    tr::MvnHeader h;
+    h.sample_counter = sample;
+    h.datagram_counter = counter;
+    h.finger_segments = finger_count;
+    return dec->decode({buf.data(), tr::encodeMvnPose(h, items, buf)}, 0.0, m);
+  };
+  ASSERT_EQ(send(1, 0x80, 40, all), tr::SuitError::None);
+  EXPECT_TRUE(m.has_grip);
+  std::vector<tr::MvnSegmentPose> bad = all;
+  bad[tio::kMvnSegments + 20 + 3].position[1] = std::numeric_limits<float>::quiet_NaN();  // right thumb distal
+  EXPECT_EQ(send(2, 0x80, 40, bad), tr::SuitError::NotFinite);
+  // Split, with a NaN in the continuation: this sample's aperture is lost, the body decodes.
+  ASSERT_EQ(send(3, 0x00, 40, seg), tr::SuitError::None);
+  std::vector<tr::MvnSegmentPose> bad_fingers(bad.begin() + tio::kMvnSegments, bad.end());
+  EXPECT_EQ(send(3, 0x81, 40, bad_fingers), tr::SuitError::Continuation);
+  ASSERT_EQ(send(4, 0x00, 40, seg), tr::SuitError::None);
+  EXPECT_FALSE(m.has_grip);
+  // A continuation that arrives after a later sample was decoded is too old.
+  ASSERT_EQ(send(5, 0x00, 40, seg), tr::SuitError::None);
+  EXPECT_EQ(send(4, 0x81, 40, fingers), tr::SuitError::Continuation);
+  ASSERT_EQ(send(6, 0x00, 40, seg), tr::SuitError::None);
+  EXPECT_FALSE(m.has_grip);
+  // The one just before is used, one sample late.
+  EXPECT_EQ(send(6, 0x81, 40, fingers), tr::SuitError::Continuation);
+  ASSERT_EQ(send(7, 0x00, 40, seg), tr::SuitError::None);
+  EXPECT_TRUE(m.has_grip);
+  // 20 finger segments (not the specification's 0 or 40): the body decodes, the fingers are not read.
+  std::vector<tr::MvnSegmentPose> twenty(seg.begin(), seg.end());
+  twenty.insert(twenty.end(), fingers.begin(), fingers.begin() + 20);
+  ASSERT_EQ(send(8, 0x80, 20, twenty), tr::SuitError::None);
+  EXPECT_FALSE(m.has_grip);
+  // Finger ids beyond what the header announces are bad segments, as props would be.
+  EXPECT_EQ(send(9, 0x80, 0, all), tr::SuitError::BadSegment);
+}
+
+// The streamed arm's hand: with --left-arm the left hand's finger segments (ids 24..43) are read.
+TEST(SuitStreams, XsensLeftArmReadsTheLeftHandsFingers) {
+  const std::string path = clipPath("cmu_13_26_direct_traffic_wave.bvh");
+  const tio::SkeletonAnimation mvn = tio::asMvnSegments(tio::readBvhFile(path), {}, true);
+  tio::MotionLoadOptions lo;
+  lo.left_arm = true;
+  const teleomap::human::MotionClip expected = tio::loadMocapMotion(path, lo);
+  auto dec = tr::SuitDecoder::xsens(lo);
+  EXPECT_NE(dec->gripSource().find("left carpus"), std::string::npos) << dec->gripSource();
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments> seg;
+  std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> fingers;
+  std::array<tr::MvnSegmentPose, tio::kMvnSegments + tio::kMvnFingerSegments> all;
+  std::array<std::uint8_t, tr::kMaxSuitDatagram> buf{};
+  std::size_t with_grip = 0;
+  double worst = 0;
+  for (int i = 0; i < mvn.frames(); i += 7) {
+    tr::mvnSegmentPoses(mvn, i, seg);
+    tr::mvnFingerPoses(mvn, i, fingers);
+    std::copy(seg.begin(), seg.end(), all.begin());
+    std::copy(fingers.begin(), fingers.end(), all.begin() + tio::kMvnSegments);
+    tr::MvnHeader h;
+    h.sample_counter = static_cast<std::uint32_t>(i);
+    h.finger_segments = 40;
+    tr::InputMessage m;
+    if (dec->decode({buf.data(), tr::encodeMvnPose(h, all, buf)}, 0.0, m) != tr::SuitError::None || !m.has_grip) continue;
+    ++with_grip;
+    if (!expected.grip.empty()) worst = std::max(worst, std::abs(m.grip - expected.grip[static_cast<std::size_t>(i)]));
+  }
+  ASSERT_FALSE(expected.grip.empty());  // the clip's left hand has thumb and index geometry too
+  EXPECT_GT(with_grip, 0u);
+  EXPECT_LT(worst, 2e-5);
+}
+
 TEST(SuitStreams, NoitomDamagedDatagramsAreRejectedByReason) {
   const std::string path = clipPath("cmu_141_16_wave_hello.bvh");
   const std::string text = teleomap::readTextFile(path);
@@ -544,6 +763,19 @@ TEST(SuitStreams, DecodingAllocatesNothing) {
   tr::mvnJointAngles(f.mvn, 100, joints);
   std::array<std::uint8_t, 2048> jb{};
   const std::size_t jn = tr::encodeMvnJointAngles({}, joints, jb);
+  // A gloved suit's sample: body and finger segments in one datagram, and split over two.
+  // (cmu_13_26 has thumb and index geometry; its body segments are not those of `seg`, which does not matter here)
+  const tio::SkeletonAnimation mvnf = tio::asMvnSegments(tio::readBvhFile(clipPath("cmu_13_26_direct_traffic_wave.bvh")), {}, true);
+  std::array<tr::MvnSegmentPose, tio::kMvnFingerSegments> fseg;
+  tr::mvnFingerPoses(mvnf, 100, fseg);
+  std::vector<tr::MvnSegmentPose> fall(seg.begin(), seg.end());
+  fall.insert(fall.end(), fseg.begin(), fseg.end());
+  tr::MvnHeader fh;
+  fh.finger_segments = 40;
+  std::array<std::uint8_t, tr::kMaxSuitDatagram> fb{}, cb{};
+  const std::size_t fnb = tr::encodeMvnPose(fh, fall, fb);
+  fh.datagram_counter = 0x81;
+  const std::size_t cn = tr::encodeMvnPose(fh, fseg, cb);
   tr::InputMessage m;
   teleomap::test::AllocationCounter counter;
   for (int i = 0; i < 50; ++i) {
@@ -553,6 +785,9 @@ TEST(SuitStreams, DecodingAllocatesNothing) {
     ASSERT_EQ(nb->decode({bb.data(), bn}, 0, m), tr::SuitError::None);
     ASSERT_EQ(na->decode({reinterpret_cast<const std::uint8_t*>(ab), an}, 0, m), tr::SuitError::None);
     ASSERT_EQ(x->decode({xb.data(), xn - 3}, 0, m), tr::SuitError::Truncated);
+    ASSERT_EQ(x->decode({fb.data(), fnb}, 0, m), tr::SuitError::None);
+    ASSERT_TRUE(m.has_grip);
+    ASSERT_EQ(x->decode({cb.data(), cn}, 0, m), tr::SuitError::Continuation);
   }
   EXPECT_EQ(counter.count(), 0u);
 }
