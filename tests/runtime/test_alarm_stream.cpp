@@ -18,6 +18,7 @@
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/protocol.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/loop_fixtures.hpp"
 #include "support/kdl_oracle.hpp"
 
 namespace tr = teleomap::runtime;
@@ -230,23 +231,7 @@ std::vector<Bytes> serveOneRun(tr::UdpSocket& wearable, const tr::AuthKey& key, 
   tr::ControlLoop loop(c, pipeline);
   const sockaddr_in server = tr::toSockaddr({"127.0.0.1", loop.listenPort()});
   std::atomic<bool> stop{false};
-  std::thread suit([&] {
-    tr::UdpSocket s;
-    tr::SessionClient client(key);
-    if (!client.handshake(s, server, 2.0)) {
-      stop = true;
-      return;
-    }
-    for (int i = 0; i < 100; ++i) {
-      char buf[512];
-      std::uint8_t sealed[600];
-      const double q[7] = {0.01 * i, 0, 0, 0, 0, 0, 0};
-      const std::size_t n = tr::encodeJsonAngles(client.nextSeq(), tr::monotonicSeconds(), q, buf);
-      s.send({sealed, client.seal({reinterpret_cast<std::uint8_t*>(buf), n}, sealed)}, server);
-      std::this_thread::sleep_for(3ms);
-    }
-    stop = true;
-  });
+  std::thread suit([&] { teleomap::test::streamSessionedRamp(server, key, 100, stop); });
   loop.start();
   {
     teleomap::test::AllocationCounter counter;

@@ -18,6 +18,7 @@
 #include "teleomap/runtime/protocol.hpp"
 #include "teleomap/runtime/server_stream.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/loop_fixtures.hpp"
 
 namespace tr = teleomap::runtime;
 using namespace std::chrono_literals;
@@ -133,22 +134,7 @@ TEST(CommandStream, ForgedAlteredAndOtherKeysAreRefused) {
 // The loop's side: each ControlLoop is a run with its own command session, numbered from 1 and
 // tagged with its key; a recording of run 1 played to the robot while run 2 is live is refused,
 // and so is run 2's own stream replayed; the command cycle allocates nothing.
-class FollowOne : public tr::CyclePipeline {
- public:
-  FollowOne() : lower_(Eigen::VectorXd::Constant(1, -2.0)), upper_(Eigen::VectorXd::Constant(1, 2.0)) {}
-  int slaveDof() const override { return 1; }
-  const Eigen::VectorXd& slaveLower() const override { return lower_; }
-  const Eigen::VectorXd& slaveUpper() const override { return upper_; }
-  void engage(const Eigen::VectorXd&) override {}
-  void setClutch(bool) override {}
-  tr::PipelineStatus step(const teleomap::human::ArmAngles& q, double, double, Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
-    cmd[0] = q[0];
-    return {};
-  }
-
- private:
-  Eigen::VectorXd lower_, upper_;
-};
+using FollowOne = teleomap::test::FirstAnglePipeline;
 
 std::vector<Bytes> serveOneRun(tr::UdpSocket& robot, const tr::AuthKey& key, std::size_t& allocations) {
   FollowOne pipeline;
@@ -174,23 +160,7 @@ std::vector<Bytes> serveOneRun(tr::UdpSocket& robot, const tr::AuthKey& key, std
       while ((n = robot.receive(buf, from, trunc)) >= 0) got.emplace_back(buf, buf + n);
     }
   });
-  std::thread suit([&] {
-    tr::UdpSocket s;
-    tr::SessionClient client(key);
-    if (!client.handshake(s, server, 2.0)) {
-      stop = true;
-      return;
-    }
-    for (int i = 0; i < 60; ++i) {
-      char buf[512];
-      std::uint8_t out[600];
-      const double q[7] = {0.01 * i, 0, 0, 0, 0, 0, 0};
-      const std::size_t n = tr::encodeJsonAngles(client.nextSeq(), tr::monotonicSeconds(), q, buf);
-      s.send({out, client.seal({reinterpret_cast<std::uint8_t*>(buf), n}, out)}, server);
-      std::this_thread::sleep_for(3ms);
-    }
-    stop = true;
-  });
+  std::thread suit([&] { teleomap::test::streamSessionedRamp(server, key, 60, stop); });
   loop.start();
   {
     teleomap::test::AllocationCounter counter;

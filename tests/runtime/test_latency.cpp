@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "teleomap/runtime/control_loop.hpp"
+#include "support/loop_fixtures.hpp"
 #include "teleomap/runtime/protocol.hpp"
 
 namespace tr = teleomap::runtime;
@@ -24,23 +25,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-// The command is the master's first angle itself, so a command names the datagram it came from.
-class IdentityPipeline : public tr::CyclePipeline {
- public:
-  IdentityPipeline() : lower_(Eigen::VectorXd::Constant(1, -2.0)), upper_(Eigen::VectorXd::Constant(1, 2.0)) {}
-  int slaveDof() const override { return 1; }
-  const Eigen::VectorXd& slaveLower() const override { return lower_; }
-  const Eigen::VectorXd& slaveUpper() const override { return upper_; }
-  void engage(const Eigen::VectorXd&) override {}
-  void setClutch(bool) override {}
-  tr::PipelineStatus step(const teleomap::human::ArmAngles& q, double, double, Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
-    cmd[0] = q[0];
-    return {};
-  }
-
- private:
-  Eigen::VectorXd lower_, upper_;
-};
+using IdentityPipeline = teleomap::test::FirstAnglePipeline;
 
 // SCHED_FIFO for a test thread when the machine grants it (root or CAP_SYS_NICE); else unchanged.
 bool realtime(int priority) {
