@@ -64,7 +64,7 @@ TEST(DesignedRig, NoContactInRandomScenesAndMotionKeptWithinTenPercentOfThePaper
   // The seed of the Eq. 2 property test (test_safety_properties.cpp): the same scenes.
   std::mt19937_64 rng(teleomap::test::testSeed(20261214));
   const int n = teleomap::test::testCount(10000);
-  Tally td, tp;
+  Tally td, tp, tdx, tdb, tpx, tpb;
   for (int i = 0; i < n; ++i) {
     const teleomap::test::RandomCase c = teleomap::test::makeRandomCase(m, d, rng);
     ASSERT_GE(smallestObstacle(c.scene), designed.obstacle_size) << "case " << i << ": the scenes must respect the declared size";
@@ -75,6 +75,8 @@ TEST(DesignedRig, NoContactInRandomScenesAndMotionKeptWithinTenPercentOfThePaper
     const auto sp = teleomap::test::runCase(c, m, paper, paper_prox, d, paper_readings, paper_hits);
     td.add(sd);
     tp.add(sp);
+    (c.crossing ? tdx : tdb).add(sd);
+    (c.crossing ? tpx : tpb).add(sp);
     EXPECT_TRUE(sd.position_ok) << "case " << i;
     EXPECT_LE(sd.max_joint_speed_ratio, 1.0 + 1e-9) << "case " << i;
     if (sd.entered) {
@@ -89,6 +91,9 @@ TEST(DesignedRig, NoContactInRandomScenesAndMotionKeptWithinTenPercentOfThePaper
   std::printf("paper layout (%d sensors, %d rays): %d cases, %d contacts (deepest %.4f m), min clearance %.4f m, "
               "mean joint tracking error %.4f rad\n",
               paper_rig.numSensors(), paper_rig.numRays(), tp.cases, tp.contacts, tp.deepest, tp.min_clearance, tp.meanJoint());
+  std::printf("joint tracking error, crossing cases: designed %.4f paper %.4f (%.3f); beside: designed %.4f paper %.4f (%.3f); all ratio %.4f\n",
+              tdx.meanJoint(), tpx.meanJoint(), tdx.meanJoint() / tpx.meanJoint(), tdb.meanJoint(), tpb.meanJoint(),
+              tdb.meanJoint() / tpb.meanJoint(), td.meanJoint() / tp.meanJoint());
   EXPECT_EQ(td.contacts, 0);
   EXPECT_GE(td.min_clearance, 0.0);
   // The paper's layout touches; how deep is bounded by the scenes (crossing at most 10 cm past

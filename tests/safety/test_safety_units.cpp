@@ -110,6 +110,35 @@ TEST(SensorRig, DefaultLayoutFollowsTheLinkGeometry) {
   EXPECT_EQ(bottom, 3);
 }
 
+TEST(SensorRig, ATipRingReplacesTheStandInPointsOnTheLastLinksTip) {
+  // With real sensors on the gripper's rounded tip, the distal ring and the end-face sensors of
+  // the last link stand for nothing more; every other end ring still covers its rounded end.
+  const tk::Model& m = lingxi();
+  ts::RigConfig with_tip;
+  with_tip.tip_ring_sensors = 8;
+  const ts::SensorRig plain = ts::makeSensorRig(m), tipped = ts::makeSensorRig(m, with_tip);
+  ASSERT_EQ(tipped.numSensors(), plain.numSensors() + 8);
+  const int last = plain.sensors.back().link;
+  int dropped = 0, kept = 0;
+  for (size_t k = 0; k < plain.sensors.size(); ++k) {
+    const ts::Sensor &a = plain.sensors[k], &b = tipped.sensors[k];
+    ASSERT_EQ(a.name, b.name);
+    const bool distal_tip = a.link == last && a.covers_end &&
+                            (a.axial || (m.link(a.link).geometry.origin.inverse() * a.position).z() *
+                                                (m.link(a.link).geometry.origin.inverse() * a.end_position).z() > 0.0);
+    if (distal_tip && (a.axial || a.axial_fraction > 0.5)) {
+      EXPECT_FALSE(b.covers_end) << b.name;
+      ++dropped;
+    } else {
+      EXPECT_EQ(b.covers_end, a.covers_end) << b.name;
+      if (b.covers_end) ++kept;
+    }
+  }
+  EXPECT_EQ(dropped, 8 + 4);  // the gripper's distal ring and its four off-axis end-face sensors
+  EXPECT_GT(kept, 0);
+  for (size_t k = plain.sensors.size(); k < tipped.sensors.size(); ++k) EXPECT_FALSE(tipped.sensors[k].covers_end);
+}
+
 TEST(SensorRig, ConfigurableAndValidated) {
   const tk::Model& m = lingxi();
   ts::RigConfig c;

@@ -144,6 +144,7 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
     s.end_position = centre + r * w;
     s.end_direction = w;
   };
+  const bool tip_covered = config.tip_ring_sensors > 0;
   for (size_t i = 0; i < links.size(); ++i) {
     const int l = links[i];
     const auto& g = model.link(l).geometry;
@@ -183,7 +184,11 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
         s.angle = th;
         s.place = {segmentOf(model, l, config), positionAlong(i, ring.s), sideOf(u)};
         if (L > 0.0 && nr > 1) {  // an end ring
-          if (ring.s >= L - inset - 1e-12) coverEnd(s, e1, r, u, axis);
+          // A tip ring puts real sensors on the last link's rounded tip, where the distal ring's
+          // stand-in points would be: they would only slow motion twice for the same place.
+          if (ring.s >= L - inset - 1e-12) {
+            if (!(tip_covered && i + 1 == links.size())) coverEnd(s, e1, r, u, axis);
+          }
           else if (ring.s <= inset + 1e-12) coverEnd(s, e0, r, u, -axis);
         }
         rig.sensors.push_back(s);
@@ -205,7 +210,7 @@ SensorRig makeSensorRig(const kinematics::Model& model, const RigConfig& config)
         s.axial_fraction = 1.0;
         s.angle = th;
         s.place = {segmentOf(model, l, config), SegmentPosition::Distal, sideOf(axis)};
-        if (k > 0) coverEnd(s, e1, r, std::cos(th) * ux + std::sin(th) * uy, axis);
+        if (k > 0 && !tip_covered) coverEnd(s, e1, r, std::cos(th) * ux + std::sin(th) * uy, axis);
         rig.sensors.push_back(s);
       }
       for (int k = 0; k < config.tip_ring_sensors; ++k) {
