@@ -35,7 +35,7 @@ void printCoverage(const sim::RigCoverage& c, double size) {
                l.required_clearance, l.probes, l.blind, m(l.blind_sphere), m(l.blind_edge), m(l.blind_corner));
     for (size_t k = 0; k < l.blind_spots.size() && k < 3; ++k) {
       const auto& b = l.blind_spots[k];
-      fmt::print("      blind at size {:.3f}: {} towards ({:.3f}, {:.3f}, {:.3f})\n", size, b.probe, b.point.x(),
+      fmt::print("      blind at size {:.3f}: {} at ({:.3f}, {:.3f}, {:.3f}) in the link frame\n", size, b.probe, b.point.x(),
                  b.point.y(), b.point.z());
     }
   }

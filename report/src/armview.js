@@ -16,6 +16,7 @@ export const COLORS = {
   eePath: 0x2a8fd6,
   scene: 0x8f9aa6,
   fired: 0xe0262b,
+  blind: 0xb01ec8,
 };
 
 const Z_UP = new THREE.Vector3(0, 0, 1);
@@ -30,6 +31,7 @@ function material(key, make) {
 const Y_AXIS = new THREE.Vector3(0, 1, 0);
 
 function v3(p) { return new THREE.Vector3(p[0], p[1], p[2]); }
+const isArrayOf = (p, n) => Array.isArray(p) && p.length >= n && p.slice(0, n).every(Number.isFinite);
 
 /** A chain of capsules (links) and spheres (joints), updated in place from a list of points. */
 class Chain {
@@ -216,8 +218,10 @@ function boundsOf(pointLists, fallbackRadius) {
  * options: {scene: [objects], slaveRadius [m], sensors: S x 3 [m] (optional),
  *           humanRadius [m], extent: {human: [[x,y,z]...], slave: [[x,y,z]...]} points to frame,
  *           reach: {human, slave} [m] chain lengths (the views frame at least that much),
- *           pathCapacity: expected number of frames, pathLimit: most path points kept (live; 0 = all)}
+ *           pathCapacity: expected number of frames, pathLimit: most path points kept (live; 0 = all),
+ *           coverage: [{spots}] blind regions per link in its frame (setCoverage places them)}
  * Returns {canvas, setFrame(humanPoints, slavePoints, firedSensorIndices, firedPositions),
+ *          setCoverage(poses), showCoverage(on),
  *          setPaths(handPath, eePath), appendPaths(hand, ee), setProgress(index), setTime(t),
  *          render(), resize(), dispose()}.
  */
@@ -300,6 +304,27 @@ export function createArmView(container, options = {}) {
   // Drawn over the arm (no depth test): a firing sensor is a warning and must not hide behind a link.
   const firedMat = new THREE.MeshBasicMaterial({ color: COLORS.fired, depthTest: false, transparent: true, opacity: 0.9 });
   const firedPool = [];
+
+  // Blind regions of the rig (options.coverage: [{spots: [[x, y, z, nx, ny, nz, kind], ...]}], link
+  // frame): one group per link, placed by setCoverage with the link's pose, the spots a little
+  // out along their normals. Drawn over the arm like the fired sensors: a gap in the sensing must
+  // be visible from any side.
+  const blindMat = new THREE.PointsMaterial({ color: COLORS.blind, size: 6, sizeAttenuation: false, depthTest: false, transparent: true, opacity: 0.95 });
+  const blindGroups = (options.coverage || []).map((link) => {
+    const group = new THREE.Group();
+    const spots = (link.spots || []).filter((p) => isArrayOf(p, 6));
+    const pos = new Float32Array(spots.length * 3);
+    spots.forEach((p, k) => { for (let a = 0; a < 3; a++) pos[3 * k + a] = p[a] + 0.01 * p[3 + a]; });
+    const geo = new THREE.BufferGeometry();
+    geo.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+    const pts = new THREE.Points(geo, blindMat);
+    pts.renderOrder = 11;
+    group.add(pts);
+    group.visible = false;
+    slaveScene.add(group);
+    return group;
+  });
+  let blindShown = true;
 
   // Frame both halves from the points they will show (all frames when known).
   const hb = boundsOf([options.extent?.human || [[0, 0, 0], [0.6, 0, 0]]], 0.8);
@@ -404,6 +429,16 @@ export function createArmView(container, options = {}) {
   return {
     canvas,
     setFrame,
+    /** poses[i] = [x, y, z, qw, qx, qy, qz] of coverage link i (null: hidden). */
+    setCoverage(poses) {
+      blindGroups.forEach((g, i) => {
+        const p = poses?.[i];
+        g.visible = blindShown && isArrayOf(p, 7);
+        if (g.visible) { g.position.set(p[0], p[1], p[2]); g.quaternion.set(p[4], p[5], p[6], p[3]); }
+      });
+      dirty = true; schedule();
+    },
+    showCoverage(on) { blindShown = on; if (!on) for (const g of blindGroups) g.visible = false; dirty = true; schedule(); },
     setGripper(opening) { gripOpening = opening; placeFingers(); dirty = true; schedule(); },
     setPaths(hand, ee) { handPath.setAll(hand || []); eePath.setAll(ee || []); dirty = true; schedule(); },
     appendPaths(hand, ee) {

@@ -55,7 +55,8 @@ function checkScenario(s) {
   }
   if (fatal.length) return { fatal, dropped, scenario: s };
   const c = { ...s, joints: s.joints ? { ...s.joints } : undefined, safety: s.safety ? { ...s.safety } : undefined,
-    gripper: s.gripper ? { ...s.gripper } : undefined, skeleton: s.skeleton ? { ...s.skeleton } : undefined };
+    gripper: s.gripper ? { ...s.gripper } : undefined, skeleton: s.skeleton ? { ...s.skeleton } : undefined,
+    coverage: s.coverage ? { ...s.coverage } : undefined };
   const optional = [
     ['hand_path', c, 'hand_path'], ['ee_path', c, 'ee_path'],
     ['joints.human', c.joints, 'human'], ['joints.slave_target', c.joints, 'slave_target'],
@@ -63,7 +64,7 @@ function checkScenario(s) {
     ['safety.scale', c.safety, 'scale'], ['safety.status', c.safety, 'status'], ['safety.fired', c.safety, 'fired'],
     ['safety.fired_positions', c.safety, 'fired_positions'], ['sensor_positions', c, 'sensor_positions'],
     ['gripper.command', c.gripper, 'command'], ['gripper.aperture', c.gripper, 'aperture'], ['gripper.mode', c.gripper, 'mode'],
-    ['skeleton.frames', c.skeleton, 'frames'],
+    ['skeleton.frames', c.skeleton, 'frames'], ['coverage.rotations', c.coverage, 'rotations'],
   ];
   for (const [name, obj, key] of optional) {
     if (obj && bad(obj[key])) { dropped.push(why(name, obj[key])); delete obj[key]; }
@@ -168,13 +169,14 @@ function metricsList(m) {
   return dl;
 }
 
-function legend3d() {
+function legend3d(coverage = false) {
   const item = (color, text, kind = 'line') => el('span', { class: 'legend-item' },
     el('span', { class: kind === 'dot' ? 'legend-dot' : 'legend-swatch', style: kind === 'dot' ? `background:${color}` : `border-top:4px solid ${color}` }), text);
   return el('div', { class: 'plot-legend legend-3d' },
     item(hex(COLORS.human), 'operator arm'), item(hex(COLORS.handPath), 'hand (palm) path'),
     item(hex(COLORS.slave), 'slave arm'), item(hex(COLORS.eePath), 'end-effector path'),
     item(hex(COLORS.scene), 'obstacles'), item(hex(COLORS.fired), 'sensor seeing an obstacle', 'dot'),
+    coverage ? item(hex(COLORS.blind), 'blind region: where the largest unseen obstacle can touch (see "Sensor coverage")', 'dot') : null,
     el('span', { class: 'legend-item muted', text: 'axes: red x forward, green y left, blue z up; grid 0.1 m; drag to rotate, wheel to zoom' }));
 }
 
@@ -325,15 +327,21 @@ class ScenarioView {
     // --- 3D view and controls
     const vsec = el('section', { class: 'card', id: 'view3d' }, el('h2', { text: 'Both arms, animated' }));
     const holder = el('div', { class: 'arm-view' });
-    vsec.append(holder, legend3d());
+    const cov = s.coverage && isArr(s.coverage.links) ? s.coverage : null;
+    vsec.append(holder, legend3d(!!cov));
     const play = el('button', { type: 'button', class: 'play', id: 'play', text: '▶ Play' });
     const slider = el('input', { type: 'range', min: '0', max: String(this.n - 1), value: '0', step: '1', id: 'scrub', 'aria-label': 'frame' });
     const clock = el('span', { class: 'clock', id: 'clock' });
     const status = el('span', { class: 'status-chip', id: 'status-chip' });
     const speed = el('select', { id: 'speed', 'aria-label': 'playback speed' },
       ...[0.25, 0.5, 1, 2].map((v) => { const o = el('option', { value: String(v), text: `${v}×` }); if (v === 1) o.selected = true; return o; }));
-    vsec.append(el('div', { class: 'controls' }, play, slider, clock, el('label', {}, 'speed ', speed), status));
+    const blindToggle = el('input', { type: 'checkbox', id: 'show-blind' });
+    blindToggle.checked = true;
+    vsec.append(el('div', { class: 'controls' }, play, slider, clock, el('label', {}, 'speed ', speed),
+      cov ? el('label', {}, blindToggle, ' blind regions') : null, status));
     root.append(vsec);
+    blindToggle.addEventListener('change', () => { this.view.showCoverage?.(blindToggle.checked); this.show(this.index); });
+    if (s.coverage) this.coverageCard(root, s.coverage);
     this.play = play; this.slider = slider; this.clock = clock; this.statusChip = status;
     play.addEventListener('click', () => this.toggle());
     slider.addEventListener('input', () => { this.pause(); this.show(Number(slider.value)); });
@@ -354,6 +362,7 @@ class ScenarioView {
       extent: { human: extentHuman, slave: extentSlave },
       reach: { human: chainLength(s.human?.frames?.[0]), slave: chainLength(s.slave?.frames?.[0]) },
       pathCapacity: this.n,
+      coverage: cov ? cov.links.map((l) => ({ spots: isArr(l.spots) ? l.spots : [] })) : [],
     });
     this.view.setPaths(s.hand_path || [], s.ee_path || []);
     this.overlay = s.skeleton && isArr(s.skeleton.frames) ? createOverlay(root, s) : null;
@@ -502,6 +511,36 @@ class ScenarioView {
     this.show(0);
   }
 
+  /** The rig's blind regions per link (sim::analyseCoverage; docs/safety.md, "Sensor coverage"). */
+  coverageCard(root, c) {
+    const sec = el('section', { class: 'card', id: 'coverage' }, el('h2', { text: `Sensor coverage: where the rig "${c.rig || '?'}" is blind` }));
+    if (!isArr(c.links)) {
+      sec.append(el('p', { class: 'muted', text: `Not analysed: ${c.note || 'no coverage data'}.` }));
+      root.append(sec);
+      return;
+    }
+    const S = c.obstacle_size;
+    const blindLinks = c.links.filter((l) => l.blind > 0).length;
+    sec.append(el('p', { id: 'coverage-verdict', class: c.sees_all ? '' : 'banner warn', text: c.sees_all
+      ? `${c.sensors} sensors, ${c.rays} rays: every probe of ${fmt(S)} m (sphere, box edge, box corner) is seen in time on every link.`
+      : `${c.sensors} sensors, ${c.rays} rays: blind to obstacles of ${fmt(S)} m on ${blindLinks} of ${c.links.length} links (below, and drawn on the slave in the 3D view).` }));
+    const size = (v) => {
+      if (!(v > 0)) return '—';
+      return v >= 8 * S - 1e-9 ? `≥ ${fmt(v)}` : fmt(v);
+    };
+    const cols = ['link', 'v_link [m/s]', 'c_req [m]', 'probes', `blind at ${fmt(S)} m`, 'largest blind sphere [m]', 'edge [m]', 'corner [m]', 'drawn points'];
+    const table = el('table', { class: 'coverage-table' }, el('thead', {}, el('tr', {}, ...cols.map((h) => el('th', { text: h })))));
+    const body = el('tbody');
+    for (const l of c.links) {
+      const cells = [l.link, fmt(l.speed), fmt(l.required_clearance), fmt(l.probes), fmt(l.blind), size(l.blind_sphere), size(l.blind_edge), size(l.blind_corner), fmt(isArr(l.spots) ? l.spots.length : 0)];
+      body.append(el('tr', { class: l.blind > 0 ? 'blind' : '' }, ...cells.map((v, k) => el('td', { class: k ? 'num' : '', text: v }))));
+    }
+    table.append(body);
+    sec.append(el('div', { class: 'table-wrap' }, table));
+    sec.append(el('p', { class: 'muted small', text: `Probes on a grid over each moving link's capsule (2 cm along, 24 around, the rounded ends too), each coming straight in along the surface normal at the zero pose from the stop margin down to c_req (two cycles at v_link, the fastest the link moves at the velocity limits): a sphere of the size, a cube edge-on (three edge directions) and corner-on. Blind = no simulated reading within the caution distance on the way. Largest: over the sizes ${fmt(S / 4)} … ${fmt(8 * S)} m (≥: blind even at the largest tried). The 3D view draws, on each link as it moves, every point where the largest blind probe of that link can touch unseen (purple). The analysis is static and necessary, not sufficient: an arm that moves sideways onto an edge is what the random-scene test checks.` }));
+    root.append(sec);
+  }
+
   frameAt(time) {
     const t = this.s.time;
     let lo = 0;
@@ -522,6 +561,16 @@ class ScenarioView {
       this.view.setGripper(opening);
     }
     this.view.setFrame(s.human?.frames?.[k], s.slave?.frames?.[k], fired, firedPos);
+    const cov = s.coverage;
+    if (cov && isArr(cov.links) && this.view.setCoverage) {
+      // Each link's pose at this frame: its origin (slave.frames, every link) and orientation.
+      const rot = cov.rotations?.[k];
+      this.view.setCoverage(cov.links.map((l, i) => {
+        const p = s.slave?.frames?.[k]?.[l.index];
+        const q = rot?.[i];
+        return isArr(p) && isArr(q) ? [...p, ...q] : null;
+      }));
+    }
     this.view.setProgress(k);
     this.view.setTime(s.time[k]);
     this.slider.value = String(k);

@@ -38,17 +38,24 @@ struct CoverageOptions {
 
 struct BlindSpot {
   Eigen::Vector3d point;         // [m] on the link capsule surface, link frame
+  Eigen::Vector3d normal;        // outward surface normal there, link frame (the probe comes along it)
   std::string probe;             // sphere, edge_along, edge_around, edge_oblique, corner
 };
 
 struct LinkCoverage {
   std::string link;
+  int link_index = -1;           // in the model
   double speed = 0.0;            // [m/s] v_link
   double required_clearance = 0; // [m] c_req
   int probes = 0, blind = 0;
   /// The largest probe of each kind found blind, over the sizes tried (S/4 ... 8 S); 0 = none.
   double blind_sphere = 0.0, blind_edge = 0.0, blind_corner = 0.0;
   std::vector<BlindSpot> blind_spots;  // at size S (at most 200 kept)
+  /// The largest unseen obstacle: max(blind_sphere, blind_edge, blind_corner) (0 = none blind
+  /// from S/4 to 8 S) and where: every surface point where a probe of that size is blind (its
+  /// first blind kind; at most 2,000). What the report draws.
+  double largest_blind = 0.0;
+  std::vector<BlindSpot> largest_spots;
 };
 
 struct RigCoverage {

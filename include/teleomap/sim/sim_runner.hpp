@@ -3,8 +3,10 @@
 // at the scenario's control rate, sampling the motion like the runtime's replay does (the newest
 // frame not later than the cycle time), and records everything a report needs.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "teleomap/mapping/gripper.hpp"
 #include "teleomap/runtime/pipeline.hpp"
 #include "teleomap/metrics/operator_metrics.hpp"
+#include "teleomap/sim/rig_coverage.hpp"
 #include "teleomap/sim/scenario.hpp"
 
 namespace teleomap::sim {
@@ -59,6 +62,14 @@ struct SimResult {
   bool has_safety = false;
   bool has_scene = false;
   double caution_distance = 0, stop_distance = 0, kappa = 0;
+  /// Where the rig is blind (sim::analyseCoverage of the run's rig on its robot at the rig's declared
+  /// obstacle size, or 0.05 m; safety on only) and each link's orientation per frame, so that the
+  /// report draws the blind regions (kept in the link frames) on the moving arm.
+  std::optional<RigCoverage> coverage;
+  std::string coverage_rig;                          // the rig's name
+  double coverage_size = 0.0;                        // [m] obstacle size analysed
+  std::string coverage_note;                         // why there is no coverage (safety on)
+  std::vector<std::vector<Eigen::Quaterniond>> slave_rotations;  // per frame, every slave link
   std::vector<std::string> slave_link_names, slave_joint_names;
   double slave_radius = 0.05;                        // [m] for drawing
   std::vector<AlarmRecord> alarms;

@@ -1,5 +1,6 @@
 #include "teleomap/sim/report_writer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -153,6 +154,42 @@ json scenarioJson(const SimResult& r, int max_frames) {
     j["skeleton"] = {{"points", r.skeleton_names}, {"frames", frames}};
   }
   j["scene"] = sceneJson(r);
+  if (r.coverage) {
+    // Where the rig is blind (docs/report-format.md, "coverage"): per link the largest unseen
+    // probe and every blind probe of that size, in the link frame, and the links' orientations
+    // per drawn frame to place them on the moving arm.
+    const RigCoverage& c = *r.coverage;
+    static const std::vector<std::string> kinds = {"sphere", "edge_along", "edge_around", "edge_oblique", "corner"};
+    json links = json::array();
+    for (const LinkCoverage& l : c.links) {
+      json spots = json::array();
+      for (const BlindSpot& b : l.largest_spots) {
+        const auto k = std::find(kinds.begin(), kinds.end(), b.probe) - kinds.begin();
+        spots.push_back({r4(b.point.x()), r4(b.point.y()), r4(b.point.z()), r4(b.normal.x()), r4(b.normal.y()),
+                         r4(b.normal.z()), static_cast<int>(k)});
+      }
+      links.push_back({{"link", l.link}, {"index", l.link_index}, {"speed", l.speed},
+                       {"required_clearance", l.required_clearance}, {"probes", l.probes}, {"blind", l.blind},
+                       {"blind_sphere", l.blind_sphere}, {"blind_edge", l.blind_edge},
+                       {"blind_corner", l.blind_corner}, {"largest", l.largest_blind}, {"spots", spots}});
+    }
+    json rotations = json::array();
+    if (r.slave_rotations.size() == n) {
+      for (std::size_t f = 0; f < n; f += stride) {
+        json fr = json::array();
+        for (const LinkCoverage& l : c.links) {
+          const Eigen::Quaterniond& q = r.slave_rotations[f][static_cast<std::size_t>(l.link_index)];
+          fr.push_back({r4(q.w()), r4(q.x()), r4(q.y()), r4(q.z())});
+        }
+        rotations.push_back(fr);
+      }
+    }
+    j["coverage"] = {{"rig", r.coverage_rig}, {"obstacle_size", r.coverage_size}, {"sensors", c.sensors},
+                     {"rays", c.rays}, {"sees_all", c.seesAll()}, {"kinds", kinds}, {"links", links},
+                     {"rotations", rotations}};
+  } else if (!r.coverage_note.empty()) {
+    j["coverage"] = {{"rig", r.coverage_rig}, {"note", r.coverage_note}};
+  }
   for (const auto& a : r.alarms) {
     j["alarms"].push_back({{"t", a.t}, {"level", a.level}, {"event", a.event}, {"sensor", a.sensor},
                            {"link", a.link}, {"distance", a.distance}, {"human_place", a.human_place}});

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <tuple>
 
@@ -32,6 +33,7 @@ struct LinkFrame {
   int link = -1;
   Vector3d a, b;
   double r = 0.0;
+  kinematics::Pose pose;  // the link's pose at the zero pose (base frame): blind spots are kept in the link frame
 };
 
 // Grid on the capsule surface: the cylinder and both rounded ends.
@@ -117,6 +119,7 @@ struct Evaluator {
       LinkFrame c;
       c.link = l;
       if (!linkCapsule(m, d, l, c.a, c.b, c.r)) continue;
+      c.pose = d.link_pose[static_cast<size_t>(l)];
       double v = 0.0;
       for (const Vector3d& p : {c.a, c.b}) {
         kinematics::pointLinearJacobian(m, d, l, p, J);
@@ -169,7 +172,7 @@ struct Evaluator {
 
   // Blind probes of `size` on link i; stops at the first when `first_only`.
   int blind(ProximitySimulator& prox, std::vector<safety::Reading>& readings, size_t i, double size,
-            bool first_only, std::vector<BlindSpot>* spots, int& probes) const {
+            bool first_only, std::vector<BlindSpot>* spots, int& probes, size_t max_spots = 200) const {
     const LinkFrame& c = links[i];
     const Vector3d axis = (c.b - c.a).norm() > 1e-12 ? Vector3d((c.b - c.a).normalized()) : Vector3d::UnitZ();
     const double creq = requiredClearance(i);
@@ -181,7 +184,8 @@ struct Evaluator {
         ++probes;
         if (seen(prox, readings, scene, k, sp, axis, size, creq)) continue;
         ++n_blind;
-        if (spots && spots->size() < 200) spots->push_back({sp.p, probeName(k)});
+        if (spots && spots->size() < max_spots)
+          spots->push_back({c.pose.inverse() * sp.p, c.pose.R.transpose() * sp.n, probeName(k)});
         if (first_only) return n_blind;
       }
     }
@@ -210,6 +214,7 @@ RigCoverage evaluate(const Evaluator& ev, const safety::SensorRig& rig, const Co
   for (size_t i = 0; i < ev.links.size(); ++i) {
     LinkCoverage lc;
     lc.link = ev.model.link(ev.links[i].link).name;
+    lc.link_index = ev.links[i].link;
     lc.speed = ev.speed[i];
     lc.required_clearance = ev.requiredClearance(i);
     lc.blind = ev.blind(prox, readings, i, o.obstacle_size, !full, full ? &lc.blind_spots : nullptr, lc.probes);
@@ -236,6 +241,17 @@ RigCoverage evaluate(const Evaluator& ev, const safety::SensorRig& rig, const Co
         if (kind_blind[0]) lc.blind_sphere = size;
         if (kind_blind[1]) lc.blind_edge = size;
         if (kind_blind[2]) lc.blind_corner = size;
+      }
+      lc.largest_blind = std::max({lc.blind_sphere, lc.blind_edge, lc.blind_corner});
+      if (lc.largest_blind > 0.0) {
+        int ignored = 0;
+        std::vector<BlindSpot> all;
+        ev.blind(prox, readings, i, lc.largest_blind, false, &all, ignored, std::numeric_limits<size_t>::max());
+        // One spot per surface point (the first kind blind there), at most 2,000.
+        for (const BlindSpot& b : all) {
+          if (!lc.largest_spots.empty() && (lc.largest_spots.back().point - b.point).norm() < 1e-12) continue;
+          if (lc.largest_spots.size() < 2000) lc.largest_spots.push_back(b);
+        }
       }
     }
     cov.links.push_back(lc);

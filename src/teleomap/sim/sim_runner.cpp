@@ -6,6 +6,8 @@
 #include <limits>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "teleomap/core/error.hpp"
@@ -13,6 +15,7 @@
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/metrics/metrics_json.hpp"
 #include "teleomap/runtime/teleop_pipeline.hpp"
+#include "teleomap/safety/rig_file.hpp"
 #include "teleomap/sim/proximity.hpp"
 
 namespace teleomap::sim {
@@ -63,6 +66,28 @@ void computeRunMetrics(SimResult& r, const kinematics::Model& slave, const mappi
   m.smoothness = metrics::jointSmoothness(r.command, r.time);
   if (!cycle_seconds.empty()) m.timing = metrics::timingStats(cycle_seconds);
 }
+
+namespace {
+
+// Coverage of the run's rig on its robot (the report draws its blind regions). The same robot and
+// rig in many scenarios (`demo`) are analysed once: the analysis takes about a second.
+RigCoverage coverageOf(const kinematics::Model& slave, const safety::RigConfig& rig, const CoverageOptions& o) {
+  std::string key = slave.name();
+  for (const auto& l : slave.links())
+    key += fmt::format("|{}:{}:{}:{}", l.name, l.geometry.present, l.geometry.length, l.geometry.radius);
+  safety::RigFile rf;
+  rf.config = rig;
+  key += "|" + safety::rigYaml(rf) +
+         fmt::format("|{}|{}|{}|{}|{}", o.obstacle_size, o.cycle_time, o.latency_cycles, o.stop_distance, o.detect_distance);
+  static std::mutex mutex;
+  static std::map<std::string, RigCoverage> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, analyseCoverage(slave, rig, o)).first;
+  return it->second;
+}
+
+}  // namespace
 
 SimResult runScenario(const Scenario& scenario) {
   SimResult r;
@@ -145,6 +170,10 @@ SimResult runScenario(const Scenario& scenario) {
     r.status.push_back(st);
     if (st.clamped) ++r.metrics.clamped_frames;
     if (const safety::SafetyResult* sr = pipeline.safetyResult()) {
+      std::vector<Eigen::Quaterniond> rot;
+      rot.reserve(pipeline.slaveData().link_pose.size());
+      for (const auto& pose : pipeline.slaveData().link_pose) rot.emplace_back(pose.R);
+      r.slave_rotations.push_back(std::move(rot));
       r.scale.push_back(sr->scale);
       std::vector<int> fired;
       std::vector<Eigen::Vector3d> fired_pos;
@@ -173,6 +202,24 @@ SimResult runScenario(const Scenario& scenario) {
   r.caution_distance = scenario.teleop.safety.filter.zones.caution_distance;
   r.stop_distance = scenario.teleop.safety.filter.zones.stop_distance;
   r.kappa = scenario.teleop.safety.filter.zones.kappa;
+  if (r.has_safety) {
+    const safety::RigFile rig = safety::loadRig(scenario.rig.empty() ? std::string("designed") : scenario.rig);
+    CoverageOptions co;
+    // The rig's declared size, else the size `teleomap rig` analyses by default.
+    co.obstacle_size = rig.obstacle_size > 0.0 ? rig.obstacle_size : 0.05;
+    co.cycle_time = dt;
+    co.stop_distance = r.stop_distance;
+    co.detect_distance = r.caution_distance;
+    try {
+      r.coverage = coverageOf(slave, scenario.teleop.safety.rig, co);
+    } catch (const InputError& e) {
+      // Outside what the analysis takes (a rate below 1 Hz, zones beyond 5 m): the run stands, the
+      // report says why there are no blind regions.
+      r.coverage_note = e.what();
+    }
+    r.coverage_rig = rig.name;
+    r.coverage_size = co.obstacle_size;
+  }
   r.metrics.ik_failures = pipeline.ikFailures();
   computeRunMetrics(r, slave, pipeline.profile(), cycle_seconds);
   return r;
