@@ -17,6 +17,7 @@ export const COLORS = {
   scene: 0x8f9aa6,
   fired: 0xe0262b,
   blind: 0xb01ec8,
+  blindSmall: 0xd7b0e0,
 };
 
 const Z_UP = new THREE.Vector3(0, 0, 1);
@@ -219,7 +220,8 @@ function boundsOf(pointLists, fallbackRadius) {
  *           humanRadius [m], extent: {human: [[x,y,z]...], slave: [[x,y,z]...]} points to frame,
  *           reach: {human, slave} [m] chain lengths (the views frame at least that much),
  *           pathCapacity: expected number of frames, pathLimit: most path points kept (live; 0 = all),
- *           coverage: [{spots}] blind regions per link in its frame (setCoverage places them)}
+ *           coverage: [{spots, large}] blind regions per link in its frame (setCoverage places them;
+ *           large: blind to obstacles of the rig's declared size)}
  * Returns {canvas, setFrame(humanPoints, slavePoints, firedSensorIndices, firedPositions),
  *          setCoverage(poses), showCoverage(on),
  *          setPaths(handPath, eePath), appendPaths(hand, ee), setProgress(index), setTime(t),
@@ -309,7 +311,10 @@ export function createArmView(container, options = {}) {
   // frame): one group per link, placed by setCoverage with the link's pose, the spots a little
   // out along their normals. Drawn over the arm like the fired sensors: a gap in the sensing must
   // be visible from any side.
-  const blindMat = new THREE.PointsMaterial({ color: COLORS.blind, size: 6, sizeAttenuation: false, depthTest: false, transparent: true, opacity: 0.95 });
+  // Strong where the rig misses obstacles of its declared size or larger, pale where only smaller ones.
+  const blindMat = (large) => material(`blind${large}`, () => new THREE.PointsMaterial({
+    color: large ? COLORS.blind : COLORS.blindSmall, size: large ? 6 : 4, sizeAttenuation: false, depthTest: false, transparent: true, opacity: 0.95,
+  }));
   const blindGroups = (options.coverage || []).map((link) => {
     const group = new THREE.Group();
     const spots = (link.spots || []).filter((p) => isArrayOf(p, 6));
@@ -317,7 +322,7 @@ export function createArmView(container, options = {}) {
     spots.forEach((p, k) => { for (let a = 0; a < 3; a++) pos[3 * k + a] = p[a] + 0.01 * p[3 + a]; });
     const geo = new THREE.BufferGeometry();
     geo.setAttribute('position', new THREE.BufferAttribute(pos, 3));
-    const pts = new THREE.Points(geo, blindMat);
+    const pts = new THREE.Points(geo, blindMat(link.large !== false));
     pts.renderOrder = 11;
     group.add(pts);
     group.visible = false;

@@ -176,7 +176,8 @@ function legend3d(coverage = false) {
     item(hex(COLORS.human), 'operator arm'), item(hex(COLORS.handPath), 'hand (palm) path'),
     item(hex(COLORS.slave), 'slave arm'), item(hex(COLORS.eePath), 'end-effector path'),
     item(hex(COLORS.scene), 'obstacles'), item(hex(COLORS.fired), 'sensor seeing an obstacle', 'dot'),
-    coverage ? item(hex(COLORS.blind), 'blind region: where the largest unseen obstacle can touch (see "Sensor coverage")', 'dot') : null,
+    coverage ? item(hex(COLORS.blind), 'blind region: where the largest unseen obstacle (the rig\'s size or more) can touch', 'dot') : null,
+    coverage ? item(hex(COLORS.blindSmall), 'only smaller obstacles unseen (see "Sensor coverage")', 'dot') : null,
     el('span', { class: 'legend-item muted', text: 'axes: red x forward, green y left, blue z up; grid 0.1 m; drag to rotate, wheel to zoom' }));
 }
 
@@ -362,7 +363,7 @@ class ScenarioView {
       extent: { human: extentHuman, slave: extentSlave },
       reach: { human: chainLength(s.human?.frames?.[0]), slave: chainLength(s.slave?.frames?.[0]) },
       pathCapacity: this.n,
-      coverage: cov ? cov.links.map((l) => ({ spots: isArr(l.spots) ? l.spots : [] })) : [],
+      coverage: cov ? cov.links.map((l) => ({ spots: isArr(l.spots) ? l.spots : [], large: l.largest >= cov.obstacle_size - 1e-12 })) : [],
     });
     this.view.setPaths(s.hand_path || [], s.ee_path || []);
     this.overlay = s.skeleton && isArr(s.skeleton.frames) ? createOverlay(root, s) : null;
@@ -537,7 +538,7 @@ class ScenarioView {
     }
     table.append(body);
     sec.append(el('div', { class: 'table-wrap' }, table));
-    sec.append(el('p', { class: 'muted small', text: `Probes on a grid over each moving link's capsule (2 cm along, 24 around, the rounded ends too), each coming straight in along the surface normal at the zero pose from the stop margin down to c_req (two cycles at v_link, the fastest the link moves at the velocity limits): a sphere of the size, a cube edge-on (three edge directions) and corner-on. Blind = no simulated reading within the caution distance on the way. Largest: over the sizes ${fmt(S / 4)} … ${fmt(8 * S)} m (≥: blind even at the largest tried). The 3D view draws, on each link as it moves, every point where the largest blind probe of that link can touch unseen (purple). The analysis is static and necessary, not sufficient: an arm that moves sideways onto an edge is what the random-scene test checks.` }));
+    sec.append(el('p', { class: 'muted small', text: `Probes on a grid over each moving link's capsule (2 cm along, 24 around, the rounded ends too), each coming straight in along the surface normal at the zero pose from the stop margin down to c_req (two cycles at v_link, the fastest the link moves at the velocity limits): a sphere of the size, a cube edge-on (three edge directions) and corner-on. Blind = no simulated reading within the caution distance on the way. Largest: over the sizes ${fmt(S / 4)} … ${fmt(8 * S)} m (≥: blind even at the largest tried). The 3D view draws, on each link as it moves, every point where the largest blind probe of that link can touch unseen: purple where it is the declared size or larger, pale where only smaller obstacles are unseen. The analysis is static and necessary, not sufficient: an arm that moves sideways onto an edge is what the random-scene test checks.` }));
     root.append(sec);
   }
 

@@ -44,6 +44,8 @@ try {
   const scenarios = await page.evaluate(() => window.TELEOMAP_REPORT.scenarios.map((s) => ({
     name: s.name, n: s.time.length, safety: !!s.safety,
     firedFrame: s.safety?.fired ? s.safety.fired.reduce((best, f, k, all) => (f.length > (all[best]?.length || 0) ? k : best), -1) : -1,
+    coverage: s.coverage ? { links: s.coverage.links.length, seesAll: s.coverage.sees_all, rig: s.coverage.rig,
+      spots: s.coverage.links.reduce((a, l) => a + (l.largest >= s.coverage.obstacle_size ? l.spots.length : 0), 0) } : null,
   })));
   check(scenarios.length >= 14, `the demo report has every shipped scenario (${scenarios.length})`);
   const rows = await page.locator('#summary tbody tr').count();
@@ -59,6 +61,33 @@ try {
     check(plots.length >= expected, `${s.name}: ${plots.length} plots (expected at least ${expected})`);
     const blank = plots.filter((p) => p.ink < 40);
     check(blank.length === 0, `${s.name}: every plot drew its data${blank.length ? `; blank: ${blank.map((p) => p.name).join(', ')}` : ''}`);
+    // The rig's blind regions (sim::analyseCoverage): a card with one row per link, and, where the
+    // rig is blind to obstacles of its declared size, purple points on the slave that the toggle
+    // hides (spots: the points of those links).
+    if (s.safety) {
+      check(s.coverage !== null, `${s.name}: the report has the rig's coverage`);
+      if (s.coverage) {
+        const card = await page.evaluate(() => ({ rows: document.querySelectorAll('#coverage tbody tr').length,
+          verdict: document.querySelector('#coverage-verdict')?.textContent || '' }));
+        check(card.rows === s.coverage.links, `${s.name}: coverage card has one row per link (${card.rows})`);
+        check(card.verdict.includes(s.coverage.seesAll ? 'is seen in time on every link' : 'blind to obstacles'), `${s.name}: coverage verdict (${card.verdict})`);
+        if (s.coverage.spots > 0) {
+          check(px.blind > 30, `${s.name}: blind regions drawn on the slave (${px.blind} purple px, ${s.coverage.spots} points)`);
+          await page.locator('#show-blind').uncheck();
+          const off = await viewPixels(page);
+          check(off.blind < px.blind / 10, `${s.name}: the toggle hides the blind regions (${off.blind} px left)`);
+          if (s.name === 'kite_ur5') {
+            await page.locator('#show-blind').check();
+            await viewPixels(page);
+            await page.locator('#view3d').screenshot({ path: join(shots, `demo_${s.name}_blind_regions.png`) });
+            await page.locator('#coverage').screenshot({ path: join(shots, `demo_${s.name}_coverage.png`) });
+          }
+        } else {
+          check(px.blind < 10, `${s.name}: no blind region drawn where the rig sees everything (${px.blind} px)`);
+        }
+      }
+    }
+    if (s.name === 'kite_ur5') check(s.coverage && !s.coverage.seesAll && s.coverage.spots > 0, `${s.name}: the designed rig (fitted to the Lingxi) is blind on the UR5`);
     if (s.name === 'kite_wall_table') {
       check(s.firedFrame >= 0, `${s.name}: sensors fired near the wall`);
       if (s.firedFrame >= 0) {

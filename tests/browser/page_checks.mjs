@@ -33,6 +33,7 @@ export const PIXELS = `(() => {
   window.__human = (r, g, b) => r > g && g > b && r - b > 60;          // orange arm / hand path
   window.__slave = (r, g, b) => b > r + 40 && b > g;                      // blue arm / ee path
   window.__red = (r, g, b) => r > 170 && g < 90 && b < 90;                // fired sensors
+  window.__blind = (r, g, b) => r > 130 && b > 150 && g < 90;           // blind regions (purple)
   window.__ink = (r, g, b) => Math.max(r, g, b) - Math.min(r, g, b) > 80; // coloured data series
 })()`;
 
@@ -44,7 +45,8 @@ export async function viewPixels(page) {
   await nextFrames(page);
   return page.evaluate(() => {
     const c = document.querySelector('.arm-canvas');
-    return { human: window.__px(c, 0, 0.5, window.__human), slave: window.__px(c, 0.5, 1, window.__slave), red: window.__px(c, 0.5, 1, window.__red) };
+    return { human: window.__px(c, 0, 0.5, window.__human), slave: window.__px(c, 0.5, 1, window.__slave), red: window.__px(c, 0.5, 1, window.__red),
+      blind: window.__px(c, 0.5, 1, window.__blind) };
   });
 }
 
