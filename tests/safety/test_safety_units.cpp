@@ -395,14 +395,15 @@ TEST(SafetyFilter, AReadingAlsoHoldsBackTheRoundedEndItStandsFor) {
   // A gripper end-ring sensor sees something at 3 cm (stop zone). Increments that keep its own
   // point from approaching along its axis but drive the rounded end next to it (Sensor::
   // end_position) towards the obstacle: with cover_end that end does not approach; without (the
-  // paper's sensor points only) they pass unscaled.
+  // paper's sensor points only) they pass unscaled. An end inside the neighbouring link's capsule
+  // (where links meet) cannot be touched and holds nothing back: those pass unscaled too.
   const tk::Model& m = lingxi();
   const ts::SensorRig rig = ts::makeSensorRig(m);
   std::mt19937_64 rng(teleomap::test::testSeed(5));
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   tk::Data d(m);
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jp(3, m.nq()), Je(3, m.nq());
-  int tested = 0;
+  int tested = 0, tested_hidden = 0;
   for (int trial = 0; trial < teleomap::test::testCount(2000); ++trial) {
     const int sensor = static_cast<int>(rng() % static_cast<std::uint64_t>(rig.numSensors()));
     const auto& se = rig.sensors[static_cast<size_t>(sensor)];
@@ -417,7 +418,16 @@ TEST(SafetyFilter, AReadingAlsoHoldsBackTheRoundedEndItStandsFor) {
     const Vector3d np = T.R * se.direction, ne = T.R * se.end_direction;
     if (!(np.dot(Jp * dq) < 0.0) || !(ne.dot(Je * dq) > 1e-5)) continue;
     if (((q + dq).array() < m.lowerLimits().array()).any() || ((q + dq).array() > m.upperLimits().array()).any()) continue;
-    ++tested;
+    bool hidden = false;
+    for (int l = 0; l < m.numLinks() && !hidden; ++l) {
+      Vector3d a, b;
+      double r = 0.0;
+      if (l == se.link || !tsim::linkCapsule(m, d, l, a, b, r)) continue;
+      const Vector3d p = T * se.end_position, ab = b - a;
+      const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      hidden = (p - (a + t * ab)).norm() < r - 1e-9;
+    }
+    ++(hidden ? tested_hidden : tested);
     auto readings = nothing(rig);
     readings[static_cast<size_t>(sensor)].distance = 0.03;
     for (bool cover : {true, false}) {
@@ -427,7 +437,7 @@ TEST(SafetyFilter, AReadingAlsoHoldsBackTheRoundedEndItStandsFor) {
       f.reset(q);
       const ts::SafetyResult& r = f.update(q, q + dq, readings, 0.01);
       ASSERT_EQ(r.status, ts::SafetyStatus::Stop);
-      if (cover) {
+      if (cover && !hidden) {
         ASSERT_LE(ne.dot(Je * (r.command - q)), 1e-12) << "trial " << trial << ": the end still approaches";
         ASSERT_LE(np.dot(Jp * (r.command - q)), 1e-12) << "trial " << trial;
       } else {
@@ -436,6 +446,7 @@ TEST(SafetyFilter, AReadingAlsoHoldsBackTheRoundedEndItStandsFor) {
     }
   }
   EXPECT_GT(tested, 20);
+  EXPECT_GT(tested_hidden, 0);
 }
 
 TEST(SafetyFilter, LagsNearAnObstacleThenConvergesBackAtBoundedSpeed) {

@@ -114,6 +114,11 @@ class SafetyFilter {
                    Eigen::VectorXd& scale) const;
 
   Eigen::VectorXd prev_target_, increment_, catchup_;
+  // The links' capsules at the sensing pose (axis ends, radius; radius 0 = none), computed once a
+  // cycle when a rounded-end point needs them.
+  std::vector<Eigen::Vector3d> cap_a_, cap_b_;
+  std::vector<double> cap_r_;
+  bool insideOtherCapsule(const Eigen::Vector3d& p, int link) const;
   Eigen::Matrix<double, 3, Eigen::Dynamic> jac_;
   std::vector<double> distance_;       // effective distance per sensor this cycle
   std::vector<double> held_distance_;  // last valid distance per sensor

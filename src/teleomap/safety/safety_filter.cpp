@@ -61,6 +61,9 @@ SafetyFilter::SafetyFilter(const kinematics::Model& model, SensorRig rig, const 
     vmax_[j] *= config_.velocity_scale;
   }
   prev_target_ = Eigen::VectorXd::Zero(nq);
+  cap_a_.assign(static_cast<size_t>(model.numLinks()), Eigen::Vector3d::Zero());
+  cap_b_.assign(static_cast<size_t>(model.numLinks()), Eigen::Vector3d::Zero());
+  cap_r_.assign(static_cast<size_t>(model.numLinks()), 0.0);
   increment_ = Eigen::VectorXd::Zero(nq);
   catchup_ = Eigen::VectorXd::Zero(nq);
   jac_ = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, nq);
@@ -125,6 +128,17 @@ void SafetyFilter::limitScales(int n_active, const Eigen::MatrixXd& contrib, con
     }
     if (!changed) break;
   }
+}
+
+bool SafetyFilter::insideOtherCapsule(const Eigen::Vector3d& p, int link) const {
+  for (size_t l = 0; l < cap_r_.size(); ++l) {
+    if (static_cast<int>(l) == link || !(cap_r_[l] > 0.0)) continue;
+    const Eigen::Vector3d ab = cap_b_[l] - cap_a_[l];
+    const double n2 = ab.squaredNorm();
+    const double u = n2 > 0.0 ? std::clamp((p - cap_a_[l]).dot(ab) / n2, 0.0, 1.0) : 0.0;
+    if ((p - (cap_a_[l] + u * ab)).norm() < cap_r_[l] - 1e-9) return true;
+  }
+  return false;
 }
 
 void SafetyFilter::setSensingPose(const Eigen::Ref<const Eigen::VectorXd>& q) {
@@ -203,6 +217,7 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
     kinematics::forwardKinematics(model_, data_, prev);
   }
   int n_active = 0, n_active_c = 0;  // Eq. 2 constraints on u and on c
+  bool caps_ready = false;
   const bool keep_all = config_.selection == JointSelection::Uniform;
   Zone worst = Zone::Free;
   size_t n_events = 0;
@@ -258,6 +273,23 @@ const SafetyResult& SafetyFilter::update(const Eigen::Ref<const Eigen::VectorXd>
     const int points = 1 + (config_.cover_end && sensor.covers_end ? 1 : 0);
     for (int k = 0; k < points; ++k) {
       const Eigen::Vector3d p = T * (k == 0 ? sensor.position : sensor.end_position);
+      if (k == 1) {
+        // A rounded end inside the neighbouring link's capsule (where links meet at a joint) cannot
+        // be touched: whatever reaches it touches that capsule first, which has its own sensors.
+        if (!caps_ready) {
+          for (int l = 0; l < model_.numLinks(); ++l) {
+            const auto& g = model_.link(l).geometry;
+            const size_t li = static_cast<size_t>(l);
+            cap_r_[li] = g.present && g.radius > 0.0 ? g.radius : 0.0;
+            if (!(cap_r_[li] > 0.0)) continue;
+            const kinematics::Pose C = data_.link_pose[li] * g.origin;
+            cap_a_[li] = C * Eigen::Vector3d(0, 0, -0.5 * g.length);
+            cap_b_[li] = C * Eigen::Vector3d(0, 0, 0.5 * g.length);
+          }
+          caps_ready = true;
+        }
+        if (insideOtherCapsule(p, sensor.link)) continue;
+      }
       const Eigen::Vector3d n = T.R * (k == 0 ? sensor.direction : sensor.end_direction);
       kinematics::pointLinearJacobian(model_, data_, sensor.link, p, jac_);
       // A constraint whose joints together cannot drive the point towards its obstacle (scales
