@@ -104,7 +104,9 @@ TEST(DesignedRig, NoContactInRandomScenesAndMotionKeptWithinTenPercentOfThePaper
   // 10,000 scenes before the tip-ring and hidden-end changes, docs/safety.md). Checked on those
   // scenes; on any scenes, within 11 % of the paper's layout in the same run (both gained from the
   // hidden ends, the paper layout more: 10.5 % in the same run).
-  if (n == 10000 && teleomap::test::testSeed(20261214) == 20261214) EXPECT_LE(td.meanJoint(), 1.10 * 0.1394);
+  if (n == 10000 && teleomap::test::testSeed(20261214) == 20261214) {
+    EXPECT_LE(td.meanJoint(), 1.10 * 0.1394);
+  }
   EXPECT_LE(td.meanJoint(), 1.11 * tp.meanJoint());
 }
 
