@@ -22,6 +22,7 @@
 #include "teleomap/runtime/robot_protocol.hpp"
 #include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/runtime/session.hpp"
+#include "teleomap/safety/rig_file.hpp"
 #include "teleomap/sim/arm_tracker.hpp"
 #include "teleomap/sim/proximity.hpp"
 #include "teleomap/sim/scene.hpp"
@@ -38,6 +39,7 @@ struct RobotSimOptions {
   std::string listen = "127.0.0.1:47002";  // serve's --send
   std::string robot = "lingxi5";
   std::string scene;
+  std::string rig;
   double rate = 500.0;
   std::string tracking = "first-order";
   double time_constant = 0.02;
@@ -66,6 +68,7 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--listen", o->listen, "Where the commands arrive (serve's --send), HOST:PORT")->capture_default_str();
   sub->add_option("--robot", o->robot, "Slave URDF or built-in name (the same as serve's)")->capture_default_str();
   sub->add_option("--scene", o->scene, "Scene the sensors see (file or built-in); default: free space");
+  sub->add_option("--rig", o->rig, "Sensor rig file or built-in rig (the same as serve's --rig; default: designed)");
   sub->add_option("--rate", o->rate, "Simulation and state rate [Hz]")->capture_default_str()->check(finiteIn(1, 2000, "Hz"));
   sub->add_option("--tracking", o->tracking, "first-order or trapezoid")->capture_default_str();
   sub->add_option("--time-constant", o->time_constant, "First-order tracking time constant [s]")
@@ -106,8 +109,17 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
         }
       }
       sim::ArmTracker arm(slave, tc, q0);
-      // The rig serve builds with its default settings: the sensor ids agree.
-      const safety::SensorRig rig = safety::makeSensorRig(slave, tr::SafetySettings{}.rig);
+      // The rig serve builds (its --rig, else its default): with the same rig the sensor ids agree.
+      safety::RigConfig rig_config = tr::SafetySettings{}.rig;
+      if (!o->rig.empty()) {
+        try {
+          rig_config = safety::loadRig(o->rig).config;
+        } catch (const InputError& e) {
+          throw InputError(std::string("--rig: ") + e.what());
+        }
+      }
+      for (const auto& w : kinematics::fittedCollisionWarnings(slave)) fmt::print(stderr, "teleomap: warning: {}\n", w);
+      const safety::SensorRig rig = safety::makeSensorRig(slave, rig_config);
       std::optional<sim::Scene> scene;
       if (!o->scene.empty()) scene = sim::loadScene(o->scene);
       sim::ProximitySimulator proximity(slave, rig);

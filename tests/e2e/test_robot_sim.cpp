@@ -172,6 +172,19 @@ TEST(RobotSim, ThreeProcessesKeepOffTheWallAndFollowSim) {
   fs::remove_all(run.dir);
 }
 
+TEST(RobotSim, ARigFileGivenToServeAndRobotSimIsTheOneBothUse) {
+  // The paper's layout on both sides (serve --rig, robot-sim --rig): robot-sim reads 125 sensors
+  // (the designed default has 189), serve takes its readings, and alarms come from them.
+  const ThreeRun run = runThree("paper_rig", {"--rig", "paper"}, {"--rig", "paper"});
+  ASSERT_EQ(run.serve_rc, 0) << run.serve_out;
+  ASSERT_EQ(run.robot_rc, 0);
+  ASSERT_TRUE(run.robot.is_object()) << slurp(run.dir / "robot.out");
+  EXPECT_EQ(run.robot["sensors"].get<int>(), 125) << run.robot.dump();
+  EXPECT_GT(run.robot["alarms_raised"].get<int>(), 0) << run.robot.dump();
+  EXPECT_EQ(run.robot["rejected_commands"].get<int>(), 0);
+  EXPECT_NE(run.serve_out.find("limit violations 0"), std::string::npos) << run.serve_out;
+}
+
 TEST(RobotSim, LostRobotStreamHoldsTheSlave) {
   const ThreeRun run = runThree("lost", {"--lose-at", "3", "--lose-for", "0.6"});
   ASSERT_EQ(run.serve_rc, 0);
