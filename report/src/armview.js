@@ -313,7 +313,7 @@ export function createArmView(container, options = {}) {
   // be visible from any side.
   // Strong where the rig misses obstacles of its declared size or larger, pale where only smaller ones.
   const blindMat = (large) => material(`blind${large}`, () => new THREE.PointsMaterial({
-    color: large ? COLORS.blind : COLORS.blindSmall, size: large ? 6 : 4, sizeAttenuation: false, depthTest: false, transparent: true, opacity: 0.95,
+    color: large ? COLORS.blind : COLORS.blindSmall, size: large ? 6 : 3, sizeAttenuation: false, depthTest: false, transparent: true, opacity: large ? 0.95 : 0.6,
   }));
   const blindGroups = (options.coverage || []).map((link) => {
     const group = new THREE.Group();
