@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "support/kdl_oracle.hpp"
+#include "support/paths.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 
@@ -95,6 +96,26 @@ TEST(UrdfLoader, EmptyAndTruncatedFiles) {
   const std::string full = teleomap::test::readFile(teleomap::test::dataPath("robots/lingxi5.urdf"));
   const auto truncated = writeTemp("truncated.urdf", full.substr(0, full.size() / 2));
   EXPECT_NE(errorOf([&] { tk::loadUrdfModel(truncated); }).find(truncated.string()), std::string::npos);
+}
+
+TEST(UrdfLoader, TextThatIsNotUtf8IsRefusedNamingLineAndByte) {
+  // fuzz_urdf's finding (2026-12-17): a UTF-8 lead byte at the very end made TinyXML (under
+  // urdfdom) read past the text. The reproducer is in the fuzz seed corpus; it must be an error.
+  const std::string repro = teleomap::test::testDataDir() + "/../fuzz/corpus/urdf/crash_tinyxml_utf8_overrun.urdf";
+  const std::string msg = errorOf([&] { tk::loadUrdfModel(repro); });
+  EXPECT_NE(msg.find("not valid UTF-8"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(repro), std::string::npos) << msg;
+  const std::string full = teleomap::test::readFile(teleomap::test::dataPath("robots/lingxi5.urdf"));
+  const std::size_t second_line = full.find('\n') + 1;
+  // Truncated sequences, a stray continuation byte, overlong forms, a surrogate, beyond U+10FFFF.
+  for (const std::string bad : {"\xcf", "\xe6\x9d", "\x80", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xff"}) {
+    const std::string text = full.substr(0, second_line) + "ab" + bad + "\n" + full.substr(second_line);
+    const std::string e = errorOf([&] { tk::loadUrdfModelFromString(text, "bad.urdf"); });
+    EXPECT_NE(e.find("bad.urdf: line 2, byte 3: not valid UTF-8"), std::string::npos) << e;
+  }
+  // Well-formed UTF-8 (the shipped Lingxi names its robot in Chinese in a comment) loads.
+  EXPECT_NE(full.find("\xe7\x81\xb5"), std::string::npos);  // U+7075
+  EXPECT_NO_THROW(tk::loadUrdfModelFromString(full + "<!-- \xf0\x9f\xa6\xbe -->\n", "ok.urdf"));
 }
 
 TEST(UrdfLoader, TipNotBelowBase) {
