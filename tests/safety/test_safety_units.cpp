@@ -110,6 +110,35 @@ TEST(SensorRig, DefaultLayoutFollowsTheLinkGeometry) {
   EXPECT_EQ(bottom, 3);
 }
 
+TEST(SensorRig, ATipRingReplacesTheStandInPointsOnTheLastLinksTip) {
+  // With real sensors on the gripper's rounded tip, the distal ring and the end-face sensors of
+  // the last link stand for nothing more; every other end ring still covers its rounded end.
+  const tk::Model& m = lingxi();
+  ts::RigConfig with_tip;
+  with_tip.tip_ring_sensors = 8;
+  const ts::SensorRig plain = ts::makeSensorRig(m), tipped = ts::makeSensorRig(m, with_tip);
+  ASSERT_EQ(tipped.numSensors(), plain.numSensors() + 8);
+  const int last = plain.sensors.back().link;
+  int dropped = 0, kept = 0;
+  for (size_t k = 0; k < plain.sensors.size(); ++k) {
+    const ts::Sensor &a = plain.sensors[k], &b = tipped.sensors[k];
+    ASSERT_EQ(a.name, b.name);
+    const bool distal_tip = a.link == last && a.covers_end &&
+                            (a.axial || (m.link(a.link).geometry.origin.inverse() * a.position).z() *
+                                                (m.link(a.link).geometry.origin.inverse() * a.end_position).z() > 0.0);
+    if (distal_tip && (a.axial || a.axial_fraction > 0.5)) {
+      EXPECT_FALSE(b.covers_end) << b.name;
+      ++dropped;
+    } else {
+      EXPECT_EQ(b.covers_end, a.covers_end) << b.name;
+      if (b.covers_end) ++kept;
+    }
+  }
+  EXPECT_EQ(dropped, 8 + 4);  // the gripper's distal ring and its four off-axis end-face sensors
+  EXPECT_GT(kept, 0);
+  for (size_t k = plain.sensors.size(); k < tipped.sensors.size(); ++k) EXPECT_FALSE(tipped.sensors[k].covers_end);
+}
+
 TEST(SensorRig, ConfigurableAndValidated) {
   const tk::Model& m = lingxi();
   ts::RigConfig c;
@@ -366,14 +395,15 @@ TEST(SafetyFilter, AReadingAlsoHoldsBackTheRoundedEndItStandsFor) {
   // A gripper end-ring sensor sees something at 3 cm (stop zone). Increments that keep its own
   // point from approaching along its axis but drive the rounded end next to it (Sensor::
   // end_position) towards the obstacle: with cover_end that end does not approach; without (the
-  // paper's sensor points only) they pass unscaled.
+  // paper's sensor points only) they pass unscaled. An end inside the neighbouring link's capsule
+  // (where links meet) cannot be touched and holds nothing back: those pass unscaled too.
   const tk::Model& m = lingxi();
   const ts::SensorRig rig = ts::makeSensorRig(m);
   std::mt19937_64 rng(teleomap::test::testSeed(5));
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   tk::Data d(m);
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jp(3, m.nq()), Je(3, m.nq());
-  int tested = 0;
+  int tested = 0, tested_hidden = 0;
   for (int trial = 0; trial < teleomap::test::testCount(2000); ++trial) {
     const int sensor = static_cast<int>(rng() % static_cast<std::uint64_t>(rig.numSensors()));
     const auto& se = rig.sensors[static_cast<size_t>(sensor)];
@@ -388,7 +418,16 @@ TEST(SafetyFilter, AReadingAlsoHoldsBackTheRoundedEndItStandsFor) {
     const Vector3d np = T.R * se.direction, ne = T.R * se.end_direction;
     if (!(np.dot(Jp * dq) < 0.0) || !(ne.dot(Je * dq) > 1e-5)) continue;
     if (((q + dq).array() < m.lowerLimits().array()).any() || ((q + dq).array() > m.upperLimits().array()).any()) continue;
-    ++tested;
+    bool hidden = false;
+    for (int l = 0; l < m.numLinks() && !hidden; ++l) {
+      Vector3d a, b;
+      double r = 0.0;
+      if (l == se.link || !tsim::linkCapsule(m, d, l, a, b, r)) continue;
+      const Vector3d p = T * se.end_position, ab = b - a;
+      const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      hidden = (p - (a + t * ab)).norm() < r - 1e-9;
+    }
+    ++(hidden ? tested_hidden : tested);
     auto readings = nothing(rig);
     readings[static_cast<size_t>(sensor)].distance = 0.03;
     for (bool cover : {true, false}) {
@@ -398,7 +437,7 @@ TEST(SafetyFilter, AReadingAlsoHoldsBackTheRoundedEndItStandsFor) {
       f.reset(q);
       const ts::SafetyResult& r = f.update(q, q + dq, readings, 0.01);
       ASSERT_EQ(r.status, ts::SafetyStatus::Stop);
-      if (cover) {
+      if (cover && !hidden) {
         ASSERT_LE(ne.dot(Je * (r.command - q)), 1e-12) << "trial " << trial << ": the end still approaches";
         ASSERT_LE(np.dot(Jp * (r.command - q)), 1e-12) << "trial " << trial;
       } else {
@@ -407,6 +446,7 @@ TEST(SafetyFilter, AReadingAlsoHoldsBackTheRoundedEndItStandsFor) {
     }
   }
   EXPECT_GT(tested, 20);
+  EXPECT_GT(tested_hidden, 0);
 }
 
 TEST(SafetyFilter, LagsNearAnObstacleThenConvergesBackAtBoundedSpeed) {
