@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "fixed_writer.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/runtime/suit_streams.hpp"
 
@@ -56,41 +57,7 @@ void sleepUntil(double t) {
   }
 }
 
-// Appends text and numbers into a fixed buffer; no allocation (the command goes out every cycle).
-class FixedWriter {
- public:
-  explicit FixedWriter(std::span<char> buf) : p_(buf.data()), end_(buf.data() + buf.size()), begin_(buf.data()) {}
-  FixedWriter& put(std::string_view s) {
-    if (ok_ && static_cast<std::size_t>(end_ - p_) >= s.size()) {
-      std::memcpy(p_, s.data(), s.size());
-      p_ += s.size();
-    } else {
-      ok_ = false;
-    }
-    return *this;
-  }
-  template <typename T>
-  FixedWriter& num(T v) {
-    if constexpr (std::is_floating_point_v<T>) {
-      if (!std::isfinite(v)) return put("null");
-    }
-    if (!ok_) return *this;
-    const auto r = std::to_chars(p_, end_, v);
-    if (r.ec != std::errc()) {
-      ok_ = false;
-    } else {
-      p_ = r.ptr;
-    }
-    return *this;
-  }
-  std::size_t size() const { return ok_ ? static_cast<std::size_t>(p_ - begin_) : 0; }
-
- private:
-  char* p_;
-  char* end_;
-  char* begin_;
-  bool ok_ = true;
-};
+using detail::FixedWriter;
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "fixed_writer.hpp"
 #include "json_cursor.hpp"
 
 namespace teleomap::runtime {
@@ -204,26 +205,12 @@ std::size_t encodeBinaryAngles(std::uint64_t seq, double t, std::span<const doub
 
 std::size_t encodeJsonAngles(std::uint64_t seq, double t, std::span<const double> q,
                              std::span<char> out, double grip) {
-  char* p = out.data();
-  char* end = out.data() + out.size();
-  auto put = [&](std::string_view s) {
-    if (static_cast<std::size_t>(end - p) < s.size()) return false;
-    std::memcpy(p, s.data(), s.size());
-    p += s.size();
-    return true;
-  };
-  auto putNumber = [&](auto v) {
-    const auto res = std::to_chars(p, end, v);
-    if (res.ec != std::errc()) return false;
-    p = res.ptr;
-    return true;
-  };
-  bool ok = put("{\"seq\":") && putNumber(seq) && put(",\"t\":") && putNumber(t) && put(",\"q\":[");
-  for (std::size_t i = 0; ok && i < q.size(); ++i) ok = (i == 0 || put(",")) && putNumber(q[i]);
-  ok = ok && put("]");
-  if (ok && grip >= 0.0) ok = put(",\"grip\":") && putNumber(grip);
-  ok = ok && put("}");
-  return ok ? static_cast<std::size_t>(p - out.data()) : 0;
+  detail::FixedWriter w(out);
+  w.put("{\"seq\":").digits(seq).put(",\"t\":").digits(t).put(",\"q\":[");
+  for (std::size_t i = 0; i < q.size(); ++i) (i == 0 ? w : w.put(",")).digits(q[i]);
+  w.put("]");
+  if (grip >= 0.0) w.put(",\"grip\":").digits(grip);
+  return w.put("}").size();
 }
 
 }  // namespace teleomap::runtime

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "fixed_writer.hpp"
 #include "json_cursor.hpp"
 
 namespace teleomap::runtime {
@@ -186,38 +187,23 @@ DecodeError decodeRobotState(std::span<const std::uint8_t> bytes, RobotMessage& 
 
 std::size_t encodeRobotStateJson(const RobotMessage& m, std::span<char> out) {
   if (m.nq > kMaxRobotJoints || m.n_sensors > kMaxSensors || (m.nq == 0 && m.n_sensors == 0)) return 0;
-  char* p = out.data();
-  char* end = out.data() + out.size();
-  auto put = [&](std::string_view s) {
-    if (static_cast<std::size_t>(end - p) < s.size()) return false;
-    std::memcpy(p, s.data(), s.size());
-    p += s.size();
-    return true;
-  };
-  auto num = [&](auto v) {
-    const auto r = std::to_chars(p, end, v);
-    if (r.ec != std::errc()) return false;
-    p = r.ptr;
-    return true;
-  };
-  bool ok = put("{\"seq\":") && num(m.seq) && put(",\"t\":") && num(m.t);
-  auto array = [&](std::string_view key, const std::array<double, kMaxRobotJoints>& v) {
-    ok = ok && put(key);
-    for (std::size_t j = 0; ok && j < m.nq; ++j) ok = (j == 0 || put(",")) && num(v[j]);
-    ok = ok && put("]");
+  detail::FixedWriter w(out);
+  w.put("{\"seq\":").digits(m.seq).put(",\"t\":").digits(m.t);
+  const auto array = [&](std::string_view key, const std::array<double, kMaxRobotJoints>& v) {
+    w.put(key);
+    for (std::size_t j = 0; j < m.nq; ++j) (j == 0 ? w : w.put(",")).digits(v[j]);
+    w.put("]");
   };
   if (m.nq > 0) array(",\"q\":[", m.q);
   if (m.nq > 0 && m.has_velocity) array(",\"qd\":[", m.qd);
   if (m.n_sensors > 0) {
-    if (m.first_sensor > 0) ok = ok && put(",\"prox_from\":") && num(m.first_sensor);
-    ok = ok && put(",\"prox\":[");
-    for (std::size_t i = 0; ok && i < m.n_sensors; ++i) {
-      ok = (i == 0 || put(",")) && (std::isfinite(m.distance[i]) ? num(m.distance[i]) : put("null"));
-    }
-    ok = ok && put("]");
+    if (m.first_sensor > 0) w.put(",\"prox_from\":").digits(m.first_sensor);
+    w.put(",\"prox\":[");
+    // Nothing in range (a non-finite distance) is null.
+    for (std::size_t i = 0; i < m.n_sensors; ++i) (i == 0 ? w : w.put(",")).num(m.distance[i]);
+    w.put("]");
   }
-  ok = ok && put("}");
-  return ok ? static_cast<std::size_t>(p - out.data()) : 0;
+  return w.put("}").size();
 }
 
 std::size_t encodeRobotStateBinary(const RobotMessage& m, std::span<std::uint8_t> out) {

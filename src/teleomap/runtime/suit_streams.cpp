@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "fixed_writer.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/io/calibration.hpp"
@@ -251,26 +252,10 @@ std::size_t encodeNeuronBinary(std::uint32_t frame_index, std::span<const float>
 
 std::size_t encodeNeuronAscii(std::uint32_t avatar_index, std::string_view name, std::span<const float> values,
                               std::span<char> out) {
-  char* p = out.data();
-  char* end = out.data() + out.size();
-  auto put = [&](std::string_view s) {
-    if (static_cast<std::size_t>(end - p) < s.size()) return false;
-    std::memcpy(p, s.data(), s.size());
-    p += s.size();
-    return true;
-  };
-  auto r = std::to_chars(p, end, avatar_index);
-  if (r.ec != std::errc()) return 0;
-  p = r.ptr;
-  if (!put(" ") || !put(name)) return 0;
-  for (float v : values) {
-    if (!put(" ")) return 0;
-    r = std::to_chars(p, end, v);  // shortest form that reads back to the same float
-    if (r.ec != std::errc()) return 0;
-    p = r.ptr;
-  }
-  if (!put(" ||\n")) return 0;
-  return static_cast<std::size_t>(p - out.data());
+  detail::FixedWriter w(out);
+  w.digits(avatar_index).put(" ").put(name);
+  for (float v : values) w.put(" ").digits(v);  // shortest form that reads back to the same float
+  return w.put(" ||\n").size();
 }
 
 SuitDecoder::SuitDecoder(InputFormat format, const io::SkeletonAnimation& skeleton, const io::MotionLoadOptions& options)
