@@ -132,9 +132,8 @@ class JointGroupMapper {
   MapperOptions options_;
   std::vector<Hat> hats_;
   detail::CompiledTable compiled_;
-  // One table row per distinct weight (master joint and hat), by index into table_.rows; its
-  // value per evaluation in weights_[1 + i] (weights_[0] = 1: rows without a weight).
-  std::vector<std::size_t> weight_rows_;
+  // The distinct row weights' values per evaluation: weights_[1 + i] is hats_[i]'s
+  // (weights_[0] = 1: rows without a weight).
   mutable std::vector<double> weights_;
   Eigen::VectorXd master_lower_, master_upper_;
   Eigen::VectorXd slave_offset_;
@@ -149,11 +148,9 @@ class JointGroupMapper {
   Eigen::VectorXd offset_;      // clutch offset subtracted from q^H
   Eigen::VectorXd q_at_clutch_; // master when the clutch was pressed
   Eigen::VectorXd last_input_;  // last accepted master input
-  bool have_input_ = false;
   bool release_pending_ = false;
   Eigen::VectorXd mapped_;
   Eigen::VectorXd target_;
-  Eigen::VectorXd scratch_;
 };
 
 }  // namespace teleomap::mapping

@@ -68,15 +68,16 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   // a zero weight or the other condition multiplying by 0: per-row branches on weights and
   // conditions were most of the cycle, mispredicted as the operator moves.
   weights_.push_back(1.0);  // slot 0: the weight of rows without one
+  std::vector<std::size_t> weight_rows;  // one table row per distinct weight (master joint and hat)
   std::vector<int> weight_of(table_.rows.size(), 0);
   for (std::size_t i = 0; i < table_.rows.size(); ++i) {
     const MappingRow& r = table_.rows[i];
     if (r.weight_master < 0) continue;
-    const auto it = std::find_if(weight_rows_.begin(), weight_rows_.end(),
+    const auto it = std::find_if(weight_rows.begin(), weight_rows.end(),
                                  [&](std::size_t w) { return sameWeight(table_.rows[w], r); });
-    weight_of[i] = 1 + static_cast<int>(it - weight_rows_.begin());
-    if (it != weight_rows_.end()) continue;
-    weight_rows_.push_back(i);
+    weight_of[i] = 1 + static_cast<int>(it - weight_rows.begin());
+    if (it != weight_rows.end()) continue;
+    weight_rows.push_back(i);
     weights_.push_back(1.0);
     // hatWeight as min(1, max(0, min(left, right))) with each side a line a x + b (+inf for a
     // side without a ramp): the same values without branches.
@@ -149,7 +150,6 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   q_at_clutch_ = Eigen::VectorXd::Zero(nm);
   last_input_ = Eigen::VectorXd::Zero(nm);
   mapped_ = Eigen::VectorXd::Zero(ns);
-  scratch_ = Eigen::VectorXd::Zero(ns);
   target_ = Eigen::VectorXd::Zero(ns);
   clampToPositionLimits(target_, limits_);
   mapped_ = target_;
@@ -323,7 +323,6 @@ MapResult JointGroupMapper::update(const Eigen::Ref<const Eigen::VectorXd>& q_hu
       release_pending_ = false;
     }
     last_input_ = q_human;
-    have_input_ = true;
   }
   if (valid && state_ != State::Clutched) {
     // One pass: remove the clutch offset and clamp into the habitual / table ranges.
