@@ -157,10 +157,11 @@ void registerSynthesizeCommand(CLI::App& app, Runner& runner) {
                   "Weight of the tool pointing and rolling as the hand does in the targets (default: the robot "
                   "profile's synthesis: value, else 0.05)");
   sub->add_option("--joint-weight", o->synth.joint_weight,
-                  "Joint-space share of the fit, in (0, 1); the rest is tool position")->capture_default_str();
+                  "Joint-space share of the fit, in (0, 1); the rest is tool position (default: the robot "
+                  "profile's synthesis: value, else 0.02)");
   sub->add_option("--derivative-weight", o->synth.derivative_weight,
-                  "Weight of the tool's response to each operator joint (its direction of motion) in the fit")
-      ->capture_default_str();
+                  "Weight of the tool's response to each operator joint (its direction of motion) in the fit "
+                  "(default: the robot profile's synthesis: value, else 1)");
   sub->add_flag("--condition", o->synth.use_condition,
                 "Two sets of rows, elbow above / below the shoulder (the paper's condition), joined where the "
                 "elbow passes shoulder height by a penalty (the jump left is reported when the table loads)");

@@ -14,6 +14,7 @@ gripper:
   open: 0.0
   speed: 1.0            # [rad/s]
   engage_time: 0.5      # [s]
-# Target weights of `teleomap synthesize jaco2` (docs/mapping.md, "Table synthesis": chosen among
-# 0.05, 0.02, 0.01 by the held-out tool error the synthesis prints).
-synthesis: {posture_weight: 0.02, orientation_weight: 0.02}
+# Weights of `teleomap synthesize jaco2` (docs/mapping.md, "Choosing the synthesis settings"): the
+# target weights chosen among 0.05, 0.02, 0.01 by the held-out tool error the synthesis prints; the
+# derivative weight among 0, 0.05 .. 2 by the operator-felt metrics on 300 random held-out paths.
+synthesis: {posture_weight: 0.02, orientation_weight: 0.02, derivative_weight: 0.05}

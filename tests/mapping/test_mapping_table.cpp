@@ -337,12 +337,19 @@ TEST(RobotProfile, SynthesisWeightsAreReadAndChecked) {
   const tmap::RobotProfile none = tmap::loadRobotProfileFromString("tip: tool_link\n", "a.yaml", slave());
   EXPECT_EQ(none.posture_weight, 0.05);
   EXPECT_EQ(none.orientation_weight, 0.05);
+  EXPECT_EQ(none.joint_weight, 0.02);
+  EXPECT_EQ(none.derivative_weight, 1.0);
   const tmap::RobotProfile p = tmap::loadRobotProfileFromString(
-      "synthesis: {posture_weight: 0.01, orientation_weight: 0.02}\n", "a.yaml", slave());
+      "synthesis: {posture_weight: 0.01, orientation_weight: 0.02, joint_weight: 0.1, derivative_weight: 0.25}\n",
+      "a.yaml", slave());
   EXPECT_EQ(p.posture_weight, 0.01);
   EXPECT_EQ(p.orientation_weight, 0.02);
+  EXPECT_EQ(p.joint_weight, 0.1);
+  EXPECT_EQ(p.derivative_weight, 0.25);
   for (const char* bad : {"synthesis: {posture_weight: -1}\n", "synthesis: {posture_weight: .nan}\n",
                           "synthesis: {orientation_weight: heavy}\n", "synthesis: {posture_wieght: 0.1}\n",
+                          "synthesis: {joint_weight: 1}\n", "synthesis: {joint_weight: 0}\n",
+                          "synthesis: {derivative_weight: -0.5}\n", "synthesis: {derivative_weight: .inf}\n",
                           "synthesis: [0.1]\n"}) {
     try {
       tmap::loadRobotProfileFromString(bad, "arm.profile.yaml", slave());

@@ -1,7 +1,6 @@
 // Issue 11's targets, read from the metrics of the shipped default tables on the shipped motions
-// (mapped target path; none of these motions is used in the fit). Where the target is not met
-// yet, the test holds today's level as a floor and says so (docs/mapping.md, "Evidence"); those
-// rows must move up to the target, never down.
+// (mapped target path; none of these motions is used in the fit, nor in choosing the synthesis
+// settings: docs/mapping.md, "Choosing the synthesis settings").
 #include <gtest/gtest.h>
 
 #include "support/models.hpp"
@@ -18,37 +17,20 @@ namespace {
 struct Target {
   const char* robot;
   const char* motion;
-  double min_cosine;     // mean direction cosine, mapped target
-  double max_reversed;   // share of reversed windows
-  double max_intuitive;  // intuitive distance
-  bool meets_issue_target;
 };
 
 std::string motionPath(const std::string& m) {
   return m.rfind("cmu_", 0) == 0 ? teleomap::test::testDataDir() + "/mocap/" + m + ".bvh" : m;
 }
 
-// The issue's targets: cosine >= 0.8, reversed <= 5 %, intuitive <= 0.35 (CMU 13_26: >= 0.6,
-// <= 15 %). Rows marked false fall short today; their numbers are today's floor.
+// Every shipped arm on the paper's three motions and the three CMU clips.
 const Target kTargets[] = {
-    {"lingxi5", "wrist_wrestling", 0.80, 0.05, 0.35, true},
-    {"lingxi5", "lucky_cat", 0.80, 0.05, 0.35, true},
-    {"lingxi5", "kite", 0.80, 0.05, 0.35, true},
-    {"lingxi5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.35, true},
-    {"lingxi5", "cmu_141_16_wave_hello", 0.80, 0.05, 0.35, true},
-    {"lingxi5", "cmu_16_11_walk_veer_left", 0.80, 0.05, 0.45, false},
-    {"ur5", "wrist_wrestling", 0.80, 0.05, 0.35, true},
-    {"ur5", "lucky_cat", 0.80, 0.05, 0.35, true},
-    {"ur5", "kite", 0.80, 0.05, 0.35, true},
-    {"ur5", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.35, true},
-    {"ur5", "cmu_141_16_wave_hello", 0.80, 0.05, 0.35, true},
-    {"ur5", "cmu_16_11_walk_veer_left", 0.80, 0.05, 0.35, true},
-    {"jaco2", "wrist_wrestling", 0.80, 0.05, 0.35, true},
-    {"jaco2", "lucky_cat", 0.80, 0.05, 0.42, false},
-    {"jaco2", "kite", 0.80, 0.05, 0.35, true},
-    {"jaco2", "cmu_13_26_direct_traffic_wave", 0.60, 0.15, 0.35, true},
-    {"jaco2", "cmu_141_16_wave_hello", 0.80, 0.05, 0.35, true},
-    {"jaco2", "cmu_16_11_walk_veer_left", 0.80, 0.05, 0.35, true},
+    {"lingxi5", "wrist_wrestling"}, {"lingxi5", "lucky_cat"}, {"lingxi5", "kite"},
+    {"lingxi5", "cmu_13_26_direct_traffic_wave"}, {"lingxi5", "cmu_141_16_wave_hello"}, {"lingxi5", "cmu_16_11_walk_veer_left"},
+    {"ur5", "wrist_wrestling"}, {"ur5", "lucky_cat"}, {"ur5", "kite"},
+    {"ur5", "cmu_13_26_direct_traffic_wave"}, {"ur5", "cmu_141_16_wave_hello"}, {"ur5", "cmu_16_11_walk_veer_left"},
+    {"jaco2", "wrist_wrestling"}, {"jaco2", "lucky_cat"}, {"jaco2", "kite"},
+    {"jaco2", "cmu_13_26_direct_traffic_wave"}, {"jaco2", "cmu_141_16_wave_hello"}, {"jaco2", "cmu_16_11_walk_veer_left"},
 };
 
 tmap::ClipRun run(const std::string& robot, const std::string& motion, const std::string& table = "") {
@@ -64,30 +46,21 @@ tmap::ClipRun run(const std::string& robot, const std::string& motion, const std
 }  // namespace
 
 TEST(OperatorTargets, DefaultTablesMoveTheToolTheWayThePalmMoves) {
-  int met = 0;
   for (const Target& t : kTargets) {
     const tmap::ClipRun r = run(t.robot, t.motion);
     const auto& m = r.metrics.mapped;
     ASSERT_TRUE(m.direction.mean_cosine.has_value()) << t.robot << " " << t.motion;
     ASSERT_TRUE(m.similarity.valid);
-    EXPECT_GE(*m.direction.mean_cosine, t.min_cosine) << t.robot << " " << t.motion;
-    EXPECT_LE(*m.direction.reversed_share, t.max_reversed) << t.robot << " " << t.motion;
-    EXPECT_LE(m.similarity.intuitive_distance, t.max_intuitive) << t.robot << " " << t.motion;
-    EXPECT_EQ(r.counts.ik_failures, 0);  // there is no IK in the cycle
+    // The issue's targets: cosine >= 0.8, reversed <= 5 %, intuitive <= 0.35 (CMU 13_26: >= 0.6, <= 15 %).
     const bool cmu1326 = std::string(t.motion).rfind("cmu_13_26", 0) == 0;
-    const bool meets = *m.direction.mean_cosine >= (cmu1326 ? 0.6 : 0.8) &&
-                       *m.direction.reversed_share <= (cmu1326 ? 0.15 : 0.05) && m.similarity.intuitive_distance <= 0.35;
-    met += meets;
-    // A row marked as meeting the issue's target must keep meeting it.
-    if (t.meets_issue_target) {
-      EXPECT_TRUE(meets) << t.robot << " " << t.motion;
-    }
-    std::printf("%-8s %-32s cos %.3f rev %4.1f%% intuitive %.3f command cos %s%s\n", t.robot, t.motion,
+    EXPECT_GE(*m.direction.mean_cosine, cmu1326 ? 0.6 : 0.8) << t.robot << " " << t.motion;
+    EXPECT_LE(*m.direction.reversed_share, cmu1326 ? 0.15 : 0.05) << t.robot << " " << t.motion;
+    EXPECT_LE(m.similarity.intuitive_distance, 0.35) << t.robot << " " << t.motion;
+    EXPECT_EQ(r.counts.ik_failures, 0);  // there is no IK in the cycle
+    std::printf("%-8s %-32s cos %.3f rev %4.1f%% intuitive %.3f command cos %s\n", t.robot, t.motion,
                 *m.direction.mean_cosine, 100 * *m.direction.reversed_share, m.similarity.intuitive_distance,
-                r.metrics.commanded.direction.mean_cosine ? std::to_string(*r.metrics.commanded.direction.mean_cosine).c_str() : "n/a",
-                meets ? "" : "   (below the issue's target)");
+                r.metrics.commanded.direction.mean_cosine ? std::to_string(*r.metrics.commanded.direction.mean_cosine).c_str() : "n/a");
   }
-  std::printf("%d of %zu runs meet issue 11's targets\n", met, std::size(kTargets));
 }
 
 TEST(OperatorTargets, SynthesisedTableBeatsThePapersTable) {

@@ -30,10 +30,12 @@ struct RobotProfile {
   std::string forearm_from, forearm_to;      // ... and the forearm counterpart
   bool derived_counterparts = false;         // true when guessed from the URDF (no profile)
   GripperSpec gripper;                       // the end effector's gripper; joint "" = none
-  // `synthesis:` the target weights `teleomap synthesize` uses for this arm unless told otherwise
-  // (docs/mapping.md, "Table synthesis": how they were chosen).
-  double posture_weight = 0.05;      // [-] upper arm and forearm alignment with the operator's
-  double orientation_weight = 0.05;  // [-] tool orientation following the hand's
+  // `synthesis:` the weights `teleomap synthesize` uses for this arm unless told otherwise
+  // (docs/mapping.md, "Choosing the synthesis settings": how they were chosen).
+  double posture_weight = 0.05;      // [-] target: upper arm and forearm alignment with the operator's
+  double orientation_weight = 0.05;  // [-] target: tool orientation following the hand's
+  double joint_weight = 0.02;        // [-] fit: joint-space share, in (0, 1); the rest is tool position
+  double derivative_weight = 1.0;    // [-] fit: the tool's response to each operator joint
 };
 
 /// The profile of `robot` (a built-in name or a URDF path; `model` is that robot loaded).

@@ -54,8 +54,10 @@ struct SynthesisOptions {
   // following the hand's; unset: the robot profile's (`synthesis:` in its profile), else 0.05.
   std::optional<double> posture_weight;
   std::optional<double> orientation_weight;
-  double joint_weight = 0.05;      // [-] joint-space share of the fit (the rest is tool position)
-  double derivative_weight = 1.0;  // [-] the tool's response to each operator joint (direction of motion)
+  // [-] joint-space share of the fit (the rest is tool position), and the weight of the tool's
+  // response to each operator joint (direction of motion); unset: the profile's, else 0.02 and 1.
+  std::optional<double> joint_weight;
+  std::optional<double> derivative_weight;
   double smoothness = 1e-3;
   double natural_share = 1.0;      // [-] share of samples drawn around home (normal, sd = range / 4,
                                    //     kept inside the ranges); the rest uniform over the ranges

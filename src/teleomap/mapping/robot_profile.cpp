@@ -203,12 +203,17 @@ RobotProfile loadRobotProfileFromString(const std::string& yaml, const std::stri
     } else if (key == "gripper") {
       p.gripper = parseGripper(v, at);
     } else if (key == "synthesis") {
-      if (!v.IsMap()) throw InputError(fmt::format("{}: synthesis must be a map (posture_weight, orientation_weight)", at(v)));
+      if (!v.IsMap()) throw InputError(fmt::format("{}: synthesis must be a map (posture_weight, orientation_weight, joint_weight, derivative_weight)", at(v)));
       for (const auto& sv : v) {
         const std::string sk = sv.first.IsScalar() ? sv.first.Scalar() : std::string("(not a name)");
-        double* field = sk == "posture_weight" ? &p.posture_weight : sk == "orientation_weight" ? &p.orientation_weight : nullptr;
+        double* field = sk == "posture_weight"      ? &p.posture_weight
+                        : sk == "orientation_weight"  ? &p.orientation_weight
+                        : sk == "joint_weight"        ? &p.joint_weight
+                        : sk == "derivative_weight"   ? &p.derivative_weight
+                                                      : nullptr;
         if (field == nullptr) {
-          throw InputError(fmt::format("{}: synthesis: unknown key '{}' (known: posture_weight, orientation_weight)",
+          throw InputError(fmt::format("{}: synthesis: unknown key '{}' (known: posture_weight, orientation_weight, "
+                                       "joint_weight, derivative_weight)",
                                        at(sv.first), sk));
         }
         double x = -1.0;
@@ -221,6 +226,9 @@ RobotProfile loadRobotProfileFromString(const std::string& yaml, const std::stri
         }
         if (!std::isfinite(x) || x < 0) {
           throw InputError(fmt::format("{}: synthesis: {} must be a finite number >= 0", at(sv.second), sk));
+        }
+        if (field == &p.joint_weight && !(x > 0 && x < 1)) {
+          throw InputError(fmt::format("{}: synthesis: joint_weight {} must be in (0, 1)", at(sv.second), x));
         }
         *field = x;
       }

@@ -262,6 +262,8 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   SynthesisOptions o = options;
   if (!o.posture_weight) o.posture_weight = prof.posture_weight;
   if (!o.orientation_weight) o.orientation_weight = prof.orientation_weight;
+  if (!o.joint_weight) o.joint_weight = prof.joint_weight;
+  if (!o.derivative_weight) o.derivative_weight = prof.derivative_weight;
   if (o.samples < 50 || o.samples > 200000) throw InputError(fmt::format("samples: {} is outside [50, 200000]", o.samples));
   if (o.test_samples < 1 || o.test_samples > 200000) throw InputError(fmt::format("test samples: {} is outside [1, 200000]", o.test_samples));
   if (!(o.natural_share >= 0 && o.natural_share <= 1)) throw InputError(fmt::format("natural share: {} is outside [0, 1]", o.natural_share));
@@ -270,15 +272,15 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   for (const auto& [name, v] : {std::pair{"limit margin", o.limit_margin}, {"scale", o.scale},
                                 {"min contribution", o.min_contribution}, {"posture weight", *o.posture_weight},
                                 {"orientation weight", *o.orientation_weight}, {"smoothness", o.smoothness},
-                                {"derivative weight", o.derivative_weight}, {"continuity weight", o.continuity_weight},
+                                {"derivative weight", *o.derivative_weight}, {"continuity weight", o.continuity_weight},
                                 {"pair ridge", o.pair_ridge}, {"pair min contribution", o.pair_min_contribution}}) {
     if (!std::isfinite(v) || v < 0) throw InputError(fmt::format("{}: {} must be a finite number >= 0", name, v));
   }
   if (!std::isfinite(o.auto_scale) || o.auto_scale <= 0) {
     throw InputError(fmt::format("auto scale: {} must be a finite number > 0", o.auto_scale));
   }
-  if (!std::isfinite(o.joint_weight) || o.joint_weight <= 0 || o.joint_weight >= 1) {
-    throw InputError(fmt::format("joint weight: {} must be in (0, 1)", o.joint_weight));
+  if (!std::isfinite(*o.joint_weight) || *o.joint_weight <= 0 || *o.joint_weight >= 1) {
+    throw InputError(fmt::format("joint weight: {} must be in (0, 1)", *o.joint_weight));
   }
   const int nh = master.nq(), ns = slave.nq();
   if (ns < 2) throw InputError(fmt::format("{}: {} joint(s); a slave arm needs at least 2", slave.name(), ns));
@@ -445,7 +447,7 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
     qs[static_cast<size_t>(n)] = warm;
     if (o.progress && (n % 250 == 0 || n + 1 == total)) o.progress("targets", n + 1, total);
     warm = qs[static_cast<size_t>(n)];
-    if (n < o.samples && o.derivative_weight > 0) {
+    if (n < o.samples && *o.derivative_weight > 0) {
       // d target / d q^H_j by a finite step of 0.02 rad (inward at an upper bound).
       MatrixXd D(ns, nh);
       for (int j = 0; j < nh; ++j) {
@@ -506,7 +508,7 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   VectorXd theta;
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> jac(static_cast<size_t>(o.samples));
   for (int n = 0; n < o.samples; ++n) jac[static_cast<size_t>(n)] = solver.toolJacobian(qs[static_cast<size_t>(n)]) / solver.length();
-  const double wt = std::sqrt(1.0 - o.joint_weight), wj = std::sqrt(o.joint_weight);
+  const double wt = std::sqrt(1.0 - *o.joint_weight), wj = std::sqrt(*o.joint_weight);
   Eigen::Matrix<double, 1, 4> wa, wb, sa;
   const auto fillValue = [&](const VectorXd& q_h, int st, MatrixXd& A) {
     A.setZero();
@@ -571,13 +573,13 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
       y.tail(ns) = wj * qs[static_cast<size_t>(n)];
       normal.selfadjointView<Eigen::Lower>().rankUpdate(B.transpose());  // lower half: LDLT reads only it
       rhs.noalias() += B.transpose() * y;
-      if (o.derivative_weight > 0) {
+      if (*o.derivative_weight > 0) {
         // The tool's response to each operator joint: J (dq^R/dq^H_j) against the target's.
         // Weighted by the joint's habitual range, so that every joint's full motion counts alike.
         const MatrixXd& D = dq[static_cast<size_t>(n)];
         for (int j = 0; j < nh; ++j) {
           const Knots& kn = knots[static_cast<size_t>(j)];
-          const double w = std::sqrt(o.derivative_weight) * (kn.hi - kn.lo);
+          const double w = std::sqrt(*o.derivative_weight) * (kn.hi - kn.lo);
           G.setZero();
           const VectorXd& x = qh[static_cast<size_t>(n)];
           for (int i = 0; i < ns; ++i) {
@@ -718,9 +720,11 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   y += "# rather than edit by hand. Angles in rad.\n";
   y += fmt::format("name: {}_synth\nmaster_model: {}\nslave_model: {}\n", slave.name(), "human_right_arm", slave.name());
   y += fmt::format("synthesis: {{samples: {}, seed: {}, segments: {}, natural: {}, scale: {:.4f}, centre: {}, "
-                   "pair_segments: {}, posture_weight: {}, orientation_weight: {}, limit_margin: {}, tip: {}, habitual: {}}}\n",
+                   "pair_segments: {}, posture_weight: {}, orientation_weight: {}, joint_weight: {}, derivative_weight: {}, "
+                   "limit_margin: {}, tip: {}, habitual: {}}}\n",
                    o.samples, o.seed, K, o.natural_share, scale, centre_choice == 0 ? "shoulder" : "mid_range", K2,
-                   *o.posture_weight, *o.orientation_weight, o.limit_margin, prof.tip_link, habitual.name);
+                   *o.posture_weight, *o.orientation_weight, *o.joint_weight, *o.derivative_weight, o.limit_margin,
+                   prof.tip_link, habitual.name);
   y += "slave_offset:\n";
   for (int i = 0; i < ns; ++i) {
     y += fmt::format("  {}: {}\n", slave.coordinateName(i), num(theta[const_col[0][static_cast<size_t>(i)]]));
