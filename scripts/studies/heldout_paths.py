@@ -62,8 +62,10 @@ def score(robot, table, paths, work):
     def one(i_path):
         i, path = i_path
         out = os.path.join(work, f'{abs(hash(table))}_{i}')
-        subprocess.run([cli, 'map', path, '--robot', robot, '--table', table, '--out', out, '--quiet', '--repeat', '1'],
-                       check=True, capture_output=True)
+        run = subprocess.run([cli, 'map', path, '--robot', robot, '--table', table, '--out', out, '--quiet', '--repeat', '1'],
+                             capture_output=True, text=True)
+        if run.returncode != 0:
+            sys.exit(f'teleomap map {path} --robot {robot} --table {table}: exit {run.returncode}: {run.stderr.strip()}')
         m = json.load(open(os.path.join(out, 'metrics.json')))['metrics']['mapped']
         return m['direction_cosine'], m['reversed_share'], m['intuitive_distance']
     with cf.ThreadPoolExecutor(os.cpu_count() or 2) as ex:
