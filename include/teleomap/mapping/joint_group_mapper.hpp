@@ -73,10 +73,11 @@ struct CompiledTable {
     int first, end;  // its groups
   };
   std::vector<Segment> segments;
-  std::vector<int> weight;     // per group: index into the mapper's weights (0: weight 1)
-  std::vector<int> condition;  // per group: 0 none, 1 elbow above, 2 elbow below the shoulder
-  std::vector<int> coef;       // per group: offset into coefs (lanes slopes, then lanes intercepts)
-  std::vector<double> coefs;
+  // Per group, the index into the mapper's weights while the elbow is above / below the
+  // shoulder (0: weight 1, 1: weight 0, a row of the other elbow condition; 2 + i: hat i), so
+  // that the cycle picks one array for the elbow state and needs no test per group.
+  std::vector<int> weight_above, weight_below;
+  std::vector<double> coefs;   // per group g at g * 2 * lanes: lanes slopes, then lanes intercepts
   int lanes = 0;               // slave joints padded to 4 or 8 (more joints: their own count)
 };
 }  // namespace detail
@@ -132,8 +133,8 @@ class JointGroupMapper {
   MapperOptions options_;
   std::vector<Hat> hats_;
   detail::CompiledTable compiled_;
-  // The distinct row weights' values per evaluation: weights_[1 + i] is hats_[i]'s
-  // (weights_[0] = 1: rows without a weight).
+  // The distinct row weights' values per evaluation: weights_[2 + i] is hats_[i]'s
+  // (weights_[0] = 1: rows without a weight; weights_[1] = 0: the other elbow condition).
   mutable std::vector<double> weights_;
   Eigen::VectorXd master_lower_, master_upper_;
   Eigen::VectorXd slave_offset_;

@@ -68,6 +68,7 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   // a zero weight or the other condition multiplying by 0: per-row branches on weights and
   // conditions were most of the cycle, mispredicted as the operator moves.
   weights_.push_back(1.0);  // slot 0: the weight of rows without one
+  weights_.push_back(0.0);  // slot 1: rows of the elbow condition that does not hold
   std::vector<std::size_t> weight_rows;  // one table row per distinct weight (master joint and hat)
   std::vector<int> weight_of(table_.rows.size(), 0);
   for (std::size_t i = 0; i < table_.rows.size(); ++i) {
@@ -75,7 +76,7 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
     if (r.weight_master < 0) continue;
     const auto it = std::find_if(weight_rows.begin(), weight_rows.end(),
                                  [&](std::size_t w) { return sameWeight(table_.rows[w], r); });
-    weight_of[i] = 1 + static_cast<int>(it - weight_rows.begin());
+    weight_of[i] = 2 + static_cast<int>(it - weight_rows.begin());
     if (it != weight_rows.end()) continue;
     weight_rows.push_back(i);
     weights_.push_back(1.0);
@@ -117,20 +118,18 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
     }
     if (t.segments.empty() || t.segments.back().master != r.master || t.segments.back().lo != lo ||
         t.segments.back().hi != hi) {
-      t.segments.push_back(detail::CompiledTable::Segment{r.master, lo, hi, static_cast<int>(t.weight.size()), 0});
+      t.segments.push_back(detail::CompiledTable::Segment{r.master, lo, hi, static_cast<int>(t.weight_above.size()), 0});
     }
-    const int coef = static_cast<int>(t.coefs.size());
+    const int coef = static_cast<int>(t.coefs.size());  // = group * 2 * lanes
     t.coefs.resize(t.coefs.size() + 2 * static_cast<std::size_t>(t.lanes), 0.0);
     for (std::size_t k = i; k < e; ++k) {
       const MappingRow& row = table_.rows[order[k]];
       t.coefs[static_cast<std::size_t>(coef + row.slave)] += row.k;
       t.coefs[static_cast<std::size_t>(coef + t.lanes + row.slave)] += row.d - row.k * row.q0;
     }
-    t.weight.push_back(weight_of[order[i]]);
-    t.condition.push_back(r.condition == Condition::ElbowAboveShoulder ? 1
-                          : r.condition == Condition::ElbowBelowShoulder ? 2 : 0);
-    t.coef.push_back(coef);
-    t.segments.back().end = static_cast<int>(t.weight.size());
+    t.weight_above.push_back(r.condition == Condition::ElbowBelowShoulder ? 1 : weight_of[order[i]]);
+    t.weight_below.push_back(r.condition == Condition::ElbowAboveShoulder ? 1 : weight_of[order[i]]);
+    t.segments.back().end = static_cast<int>(t.weight_above.size());
     i = e;
   }
   uses_condition_ = table_.usesElbowCondition();
@@ -238,9 +237,10 @@ template <int V>
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 __attribute__((target_clones("arch=x86-64-v3", "default")))
 #endif
-void sumGroups(const detail::CompiledTable& t, const double* x_of, const double* w, int wrong_condition,
+void sumGroups(const detail::CompiledTable& t, const double* x_of, const double* w, const int* weight_of,
                double* out, int ns) noexcept {
   V4 o[V] = {};
+  const double* coefs = t.coefs.data();
   for (const auto& seg : t.segments) {
     const double x = x_of[seg.master];
     if (!(x >= seg.lo && x < seg.hi)) continue;  // a NaN angle matches no segment
@@ -248,10 +248,8 @@ void sumGroups(const detail::CompiledTable& t, const double* x_of, const double*
     // other's additions.
     V4 k0[V] = {}, c0[V] = {}, k1[V] = {}, c1[V] = {};
     const auto add = [&](int g, V4* k, V4* c) {
-      const double wr = t.condition[static_cast<std::size_t>(g)] == wrong_condition
-                            ? 0.0
-                            : w[t.weight[static_cast<std::size_t>(g)]];
-      const double* kg = t.coefs.data() + t.coef[static_cast<std::size_t>(g)];
+      const double wr = w[weight_of[g]];
+      const double* kg = coefs + static_cast<std::ptrdiff_t>(g) * 8 * V;
       for (int v = 0; v < V; ++v) {
         V4 kv, cv;  // unaligned loads (memcpy: no aliasing or alignment assumptions)
         std::memcpy(&kv, kg + 4 * v, sizeof kv);
@@ -272,16 +270,14 @@ void sumGroups(const detail::CompiledTable& t, const double* x_of, const double*
 }
 
 // More than 8 slave joints: the same, scalar.
-void sumGroupsScalar(const detail::CompiledTable& t, const double* x_of, const double* w, int wrong_condition,
+void sumGroupsScalar(const detail::CompiledTable& t, const double* x_of, const double* w, const int* weight_of,
                      double* out, int ns) noexcept {
   for (const auto& seg : t.segments) {
     const double x = x_of[seg.master];
     if (!(x >= seg.lo && x < seg.hi)) continue;
     for (int g = seg.first; g < seg.end; ++g) {
-      const double wr = t.condition[static_cast<std::size_t>(g)] == wrong_condition
-                            ? 0.0
-                            : w[t.weight[static_cast<std::size_t>(g)]];
-      const double* kg = t.coefs.data() + t.coef[static_cast<std::size_t>(g)];
+      const double wr = w[weight_of[g]];
+      const double* kg = t.coefs.data() + static_cast<std::ptrdiff_t>(g) * 2 * t.lanes;
       for (int s = 0; s < ns; ++s) out[s] += wr * (kg[s] * x + kg[t.lanes + s]);
     }
   }
@@ -300,13 +296,13 @@ void JointGroupMapper::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, bool
   for (int k = 0; k < nh; ++k) {
     const Hat& h = hats_[static_cast<std::size_t>(k)];
     const double x = x_of[h.master];
-    w[k + 1] = std::min(1.0, std::max(0.0, std::min(h.left_a * x + h.left_b, h.right_a * x + h.right_b)));
+    w[k + 2] = std::min(1.0, std::max(0.0, std::min(h.left_a * x + h.left_b, h.right_a * x + h.right_b)));
   }
-  const int wrong_condition = elbow_above ? 2 : 1;
+  const int* weight_of = elbow_above ? compiled_.weight_above.data() : compiled_.weight_below.data();
   switch (compiled_.lanes) {
-    case 4: sumGroups<1>(compiled_, x_of, w, wrong_condition, o, ns); break;
-    case 8: sumGroups<2>(compiled_, x_of, w, wrong_condition, o, ns); break;
-    default: sumGroupsScalar(compiled_, x_of, w, wrong_condition, o, ns);
+    case 4: sumGroups<1>(compiled_, x_of, w, weight_of, o, ns); break;
+    case 8: sumGroups<2>(compiled_, x_of, w, weight_of, o, ns); break;
+    default: sumGroupsScalar(compiled_, x_of, w, weight_of, o, ns);
   }
 }
 
