@@ -239,33 +239,32 @@ __attribute__((target_clones("arch=x86-64-v3", "default")))
 #endif
 void sumGroups(const detail::CompiledTable& t, const double* x_of, const double* w, const int* weight_of,
                double* out, int ns) noexcept {
-  V4 o[V] = {};
+  // Two sets of sums, even and odd groups, so that consecutive groups do not wait on each
+  // other's additions; a group adds (w x) slope + w intercept straight into them.
+  V4 o0[V] = {}, o1[V] = {};
   const double* coefs = t.coefs.data();
   for (const auto& seg : t.segments) {
     const double x = x_of[seg.master];
     if (!(x >= seg.lo && x < seg.hi)) continue;  // a NaN angle matches no segment
-    // Two sets of sums, even and odd groups, so that consecutive groups do not wait on each
-    // other's additions.
-    V4 k0[V] = {}, c0[V] = {}, k1[V] = {}, c1[V] = {};
-    const auto add = [&](int g, V4* k, V4* c) {
-      const double wr = w[weight_of[g]];
+    const auto add = [&](int g, V4* o) {
+      const double wr = w[weight_of[g]], wx = wr * x;
       const double* kg = coefs + static_cast<std::ptrdiff_t>(g) * 8 * V;
       for (int v = 0; v < V; ++v) {
         V4 kv, cv;  // unaligned loads (memcpy: no aliasing or alignment assumptions)
         std::memcpy(&kv, kg + 4 * v, sizeof kv);
         std::memcpy(&cv, kg + 4 * (V + v), sizeof cv);
-        k[v] += wr * kv;
-        c[v] += wr * cv;
+        o[v] += wx * kv + wr * cv;
       }
     };
     int g = seg.first;
     for (; g + 1 < seg.end; g += 2) {
-      add(g, k0, c0);
-      add(g + 1, k1, c1);
+      add(g, o0);
+      add(g + 1, o1);
     }
-    if (g < seg.end) add(g, k0, c0);
-    for (int v = 0; v < V; ++v) o[v] += x * (k0[v] + k1[v]) + (c0[v] + c1[v]);
+    if (g < seg.end) add(g, o0);
   }
+  V4 o[V];
+  for (int v = 0; v < V; ++v) o[v] = o0[v] + o1[v];
   for (int s = 0; s < ns; ++s) out[s] += o[s / 4][s % 4];
 }
 
