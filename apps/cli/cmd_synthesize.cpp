@@ -2,9 +2,11 @@
 // Writes a joint-group mapping table (Eq. 1 rows, piecewise segments) for any serial arm given by
 // its URDF, fitted over the operator's habitual workspace so that the slave follows the operator
 // (docs/mapping.md, "Table synthesis"). Prints the fit residual per slave joint, then the
-// operator-felt metrics of the new table on the shipped motions, none of which is used in the fit.
+// operator-felt metrics of the new table on random held-out paths and on the shipped motions, none
+// of which is used in the fit.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -18,6 +20,7 @@
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/clip_runner.hpp"
+#include "teleomap/mapping/heldout_paths.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
 #include "teleomap/mapping/robot_profile.hpp"
 #include "teleomap/mapping/table_synthesis.hpp"
@@ -34,6 +37,7 @@ struct SynthesizeCliOptions {
   mapping::SynthesisOptions synth;
   long long seed = 1;
   bool evaluate = true;
+  int heldout_paths = 100;
 };
 
 // The shipped motions the table is judged on (never used in the fit).
@@ -41,6 +45,9 @@ const char* const kJudgedMotions[] = {"wrist_wrestling", "lucky_cat", "kite"};
 
 int runSynthesize(const SynthesizeCliOptions& o) {
   if (o.seed < 0) throw InputError(fmt::format("synthesize: --seed {} must be >= 0", o.seed));
+  if (o.heldout_paths < 0 || o.heldout_paths > 10000) {
+    throw InputError(fmt::format("synthesize: --heldout-paths {} is outside [0, 10000]", o.heldout_paths));
+  }
   const auto urdf = kinematics::resolveRobot(o.robot);
   kinematics::ChainSelection sel;
   sel.tip_link = o.tip;
@@ -91,18 +98,48 @@ int runSynthesize(const SynthesizeCliOptions& o) {
              res.target_tool_error_rms);
   for (const auto& w : table.warnings) fmt::print(stderr, "teleomap: warning: {}\n", w);
   if (!o.evaluate) return 0;
+  mapping::ClipRunOptions ro;
+  ro.robot = o.robot;
+  ro.table = out.string();
+  ro.habitual = hab_name;
+  ro.tip_link = profile.tip_link;
+  ro.timing_repeat = 1;
+  if (o.heldout_paths > 0) {
+    // What the operator would feel on motions no fit or choice has seen (docs/mapping.md,
+    // "Choosing the synthesis settings"): compare settings of a new arm by this line.
+    mapping::HeldoutPathOptions hp;
+    hp.paths = o.heldout_paths;
+    double cos_sum = 0, rev_sum = 0, dist_sum = 0;
+    int defined = 0, meet = 0;
+    std::vector<double> dists;
+    for (const human::MotionClip& clip : mapping::makeHeldoutPaths(master, habitual, hp)) {
+      const mapping::ClipRun run = mapping::runClip(clip, master, slave, ro);
+      const auto& m = run.metrics.mapped;
+      if (!m.direction.mean_cosine || !m.direction.reversed_share || !m.similarity.valid) continue;
+      ++defined;
+      cos_sum += *m.direction.mean_cosine;
+      rev_sum += *m.direction.reversed_share;
+      dist_sum += m.similarity.intuitive_distance;
+      dists.push_back(m.similarity.intuitive_distance);
+      meet += *m.direction.mean_cosine >= 0.8 && *m.direction.reversed_share <= 0.05 && m.similarity.intuitive_distance <= 0.35;
+    }
+    if (defined == 0) {
+      fmt::print("  on {} held-out random paths (seed {}): every metric undefined (n/a)\n", hp.paths, hp.seed);
+    } else {
+      std::sort(dists.begin(), dists.end());
+      const double median = dists.size() % 2 ? dists[dists.size() / 2]
+                                             : 0.5 * (dists[dists.size() / 2 - 1] + dists[dists.size() / 2]);
+      fmt::print("  on {} held-out random paths (seed {}, mapped target): dir. cos {:.3f}, reversed {:.1f} %, intuitive "
+                 "mean {:.3f} median {:.3f}; {} of {} meet cos >= 0.8, reversed <= 5 %, intuitive <= 0.35\n",
+                 hp.paths, hp.seed, cos_sum / defined, 100 * rev_sum / defined, dist_sum / defined, median, meet, defined);
+    }
+  }
   fmt::print("  on the shipped motions (mapped target / command):\n");
   fmt::print("    {:<34} {:>9} {:>9} {:>9} {:>9}\n", "motion", "dir. cos", "rev. [%]", "intuit.", "cmd cos");
   std::vector<std::string> motions(std::begin(kJudgedMotions), std::end(kJudgedMotions));
   for (const auto& n : builtinNames("mocap", {".bvh"})) motions.push_back((dataDir() / "mocap" / (n + ".bvh")).string());
   for (const auto& name : motions) {
     const human::MotionClip clip = io::loadMotion(name);
-    mapping::ClipRunOptions ro;
-    ro.robot = o.robot;
-    ro.table = out.string();
-    ro.habitual = hab_name;
-    ro.tip_link = profile.tip_link;
-    ro.timing_repeat = 1;
     const mapping::ClipRun run = mapping::runClip(clip, master, slave, ro);
     const auto& m = run.metrics;
     fmt::print("    {:<34} {:>9} {:>9} {:>9} {:>9}\n", clip.name, metrics::formatMaybe(m.mapped.direction.mean_cosine),
@@ -165,7 +202,11 @@ void registerSynthesizeCommand(CLI::App& app, Runner& runner) {
   sub->add_flag("--condition", o->synth.use_condition,
                 "Two sets of rows, elbow above / below the shoulder (the paper's condition), joined where the "
                 "elbow passes shoulder height by a penalty (the jump left is reported when the table loads)");
-  sub->add_flag("!--no-evaluate", o->evaluate, "Skip the metrics on the shipped motions");
+  sub->add_option("--heldout-paths", o->heldout_paths,
+                  "Random smooth operator paths (5 s each, none from a recording) the new table is judged on "
+                  "before the shipped motions; 0 = none")
+      ->capture_default_str();
+  sub->add_flag("!--no-evaluate", o->evaluate, "Skip the metrics on the held-out paths and the shipped motions");
   sub->callback([o, &runner] { runner = [o] { return runSynthesize(*o); }; });
 }
 
