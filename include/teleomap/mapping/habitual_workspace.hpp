@@ -26,6 +26,10 @@ struct HabitualWorkspace {
   const JointRange* slaveRange(const std::string& joint) const;
 };
 
+/// The range [lower, upper] of the operator's coordinate `coordinate`: its habitual range inside
+/// the model's position limits (+-pi where it has none). Throws InputError when that is empty.
+JointRange habitualMasterRange(const HabitualWorkspace& habitual, const kinematics::Model& master, int coordinate);
+
 /// Load from YAML (or a built-in name in data/tables/). Throws InputError naming file and key:
 /// non-finite or reversed ranges, joints unknown to the given models (when given).
 HabitualWorkspace loadHabitualWorkspace(const std::string& name_or_path,

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -54,6 +55,18 @@ std::vector<JointRange> readSide(const YAML::Node& side, const std::string& file
 }  // namespace
 
 const JointRange* HabitualWorkspace::masterRange(const std::string& joint) const { return find(master, joint); }
+
+JointRange habitualMasterRange(const HabitualWorkspace& habitual, const kinematics::Model& master, int coordinate) {
+  const kinematics::Joint& jt = master.joint(master.jointOfCoordinate(coordinate));
+  JointRange out{jt.name, jt.limits.has_position_limits ? jt.limits.lower : -M_PI,
+                 jt.limits.has_position_limits ? jt.limits.upper : M_PI, ""};
+  if (const JointRange* r = habitual.masterRange(jt.name)) {
+    out.lower = std::max(out.lower, r->lower), out.upper = std::min(out.upper, r->upper);
+    out.source = r->source;
+  }
+  if (!(out.lower < out.upper)) throw InputError(fmt::format("operator joint '{}': empty habitual range", jt.name));
+  return out;
+}
 const JointRange* HabitualWorkspace::slaveRange(const std::string& joint) const { return find(slave, joint); }
 
 namespace {

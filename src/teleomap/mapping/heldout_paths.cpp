@@ -25,12 +25,8 @@ std::vector<human::MotionClip> makeHeldoutPaths(const kinematics::Model& master,
   }
   std::vector<double> lo(static_cast<size_t>(nh)), hi(static_cast<size_t>(nh));
   for (int j = 0; j < nh; ++j) {
-    const kinematics::Joint& jt = master.joint(master.jointOfCoordinate(j));
-    double l = jt.limits.has_position_limits ? jt.limits.lower : -M_PI;
-    double h = jt.limits.has_position_limits ? jt.limits.upper : M_PI;
-    if (const JointRange* r = habitual.masterRange(jt.name)) l = std::max(l, r->lower), h = std::min(h, r->upper);
-    if (!(l < h)) throw InputError(fmt::format("operator joint '{}': empty habitual range", jt.name));
-    lo[static_cast<size_t>(j)] = l, hi[static_cast<size_t>(j)] = h;
+    const JointRange r = habitualMasterRange(habitual, master, j);
+    lo[static_cast<size_t>(j)] = r.lower, hi[static_cast<size_t>(j)] = r.upper;
   }
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);

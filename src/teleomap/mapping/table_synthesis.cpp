@@ -309,12 +309,8 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   // Master ranges: habitual ranges inside the model's limits.
   std::vector<Knots> knots(static_cast<size_t>(nh));
   for (int j = 0; j < nh; ++j) {
-    const kinematics::Joint& jt = master.joint(master.jointOfCoordinate(j));
-    double lo = jt.limits.has_position_limits ? jt.limits.lower : -M_PI;
-    double hi = jt.limits.has_position_limits ? jt.limits.upper : M_PI;
-    if (const JointRange* r = habitual.masterRange(jt.name)) lo = std::max(lo, r->lower), hi = std::min(hi, r->upper);
-    if (!(lo < hi)) throw InputError(fmt::format("operator joint '{}': empty habitual range", jt.name));
-    knots[static_cast<size_t>(j)] = {lo, hi, o.segments};
+    const JointRange r = habitualMasterRange(habitual, master, j);
+    knots[static_cast<size_t>(j)] = {r.lower, r.upper, o.segments};
   }
 
   // Pairwise terms: (a, b) with a < b, on a grid of pair_segments per joint.
