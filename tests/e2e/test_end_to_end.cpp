@@ -170,6 +170,34 @@ TEST(ServeLog, MalformedLogsNameTheFileAndLine) {
   }
 }
 
+// The slowed column (the joints the sensors slowed, 1-based, '+'-joined) is read into the status
+// and anything else in it is an error naming the line.
+TEST(ServeLog, SlowedJointsColumnIsReadAndChecked) {
+  const fs::path p = fs::temp_directory_path() / ("teleomap_slowed_log_" + std::to_string(::getpid()) + ".csv");
+  const std::string header =
+      "t,state,qh1,qh2,qh3,qh4,qh5,qh6,qh7,cmd1,cmd2,cmd3,cmd4,cmd5,safety,min_distance,engaging,clamped,limited,"
+      "grip,grip_mode,aperture,map1,map2,map3,map4,map5,slowed\n";
+  const auto row = [](double t, const std::string& slowed) {
+    return std::to_string(t) + ",active,0,0,0,0,0,0,0,0,0,0,0,0,caution,0.1,0,0,0,,none,,0,0,0,0,0," + slowed + "\n";
+  };
+  std::ofstream(p) << header << row(0.0, "") << row(0.01, "1+3") << row(0.02, "5");
+  const teleomap::sim::SimResult r = teleomap::sim::readServeLog(p);
+  ASSERT_EQ(r.status.size(), 3u);
+  EXPECT_EQ(r.status[0].slowed_joints, 0u);
+  EXPECT_EQ(r.status[1].slowed_joints, 0b101u);
+  EXPECT_EQ(r.status[2].slowed_joints, 0b10000u);
+  for (const char* bad : {"3+1", "0", "6", "1+", "x", "1++2", "2+2"}) {
+    std::ofstream(p) << header << row(0.0, bad);
+    try {
+      teleomap::sim::readServeLog(p);
+      ADD_FAILURE() << "accepted slowed '" << bad << "'";
+    } catch (const teleomap::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("line 2: slowed '" + std::string(bad) + "'"), std::string::npos) << e.what();
+    }
+  }
+  fs::remove(p);
+}
+
 }  // namespace
 
 // Issue 13, item 3: alarms reach the operator's wearable as datagrams (raise and clear, the place

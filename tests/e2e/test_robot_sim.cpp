@@ -234,7 +234,9 @@ TEST(RobotSim, DuplicatedAndGarbageRobotDatagramsAreCountedAndHarmless) {
 // (robot-sim's readings only; serve simulates nothing). The robot goes quiet for 1 s in the middle
 // of the hold: the stop ramp decelerates from the arm's speed within 3 rad/s^2 and never speeds a
 // joint up (before the fix: the velocity limits for 12-30 ms, then 0 in one cycle, ~500 rad/s^2),
-// and the readings that expired with the robot are never free space (before: "free").
+// and the readings that expired with the robot are never free space (before: "free"). Safety stays
+// last: a joint the sensors slow in a cycle (the log's `slowed` column) may stop faster than the
+// ramp, as it does while active; the bound is on the joints the ramp alone moves.
 TEST(RobotSim, RobotLossStopWhileHeldAtTheWallDeceleratesWithinTheLimit) {
   const ThreeRun run = runThree("loss_stop", {"--lose-at", "6", "--lose-for", "1"}, {"--on-robot-loss", "stop"});
   ASSERT_EQ(run.serve_rc, 0) << run.serve_out;
@@ -268,27 +270,48 @@ TEST(RobotSim, RobotLossStopWhileHeldAtTheWallDeceleratesWithinTheLimit) {
   const auto v = [&](std::size_t r, std::size_t j) {
     return (std::stod(run.log[r][9 + j]) - std::stod(run.log[r - 1][9 + j])) / dt(r);
   };
+  const auto& header = run.log[0];
+  const auto slowed_at = std::find(header.begin(), header.end(), "slowed");
+  ASSERT_NE(slowed_at, header.end()) << "the serve log has no slowed column";
+  const std::size_t slowed_column = static_cast<std::size_t>(slowed_at - header.begin());
+  const auto slowed = [&](std::size_t r, std::size_t j) {
+    const std::string& cell = run.log[r][slowed_column];
+    for (std::size_t i = 0; i < cell.size();) {
+      const std::size_t end = std::min(cell.find('+', i), cell.size());
+      if (std::stoul(cell.substr(i, end - i)) == j + 1) return true;
+      i = end + 1;
+    }
+    return false;
+  };
   double worst_deceleration = 0.0, worst_speedup = 0.0, from = 0.0;
+  std::size_t sensor_slowed = 0, ramp_only = 0;
   for (std::size_t j = 0; j < nq; ++j) from = std::max(from, std::abs(v(first - 1, j)));
   for (std::size_t r = first; r <= rest; ++r) {
     for (std::size_t j = 0; j < nq; ++j) {
       worst_speedup = std::max(worst_speedup, std::abs(v(r, j)) - std::abs(v(r - 1, j)));
+      if (slowed(r, j)) {
+        ++sensor_slowed;
+        continue;
+      }
+      ++ramp_only;
       worst_deceleration = std::max(worst_deceleration, (std::abs(v(r - 1, j)) - std::abs(v(r, j))) / dt(r));
     }
   }
+  EXPECT_GT(ramp_only, 10 * nq) << "too few joint-cycles moved by the ramp alone to measure it";
   // Lost and holding: the readings are gone with the robot, never "free".
   std::size_t lost_rows = 0;
   for (std::size_t r = first; r < run.log.size() && run.log[r][1].rfind("robot_lost", 0) == 0; ++r) {
     ++lost_rows;
     EXPECT_NE(run.log[r][safety], "free") << "t " << t(r) << " " << run.log[r][1];
   }
-  std::printf("robot lost at the wall: ramp of %zu cycles from %.4f rad/s, worst deceleration %.3f rad/s^2, worst speed-up "
-              "%.2e rad/s; %zu lost rows, none free\n", rest - first, from, worst_deceleration, worst_speedup, lost_rows);
+  std::printf("robot lost at the wall: ramp of %zu cycles from %.4f rad/s, worst deceleration %.3f rad/s^2 over %zu "
+              "joint-cycles the ramp alone moved (%zu slowed by the sensors), worst speed-up %.2e rad/s; %zu lost rows, "
+              "none free\n", rest - first, from, worst_deceleration, ramp_only, sensor_slowed, worst_speedup, lost_rows);
   EXPECT_LE(worst_speedup, 2e-5);
   EXPECT_LE(worst_deceleration, 3.0 + 0.05);
   EXPECT_GT(lost_rows, 100u);
   EXPECT_GT(run.robot["min_clearance"].get<double>(), 0.0);
-  fs::remove_all(run.dir);
+  if (!::testing::Test::HasFailure()) fs::remove_all(run.dir);  // a failure keeps its logs
 }
 
 // Issue 22, item 8, end to end: robot-sim's rig sends no readings for 1.5 s while the arm goes on

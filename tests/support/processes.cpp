@@ -48,6 +48,7 @@ std::vector<std::vector<std::string>> readCsvCells(const std::filesystem::path& 
     std::stringstream ss(line);
     std::string c;
     while (std::getline(ss, c, ',')) cells.push_back(c);
+    if (line.back() == ',') cells.emplace_back();  // getline drops a last, empty cell
     rows.push_back(cells);
   }
   return rows;

@@ -40,6 +40,8 @@ struct PipelineStatus {
   SafetyLevel safety = SafetyLevel::Free;  // worst zone over the sensors
   double min_distance = -1.0;   // [m] nearest sensed obstacle, < 0 when nothing is sensed
   int blind_sensors = 0;        // sensors without a valid reading beyond the drop-out hold
+  std::uint32_t slowed_joints = 0;  // bit j (j < 32): the sensors slowed joint j below what was
+                                    //     asked of the safety layer this cycle (Eq. 2 scale)
   std::span<const AlarmNotice> alarms;  // raised or cleared this cycle; valid until next step()
   mapping::GripStep grip;       // the gripper's command (mode None: the slave has no gripper)
 };

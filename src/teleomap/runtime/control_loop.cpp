@@ -637,7 +637,7 @@ void ControlLoop::loggerMain() {
   for (int j = 1; j <= pipeline_.slaveDof(); ++j) out << ",cmd" << j;
   out << ",safety,min_distance,engaging,clamped,limited,grip,grip_mode,aperture";
   for (int j = 1; j <= pipeline_.slaveDof(); ++j) out << ",map" << j;
-  out << '\n';
+  out << ",slowed\n";
   out.precision(9);
   CycleRecord r;
   auto drain = [&] {
@@ -654,6 +654,15 @@ void ControlLoop::loggerMain() {
       if (r.status.grip.aperture >= 0) out << r.status.grip.aperture;
       // map: what the operator's motion maps to; cmd lags it where the speed limits act.
       for (int j = 0; j < r.ns; ++j) out << ',' << r.mapped[static_cast<std::size_t>(j)];
+      // slowed: the joints (1-based, '+'-joined) the sensors slowed this cycle; empty: none.
+      out << ',';
+      bool first_slowed = true;
+      for (int j = 0; j < std::min<int>(r.ns, 32); ++j) {
+        if ((r.status.slowed_joints >> j & 1u) == 0) continue;
+        if (!first_slowed) out << '+';
+        out << j + 1;
+        first_slowed = false;
+      }
       out << '\n';
     }
   };

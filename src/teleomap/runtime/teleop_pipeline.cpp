@@ -175,6 +175,11 @@ void TeleopPipeline::applySafety(const Eigen::VectorXd& target, const Eigen::Vec
       default: status.safety = SafetyLevel::Stop; break;  // Stop, or Fault (command held)
     }
     status.blind_sensors = sr.blind_sensors;
+    // Slowed by the sensors: the scale below what was asked (1, or the stop ramp's own cap).
+    for (int j = 0; j < std::min(slave_.nq(), 32); ++j) {
+      const double asked = ramp_cap ? (*ramp_cap)[j] : 1.0;
+      if (sr.scale[j] < asked) status.slowed_joints |= std::uint32_t{1} << j;
+    }
     status.min_distance = std::isfinite(sr.min_distance) ? sr.min_distance : -1.0;
     status.position_limited = status.position_limited || sr.position_limited;
     status.velocity_limited = status.velocity_limited || sr.velocity_limited;

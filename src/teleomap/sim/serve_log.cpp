@@ -1,6 +1,8 @@
 #include "teleomap/sim/serve_log.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -60,6 +62,30 @@ bool flag(const std::string& s, const char* column, const std::string& where) {
   throw InputError(where + ": " + column + " '" + s + "' is neither 0 nor 1");
 }
 
+// The slowed column: joint numbers 1..nq joined by '+', each once, increasing; empty for none.
+std::uint32_t slowedJoints(const std::string& s, int nq, const std::string& where) {
+  std::uint32_t mask = 0;
+  int last = 0;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    std::size_t end = s.find('+', i);
+    if (end == std::string::npos) end = s.size();
+    const std::string item = s.substr(i, end - i);
+    int j = 0;
+    const auto [p, ec] = std::from_chars(item.data(), item.data() + item.size(), j);
+    if (item.empty() || ec != std::errc{} || p != item.data() + item.size() || j <= last || j > std::min(nq, 32)) {
+      throw InputError(where + ": slowed '" + s + "' is not increasing joint numbers 1.." +
+                       std::to_string(std::min(nq, 32)) + " joined by '+'");
+    }
+    mask |= std::uint32_t{1} << (j - 1);
+    last = j;
+    if (end == s.size()) break;
+    i = end + 1;
+    if (i == s.size()) throw InputError(where + ": slowed '" + s + "' ends with '+'");
+  }
+  return mask;
+}
+
 }  // namespace
 
 SimResult readServeLog(const std::filesystem::path& log, const std::string& robot, double stature) {
@@ -86,6 +112,7 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
   std::size_t columns = 2 + 7 + static_cast<std::size_t>(nq) + 5;
   bool grip_columns = false;  // grip,grip_mode,aperture (logs from before the gripper lack them)
   bool map_columns = false;   // map1..mapN after them (logs from before issue 21 lack them)
+  bool slowed_column = false;  // slowed after them (older logs lack it)
   while (std::getline(in, line)) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -96,9 +123,13 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
       if (cells.size() >= columns + 3 && cells[columns] == "grip") {
         grip_columns = true;
         columns += 3;
-        if (cells.size() == columns + static_cast<std::size_t>(nq) && cells[columns] == "map1") {
+        if (cells.size() >= columns + static_cast<std::size_t>(nq) && cells[columns] == "map1") {
           map_columns = true;
           columns += static_cast<std::size_t>(nq);
+          if (cells.size() == columns + 1 && cells[columns] == "slowed") {
+            slowed_column = true;
+            columns += 1;
+          }
         }
       }
       if (cells.size() != columns || cells[0] != "t" || cells[1] != "state") {
@@ -149,6 +180,7 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
       for (int k = 0; k < nq; ++k) q[k] = number(cells[first + static_cast<std::size_t>(k)], where);
       r.mapped.push_back(std::move(q));
     }
+    if (slowed_column) st.slowed_joints = slowedJoints(cells[columns - 1], nq, where);
     r.status.push_back(st);
   }
   if (!header_seen) throw InputError(log.string() + ": empty serve log");
