@@ -5,14 +5,17 @@
 
 #include <cstdlib>
 
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/runtime/protocol.hpp"
 #include "teleomap/runtime/robot_protocol.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/safety/safety_filter.hpp"
+#include "teleomap/sim/scene_simulation.hpp"
 
 namespace tr = teleomap::runtime;
+
+namespace cy = teleomap::cycle;
 
 namespace {
 
@@ -35,10 +38,10 @@ const Frames& frames() {
   return f;
 }
 
-void fullCycle(benchmark::State& state, tr::MappingKind kind) {
-  tr::TeleopConfig c;
+void fullCycle(benchmark::State& state, cy::MappingKind kind) {
+  cy::TeleopConfig c;
   c.mapping = kind;
-  tr::TeleopPipeline p(c);
+  cy::TeleopPipeline p(c);
   Eigen::VectorXd cmd = Eigen::VectorXd::Zero(p.slaveDof());
   p.engage(cmd);
   const Frames& f = frames();
@@ -50,15 +53,15 @@ void fullCycle(benchmark::State& state, tr::MappingKind kind) {
     tr::decodeInput({reinterpret_cast<const std::uint8_t*>(d.data()), d.size()}, msg);
     teleomap::human::ArmAngles q;
     for (int k = 0; k < 7; ++k) q[k] = msg.q[static_cast<size_t>(k)];
-    const tr::PipelineStatus st = p.step(q, 0.0, 0.002, cmd);
+    const cy::PipelineStatus st = p.step(q, 0.0, 0.002, cmd);
     benchmark::DoNotOptimize(st);
     benchmark::DoNotOptimize(tr::encodeJsonAngles(i, 0.0, {cmd.data(), static_cast<size_t>(cmd.size())}, out));
   }
 }
 
 const int registered = [] {
-  benchmark::RegisterBenchmark("serve_cycle/cmu_13_26/teleomap", fullCycle, tr::MappingKind::Table);
-  benchmark::RegisterBenchmark("serve_cycle/cmu_13_26/baseline", fullCycle, tr::MappingKind::Baseline);
+  benchmark::RegisterBenchmark("serve_cycle/cmu_13_26/teleomap", fullCycle, cy::MappingKind::Table);
+  benchmark::RegisterBenchmark("serve_cycle/cmu_13_26/baseline", fullCycle, cy::MappingKind::Baseline);
   return 0;
 }();
 
@@ -84,10 +87,9 @@ const RobotFrames& robotFrames() {
     setenv("TELEOMAP_DATA_DIR", TELEOMAP_BENCH_DATA_DIR, 0);
     RobotFrames out;
     const auto clip = teleomap::io::loadMotion("kite");
-    tr::TeleopConfig c;
+    cy::TeleopConfig c;
     c.table = "lingxi5_table1";
-    c.scene = "fig8b_wall";
-    tr::TeleopPipeline p(c);
+    cy::TeleopPipeline p(c, teleomap::sim::sceneSimulation("fig8b_wall"));
     out.sensors = p.numSensors();
     Eigen::VectorXd cmd = Eigen::VectorXd::Zero(p.slaveDof());
     p.startEngagedAt(clip.q[0], 0.01, cmd);
@@ -116,12 +118,12 @@ const RobotFrames& robotFrames() {
   return f;
 }
 
-void robotCycle(benchmark::State& state, tr::MappingKind kind) {
+void robotCycle(benchmark::State& state, cy::MappingKind kind) {
   const RobotFrames& f = robotFrames();
-  tr::TeleopConfig c;
+  cy::TeleopConfig c;
   c.mapping = kind;
   c.table = "lingxi5_table1";
-  tr::TeleopPipeline p(c);  // no scene: the readings come from the robot's datagrams
+  cy::TeleopPipeline p(c);  // no scene: the readings come from the robot's datagrams
   Eigen::VectorXd cmd = f.measured.front();
   p.engage(cmd);
   tr::InputMessage msg;
@@ -140,7 +142,7 @@ void robotCycle(benchmark::State& state, tr::MappingKind kind) {
     p.setFeedback(measured, readings);
     teleomap::human::ArmAngles q;
     for (int j = 0; j < 7; ++j) q[j] = msg.q[static_cast<size_t>(j)];
-    const tr::PipelineStatus st = p.step(q, 0.0, 0.01, cmd);
+    const cy::PipelineStatus st = p.step(q, 0.0, 0.01, cmd);
     benchmark::DoNotOptimize(st);
     benchmark::DoNotOptimize(tr::encodeJsonAngles(i, 0.0, {cmd.data(), static_cast<size_t>(cmd.size())}, out));
   }
@@ -163,8 +165,8 @@ void filterOnReadings(benchmark::State& state, teleomap::safety::JointSelection 
 }
 
 const int registered_robot = [] {
-  benchmark::RegisterBenchmark("serve_cycle_robot/125_readings/teleomap", robotCycle, tr::MappingKind::Table);
-  benchmark::RegisterBenchmark("serve_cycle_robot/125_readings/baseline", robotCycle, tr::MappingKind::Baseline);
+  benchmark::RegisterBenchmark("serve_cycle_robot/125_readings/teleomap", robotCycle, cy::MappingKind::Table);
+  benchmark::RegisterBenchmark("serve_cycle_robot/125_readings/baseline", robotCycle, cy::MappingKind::Baseline);
   benchmark::RegisterBenchmark("safety/real_readings/teleomap", filterOnReadings, teleomap::safety::JointSelection::Jacobian);
   benchmark::RegisterBenchmark("safety/real_readings/uniform", filterOnReadings, teleomap::safety::JointSelection::Uniform);
   return 0;

@@ -6,7 +6,7 @@
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
-#include "teleomap/runtime/safety_settings.hpp"
+#include "teleomap/cycle/safety_settings.hpp"
 #include "teleomap/safety/rig_file.hpp"
 #include "teleomap/sim/scenario.hpp"
 
@@ -18,11 +18,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       case 0:
         (void)teleomap::sim::loadScenarioFromString(text, "fuzz_scenario.yaml", teleomap::dataDir() / "scenarios");
         break;
-      case 1: (void)teleomap::runtime::parseSafetySettings(text, "fuzz_scenario.yaml"); break;
+      case 1: (void)teleomap::cycle::parseSafetySettings(text, "fuzz_scenario.yaml"); break;
       default: {
         const teleomap::safety::RigFile rig = teleomap::safety::loadRigFromString(text, "fuzz_rig.yaml");
         // What the rig file says must also make a rig (or a clear error) on a real arm.
-        (void)teleomap::runtime::parseSafetySettings("", "fuzz_rig.yaml", &rig);
+        (void)teleomap::cycle::parseSafetySettings("", "fuzz_rig.yaml", &rig);
         break;
       }
     }

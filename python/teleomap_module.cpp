@@ -24,6 +24,7 @@
 
 #include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/cycle/safety_settings.hpp"
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/data.hpp"
@@ -35,17 +36,16 @@
 #include "teleomap/mapping/robot_profile.hpp"
 #include "teleomap/mapping/table_synthesis.hpp"
 #include "teleomap/runtime/auth.hpp"
-#include "teleomap/runtime/server_stream.hpp"
 #include "teleomap/runtime/protocol.hpp"
 #include "teleomap/runtime/robot_protocol.hpp"
+#include "teleomap/runtime/server_stream.hpp"
 #include "teleomap/runtime/session.hpp"
-#include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/safety/safety_filter.hpp"
 #include "teleomap/safety/sensor_rig.hpp"
 #include "teleomap/sim/proximity.hpp"
-#include "teleomap/sim/scene.hpp"
 #include "teleomap/sim/report_writer.hpp"
 #include "teleomap/sim/scenario.hpp"
+#include "teleomap/sim/scene.hpp"
 #include "teleomap/sim/sim_runner.hpp"
 
 namespace py = pybind11;
@@ -559,8 +559,8 @@ class PyAuthenticator {
 // model and rig, which the C++ objects only reference.
 namespace tsaf = teleomap::safety;
 
-teleomap::runtime::SafetySettings settingsOf(const std::string& yaml) {
-  return teleomap::runtime::parseSafetySettings(yaml, "safety");
+teleomap::cycle::SafetySettings settingsOf(const std::string& yaml) {
+  return teleomap::cycle::parseSafetySettings(yaml, "safety");
 }
 
 struct PyRig {
@@ -1045,7 +1045,7 @@ PYBIND11_MODULE(teleomap, m) {
                              "(N, 3) [m] the slave's end effector at the command.")
       .def_property_readonly("safety", [](const PySimRun& r) {
              std::vector<std::string> levels;
-             for (const auto& st : r.result.status) levels.emplace_back(teleomap::runtime::toString(st.safety));
+             for (const auto& st : r.result.status) levels.emplace_back(teleomap::cycle::toString(st.safety));
              return levels;
            }, "Safety level per cycle: free, caution or stop.")
       .def_property_readonly("alarms", [](const PySimRun& r) {

@@ -16,7 +16,7 @@ set_source_files_properties(support/paths.cpp PROPERTIES COMPILE_DEFINITIONS
 # One test program per pipeline stage folder: tests/<stage>/*.cpp.
 # e2e and runtime: loops running at real time over loopback (they count commands per second); their
 # tests run alone, so that a loaded machine does not starve them.
-foreach(stage core kinematics human metrics mapping safety sim io runtime cli e2e)
+foreach(stage core kinematics human metrics mapping safety cycle sim io runtime cli e2e)
   file(GLOB stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp")
   if(stage_sources)
     set(serial "")
@@ -27,5 +27,6 @@ foreach(stage core kinematics human metrics mapping safety sim io runtime cli e2
     add_dependencies(test_${stage} teleomap_cli 01_stream_recording 02_alarm_receiver 03_xsens_sender 04_noitom_sender)
   endif()
 endforeach()
+add_subdirectory(architecture)  # the stage order of include/ and src/ (docs/architecture.md)
 add_subdirectory(browser)
 add_subdirectory(package)  # install, find_package(teleomap) from a consumer, the installed CLI

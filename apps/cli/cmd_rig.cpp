@@ -10,8 +10,8 @@
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/cycle/safety_settings.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
-#include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/safety/rig_file.hpp"
 #include "teleomap/sim/rig_coverage.hpp"
 
@@ -112,7 +112,7 @@ void registerRigCommand(CLI::App& app, Runner& runner) {
         analysed.config.ring_spacing = 0.0;
       }
       if (o->per_ring > 0) analysed.config.sensors_per_ring = o->per_ring;
-      const runtime::SafetySettings defaults;
+      const cycle::SafetySettings defaults;
       sim::CoverageOptions co;
       co.obstacle_size = o->size;
       co.cycle_time = 1.0 / o->rate;

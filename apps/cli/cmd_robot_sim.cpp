@@ -17,11 +17,11 @@
 #include "commands.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/json_text.hpp"
+#include "teleomap/cycle/safety_settings.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/robot_protocol.hpp"
-#include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/runtime/session.hpp"
 #include "teleomap/safety/rig_file.hpp"
 #include "teleomap/sim/arm_tracker.hpp"
@@ -134,7 +134,7 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
       }
       sim::ArmTracker arm(slave, tc, q0);
       // The rig serve builds (its --rig, else its default): with the same rig the sensor ids agree.
-      safety::RigConfig rig_config = tr::SafetySettings{}.rig;
+      safety::RigConfig rig_config = cycle::SafetySettings{}.rig;
       if (!o->rig.empty()) {
         try {
           rig_config = safety::loadRig(o->rig).config;

@@ -12,14 +12,15 @@
 #include "import_options.hpp"
 #include "live_viewer.hpp"
 #include "teleomap/core/error.hpp"
-#include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/io/motion_source.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/suit_streams.hpp"
 #include "teleomap/runtime/suit_tcp.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/runtime/ur_rtde_link.hpp"
 #include "teleomap/sim/report_writer.hpp"
+#include "teleomap/sim/scene_simulation.hpp"
 
 namespace teleomap::cli {
 
@@ -225,12 +226,12 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
         log_out = std::make_unique<OutputFile>(outputSpec(o->log, OutputKind::File, "--log", o->import.force, "teleomap serve"));
       }
       o->import.verb = "teleomap serve";
-      runtime::TeleopConfig tc;
+      cycle::TeleopConfig tc;
       tc.robot = model;
       if (o->mapping == "table") {
-        tc.mapping = runtime::MappingKind::Table;
+        tc.mapping = cycle::MappingKind::Table;
       } else if (o->mapping == "baseline") {
-        tc.mapping = runtime::MappingKind::Baseline;
+        tc.mapping = cycle::MappingKind::Baseline;
         // A table the baseline would not read is an error, not ignored (issue 22, item 15).
         if (!o->table.empty()) throw InputError("--table: not used with --mapping baseline (the baseline maps through "
                                                 "the robot's inverse kinematics); drop it");
@@ -239,17 +240,16 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
       }
       tc.table = o->table;
       tc.stature = o->stature;
-      tc.scene = o->scene;
       if (!o->rig.empty()) {
         try {
           const safety::RigFile rig = safety::loadRig(o->rig);
-          tc.safety = runtime::parseSafetySettings("", "--rig", &rig);
+          tc.safety = cycle::parseSafetySettings("", "--rig", &rig);
         } catch (const InputError& e) {
           throw InputError(std::string("--rig: ") + e.what());
         }
       }
       tc.safety.enabled = !o->no_safety;
-      runtime::TeleopPipeline pipeline(tc);
+      cycle::TeleopPipeline pipeline(tc, sim::sceneSimulation(o->scene));
       printModelNotes(pipeline.slave());
       for (const auto& w : kinematics::fittedCollisionWarnings(pipeline.slave())) fmt::print(stderr, "teleomap: warning: {}\n", w);
 

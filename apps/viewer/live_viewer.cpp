@@ -49,7 +49,7 @@ struct LiveViewer::Impl {
                         {"slave", sl},
                         {"q_human", std::vector<double>(qh.data(), qh.data() + qh.size())},
                         {"q_command", std::vector<double>(qs.data(), qs.data() + qs.size())},
-                        {"safety", std::string(runtime::toString(r.status.safety))},
+                        {"safety", std::string(cycle::toString(r.status.safety))},
                         {"min_distance", r.status.min_distance >= 0 ? nlohmann::json(r.status.min_distance) : nlohmann::json()},
                         {"engaging", r.status.engaging}};
     return jsonText(j);

@@ -10,10 +10,10 @@
 
 #include "support/models.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/cycle/safety_settings.hpp"
 #include "teleomap/mapping/habitual_workspace.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
 #include "teleomap/mapping/robot_profile.hpp"
-#include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/safety/rig_file.hpp"
 #include "teleomap/sim/scenario.hpp"
 #include "teleomap/sim/scene.hpp"
@@ -56,7 +56,7 @@ std::vector<Kind> kinds() {
        "f.yaml:4: key 'kappa' given twice (first on line 3)", "motion: kite\nscene: {a: 1}\n",
        "f.yaml:2: scene: expected a single value, not a mapping"},
       {"safety block",
-       [](const std::string& y) { (void)teleomap::runtime::parseSafetySettings(y, "f.yaml"); }, "kappa: 4\n",
+       [](const std::string& y) { (void)teleomap::cycle::parseSafetySettings(y, "f.yaml"); }, "kappa: 4\n",
        "law: ramp\nkappa: 4\nkappa: 8\n", "law: ramp\nkappa: {a: 1, a: 2}\n",
        "f.yaml:3: key 'kappa' given twice (first on line 2)", "f.yaml:2: key 'a' given twice (first on line 2)",
        "kappa: [4]\n", "f.yaml:1: safety.kappa: expected a single value, not a list"},

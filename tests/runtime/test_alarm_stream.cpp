@@ -22,6 +22,8 @@
 #include "support/kdl_oracle.hpp"
 
 namespace tr = teleomap::runtime;
+
+namespace cy = teleomap::cycle;
 using namespace std::chrono_literals;
 
 namespace {
@@ -193,7 +195,7 @@ TEST(AlarmStream, DamagedAndRandomDatagramsAreNeverTaken) {
 // The loop's side: each ControlLoop is a run with its own alarm session; a recording of run 1
 // played to the wearable while run 2 is live is refused, and so is run 2's own stream replayed;
 // the alarm cycle allocates nothing.
-class AlarmingPipeline : public tr::CyclePipeline {
+class AlarmingPipeline : public cy::CyclePipeline {
  public:
   AlarmingPipeline() : lower_(Eigen::VectorXd::Constant(1, -2.0)), upper_(Eigen::VectorXd::Constant(1, 2.0)) {}
   int slaveDof() const override { return 1; }
@@ -201,11 +203,11 @@ class AlarmingPipeline : public tr::CyclePipeline {
   const Eigen::VectorXd& slaveUpper() const override { return upper_; }
   void engage(const Eigen::VectorXd&) override {}
   void setClutch(bool) override {}
-  tr::PipelineStatus step(const teleomap::human::ArmAngles& q, double t, double, Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
+  cy::PipelineStatus step(const teleomap::human::ArmAngles& q, double t, double, Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
     cmd[0] = q[0];
-    tr::PipelineStatus s;
+    cy::PipelineStatus s;
     if (++steps_ % 10 == 0) {  // raise and clear in turn
-      notice_ = tr::AlarmNotice{t, tr::SafetyLevel::Caution, (steps_ / 10) % 2 == 1, 3, 0.15, "forearm_link",
+      notice_ = cy::AlarmNotice{t, cy::SafetyLevel::Caution, (steps_ / 10) % 2 == 1, 3, 0.15, "forearm_link",
                                 "forearm, distal, left"};
       s.alarms = {&notice_, 1};
     }
@@ -214,7 +216,7 @@ class AlarmingPipeline : public tr::CyclePipeline {
 
  private:
   Eigen::VectorXd lower_, upper_;
-  tr::AlarmNotice notice_;
+  cy::AlarmNotice notice_;
   int steps_ = 0;
 };
 

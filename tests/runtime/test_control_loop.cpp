@@ -11,22 +11,24 @@
 #include <thread>
 
 #include "teleomap/core/error.hpp"
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/protocol.hpp"
 #include "teleomap/runtime/session.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 #include "support/alloc_counter.hpp"
 #include <filesystem>
 
 namespace tr = teleomap::runtime;
+
+namespace cy = teleomap::cycle;
 using namespace std::chrono_literals;
 
 namespace {
 
 // A stand-in for mapping + safety: the slave follows the first joints of the master at a bounded
 // speed. The loop's own behaviour (watchdog, counting, limits) is what these tests check.
-class FollowPipeline : public tr::CyclePipeline {
+class FollowPipeline : public cy::CyclePipeline {
  public:
   FollowPipeline() : lower_(Eigen::VectorXd::Constant(3, -1.0)), upper_(Eigen::VectorXd::Constant(3, 1.0)) {}
   int slaveDof() const override { return 3; }
@@ -34,7 +36,7 @@ class FollowPipeline : public tr::CyclePipeline {
   const Eigen::VectorXd& slaveUpper() const override { return upper_; }
   void engage(const Eigen::VectorXd&) override { ++engagements; }
   void setClutch(bool on) override { clutched = on; }
-  tr::PipelineStatus step(const teleomap::human::ArmAngles& q, double, double dt,
+  cy::PipelineStatus step(const teleomap::human::ArmAngles& q, double, double dt,
                           Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
     for (int j = 0; j < 3; ++j) {
       const double target = std::clamp(q[j], -1.0, 1.0);
@@ -44,7 +46,7 @@ class FollowPipeline : public tr::CyclePipeline {
     return {};
   }
   // A "wall" the safety layer sees at joint 0 = guard_limit: the stop ramp may not pass it.
-  tr::PipelineStatus guard(const Eigen::VectorXd& step, const Eigen::VectorXd& max_step, double, double,
+  cy::PipelineStatus guard(const Eigen::VectorXd& step, const Eigen::VectorXd& max_step, double, double,
                           Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
     for (int j = 0; j < 3; ++j) cmd[j] += std::clamp(step[j], -max_step[j], max_step[j]);
     cmd[0] = std::min(cmd[0], guard_limit.load());
@@ -487,7 +489,7 @@ namespace {
 // The real-time part of the loop, with the real pipeline (mapping and safety), input arriving,
 // commands and the log going out: no heap allocation in the loop's thread.
 TEST(ControlLoop, CyclesAllocateNothing) {
-  teleomap::runtime::TeleopPipeline pipeline(teleomap::runtime::TeleopConfig{});
+  teleomap::cycle::TeleopPipeline pipeline(teleomap::cycle::TeleopConfig{});
   tr::UdpSocket receiver;
   receiver.bind({"127.0.0.1", 0});
   tr::ServeConfig c = baseConfig(receiver.boundPort());

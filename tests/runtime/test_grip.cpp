@@ -13,13 +13,15 @@
 #include <string>
 #include <thread>
 
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/human/motion_clip.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/protocol.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/sim/serve_log.hpp"
 
 namespace tr = teleomap::runtime;
+
+namespace cy = teleomap::cycle;
 namespace tmg = teleomap::mapping;
 
 namespace {
@@ -88,9 +90,9 @@ TEST(GripProtocol, BinaryGripFlagIsParsedAndValidated) {
 }
 
 TEST(GripPipeline, FollowsTheApertureHoldsWithoutItAndWhenClutched) {
-  tr::TeleopConfig c;
+  cy::TeleopConfig c;
   c.robot = "lingxi5";
-  tr::TeleopPipeline p(c);
+  cy::TeleopPipeline p(c);
   ASSERT_TRUE(p.gripper().present());
   const tmg::GripperSpec& s = p.gripper().spec();
   EXPECT_EQ(s.joint, "gripper_finger");
@@ -98,7 +100,7 @@ TEST(GripPipeline, FollowsTheApertureHoldsWithoutItAndWhenClutched) {
   p.engage(cmd);
   const teleomap::human::ArmAngles q = teleomap::human::ArmAngles::Zero();
   const double dt = 0.002;
-  tr::PipelineStatus st = p.step(q, 0, dt, cmd);
+  cy::PipelineStatus st = p.step(q, 0, dt, cmd);
   EXPECT_EQ(st.grip.mode, tmg::GripMode::HoldNoSource);  // nobody gave an aperture yet
   EXPECT_DOUBLE_EQ(st.grip.command, s.initial);
   p.setAperture(0.0);
@@ -131,9 +133,9 @@ TEST(GripLoop, ReplayedApertureReachesTheCommandAndTheLog) {
     clip.q.push_back(teleomap::human::ArmAngles::Zero());
     clip.grip.push_back(i < 60 ? 0.0 : 1.0);
   }
-  tr::TeleopConfig tc;
+  cy::TeleopConfig tc;
   tc.robot = "lingxi5";
-  tr::TeleopPipeline p(tc);
+  cy::TeleopPipeline p(tc);
   const auto log = std::filesystem::temp_directory_path() / "teleomap_test_grip_loop.csv";
   tr::UdpSocket robot;
   robot.bind({"127.0.0.1", 0});

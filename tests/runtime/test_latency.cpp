@@ -21,6 +21,8 @@
 #include "teleomap/runtime/protocol.hpp"
 
 namespace tr = teleomap::runtime;
+
+namespace cy = teleomap::cycle;
 using namespace std::chrono_literals;
 
 namespace {
@@ -124,7 +126,7 @@ TEST(Latency, DatagramInToCommandOutAt1kHz) {
 // The slave follows the master's first angle at 2 rad/s, with the dt the loop gives it.
 class SpeedLimitedPipeline : public IdentityPipeline {
  public:
-  tr::PipelineStatus step(const teleomap::human::ArmAngles& q, double, double dt, Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
+  cy::PipelineStatus step(const teleomap::human::ArmAngles& q, double, double dt, Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
     cmd[0] += std::clamp(q[0] - cmd[0], -kSpeed * dt, kSpeed * dt);
     return {};
   }

@@ -14,14 +14,16 @@
 
 #include "support/cli_runner.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/input_validator.hpp"
 #include "teleomap/runtime/protocol.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/sim/serve_log.hpp"
 
 namespace tr = teleomap::runtime;
+
+namespace cy = teleomap::cycle;
 namespace fs = std::filesystem;
 
 namespace {
@@ -124,9 +126,9 @@ TEST(ProtocolPoints, AKeyFileIsSixtyFourHexCharactersWhitespaceAnywhereIgnored) 
 // The engage ramp as docs/runtime.md states it: within the velocity limits, over
 // max(engage_time, 1.875 x the largest joint distance / its limit), ending at the mapped pose.
 TEST(ProtocolPoints, TheEngageRampLastsTheDocumentedTimeWithinTheVelocityLimits) {
-  tr::TeleopConfig config;
+  cy::TeleopConfig config;
   config.safety.enabled = false;  // the ramp itself, not the safety filter's scaling
-  tr::TeleopPipeline p(config);
+  cy::TeleopPipeline p(config);
   const Eigen::VectorXd vmax = p.slave().velocityLimits();
   Eigen::VectorXd cmd = Eigen::VectorXd::Zero(p.slaveDof());
   p.engage(cmd);
@@ -138,7 +140,7 @@ TEST(ProtocolPoints, TheEngageRampLastsTheDocumentedTimeWithinTheVelocityLimits)
   Eigen::VectorXd mapped;
   for (int i = 0; i < 20000; ++i) {
     const Eigen::VectorXd before = cmd;
-    const tr::PipelineStatus s = p.step(far, dt * i, dt, cmd);
+    const cy::PipelineStatus s = p.step(far, dt * i, dt, cmd);
     if (i == 0) mapped = p.mapped();
     if (!s.engaging) break;
     ++ramp;

@@ -20,14 +20,16 @@
 
 #include "support/alloc_counter.hpp"
 #include "support/processes.hpp"
-#include "teleomap/io/motion_source.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/cycle/teleop_pipeline.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/robot_protocol.hpp"
 #include "teleomap/runtime/session.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 
 namespace tr = teleomap::runtime;
+
+namespace cy = teleomap::cycle;
 using namespace std::chrono_literals;
 
 namespace {
@@ -169,7 +171,7 @@ TEST(RobotProtocol, RandomBytesNeverCrashAndDecodingAllocatesNothing) {
 }
 
 // Records what the loop hands to the pipeline; the slave follows the master's first joints.
-class SpyPipeline : public tr::CyclePipeline {
+class SpyPipeline : public cy::CyclePipeline {
  public:
   explicit SpyPipeline(int sensors = 10)
       : lower_(Eigen::VectorXd::Constant(3, -1.0)), upper_(Eigen::VectorXd::Constant(3, 1.0)), sensors_(sensors) {}
@@ -190,7 +192,7 @@ class SpyPipeline : public tr::CyclePipeline {
       reading4 = r[4].valid ? r[4].distance : -1.0;
     }
   }
-  tr::PipelineStatus step(const teleomap::human::ArmAngles& q, double, double dt,
+  cy::PipelineStatus step(const teleomap::human::ArmAngles& q, double, double dt,
                           Eigen::Ref<Eigen::VectorXd> cmd) noexcept override {
     for (int j = 0; j < 3; ++j) cmd[j] += std::clamp(std::clamp(q[j], -1.0, 1.0) - cmd[j], -2.0 * dt, 2.0 * dt);
     ++steps;
@@ -506,7 +508,7 @@ TEST(RobotStream, FloodOnBothStreamsWithGarbage) {
 // sessioned and a full rig's readings arriving, allocates nothing; nor when the readings stop (the
 // rig blind) and then the robot is lost (the stop ramp through the safety filter).
 TEST(RobotStream, RealReadingsRaiseAlarmsAndTheCycleAllocatesNothing) {
-  tr::TeleopPipeline pipeline(tr::TeleopConfig{});
+  cy::TeleopPipeline pipeline(cy::TeleopConfig{});
   const int ns = pipeline.numSensors();
   ASSERT_GT(ns, 10);
   tr::UdpSocket commands;
@@ -592,9 +594,9 @@ namespace {
 // every command says "safety":"blind", and the wearable gets a "blind" alarm per sensor. When the
 // readings come back the arm follows again.
 TEST(RobotStream, ABlindRigSlowsAndStopsTheMovingArmAndTellsTheOperator) {
-  tr::TeleopConfig tc;
+  cy::TeleopConfig tc;
   tc.table = "lingxi5_table1";
-  tr::TeleopPipeline pipeline(tc);
+  cy::TeleopPipeline pipeline(tc);
   const int ns = pipeline.numSensors(), nq = pipeline.slaveDof();
   tr::UdpSocket alarms;
   alarms.bind({"127.0.0.1", 0});

@@ -21,13 +21,15 @@
 #include "support/paths.hpp"
 #include "support/ur_emulator.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/robot_link.hpp"
 #include "teleomap/runtime/rtde.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/runtime/ur_rtde_link.hpp"
 
 namespace tr = teleomap::runtime;
+
+namespace cy = teleomap::cycle;
 namespace rtde = teleomap::runtime::rtde;
 using namespace std::chrono_literals;
 
@@ -289,7 +291,7 @@ TEST(UrRtdeLink, HandshakeStateCommandsProgramAndStop) {
   // Commands: a small move from where the arm is; the program goes once a target is set.
   std::array<double, 6> target = emulatorConfig().q0;
   const double start = tr::monotonicSeconds();
-  tr::PipelineStatus st;
+  cy::PipelineStatus st;
   while (tr::monotonicSeconds() - start < 1.5) {
     const double t = tr::monotonicSeconds() - start;
     target[0] = emulatorConfig().q0[0] + 0.2 * std::min(1.0, t);
@@ -323,7 +325,7 @@ TEST(UrRtdeLink, QuietTeleomapIsStoppedByTheProgramsWatchdog) {
   tr::RobotMessage m;
   ASSERT_EQ(readUntilState(link, m, 3.0).kind, tr::LinkEventKind::State);
   std::array<double, 6> target = emulatorConfig().q0;
-  tr::PipelineStatus st;
+  cy::PipelineStatus st;
   const double start = tr::monotonicSeconds();
   while (!emu.report().program_running && tr::monotonicSeconds() - start < 3.0) {
     tr::RobotCommand c;
@@ -399,7 +401,7 @@ TEST(UrRtdeLink, TheStreamingCycleAllocatesNothing) {
   tr::RobotMessage m;
   ASSERT_EQ(readUntilState(link, m, 3.0).kind, tr::LinkEventKind::State);
   std::array<double, 6> target = emulatorConfig().q0;
-  tr::PipelineStatus st;
+  cy::PipelineStatus st;
   tr::RobotCommand c;
   c.q = target;
   c.status = &st;
@@ -462,9 +464,9 @@ TEST(UrRtdeLink, AControlLoopOnTheLinkTakesStatesCommandsAndAllocatesNothing) {
   // The whole cycle on the UR link, the handshake and the program's sending included: a real
   // ControlLoop with the ur5 pipeline, no operator input (it waits, holding the arm where it is).
   teleomap::test::UrEmulator emu(emulatorConfig());
-  tr::TeleopConfig tc;
+  cy::TeleopConfig tc;
   tc.robot = "ur5";
-  tr::TeleopPipeline pipeline(tc);
+  cy::TeleopPipeline pipeline(tc);
   tr::UrRtdeLink link({tr::RobotLinkKind::UrRtde, "127.0.0.1", emu.rtdePort(), emu.scriptPort()});
   tr::ServeConfig c;
   c.rate = 500;
@@ -512,7 +514,7 @@ TEST(UrRtdeLink, ACb3ControllerStreamsAt125HzAndGetsAn8MsServoProgram) {
   EXPECT_EQ(link.frequency(), 125.0);
   EXPECT_EQ(emu.report().frequency, 125.0);
   std::array<double, 6> target = cfg.q0;
-  tr::PipelineStatus st;
+  cy::PipelineStatus st;
   tr::RobotCommand c;
   c.q = target;
   c.status = &st;

@@ -16,12 +16,15 @@
 
 #include "support/kdl_oracle.hpp"
 #include "support/processes.hpp"
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/stop_ramp.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
+#include "teleomap/sim/scene_simulation.hpp"
 
 namespace tr = teleomap::runtime;
+
+namespace cy = teleomap::cycle;
 namespace fs = std::filesystem;
 
 namespace {
@@ -125,10 +128,9 @@ std::vector<LogRow> readLog(const fs::path& path, int nq) {
 // on (the turret slides along the wall at 0.04-0.25 rad/s). Then the input ends: the watchdog
 // stops the arm.
 TEST(StopRamp, WatchdogStopWhileTheFilterHoldsTheArmAtTheWallDeceleratesWithinTheLimit) {
-  tr::TeleopConfig tc;
+  cy::TeleopConfig tc;
   tc.table = "lingxi5_table1";
-  tc.scene = "fig8b_wall";
-  tr::TeleopPipeline pipeline(tc);
+  cy::TeleopPipeline pipeline(tc, teleomap::sim::sceneSimulation("fig8b_wall"));
   teleomap::human::MotionClip clip = teleomap::io::loadMotion("kite", {});
   std::size_t keep = 0;
   while (keep < clip.size() && clip.time[keep] <= 4.3) ++keep;

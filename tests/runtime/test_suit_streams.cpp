@@ -19,13 +19,13 @@
 #include "support/paths.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/io/calibration.hpp"
 #include "teleomap/io/grasp_aperture.hpp"
 #include "teleomap/io/live_skeleton.hpp"
 #include "teleomap/io/mocap_import.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/suit_streams.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 
 namespace {
 
@@ -800,7 +800,7 @@ TEST(SuitStreams, ControlLoopCountsDamagedSuitDatagramsAndAllocatesNothing) {
   const MvnFixture f = mvnFixture("cmu_141_16_wave_hello.bvh");
   auto dec = tr::SuitDecoder::xsens({});
   dec->enableLiveCalibration("tpose", "");
-  teleomap::runtime::TeleopPipeline pipeline(teleomap::runtime::TeleopConfig{});
+  teleomap::cycle::TeleopPipeline pipeline(teleomap::cycle::TeleopConfig{});
   tr::UdpSocket receiver;
   receiver.bind({"127.0.0.1", 0});
   tr::ServeConfig c;
@@ -1067,7 +1067,7 @@ TEST(SuitStreams, BadSetUpFailsWithAClearError) {
   EXPECT_THROW(tr::SuitDecoder::xsens(o), teleomap::InputError);
   // Suits do not sign: a key with a suit stream is refused up front.
   auto dec = tr::SuitDecoder::xsens({});
-  teleomap::runtime::TeleopPipeline pipeline(teleomap::runtime::TeleopConfig{});
+  teleomap::cycle::TeleopPipeline pipeline(teleomap::cycle::TeleopConfig{});
   tr::ServeConfig c;
   c.listen = {"127.0.0.1", 0};
   c.input_limits.lower.assign(7, -3.0);

@@ -14,16 +14,17 @@
 
 #include "support/paths.hpp"
 #include "teleomap/core/file_io.hpp"
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/io/mocap_import.hpp"
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/suit_streams.hpp"
 #include "teleomap/runtime/suit_tcp.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 namespace tr = teleomap::runtime;
+namespace cy = teleomap::cycle;
 namespace tio = teleomap::io;
 using namespace std::chrono_literals;
 
@@ -103,7 +104,7 @@ TEST(SuitTcp, FramesAreCutOutOfTheStreamWhateverItsChunks) {
 TEST(SuitTcp, TheLoopConnectsReconnectsAndTheWatchdogStopsInBetween) {
   for (const bool ascii : {false, true}) {
     auto dec = tr::SuitDecoder::noitomFromText(clip().text, clip().path, ascii, {});
-    tr::TeleopPipeline pipeline(tr::TeleopConfig{});
+    cy::TeleopPipeline pipeline(cy::TeleopConfig{});
     // The suit's server (Axis Neuron's side): loopback, any free port.
     const int server = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
     sockaddr_in a{};

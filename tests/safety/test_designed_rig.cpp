@@ -60,7 +60,7 @@ TEST(DesignedRig, NoContactInRandomScenesAndMotionKeptWithinTenPercentOfThePaper
   const ts::SensorRig paper_rig = ts::makeSensorRig(m, ts::loadRig("paper").config);
   ASSERT_GT(designed.obstacle_size, 0.0);
   ts::SafetyFilter filter(m, rig), paper(m, paper_rig);
-  tsim::ProximityConfig pc;
+  teleomap::safety::ProximityConfig pc;
   pc.noise_stddev = 0.002;
   pc.dropout_probability = 0.02;
   tsim::ProximitySimulator prox(m, rig, pc), paper_prox(m, paper_rig, pc);
@@ -126,7 +126,7 @@ TEST(DesignedRig, GeometricGuardKeepsThePaperLayoutClearWhenTheSceneIsKnown) {
   tk::Data d(m);
   const ts::SensorRig rig = ts::makeSensorRig(m, ts::paperRigConfig());
   ts::SafetyFilter filter(m, rig);
-  tsim::ProximityConfig pc;
+  teleomap::safety::ProximityConfig pc;
   pc.noise_stddev = 0.002;
   pc.dropout_probability = 0.02;
   tsim::ProximitySimulator prox(m, rig, pc);

@@ -16,8 +16,8 @@
 #include "teleomap/mapping/habitual_workspace.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
-#include "teleomap/safety/safety_filter.hpp"
 #include "teleomap/metrics/path_metrics.hpp"
+#include "teleomap/safety/safety_filter.hpp"
 #include "teleomap/sim/proximity.hpp"
 #include "teleomap/sim/scene.hpp"
 
@@ -90,7 +90,7 @@ TEST(Fig8b, KiteAlongAWallNoPenetrationAlarmsAndTheKiteKeepsItsShape) {
   const ts::SensorRig rig = ts::makeSensorRig(slave);
   const ts::SafetyConfig config;  // default zones: caution 0.20 m, stop 0.06 m, kappa 4
   ts::SafetyFilter filter(slave, rig, config);
-  tsim::ProximityConfig pc;
+  teleomap::safety::ProximityConfig pc;
   pc.noise_stddev = 0.002;
   pc.dropout_probability = 0.01;
   tsim::ProximitySimulator prox(slave, rig, pc);

@@ -19,8 +19,8 @@
 #include "support/kdl_oracle.hpp"
 #include "support/paths.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/cycle/safety_settings.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
-#include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/safety/rig_file.hpp"
 #include "teleomap/sim/rig_check.hpp"
 #include "teleomap/sim/rig_coverage.hpp"
@@ -55,7 +55,7 @@ TEST(RigDesign, OnArmsNotInTheRepoTheCheckedProposalTouchesNothingInOtherScenesW
   for (const char* file : {"desk4.urdf", "shelf6.urdf", "assist7.urdf"}) {
     const std::string urdf = teleomap::test::testArmPath(file);
     const tk::Model m = tk::loadUrdfModel(urdf);
-    const teleomap::runtime::SafetySettings defaults;
+    const teleomap::cycle::SafetySettings defaults;
     tsim::CoverageOptions co;
     co.obstacle_size = 0.05;
     co.stop_distance = defaults.filter.zones.stop_distance;

@@ -9,9 +9,9 @@
 #include "support/cli_runner.hpp"
 #include "support/kdl_oracle.hpp"
 #include "teleomap/core/error.hpp"
+#include "teleomap/cycle/safety_settings.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
-#include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/safety/rig_file.hpp"
 #include "teleomap/sim/geometric_guard.hpp"
 #include "teleomap/sim/proximity.hpp"
@@ -68,7 +68,7 @@ TEST(RigFile, RoundTripAndBuiltins) {
     for (size_t k = 1; k < along.size(); ++k) EXPECT_LE(along[k] - along[k - 1], 0.1 + 1e-9) << m.link(l).name;
   }
   // The default of sim and serve is the designed rig.
-  EXPECT_DOUBLE_EQ(teleomap::runtime::SafetySettings{}.rig.ring_spacing, ts::designedRigConfig().ring_spacing);
+  EXPECT_DOUBLE_EQ(teleomap::cycle::SafetySettings{}.rig.ring_spacing, ts::designedRigConfig().ring_spacing);
 }
 
 TEST(RigFile, ErrorsNameFileLineAndKey) {
@@ -86,7 +86,7 @@ TEST(RigFile, ErrorsNameFileLineAndKey) {
   EXPECT_THROW((void)ts::loadRig("/no/such/rig.yaml"), teleomap::InputError);
   // The block's rig keys apply on top of a rig file; rings_per_link replaces the spacing.
   const ts::RigFile designed = ts::loadRig("designed");
-  const auto s = teleomap::runtime::parseSafetySettings("rings_per_link: 4\n", "s.yaml", &designed);
+  const auto s = teleomap::cycle::parseSafetySettings("rings_per_link: 4\n", "s.yaml", &designed);
   EXPECT_EQ(s.rig.rings_per_link, 4);
   EXPECT_DOUBLE_EQ(s.rig.ring_spacing, 0.0);
   EXPECT_EQ(s.rig.tip_ring_sensors, designed.config.tip_ring_sensors);

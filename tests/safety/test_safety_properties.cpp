@@ -72,7 +72,7 @@ TEST(SafetyProperties, RandomScenesNoEntryIntoSeenObstaclesAndEq2KeepsMoreThanUn
   uni_cfg.selection = ts::JointSelection::Uniform;
   una_cfg.selection = ts::JointSelection::UniformApproaching;
   ts::SafetyFilter eq2(m, rig, eq2_cfg), uni(m, rig, uni_cfg), una(m, rig, una_cfg);
-  tsim::ProximityConfig pc;
+  teleomap::safety::ProximityConfig pc;
   pc.noise_stddev = 0.002;
   pc.dropout_probability = 0.02;
   tsim::ProximitySimulator prox(m, rig, pc);

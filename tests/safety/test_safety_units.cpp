@@ -603,7 +603,7 @@ void expectCycleAllocatesNothing(const ts::RigConfig& rig_config) {
   tsim::GeometricGuard guard(m, 0.01);
   Eigen::VectorXd guarded(m.nq());
   ts::SafetyFilter f(m, rig);
-  tsim::ProximityConfig pc;
+  teleomap::safety::ProximityConfig pc;
   pc.noise_stddev = 0.002;
   pc.dropout_probability = 0.05;
   tsim::ProximitySimulator prox(m, rig, pc);

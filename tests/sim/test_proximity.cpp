@@ -118,7 +118,7 @@ TEST(Proximity, BroadPhaseIsExactAgainstBruteForce) {
 TEST(Proximity, NoiseAndDropoutHaveTheConfiguredStatistics) {
   const tk::Model& m = lingxi();
   const ts::SensorRig rig = ts::makeSensorRig(m);
-  tsim::ProximityConfig pc;
+  teleomap::safety::ProximityConfig pc;
   pc.noise_stddev = 0.01;
   pc.dropout_probability = 0.1;
   tsim::ProximitySimulator prox(m, rig, pc);
@@ -143,7 +143,7 @@ TEST(Proximity, NoiseAndDropoutHaveTheConfiguredStatistics) {
   EXPECT_NEAR(sum / valid, 0.0, 5 * 0.01 / std::sqrt(valid));
   EXPECT_NEAR(std::sqrt(sum2 / valid), 0.01, 0.0005);
   EXPECT_NEAR(static_cast<double>(lost) / total, 0.1, 0.005);
-  EXPECT_THROW(tsim::validate(tsim::ProximityConfig{0.0, 1.5, 1}), teleomap::InputError);
+  EXPECT_THROW(teleomap::safety::validate(teleomap::safety::ProximityConfig{0.0, 1.5, 1}), teleomap::InputError);
   // A hand-made rig with a cone the culling cannot bound is refused up front.
   ts::SensorRig wide = rig;
   wide.sensors[3].cone_half_angle = 1.6;

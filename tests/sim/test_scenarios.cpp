@@ -11,12 +11,12 @@
 #include <nlohmann/json.hpp>
 
 #include "support/kdl_oracle.hpp"
+#include "teleomap/core/error.hpp"
+#include "teleomap/cycle/safety_settings.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/safety/sensor_rig.hpp"
 #include "teleomap/sim/proximity.hpp"
-#include "teleomap/core/error.hpp"
-#include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/sim/report_writer.hpp"
 #include "teleomap/sim/scenario.hpp"
 #include "teleomap/sim/sim_runner.hpp"
@@ -118,15 +118,15 @@ TEST(Scenarios, TextThatIsNotUtf8IsRefusedNamingLineAndByte) {
 }
 
 TEST(Scenarios, SafetyFlagsAreReadAndValidated) {
-  const auto s = teleomap::runtime::parseSafetySettings("cover_end: false\nenabled: true\n", "s.yaml");
+  const auto s = teleomap::cycle::parseSafetySettings("cover_end: false\nenabled: true\n", "s.yaml");
   EXPECT_FALSE(s.filter.cover_end);
   EXPECT_TRUE(s.enabled);
-  EXPECT_TRUE(teleomap::runtime::parseSafetySettings("kappa: 4\n", "s.yaml").filter.cover_end);
+  EXPECT_TRUE(teleomap::cycle::parseSafetySettings("kappa: 4\n", "s.yaml").filter.cover_end);
   EXPECT_NE(errorOf("motion: kite\nsafety: {cover_end: maybe}\n").find("bad.yaml:2: safety.cover_end: 'maybe' is neither true nor false"),
             std::string::npos);
   // The text form (Python's safety_yaml) refuses duplicates too.
   try {
-    (void)teleomap::runtime::parseSafetySettings("kappa: 4\nkappa: 8\n", "s.yaml");
+    (void)teleomap::cycle::parseSafetySettings("kappa: 4\nkappa: 8\n", "s.yaml");
     ADD_FAILURE() << "duplicate accepted";
   } catch (const teleomap::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("s.yaml:2: key 'kappa' given twice (first on line 1)"), std::string::npos) << e.what();
@@ -135,7 +135,7 @@ TEST(Scenarios, SafetyFlagsAreReadAndValidated) {
 
 TEST(Scenarios, DocsListEverySafetyParameter) {
   const std::string doc = teleomap::test::readFile(teleomap::test::testDataDir() + "/../docs/scenarios.md");
-  for (const auto& p : teleomap::runtime::safetyParameters()) {
+  for (const auto& p : teleomap::cycle::safetyParameters()) {
     EXPECT_NE(doc.find("| " + p.key + " |"), std::string::npos) << p.key << " is not documented";
   }
 }
@@ -269,7 +269,7 @@ TEST(Scenarios, StartEngagedPlacesTheArmAndMeasuresTheLagAgainstTheMappedTarget)
   // ramp from the zero pose (a ramp towards it is slowed by the filter): of 26 directions from the
   // tool, the one the ramp approaches most.
   const double radius = 0.05;
-  const teleomap::safety::SensorRig rig = teleomap::safety::makeSensorRig(slave, teleomap::runtime::SafetySettings{}.rig);
+  const teleomap::safety::SensorRig rig = teleomap::safety::makeSensorRig(slave, teleomap::cycle::SafetySettings{}.rig);
   ts::ProximitySimulator prox(slave, rig);
   std::vector<teleomap::safety::Reading> readings(static_cast<std::size_t>(rig.numSensors()));
   const Eigen::VectorXd q1 = free_run.command.front();

@@ -13,7 +13,7 @@ namespace teleomap::test {
 FirstAnglePipeline::FirstAnglePipeline()
     : lower_(Eigen::VectorXd::Constant(1, -2.0)), upper_(Eigen::VectorXd::Constant(1, 2.0)) {}
 
-runtime::PipelineStatus FirstAnglePipeline::step(const human::ArmAngles& q, double, double,
+cycle::PipelineStatus FirstAnglePipeline::step(const human::ArmAngles& q, double, double,
                                                  Eigen::Ref<Eigen::VectorXd> cmd) noexcept {
   cmd[0] = q[0];
   return {};

@@ -7,13 +7,13 @@
 #include <atomic>
 #include <optional>
 
+#include "teleomap/cycle/pipeline.hpp"
 #include "teleomap/runtime/auth.hpp"
-#include "teleomap/runtime/pipeline.hpp"
 #include "teleomap/runtime/udp.hpp"
 
 namespace teleomap::test {
 
-class FirstAnglePipeline : public runtime::CyclePipeline {
+class FirstAnglePipeline : public cycle::CyclePipeline {
  public:
   FirstAnglePipeline();
   int slaveDof() const override { return 1; }
@@ -21,7 +21,7 @@ class FirstAnglePipeline : public runtime::CyclePipeline {
   const Eigen::VectorXd& slaveUpper() const override { return upper_; }
   void engage(const Eigen::VectorXd&) override {}
   void setClutch(bool) override {}
-  runtime::PipelineStatus step(const human::ArmAngles& q, double, double, Eigen::Ref<Eigen::VectorXd> cmd) noexcept override;
+  cycle::PipelineStatus step(const human::ArmAngles& q, double, double, Eigen::Ref<Eigen::VectorXd> cmd) noexcept override;
 
  private:
   Eigen::VectorXd lower_, upper_;  // [rad] +-2

@@ -1,6 +1,6 @@
 #pragma once
 // The fixed-rate teleoperation loop of `teleomap serve`: newest valid master angles in (UDP or a
-// replayed recording), mapping and safety (a CyclePipeline), slave command out (UDP), a log of
+// replayed recording), mapping and safety (a cycle::CyclePipeline), slave command out (UDP), a log of
 // every cycle, a watchdog that stops the slave when the input goes quiet.
 #include <Eigen/Core>
 #include <array>
@@ -12,12 +12,12 @@
 #include <string>
 #include <thread>
 
+#include "teleomap/cycle/pipeline.hpp"
 #include "teleomap/human/motion_clip.hpp"
 #include "teleomap/runtime/alarm_stream.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/cycle_stats.hpp"
 #include "teleomap/runtime/input_validator.hpp"
-#include "teleomap/runtime/pipeline.hpp"
 #include "teleomap/runtime/robot_link.hpp"
 #include "teleomap/runtime/robot_protocol.hpp"
 #include "teleomap/runtime/session.hpp"
@@ -117,7 +117,7 @@ struct CycleRecord {
   std::array<double, kMaxAngles> human{};  // [rad] the master angles used
   std::array<double, kMaxAngles> command{};  // [rad] the slave command sent
   std::array<double, kMaxAngles> mapped{};  // [rad] the mapped target before the speed limits and safety
-  PipelineStatus status;  // alarms span not kept
+  cycle::PipelineStatus status;  // alarms span not kept
 };
 
 /// The newest state, for the live viewer; read with a seqlock (no locks in the loop).
@@ -154,11 +154,11 @@ class LinkNoticeBoard {
   LinkNotice notice_;
 };
 
-// The fixed-rate loop of `teleomap serve` (the header above) around a CyclePipeline.
+// The fixed-rate loop of `teleomap serve` (the header above) around a cycle::CyclePipeline.
 class ControlLoop {
  public:
   /// Validates the configuration and binds the socket: throws InputError on a bad setting.
-  ControlLoop(ServeConfig config, CyclePipeline& pipeline);
+  ControlLoop(ServeConfig config, cycle::CyclePipeline& pipeline);
   ~ControlLoop();
   // The operator stream's bound port.
   std::uint16_t listenPort() const;
@@ -209,7 +209,7 @@ class ControlLoop {
   void loggerMain();
 
   ServeConfig config_;
-  CyclePipeline& pipeline_;
+  cycle::CyclePipeline& pipeline_;
   double max_rate_ = 0.0;  // [Hz] resolved config_.max_rate
   bool wake_on_input_ = false;
   UdpSocket socket_;
@@ -231,7 +231,7 @@ class ControlLoop {
   // The stop ramp (stop_ramp.hpp): the last active cycle's velocities, the ramp, its step and caps.
   Eigen::VectorXd last_velocity_, last_requested_, ramp_step_, ramp_max_step_;
   StopRamp ramp_;
-  PipelineStatus status_;
+  cycle::PipelineStatus status_;
   std::array<std::uint8_t, 8192 + kAuthTagBytes + 64> rx_{};  // 8192: kMaxSuitDatagram
   std::array<char, 4096> tx_{};
   std::array<std::uint8_t, 4096 + kAuthTagBytes> signed_tx_{};  // tx_ plus its tag (with a key)

@@ -16,9 +16,9 @@
 #include <string_view>
 #include <vector>
 
+#include "teleomap/cycle/pipeline.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/input_validator.hpp"
-#include "teleomap/runtime/pipeline.hpp"
 #include "teleomap/runtime/robot_protocol.hpp"
 
 namespace teleomap::runtime {
@@ -76,7 +76,7 @@ struct RobotCommand {
   double t = 0.0;                          // [s] since the run's start
   std::string_view state;                  // the loop's state (toString(LoopState))
   std::span<const double> q;               // [rad] within the slave's limits
-  const PipelineStatus* status = nullptr;  // safety level, alarms, grip (the teleomap link sends them)
+  const cycle::PipelineStatus* status = nullptr;  // safety level, alarms, grip (the teleomap link sends them)
 };
 
 /// The link's state, for the loop's robot-loss check, the status reply and the summary.

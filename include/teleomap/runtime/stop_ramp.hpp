@@ -1,7 +1,7 @@
 #pragma once
 // The control loop's stop ramp (watchdog, robot loss; docs/runtime.md, "The loop"): every joint
 // decelerates from the velocity of the last command at the stop deceleration, each step through
-// the safety layer (CyclePipeline::guard), and no joint ever speeds up during a stop.
+// the safety layer (cycle::CyclePipeline::guard), and no joint ever speeds up during a stop.
 //
 // Where the safety layer was already slowing a joint (Eq. 3: the increment divided by kappa in the
 // caution zone), the ramp continues from the velocity that was asked of the layer, not from the

@@ -11,21 +11,12 @@
 
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/model.hpp"
+#include "teleomap/safety/proximity_config.hpp"
 #include "teleomap/safety/sensor_rig.hpp"
 #include "teleomap/sim/scene.hpp"
 #include "teleomap/sim/scene_index.hpp"
 
 namespace teleomap::sim {
-
-// Imperfections of the simulated readings.
-struct ProximityConfig {
-  double noise_stddev = 0.0;          // [m] Gaussian noise added to every hit distance
-  double dropout_probability = 0.0;   // per sensor and cycle: the reading is lost (valid = false)
-  std::uint64_t seed = 1;             // of the noise and drop-outs
-};
-
-/// Throws InputError naming the field.
-void validate(const ProximityConfig& config);
 
 // Simulated proximity sensors (the header above): a rig's readings in a scene.
 class ProximitySimulator {
@@ -34,7 +25,7 @@ class ProximitySimulator {
 
   /// The model and rig must outlive the simulator. Precomputes the ray pattern of every sensor.
   ProximitySimulator(const kinematics::Model& model, const safety::SensorRig& rig,
-                     const ProximityConfig& config = {});
+                     const safety::ProximityConfig& config = {});
 
   /// Readings of every sensor at joint configuration q and time t [s]. `out` must have one entry
   /// per sensor. `hit_obstacle`, if not empty (one per sensor), receives the index of the
@@ -84,7 +75,7 @@ class ProximitySimulator {
   std::vector<int> candidates_;            // obstacles near a link (from the index)
   const kinematics::Model& model_;
   const safety::SensorRig& rig_;
-  ProximityConfig config_;
+  safety::ProximityConfig config_;
   kinematics::Data data_;
   std::vector<Eigen::Vector3d> ray_dirs_;  // link frame, rays of sensor s at ray_begin_[s]...
   std::vector<Eigen::Vector3d> sensor_pos_, sensor_axis_;  // link frame, per sensor

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/io/motion_source.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 
 namespace teleomap::sim {
 
@@ -22,7 +22,7 @@ struct Scenario {
   std::string source;               // the scenario file
   std::string motion;               // built-in motion name or file (resolved)
   io::MotionLoadOptions motion_options;  // how the motion is read
-  runtime::TeleopConfig teleop;     // robot, mapping, table, habitual, stature
+  cycle::TeleopConfig teleop;     // robot, mapping, table, habitual, stature
   std::string scene;                // scene file or built-in name; empty = free space
   std::string rig;                  // rig file or built-in name (`rig:`); empty = the designed rig
   std::string safety_yaml;          // the `safety:` block as YAML text (validated by the safety layer)

@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "teleomap/cycle/pipeline.hpp"
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/human/motion_clip.hpp"
 #include "teleomap/kinematics/data.hpp"
-#include "teleomap/mapping/robot_profile.hpp"
 #include "teleomap/mapping/gripper.hpp"
-#include "teleomap/runtime/pipeline.hpp"
+#include "teleomap/mapping/robot_profile.hpp"
 #include "teleomap/metrics/operator_metrics.hpp"
 #include "teleomap/sim/rig_coverage.hpp"
 #include "teleomap/sim/scenario.hpp"
@@ -62,7 +62,7 @@ struct SimResult {
   std::vector<Eigen::Vector3d> ee_target;            // [m] tool at the mapped target (before safety)
   std::vector<Eigen::VectorXd> target, command;      // [rad] mapper output (velocity-limited), command
   std::vector<Eigen::VectorXd> mapped;               // [rad] mapped pose before velocity limits and safety
-  std::vector<runtime::PipelineStatus> status;       // alarms span cleared
+  std::vector<cycle::PipelineStatus> status;       // alarms span cleared
   std::vector<Eigen::VectorXd> scale;                // per joint increment factor (safety on)
   std::vector<std::vector<int>> fired;               // sensors seeing something, per frame
   std::vector<std::vector<Eigen::Vector3d>> fired_positions;  // [m] their positions

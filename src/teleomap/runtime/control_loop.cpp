@@ -25,17 +25,6 @@
 
 namespace teleomap::runtime {
 
-std::string_view toString(SafetyLevel level) {
-  switch (level) {
-    case SafetyLevel::Free: return "free";
-    case SafetyLevel::Caution: return "caution";
-    case SafetyLevel::Stop: return "stop";
-    case SafetyLevel::PartlyBlind: return "partly_blind";
-    case SafetyLevel::Blind: return "blind";
-  }
-  return "unknown";
-}
-
 std::string_view toString(LoopState s) {
   switch (s) {
     case LoopState::Waiting: return "waiting";
@@ -106,7 +95,7 @@ bool LinkNoticeBoard::read(LinkNotice& n) const {
   return false;
 }
 
-ControlLoop::ControlLoop(ServeConfig config, CyclePipeline& pipeline)
+ControlLoop::ControlLoop(ServeConfig config, cycle::CyclePipeline& pipeline)
     : config_(std::move(config)), pipeline_(pipeline), session_(config_.key), validator_(config_.input_limits) {
   if (!(config_.rate >= 1.0 && config_.rate <= 1000.0)) {
     throw InputError("--rate: " + fmt::format("{}", config_.rate) + " Hz is outside [1, 1000] Hz");
@@ -466,7 +455,7 @@ void ControlLoop::drainInput(double now) {
 
 void ControlLoop::cycle(double now, double dt) {
   previous_command_ = command_;
-  status_ = PipelineStatus{};
+  status_ = cycle::PipelineStatus{};
   const bool quiet = now - last_valid_time_ > config_.watchdog_timeout;
   const bool robot_lost = has_robot_ && !robot_ok_;
   // With a robot stream nothing starts before the robot's pose was accepted (docs/runtime.md).
@@ -530,7 +519,7 @@ void ControlLoop::cycle(double now, double dt) {
   if (robot_lost && have_readings_ && state_ != LoopState::RobotStopping) {
     // The robot's readings are gone with it: the layer is blind, never free (it runs no cycle while
     // holding, so the loop says it).
-    status_.safety = SafetyLevel::Blind;
+    status_.safety = cycle::SafetyLevel::Blind;
     status_.blind_sensors = static_cast<int>(robot_readings_.size());
     status_.min_distance = -1.0;
   }
@@ -575,7 +564,7 @@ void ControlLoop::sendAlarms(double now) {
     robot_alarm_ = RobotAlarm::None;
     sendSigned(w.size(), *alarm_addr_, summary_.alarms_sent, Signer::Alarm);
   }
-  for (const AlarmNotice& a : status_.alarms) {
+  for (const cycle::AlarmNotice& a : status_.alarms) {
     FixedWriter w(tx_);
     w.put("{\"type\":\"alarm\",\"session\":\"").put(alarms_->sessionHex()).put("\",\"run_start_us\":")
         .num(alarms_->runStartMicros()).put(",\"seq\":").num(alarms_->nextSeq()).put(",\"t\":").num(now - start_)

@@ -70,7 +70,7 @@ LinkEvent TeleomapLink::read(double, RobotMessage& m) {
 
 bool TeleomapLink::send(const RobotCommand& c, double) {
   if (!send_addr_ || c.status == nullptr) return true;
-  const PipelineStatus& st = *c.status;
+  const cycle::PipelineStatus& st = *c.status;
   detail::FixedWriter w(tx_);
   // In the run's command session (docs/runtime.md, "Command datagrams"), like the alarms.
   w.put("{\"type\":\"command\",\"session\":\"").put(commands_->sessionHex()).put("\",\"run_start_us\":")
@@ -100,7 +100,7 @@ bool TeleomapLink::send(const RobotCommand& c, double) {
   constexpr std::size_t kTail = 48;  // room kept for `],"alarms_omitted":N}`
   std::size_t omitted = 0;
   bool first = true;
-  for (const AlarmNotice& a : st.alarms) {
+  for (const cycle::AlarmNotice& a : st.alarms) {
     detail::FixedWriter e(alarm_tx_);
     if (!first) e.put(",");
     e.put("{\"t\":").num(a.t).put(",\"level\":\"").put(toString(a.level)).put("\",\"event\":\"")

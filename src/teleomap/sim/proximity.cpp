@@ -15,17 +15,10 @@ namespace teleomap::sim {
 
 using Eigen::Vector3d;
 
-void validate(const ProximityConfig& c) {
-  if (!std::isfinite(c.noise_stddev) || c.noise_stddev < 0.0)
-    throw InputError("proximity config: noise_stddev: must be finite and >= 0 [m]");
-  if (!std::isfinite(c.dropout_probability) || c.dropout_probability < 0.0 || c.dropout_probability > 1.0)
-    throw InputError("proximity config: dropout_probability: must be in [0, 1]");
-}
-
 ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const safety::SensorRig& rig,
-                                       const ProximityConfig& config)
+                                       const safety::ProximityConfig& config)
     : model_(model), rig_(rig), config_(config), data_(model), rng_(config.seed) {
-  validate(config_);
+  safety::validate(config_);
   for (const auto& s : rig.sensors) {
     if (s.link < 0 || s.link >= model.numLinks())
       throw InputError("proximity simulator: sensor " + s.name + " is on a link the model does not have");

@@ -98,7 +98,7 @@ json scenarioJson(const SimResult& r, int max_frames) {
     jt.push_back(vecX(r.target[f]));
     jc.push_back(vecX(r.command[f]));
     dist.push_back(nullable(r.status[f].min_distance));
-    status.push_back(std::string(runtime::toString(r.status[f].safety)));
+    status.push_back(std::string(cycle::toString(r.status[f].safety)));
     if (has_safety) {
       scale.push_back(vecX(r.scale[f]));
       fired.push_back(r.fired[f]);
@@ -111,7 +111,7 @@ json scenarioJson(const SimResult& r, int max_frames) {
   json j = {
       {"name", r.scenario.name},
       {"description", r.scenario.description},
-      {"mapping", r.scenario.teleop.mapping == runtime::MappingKind::Table ? "table" : "baseline"},
+      {"mapping", r.scenario.teleop.mapping == cycle::MappingKind::Table ? "table" : "baseline"},
       {"method", r.method},
       {"rate", r.scenario.rate},
       {"time", time},

@@ -232,7 +232,7 @@ SceneCheck checkRigInScenes(const kinematics::Model& model, const safety::RigCon
   const auto start = std::chrono::steady_clock::now();
   auto worker = [&] {
     safety::SafetyFilter filter(model, rig, o.safety);
-    ProximityConfig pc;
+    safety::ProximityConfig pc;
     pc.noise_stddev = o.noise_stddev;
     pc.dropout_probability = o.dropout_probability;
     ProximitySimulator prox(model, rig, pc);

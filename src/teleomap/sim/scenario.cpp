@@ -16,7 +16,7 @@
 #include "teleomap/mapping/habitual_workspace.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
 #include "../core/yaml_text.hpp"
-#include "../runtime/safety_settings_yaml.hpp"
+#include "../cycle/safety_settings_yaml.hpp"
 
 namespace teleomap::sim {
 
@@ -165,9 +165,9 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
   }
   const std::string mapping = getText(root, "mapping", "table", ctx);
   if (mapping == "table") {
-    s.teleop.mapping = runtime::MappingKind::Table;
+    s.teleop.mapping = cycle::MappingKind::Table;
   } else if (mapping == "baseline") {
-    s.teleop.mapping = runtime::MappingKind::Baseline;
+    s.teleop.mapping = cycle::MappingKind::Baseline;
   } else {
     ctx.failAt(root["mapping"], "mapping", "'" + mapping + "' is neither 'table' nor 'baseline' (name a table with `table:`)");
   }
@@ -195,7 +195,6 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
     out << safety;
     s.safety_yaml = out.c_str();
   }
-  s.teleop.scene = s.scene;
   {
     const std::string rig = getText(root, "rig", "", ctx);
     const auto names = safety::builtinRigNames();
@@ -203,7 +202,7 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
   }
   // The block as a node of this file, so that its errors name the scenario's lines.
   if (s.rig.empty()) {
-    s.teleop.safety = runtime::parseSafetySettingsNode(root["safety"], source);
+    s.teleop.safety = cycle::parseSafetySettingsNode(root["safety"], source);
   } else {
     safety::RigFile rig;
     try {
@@ -211,7 +210,7 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
     } catch (const InputError& e) {
       ctx.failAt(root["rig"], "rig", e.what());
     }
-    s.teleop.safety = runtime::parseSafetySettingsNode(root["safety"], source, &rig);
+    s.teleop.safety = cycle::parseSafetySettingsNode(root["safety"], source, &rig);
   }
   s.rate = getNumber(root, "rate", 100.0, ctx);
   if (s.rate < 1.0 || s.rate > 1000.0) ctx.failAt(root["rate"], "rate", "must be in [1, 1000] Hz");
@@ -250,7 +249,7 @@ void setScenarioRig(Scenario& scenario, const std::string& rig_name_or_file) {
   const safety::RigFile rig = safety::loadRig(rig_name_or_file);
   const bool enabled = scenario.teleop.safety.enabled;
   scenario.rig = rig_name_or_file;
-  scenario.teleop.safety = runtime::parseSafetySettings(scenario.safety_yaml, scenario.source, &rig);
+  scenario.teleop.safety = cycle::parseSafetySettings(scenario.safety_yaml, scenario.source, &rig);
   scenario.teleop.safety.enabled = enabled;
 }
 

@@ -32,12 +32,12 @@ double number(const std::string& cell, const std::string& where) {
   return v;
 }
 
-runtime::SafetyLevel level(const std::string& s, const std::string& where) {
-  if (s == "free") return runtime::SafetyLevel::Free;
-  if (s == "caution") return runtime::SafetyLevel::Caution;
-  if (s == "stop") return runtime::SafetyLevel::Stop;
-  if (s == "partly_blind") return runtime::SafetyLevel::PartlyBlind;
-  if (s == "blind") return runtime::SafetyLevel::Blind;
+cycle::SafetyLevel level(const std::string& s, const std::string& where) {
+  if (s == "free") return cycle::SafetyLevel::Free;
+  if (s == "caution") return cycle::SafetyLevel::Caution;
+  if (s == "stop") return cycle::SafetyLevel::Stop;
+  if (s == "partly_blind") return cycle::SafetyLevel::PartlyBlind;
+  if (s == "blind") return cycle::SafetyLevel::Blind;
   throw InputError(where + ": safety '" + s + "' is not free, caution, stop, partly_blind or blind");
 }
 
@@ -118,7 +118,7 @@ SimResult readServeLog(const std::filesystem::path& log, const std::string& robo
     for (int k = 0; k < 7; ++k) qh[k] = number(cells[static_cast<size_t>(2 + k)], where);
     Eigen::VectorXd cmd(nq);
     for (int k = 0; k < nq; ++k) cmd[k] = number(cells[static_cast<size_t>(9 + k)], where);
-    runtime::PipelineStatus st;
+    cycle::PipelineStatus st;
     const std::size_t base = static_cast<std::size_t>(9 + nq);
     st.safety = level(cells[base], where);
     st.min_distance = cells[base + 1].empty() ? -1.0 : number(cells[base + 1], where);

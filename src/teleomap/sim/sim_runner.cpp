@@ -14,12 +14,13 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/json_text.hpp"
 #include "teleomap/core/output.hpp"
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/metrics/metrics_json.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 #include "teleomap/safety/rig_file.hpp"
 #include "teleomap/sim/proximity.hpp"
+#include "teleomap/sim/scene_simulation.hpp"
 
 namespace teleomap::sim {
 
@@ -109,8 +110,11 @@ SimResult runScenario(const Scenario& scenario) {
                                  scenario.source, clip.source, clip.duration(), scenario.settle,
                                  kMaxScenarioDuration));
   }
-  runtime::TeleopPipeline pipeline(scenario.teleop);
-  r.method = scenario.teleop.mapping == runtime::MappingKind::Table
+  // The scene plugs into the cycle as its simulated world; the runner keeps it for the clearance.
+  std::unique_ptr<SceneSimulation> world = sceneSimulation(scenario.scene);
+  const Scene* scene = world ? &world->scene() : nullptr;
+  cycle::TeleopPipeline pipeline(scenario.teleop, std::move(world));
+  r.method = scenario.teleop.mapping == cycle::MappingKind::Table
                  ? std::filesystem::path(pipeline.tableSource()).stem().string()
                  : "baseline";
   const kinematics::Model& slave = pipeline.slave();
@@ -173,10 +177,10 @@ SimResult runScenario(const Scenario& scenario) {
     while (index + 1 < clip.size() && clip.time[index + 1] <= t + 1e-12) ++index;
     pipeline.setAperture(apertureAt(index));
     const auto t0 = std::chrono::steady_clock::now();
-    runtime::PipelineStatus st = pipeline.step(clip.q[index], t, dt, command);
+    cycle::PipelineStatus st = pipeline.step(clip.q[index], t, dt, command);
     cycle_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    for (const runtime::AlarmNotice& a : st.alarms) {
-      r.alarms.push_back({a.t, std::string(runtime::toString(a.level)), a.raised ? "raise" : "clear",
+    for (const cycle::AlarmNotice& a : st.alarms) {
+      r.alarms.push_back({a.t, std::string(cycle::toString(a.level)), a.raised ? "raise" : "clear",
                           a.sensor, a.link, a.distance, a.human_place});
       if (a.raised) ++r.metrics.alarms;
     }
@@ -211,7 +215,7 @@ SimResult runScenario(const Scenario& scenario) {
       r.fired.push_back(std::move(fired));
       r.fired_positions.push_back(std::move(fired_pos));
     }
-    if (const sim::Scene* scene = pipeline.scene()) {
+    if (scene) {
       const double c = minimumClearance(slave, pipeline.slaveData(), *scene, t);
       r.clearance.push_back(c);
       // Signed: a negative clearance is a contact and must show as one (issue 22 item 2), never
@@ -224,7 +228,7 @@ SimResult runScenario(const Scenario& scenario) {
   }
   r.metrics.frames = static_cast<int>(frames);
   r.has_safety = pipeline.safetyResult() != nullptr;
-  r.has_scene = pipeline.scene() != nullptr;
+  r.has_scene = scene != nullptr;
   r.caution_distance = scenario.teleop.safety.filter.zones.caution_distance;
   r.stop_distance = scenario.teleop.safety.filter.zones.stop_distance;
   r.kappa = scenario.teleop.safety.filter.zones.kappa;
@@ -286,7 +290,7 @@ void writeSimOutputs(const SimResult& r, const std::filesystem::path& dir) {
     for (Eigen::Index k = 0; k < r.command[f].size(); ++k) csv << ',' << r.command[f][k];
     for (int k = 0; k < 3; ++k) csv << ',' << r.ee[f][k];
     const auto& st = r.status[f];
-    csv << ',' << runtime::toString(st.safety) << ',';
+    csv << ',' << cycle::toString(st.safety) << ',';
     if (st.min_distance >= 0) csv << st.min_distance;
     csv << ',' << st.engaging << ',' << st.clamped << ',' << st.limited;
     if (r.has_safety) {
@@ -317,7 +321,7 @@ nlohmann::json simMetricsJson(const SimResult& r) {
   nlohmann::json j = {
       {"scenario", r.scenario.name},
       {"motion", r.motion_source},
-      {"mapping", r.scenario.teleop.mapping == runtime::MappingKind::Table ? "table" : "baseline"},
+      {"mapping", r.scenario.teleop.mapping == cycle::MappingKind::Table ? "table" : "baseline"},
       {"method", r.method},
       {"rate_hz", r.scenario.rate},
       {"frames", m.frames},

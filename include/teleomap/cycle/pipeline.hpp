@@ -7,10 +7,10 @@
 #include <string_view>
 
 #include "teleomap/human/motion_clip.hpp"
-#include "teleomap/safety/sensor_rig.hpp"
 #include "teleomap/mapping/gripper.hpp"
+#include "teleomap/safety/sensor_rig.hpp"
 
-namespace teleomap::runtime {
+namespace teleomap::cycle {
 
 /// The safety layer's graded status (safety::SafetyStatus; a fault is reported as Stop): the worst
 /// zone the sensors see, or that some (PartlyBlind) or all (Blind) of them have no valid reading
@@ -99,4 +99,4 @@ class CyclePipeline {
   }
 };
 
-}  // namespace teleomap::runtime
+}  // namespace teleomap::cycle

@@ -1,4 +1,4 @@
-#include "teleomap/runtime/teleop_pipeline.hpp"
+#include "teleomap/cycle/teleop_pipeline.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include "teleomap/mapping/habitual_workspace.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
 
-namespace teleomap::runtime {
+namespace teleomap::cycle {
 
 namespace {
 
@@ -22,7 +22,7 @@ kinematics::Model loadSlave(const std::string& robot) {
 
 }  // namespace
 
-TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
+TeleopPipeline::TeleopPipeline(const TeleopConfig& config, std::unique_ptr<Simulation> simulation)
     : kind_(config.mapping),
       master_(human::loadHumanArm(config.stature)),
       slave_(loadSlave(config.robot)),
@@ -56,7 +56,7 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
     bo.slave_tip = profile_.tip_link;  // the same end effector as the table's metrics
     baseline_.emplace(master_, slave_, bo);
   }
-  if (!config.scene.empty()) scene_ = sim::loadScene(config.scene);
+  simulation_ = std::move(simulation);
   ramp_cap_ = Eigen::VectorXd::Ones(slave_.nq());
   if (config.safety.enabled) {
     filter_.emplace(slave_, safety::makeSensorRig(slave_, config.safety.rig), config.safety.filter);
@@ -67,9 +67,9 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
                                safety::toString(sensor.place.position) + ", " + safety::toString(sensor.place.side));
     }
     notices_.resize(static_cast<size_t>(2 * rig.numSensors() + 8));
-    if (scene_) proximity_.emplace(slave_, rig, config.safety.proximity);
-    if (scene_ && config.safety.geometric_guard) {
-      geometric_guard_.emplace(slave_, config.safety.guard_margin);
+    if (simulation_) simulated_ = simulation_->makeReadings(slave_, rig, config.safety.proximity);
+    if (simulation_ && config.safety.geometric_guard) {
+      guard_ = simulation_->makeGuard(slave_, config.safety.guard_margin);
       guard_previous_.resize(slave_.nq());
     }
   }
@@ -102,7 +102,7 @@ void TeleopPipeline::setClutch(bool on) {
 
 void TeleopPipeline::setFeedback(std::span<const double> measured_q, std::span<const safety::Reading> readings) {
   measured_ = measured_q;
-  real_readings_ = readings;
+  reported_.set(readings);
 }
 
 PipelineStatus TeleopPipeline::step(const human::ArmAngles& q_human, double t, double dt,
@@ -151,22 +151,20 @@ void TeleopPipeline::applySafety(const Eigen::VectorXd& target, const Eigen::Vec
     } else {
       filter_->clearSensingPose();
     }
-    const bool real = real_readings_.size() == readings_.size() && !readings_.empty();
-    if (real) {
-      std::copy(real_readings_.begin(), real_readings_.end(), readings_.begin());
-    } else if (proximity_) {
+    ReadingSource* source = reported_.covers(readings_.size()) ? &reported_ : simulated_.get();
+    if (source) {
       if (measured) {
-        proximity_->read(Eigen::Map<const Eigen::VectorXd>(measured_.data(), slave_.nq()), *scene_, t, readings_);
+        source->read(Eigen::Map<const Eigen::VectorXd>(measured_.data(), slave_.nq()), nullptr, t, readings_);
       } else {
-        proximity_->readFromPoses(slaveData(), *scene_, t, readings_);
+        source->read(last_command_, &slaveData(), t, readings_);
       }
     }
     const safety::SafetyResult& sr = ramp_cap ? filter_->stopStep(q_command, target, *ramp_cap, readings_, dt)
                                               : filter_->update(q_command, target, readings_, dt);
     safety_result_ = &sr;
-    if (geometric_guard_) guard_previous_ = q_command;
+    if (guard_) guard_previous_ = q_command;
     q_command = sr.command;
-    if (geometric_guard_) geometric_guard_->limit(guard_previous_, q_command, *scene_, t);
+    if (guard_) guard_->limit(guard_previous_, q_command, t);
     switch (sr.status) {
       case safety::SafetyStatus::Free: status.safety = SafetyLevel::Free; break;
       case safety::SafetyStatus::Caution: status.safety = SafetyLevel::Caution; break;
@@ -274,4 +272,4 @@ const Eigen::Vector3d& TeleopPipeline::endEffector() const {
 
 long TeleopPipeline::ikFailures() const { return baseline_ ? baseline_->failures() : 0; }
 
-}  // namespace teleomap::runtime
+}  // namespace teleomap::cycle

@@ -1,4 +1,4 @@
-#include "teleomap/runtime/safety_settings.hpp"
+#include "teleomap/cycle/safety_settings.hpp"
 
 #include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
@@ -11,7 +11,7 @@
 #include "../core/yaml_text.hpp"
 #include "safety_settings_yaml.hpp"
 
-namespace teleomap::runtime {
+namespace teleomap::cycle {
 
 namespace {
 
@@ -214,7 +214,7 @@ SafetySettings parseSafetySettingsNode(const YAML::Node& root, const std::string
   // The relations between parameters, checked by the safety layer itself.
   try {
     safety::validate(s.filter);
-    sim::validate(s.proximity);
+    safety::validate(s.proximity);
   } catch (const InputError& e) {
     throw InputError(source + ": safety: " + e.what());
   }
@@ -227,4 +227,4 @@ SafetySettings parseSafetySettings(const std::string& yaml, const std::string& s
   return parseSafetySettingsNode(parseYamlText(yaml, source), source, base_rig);
 }
 
-}  // namespace teleomap::runtime
+}  // namespace teleomap::cycle

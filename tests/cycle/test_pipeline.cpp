@@ -6,16 +6,18 @@
 
 #include "support/alloc_counter.hpp"
 #include "support/kdl_oracle.hpp"
+#include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/protocol.hpp"
-#include "teleomap/runtime/teleop_pipeline.hpp"
 
 namespace tr = teleomap::runtime;
+
+namespace cy = teleomap::cycle;
 
 namespace {
 
 TEST(TeleopPipeline, FullCycleAllocatesNothing) {
-  tr::TeleopPipeline p(tr::TeleopConfig{});
+  cy::TeleopPipeline p(cy::TeleopConfig{});
   const auto clip = teleomap::io::loadMotion("wrist_wrestling");
   Eigen::VectorXd cmd = Eigen::VectorXd::Zero(p.slaveDof());
   p.engage(cmd);
@@ -36,7 +38,7 @@ TEST(TeleopPipeline, FullCycleAllocatesNothing) {
 }
 
 TEST(TeleopPipeline, RandomMasterFramesNeverLeaveTheSlaveLimits) {
-  tr::TeleopPipeline p(tr::TeleopConfig{});
+  cy::TeleopPipeline p(cy::TeleopConfig{});
   std::mt19937_64 rng(teleomap::test::testSeed(5));
   const int n = teleomap::test::testCount(100000);
   Eigen::VectorXd cmd = Eigen::VectorXd::Zero(p.slaveDof()), prev = cmd;

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "teleomap/safety/proximity_config.hpp"
 #include "teleomap/safety/rig_file.hpp"
 #include "teleomap/safety/safety_filter.hpp"
 #include "teleomap/safety/sensor_rig.hpp"
-#include "teleomap/sim/proximity.hpp"
 
-namespace teleomap::runtime {
+namespace teleomap::cycle {
 
 // A scenario's or `serve`'s safety settings, validated (the header above).
 struct SafetySettings {
@@ -25,7 +25,7 @@ struct SafetySettings {
   /// real slave does not know its scene, and the sensors alone must keep it clear.
   bool geometric_guard = false;
   double guard_margin = 0.01;  // [m] the guard keeps at least this clearance (or what there is)
-  sim::ProximityConfig proximity;  // simulated sensors: noise, drop-outs
+  safety::ProximityConfig proximity;  // simulated sensors: noise, drop-outs
 };
 
 // One row of the parameter table (docs/scenarios.md).
@@ -47,4 +47,4 @@ const std::vector<ParameterInfo>& safetyParameters();
 SafetySettings parseSafetySettings(const std::string& yaml, const std::string& source,
                                    const safety::RigFile* base_rig = nullptr);
 
-}  // namespace teleomap::runtime
+}  // namespace teleomap::cycle

@@ -10,20 +10,18 @@
 #include <string>
 #include <vector>
 
+#include "teleomap/cycle/pipeline.hpp"
+#include "teleomap/cycle/reading_source.hpp"
+#include "teleomap/cycle/safety_settings.hpp"
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/model.hpp"
 #include "teleomap/mapping/cartesian_baseline.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
 #include "teleomap/mapping/robot_profile.hpp"
-#include "teleomap/runtime/pipeline.hpp"
-#include "teleomap/runtime/safety_settings.hpp"
 #include "teleomap/safety/safety_filter.hpp"
-#include "teleomap/sim/geometric_guard.hpp"
-#include "teleomap/sim/proximity.hpp"
-#include "teleomap/sim/scene.hpp"
 
-namespace teleomap::runtime {
+namespace teleomap::cycle {
 
 // The mapping of a pipeline: the joint-group table, or the Cartesian baseline (comparison).
 enum class MappingKind { Table, Baseline };
@@ -37,15 +35,16 @@ struct TeleopConfig {
   double stature = 1.70;              // [m] operator
   mapping::MapperOptions mapper;  // the table mapper's options
   mapping::BaselineOptions baseline;  // the baseline's options
-  std::string scene;                  // scene file or name for simulated proximity; empty = none
-  SafetySettings safety;              // the safety layer (on by default; sensors see nothing without a scene)
+  SafetySettings safety;  // the safety layer (on by default; the sensors see nothing without readings)
 };
 
 // The per-cycle pipeline of `sim` and `serve` (the header above): mapping, then safety.
 class TeleopPipeline : public CyclePipeline {
  public:
-  /// Loads and validates everything (throws InputError naming the file/key).
-  explicit TeleopPipeline(const TeleopConfig& config);
+  /// Loads and validates everything (throws InputError naming the file/key). `simulation`
+  /// (sim::sceneSimulation): the readings when the robot reports none, and the geometric guard
+  /// (safety.geometric_guard); nullptr: none, the sensors see only what the robot reports.
+  explicit TeleopPipeline(const TeleopConfig& config, std::unique_ptr<Simulation> simulation = nullptr);
   ~TeleopPipeline() override;
 
   // Number of slave joints.
@@ -104,17 +103,17 @@ class TeleopPipeline : public CyclePipeline {
   /// The last mapped pose before velocity limits and safety (Eq. 1 clamped into the position
   /// limits; the baseline's IK solution), for the "mapped target" metrics.
   const Eigen::VectorXd& mapped() const override { return mapped_; }
-  /// The safety layer's last result (nullptr when safety is disabled), the simulated scene
-  /// (nullptr without one), the rig, and the readings the last step used.
+  /// The safety layer's last result (nullptr when safety is disabled), the simulation (nullptr
+  /// without one), the rig, and the readings the last step used.
   const safety::SafetyResult* safetyResult() const { return safety_result_; }
   // (see safetyResult())
-  const sim::Scene* scene() const { return scene_ ? &*scene_ : nullptr; }
+  const Simulation* simulation() const { return simulation_.get(); }
   // (see safetyResult())
   const safety::SensorRig* rig() const { return filter_ ? &filter_->rig() : nullptr; }
   // (see safetyResult())
   const std::vector<safety::Reading>& readings() const { return readings_; }
-  /// The geometric guard (nullptr unless safety.geometric_guard and a scene).
-  const sim::GeometricGuard* geometricGuard() const { return geometric_guard_ ? &*geometric_guard_ : nullptr; }
+  /// The guard on the command (nullptr unless safety.geometric_guard and a simulation with one).
+  const CommandGuard* commandGuard() const { return guard_.get(); }
 
  private:
   /// The filter on a target (update), or on the stop ramp's step with its caps (`ramp_cap`: stopStep).
@@ -140,18 +139,18 @@ class TeleopPipeline : public CyclePipeline {
   std::string table_source_;
   mapping::RobotProfile profile_;
   Eigen::VectorXd mapped_;
-  std::optional<sim::Scene> scene_;
+  std::unique_ptr<Simulation> simulation_;  // before what it makes: they refer to it
   std::optional<safety::SafetyFilter> filter_;
-  std::optional<sim::ProximitySimulator> proximity_;
-  std::optional<sim::GeometricGuard> geometric_guard_;  // safety.geometric_guard with a scene
+  std::unique_ptr<ReadingSource> simulated_;  // the simulation's readings, or nullptr
+  std::unique_ptr<CommandGuard> guard_;       // safety.geometric_guard with a simulation
   Eigen::VectorXd guard_previous_;
   Eigen::VectorXd ramp_cap_;  // the stop ramp's per-joint caps as scales of its step
   std::vector<safety::Reading> readings_;
   std::vector<std::string> sensor_places_;  // per sensor, for alarm notices
   std::vector<AlarmNotice> notices_;
   const safety::SafetyResult* safety_result_ = nullptr;
-  std::span<const double> measured_;              // robot feedback (setFeedback), may be empty
-  std::span<const safety::Reading> real_readings_;
+  std::span<const double> measured_;  // robot feedback (setFeedback), may be empty
+  ReportedReadings reported_;         // the robot's readings (setFeedback), may be empty
 };
 
-}  // namespace teleomap::runtime
+}  // namespace teleomap::cycle

@@ -5,12 +5,12 @@
 
 #include <string>
 
-#include "teleomap/runtime/safety_settings.hpp"
+#include "teleomap/cycle/safety_settings.hpp"
 
-namespace teleomap::runtime {
+namespace teleomap::cycle {
 
 /// parseSafetySettings on a node parsed by parseYamlText (a null or missing node: the defaults).
 SafetySettings parseSafetySettingsNode(const YAML::Node& block, const std::string& source,
                                        const safety::RigFile* base_rig = nullptr);
 
-}  // namespace teleomap::runtime
+}  // namespace teleomap::cycle
