@@ -9,6 +9,7 @@
 #include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/protocol.hpp"
+#include "teleomap/sim/scene_simulation.hpp"
 
 namespace tr = teleomap::runtime;
 
@@ -64,23 +65,22 @@ TEST(TeleopPipeline, RandomMasterFramesNeverLeaveTheSlaveLimits) {
 // in free space, some while the arm is held at the Fig. 8(b) wall, never beyond the slave's
 // joints, and only in cycles whose safety level is caution or stop.
 TEST(TeleopPipeline, StatusNamesTheJointsTheSensorsSlowed) {
-  tr::TeleopConfig tc;
+  cy::TeleopConfig tc;
   tc.table = "lingxi5_table1";
-  tc.scene = "fig8b_wall";
-  tr::TeleopPipeline p(tc);
+  cy::TeleopPipeline p(tc, teleomap::sim::sceneSimulation("fig8b_wall"));
   const auto clip = teleomap::io::loadMotion("kite");
   Eigen::VectorXd cmd = Eigen::VectorXd::Zero(p.slaveDof());
   p.startEngagedAt(clip.q.front(), 0.01, cmd);
   int slowed_cycles = 0, free_cycles = 0, wrong = 0;
   for (std::size_t f = 1; f < clip.size(); ++f) {
-    const tr::PipelineStatus st = p.step(clip.q[f], clip.time[f], clip.time[f] - clip.time[f - 1], cmd);
-    if (st.safety == tr::SafetyLevel::Free) {
+    const cy::PipelineStatus st = p.step(clip.q[f], clip.time[f], clip.time[f] - clip.time[f - 1], cmd);
+    if (st.safety == cy::SafetyLevel::Free) {
       ++free_cycles;
       if (st.slowed_joints != 0) ++wrong;
     }
     if (st.slowed_joints != 0) {
       ++slowed_cycles;
-      if (st.safety != tr::SafetyLevel::Caution && st.safety != tr::SafetyLevel::Stop) ++wrong;
+      if (st.safety != cy::SafetyLevel::Caution && st.safety != cy::SafetyLevel::Stop) ++wrong;
       if ((st.slowed_joints >> p.slaveDof()) != 0) ++wrong;
     }
   }
@@ -88,8 +88,7 @@ TEST(TeleopPipeline, StatusNamesTheJointsTheSensorsSlowed) {
   EXPECT_GT(slowed_cycles, 20);
   EXPECT_GT(free_cycles, 20);
   // The same motion with nothing in the scene: nothing is slowed.
-  tc.scene.clear();  // the safety layer still runs; its sensors see nothing
-  tr::TeleopPipeline q(tc);
+  cy::TeleopPipeline q(tc);  // no scene: the safety layer still runs; its sensors see nothing
   q.startEngagedAt(clip.q.front(), 0.01, cmd);
   for (std::size_t f = 1; f < clip.size(); ++f) {
     EXPECT_EQ(q.step(clip.q[f], clip.time[f], clip.time[f] - clip.time[f - 1], cmd).slowed_joints, 0u) << f;
