@@ -16,7 +16,8 @@ namespace teleomap::sim {
 // A triangle mesh with its bounding-volume hierarchy (the header above); immutable once built.
 class TriangleMesh {
  public:
-  /// Builds the hierarchy (median split along the longest axis, up to 4 triangles a leaf).
+  /// Builds the hierarchy (median split along the longest axis, up to 4 triangles a leaf; for ray
+  /// casts, collapsed to 4 children a node).
   /// Throws InputError naming `source` on no triangle, a non-finite vertex or an index out of range.
   TriangleMesh(std::vector<Eigen::Vector3d> vertices, std::vector<Eigen::Vector3i> triangles,
                const std::string& source = "mesh");
@@ -64,11 +65,22 @@ class TriangleMesh {
     int first = 0, count = 0;  // leaf: triangles tris_[first, first + count)
     int right = -1;            // inner node: left child is the next node, right child here
   };
+  // The ray casts' hierarchy: the binary one collapsed to 4 children a node, their boxes in
+  // single precision relative to the root box's centre, rounded outwards (mesh.cpp: the traversal
+  // widens each box by a margin above float rounding, so it never misses what double would hit).
+  struct alignas(16) Node4 {
+    float b[2][3][4];  // [lower, upper][axis][child]
+    int child[4];      // >= 0: inner node; kEmpty: no child; else ~(first * 8 + count) of a leaf
+  };
   int build(int first, int count, std::vector<Eigen::Vector3d>& centroids);
+  int build4(int binary_node);
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<Eigen::Vector3i> triangles_;
   std::vector<Tri> tris_;   // in hierarchy order
   std::vector<Node> nodes_;
+  std::vector<Node4> nodes4_;
+  Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();  // of the root box
+  double extent_ = 0.0;                               // its largest half extent
 };
 
 /// A mesh file (STL, OBJ, PLY, anything Assimp reads), every mesh inside it, scaled by `scale`.

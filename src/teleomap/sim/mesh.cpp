@@ -7,7 +7,9 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <assimp/Importer.hpp>
+#include <climits>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 
 #include "teleomap/core/error.hpp"
@@ -19,6 +21,26 @@ namespace {
 using Eigen::Vector3d;
 constexpr int kLeaf = 4;
 constexpr int kStack = 128;  // depth of a median-split tree of 2^64 triangles; ample
+constexpr int kEmpty = INT_MIN;  // Node4::child: no child in this slot
+
+// Four children's box planes at once (GCC/Clang vector extension: SSE on x86-64, NEON on ARM,
+// plain code elsewhere).
+typedef float v4f __attribute__((vector_size(16)));
+typedef int v4i __attribute__((vector_size(16)));
+inline v4f load4(const float* p) {
+  v4f v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+// The float nearest x on the side away from the box's inside (lower bounds down, upper up).
+inline float roundDown(double x) {
+  float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -INFINITY) : f;
+}
+inline float roundUp(double x) {
+  float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, INFINITY) : f;
+}
 
 // Ericson, Real-Time Collision Detection 5.1.5: the closest point of a triangle to p.
 Vector3d closestOnTriangle(const Vector3d& p, const Vector3d& a, const Vector3d& b, const Vector3d& c) {
@@ -158,6 +180,54 @@ TriangleMesh::TriangleMesh(std::vector<Vector3d> vertices, std::vector<Eigen::Ve
   }
   nodes_.reserve(2 * triangles_.size() / kLeaf + 2);
   build(0, static_cast<int>(tris_.size()), centroids);
+  centre_ = 0.5 * (nodes_[0].lo + nodes_[0].hi);
+  extent_ = (0.5 * (nodes_[0].hi - nodes_[0].lo)).maxCoeff();
+  if (!std::isfinite(centre_.squaredNorm()) || !(extent_ < 1e30))
+    throw InputError(source + ": the mesh's vertices are too far apart");
+  nodes4_.reserve(nodes_.size() / 2 + 1);
+  build4(0);
+}
+
+int TriangleMesh::build4(int binary_node) {
+  // Up to 4 children: the binary node's two, then the inner child of largest surface split into its
+  // two until there are 4 or only leaves.
+  int kids[4] = {binary_node, -1, -1, -1};
+  int n = 1;
+  auto inner = [&](int b) { return nodes_[static_cast<size_t>(b)].right >= 0; };
+  auto area = [&](int b) {
+    const Vector3d e = nodes_[static_cast<size_t>(b)].hi - nodes_[static_cast<size_t>(b)].lo;
+    return e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
+  };
+  while (n < 4) {
+    int pick = -1;
+    for (int k = 0; k < n; ++k)
+      if (inner(kids[k]) && (pick < 0 || area(kids[k]) > area(kids[pick]))) pick = k;
+    if (pick < 0) break;
+    const int b = kids[pick];
+    kids[pick] = b + 1;
+    kids[n++] = nodes_[static_cast<size_t>(b)].right;
+  }
+  const int index = static_cast<int>(nodes4_.size());
+  nodes4_.emplace_back();
+  for (int k = 0; k < 4; ++k) {
+    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    int child = kEmpty;
+    if (k < n) {
+      const Node& c = nodes_[static_cast<size_t>(kids[k])];
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = roundDown(c.lo[a] - centre_[a]);
+        hi[a] = roundUp(c.hi[a] - centre_[a]);
+      }
+      child = c.right >= 0 ? build4(kids[k]) : ~(c.first * 8 + c.count);
+    }
+    Node4& node = nodes4_[static_cast<size_t>(index)];
+    for (int a = 0; a < 3; ++a) {
+      node.b[0][a][k] = lo[a];
+      node.b[1][a][k] = hi[a];
+    }
+    node.child[k] = child;
+  }
+  return index;
 }
 
 int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids) {
@@ -205,25 +275,61 @@ int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids) 
 }
 
 double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_range) const {
-  const Vector3d inv = d.cwiseInverse();
+  if (!(max_range >= 0.0)) return INFINITY;
+  // A segment that misses the mesh's box (Ericson 5.3.3, separating axes, no division; widened by
+  // a margin far above rounding) misses every triangle.
+  const Vector3d orel = o - centre_;
+  const double scale = orel.cwiseAbs().maxCoeff() + extent_;
+  if (std::isfinite(max_range)) {
+    const Vector3d h = 0.5 * max_range * d, m = orel + h;
+    const Vector3d e = 0.5 * (nodes_[0].hi - nodes_[0].lo) + Vector3d::Constant(1e-9 * scale);
+    const Vector3d ah = h.cwiseAbs() + Vector3d::Constant(1e-9 * scale);
+    if (std::abs(m.x()) > e.x() + ah.x() || std::abs(m.y()) > e.y() + ah.y() || std::abs(m.z()) > e.z() + ah.z())
+      return INFINITY;
+    const double slack = 1e-9 * scale * (scale + max_range);
+    if (std::abs(m.y() * h.z() - m.z() * h.y()) > e.y() * ah.z() + e.z() * ah.y() + slack ||
+        std::abs(m.z() * h.x() - m.x() * h.z()) > e.x() * ah.z() + e.z() * ah.x() + slack ||
+        std::abs(m.x() * h.y() - m.y() * h.x()) > e.x() * ah.y() + e.y() * ah.x() + slack)
+      return INFINITY;
+  }
+  // The slab test in float, 4 boxes at a time, relative to the root's centre. Each box is widened
+  // by delta on every side, through the origin: near planes are reached from o + delta, far ones
+  // from o - delta (along the ray's sign per axis). Float rounding of the origin, the boxes'
+  // planes, the subtraction, the inverse and the product moves each plane by less than
+  // 2^-24 (|o| + 4 |plane - o| + ...) < 2.4e-7 scale; delta is 1e-6 scale, so a box the ray
+  // enters in exact arithmetic within best is always entered here (a NaN, 0 * inf on a plane of
+  // a parallel ray, drops that plane's constraint: only wider).
+  const double delta = 1e-6 * scale;
+  int nr[3];
+  v4f on[3], of[3], inv[3];
+  {
+    v4f dv = {static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z()), 1.0f};
+    const v4f iv = 1.0f / dv;
+    for (int k = 0; k < 3; ++k) {
+      const bool neg = std::signbit(dv[k]);
+      nr[k] = neg ? 1 : 0;
+      const double sh = neg ? -delta : delta;
+      on[k] = v4f{} + static_cast<float>(orel[k] + sh);
+      of[k] = v4f{} + static_cast<float>(orel[k] - sh);
+      inv[k] = v4f{} + iv[k];
+    }
+  }
   double best = max_range;
+  v4f best4 = v4f{} + roundUp(best);
   bool hit = false;
-  // Each node on the stack with its entry distance, tested once (when its parent was opened).
   struct Entry {
     int node;
-    double t;
+    float t;
   };
   Entry stack[kStack];
   int top = 0;
-  const double t_root = rayBoxEntry(o, inv, nodes_[0].lo, nodes_[0].hi, best);
-  if (!(t_root <= best)) return INFINITY;
-  stack[top++] = {0, t_root};
+  stack[top++] = {0, 0.0f};
   while (top > 0) {
     const Entry e = stack[--top];
-    if (e.t > best) continue;  // a nearer hit was found since it was pushed
-    const Node& n = nodes_[static_cast<size_t>(e.node)];
-    if (n.right < 0) {
-      for (int i = n.first; i < n.first + n.count; ++i) {
+    if (static_cast<double>(e.t) > best) continue;  // a nearer hit was found since it was pushed
+    if (e.node < 0) {  // a leaf
+      const int first = (~e.node) >> 3, end = first + ((~e.node) & 7);
+      for (int i = first; i < end; ++i) {
         const Tri& t = tris_[static_cast<size_t>(i)];
         const double s = rayTriangle(o, d, t.a, t.e1, t.e2);
         if (s <= best) {
@@ -231,21 +337,33 @@ double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_ra
           hit = true;
         }
       }
+      best4 = v4f{} + roundUp(best);
       continue;
     }
-    if (top + 2 > kStack) continue;  // cannot happen for a median split; never overflow
-    const int left = e.node + 1;
-    const Node& L = nodes_[static_cast<size_t>(left)];
-    const Node& R = nodes_[static_cast<size_t>(n.right)];
-    const double tl = rayBoxEntry(o, inv, L.lo, L.hi, best), tr = rayBoxEntry(o, inv, R.lo, R.hi, best);
-    // The nearer child is visited first (pushed last).
-    if (tl <= tr) {
-      if (tr <= best) stack[top++] = {n.right, tr};
-      if (tl <= best) stack[top++] = {left, tl};
-    } else {
-      if (tl <= best) stack[top++] = {left, tl};
-      if (tr <= best) stack[top++] = {n.right, tr};
+    const Node4& n = nodes4_[static_cast<size_t>(e.node)];
+    v4f t0 = v4f{}, t1 = best4;
+    for (int k = 0; k < 3; ++k) {
+      const v4f lo = (load4(n.b[nr[k]][k]) - on[k]) * inv[k];
+      const v4f hi = (load4(n.b[1 - nr[k]][k]) - of[k]) * inv[k];
+      t0 = lo > t0 ? lo : t0;  // NaN: t0 kept
+      t1 = hi < t1 ? hi : t1;
     }
+    const v4i in = t0 <= t1;
+    // The children entered, nearest pushed last (visited first).
+    Entry kids[4];
+    int nk = 0;
+    for (int k = 0; k < 4; ++k) {
+      if (!in[k] || n.child[k] == kEmpty) continue;
+      Entry c{n.child[k], t0[k]};
+      int j = nk++;
+      while (j > 0 && kids[j - 1].t < c.t) {
+        kids[j] = kids[j - 1];
+        --j;
+      }
+      kids[j] = c;
+    }
+    if (top + nk > kStack) continue;  // depth of a median split: never
+    for (int k = 0; k < nk; ++k) stack[top++] = kids[k];
   }
   return hit ? best : INFINITY;
 }

@@ -274,19 +274,24 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
     const size_t s = static_cast<size_t>(link_sensors_[static_cast<size_t>(si)]);
     const double reach = std::min(best_[s], sensor_range_[s]);
     if (!(reach > 0.0)) continue;
-    // What the sensor can see lies in its sensed volume's sphere: no triangle there, no ray.
-    if (!mesh.nearSphere(Ut * (cone_centre_[s] - local.position), cone_radius_[s])) continue;
-    // The mesh's bounding box as castBox treats a box: a cone that moves away from a face the
-    // sensor is outside of sees nothing of what is behind it.
+    // Cheapest first. The mesh's bounding box as castBox treats a box: farther from the origin
+    // than the reach, or a cone that moves away from a face the sensor is outside of, sees nothing.
     const Vector3d ol = Ut * (sensor_pos_[s] - local.position);
+    const Vector3d& lo = mesh.boxMin();
+    const Vector3d& hi = mesh.boxMax();
+    if ((lo - ol).cwiseMax(ol - hi).cwiseMax(0.0).squaredNorm() > reach * reach) continue;
     const Vector3d al = Ut * sensor_axis_[s];
-    const Vector3d lo = mesh.boxMin(), hi = mesh.boxMax();
     bool cone_misses = false;
     for (int i = 0; i < 3 && !cone_misses; ++i) {
       if (ol[i] > hi[i]) cone_misses = -al[i] <= -cone_sin_[s];
       else if (ol[i] < lo[i]) cone_misses = al[i] <= -cone_sin_[s];
     }
     if (cone_misses) continue;
+    // What the sensor can see lies in its sensed volume's sphere: no triangle there, no ray.
+    const Vector3d cc = Ut * (cone_centre_[s] - local.position);
+    const double cr = cone_radius_[s];
+    if ((lo - cc).cwiseMax(cc - hi).cwiseMax(0.0).squaredNorm() > cr * cr) continue;
+    if (!mesh.nearSphere(cc, cr)) continue;
     castRays(s, oi, [&](const Vector3d& d, double reach_now) { return mesh.rayCast(ol, Ut * d, reach_now); });
   }
 }
