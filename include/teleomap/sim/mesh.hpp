@@ -24,7 +24,14 @@ class TriangleMesh {
 
   /// The distance along origin + s * direction (unit) to the first triangle, s in [0, max_range];
   /// +inf when none.
-  double rayCast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range) const;
+  double rayCast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range) const {
+    int none = -1;
+    return rayCast(origin, direction, max_range, none);
+  }
+  /// The same, with a hint between calls (a sensor's ray from one cycle to the next): the triangle
+  /// `hint` names is tested first, which shortens the ray before the traversal (any triangle is
+  /// a valid hint: the result is the same); on return it names the triangle hit (or is kept).
+  double rayCast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range, int& hint) const;
   /// The smallest distance from the segment [a, b] to the surface, or `cutoff` when every
   /// triangle is farther (then the result is a lower bound: a query far from the mesh is cheap).
   double segmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

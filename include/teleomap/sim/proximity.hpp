@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <random>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "teleomap/kinematics/data.hpp"
@@ -96,6 +97,7 @@ class ProximitySimulator {
   std::vector<int> best_obstacle_;          // ... and its obstacle
   Obstacle local_;                          // the obstacle being cast against, in the link frame
   std::vector<int> ray_begin_;
+  std::vector<std::pair<int, int>> ray_hint_;  // per ray: the mesh obstacle and triangle it hit last
   std::vector<double> cone_cos_, cone_sin_;  // of each sensor's half angle
   std::vector<int> links_;                 // links that carry sensors
   std::vector<Eigen::Vector3d> link_a_, link_b_;  // per link: axis segment (link frame) ...

@@ -96,12 +96,22 @@ inline double rayTriangle(const Vector3d& o, const Vector3d& d, const Vector3d& 
   const Vector3d pv = d.cross(e2);
   const double det = e1.dot(pv);
   if (std::abs(det) < 1e-300) return INFINITY;
-  const double inv = 1.0 / det;
   const Vector3d tv = o - a;
-  const double u = tv.dot(pv) * inv;
-  if (u < 0.0 || u > 1.0) return INFINITY;
+  const double un = tv.dot(pv);
   const Vector3d qv = tv.cross(e1);
-  const double v = d.dot(qv) * inv;
+  const double vn = d.dot(qv);
+  // Most triangles a ray is tested against it misses: reject those before the division, by the
+  // numerators, with margins (1e-12 relative; 1e-200 against an underflow to -0) so that only what
+  // the test below rejects is rejected here (the result is bitwise the same).
+  {
+    const double D = std::abs(det), us = det > 0.0 ? un : -un, vs = det > 0.0 ? vn : -vn;
+    const double lim = D * (1.0 + 1e-12), tiny = D * 1e-200;
+    if (us < -tiny || us > lim || vs < -tiny || us + vs > lim) return INFINITY;
+  }
+  const double inv = 1.0 / det;
+  const double u = un * inv;
+  if (u < 0.0 || u > 1.0) return INFINITY;
+  const double v = vn * inv;
   if (v < 0.0 || u + v > 1.0) return INFINITY;
   const double t = e2.dot(qv) * inv;
   return t >= 0.0 ? t : INFINITY;
@@ -274,7 +284,7 @@ int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids) 
   return index;
 }
 
-double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_range) const {
+double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_range, int& hint) const {
   if (!(max_range >= 0.0)) return INFINITY;
   // A segment that misses the mesh's box (Ericson 5.3.3, separating axes, no division; widened by
   // a margin far above rounding) misses every triangle.
@@ -315,32 +325,44 @@ double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_ra
     }
   }
   double best = max_range;
-  v4f best4 = v4f{} + roundUp(best);
   bool hit = false;
-  struct Entry {
-    int node;
-    float t;
-  };
-  Entry stack[kStack];
+  int best_tri = -1;
+  if (hint >= 0 && hint < static_cast<int>(tris_.size())) {  // a hit there only prunes more
+    const Tri& t = tris_[static_cast<size_t>(hint)];
+    const double s = rayTriangle(o, d, t.a, t.e1, t.e2);
+    if (s <= best) {
+      best = s;
+      hit = true;
+      best_tri = hint;
+    }
+  }
+  v4f best4 = v4f{} + roundUp(best);
+  // The stack: node and entry distance in separate arrays (a pair written as two fields and read
+  // back as one word stalls store forwarding).
+  int stack_node[kStack];
+  float stack_t[kStack];
   int top = 0;
-  stack[top++] = {0, 0.0f};
+  stack_node[0] = 0;
+  stack_t[top++] = 0.0f;
   while (top > 0) {
-    const Entry e = stack[--top];
-    if (static_cast<double>(e.t) > best) continue;  // a nearer hit was found since it was pushed
-    if (e.node < 0) {  // a leaf
-      const int first = (~e.node) >> 3, end = first + ((~e.node) & 7);
+    --top;
+    if (static_cast<double>(stack_t[top]) > best) continue;  // a nearer hit was found since it was pushed
+    const int node = stack_node[top];
+    if (node < 0) {  // a leaf
+      const int first = (~node) >> 3, end = first + ((~node) & 7);
       for (int i = first; i < end; ++i) {
         const Tri& t = tris_[static_cast<size_t>(i)];
         const double s = rayTriangle(o, d, t.a, t.e1, t.e2);
-        if (s <= best) {
+        if (s < best || (s == best && !hit)) {
           best = s;
           hit = true;
+          best_tri = i;
         }
       }
       best4 = v4f{} + roundUp(best);
       continue;
     }
-    const Node4& n = nodes4_[static_cast<size_t>(e.node)];
+    const Node4& n = nodes4_[static_cast<size_t>(node)];
     v4f t0 = v4f{}, t1 = best4;
     for (int k = 0; k < 3; ++k) {
       const v4f lo = (load4(n.b[nr[k]][k]) - on[k]) * inv[k];
@@ -349,23 +371,26 @@ double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_ra
       t1 = hi < t1 ? hi : t1;
     }
     const v4i in = t0 <= t1;
-    // The children entered, nearest pushed last (visited first).
-    Entry kids[4];
-    int nk = 0;
+    if (top + 4 > kStack) continue;  // depth of a median split: never
+    // The children entered, pushed farthest first (the nearest is visited first): insertion into
+    // the top of the stack.
+    const int base = top;
     for (int k = 0; k < 4; ++k) {
       if (!in[k] || n.child[k] == kEmpty) continue;
-      Entry c{n.child[k], t0[k]};
-      int j = nk++;
-      while (j > 0 && kids[j - 1].t < c.t) {
-        kids[j] = kids[j - 1];
+      const float tk = t0[k];
+      int j = top++;
+      while (j > base && stack_t[j - 1] < tk) {
+        stack_t[j] = stack_t[j - 1];
+        stack_node[j] = stack_node[j - 1];
         --j;
       }
-      kids[j] = c;
+      stack_t[j] = tk;
+      stack_node[j] = n.child[k];
     }
-    if (top + nk > kStack) continue;  // depth of a median split: never
-    for (int k = 0; k < nk; ++k) stack[top++] = kids[k];
   }
-  return hit ? best : INFINITY;
+  if (!hit) return INFINITY;
+  hint = best_tri;
+  return best;
 }
 
 double TriangleMesh::segmentDistance(const Vector3d& a, const Vector3d& b, double cutoff) const {
@@ -429,18 +454,36 @@ bool TriangleMesh::nearSegment(const Vector3d& a, const Vector3d& b, double r) c
 }
 
 bool TriangleMesh::nearSphere(const Vector3d& c, double r) const {
-  const double r2 = r * r;
+  // On the 4-wide hierarchy in float (as rayCast): the radius widened by 1e-6 of the scale, far
+  // above the rounding of the gaps (< 2.4e-7 of it) and of their squares.
+  const Vector3d crel = c - centre_;
+  const double scale = crel.cwiseAbs().maxCoeff() + extent_ + r;
+  if (!std::isfinite(scale)) return true;
+  const float rr = roundUp(r + 1e-6 * scale);
+  const v4f r2 = v4f{} + rr * rr * (1.0f + 1e-6f);
+  const v4f cx = v4f{} + static_cast<float>(crel.x()), cy = v4f{} + static_cast<float>(crel.y()),
+            cz = v4f{} + static_cast<float>(crel.z());
+  const v4f zero = v4f{};
   int stack[kStack];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
-    const int ni = stack[--top];
-    const Node& n = nodes_[static_cast<size_t>(ni)];
-    if (segmentBoxGap2(c, c, n.lo, n.hi) > r2) continue;
-    if (n.right < 0) return true;
-    if (top + 2 > kStack) return true;
-    stack[top++] = n.right;
-    stack[top++] = ni + 1;
+    const Node4& n = nodes4_[static_cast<size_t>(stack[--top])];
+    v4f g2 = zero;
+    const v4f cs[3] = {cx, cy, cz};
+    for (int k = 0; k < 3; ++k) {
+      const v4f below = load4(n.b[0][k]) - cs[k], above = cs[k] - load4(n.b[1][k]);
+      v4f g = below > above ? below : above;
+      g = g > zero ? g : zero;
+      g2 += g * g;
+    }
+    const v4i in = g2 <= r2;
+    for (int k = 0; k < 4; ++k) {
+      if (!in[k] || n.child[k] == kEmpty) continue;
+      if (n.child[k] < 0) return true;
+      if (top >= kStack) return true;
+      stack[top++] = n.child[k];
+    }
   }
   return false;
 }

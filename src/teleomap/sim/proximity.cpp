@@ -65,6 +65,7 @@ ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const saf
     if (std::find(links_.begin(), links_.end(), s.link) == links_.end()) links_.push_back(s.link);
   }
   ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
+  ray_hint_.assign(ray_dirs_.size(), {-1, -1});
   // The sensors of each link, in rig order (the per-link loop visits obstacles in scene order for
   // every sensor, as a per-sensor loop would: ties resolve the same way).
   for (int l : links_) {
@@ -292,7 +293,20 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
     const double cr = cone_radius_[s];
     if ((lo - cc).cwiseMax(cc - hi).cwiseMax(0.0).squaredNorm() > cr * cr) continue;
     if (!mesh.nearSphere(cc, cr)) continue;
-    castRays(s, oi, [&](const Vector3d& d, double reach_now) { return mesh.rayCast(ol, Ut * d, reach_now); });
+    // As castRays, each ray starting from the triangle it hit last (ray_hint_: per ray, the
+    // obstacle and triangle; the same readings, a shorter traversal from cycle to cycle).
+    const int end = ray_begin_[s + 1];
+    for (int k = ray_begin_[s]; k < end; ++k) {
+      const double reach_now = std::min(best_[s], sensor_range_[s]);
+      auto& [hint_obstacle, hint] = ray_hint_[static_cast<size_t>(k)];
+      if (hint_obstacle != oi) hint = -1;
+      const double t = mesh.rayCast(ol, Ut * ray_dirs_[static_cast<size_t>(k)], reach_now, hint);
+      hint_obstacle = oi;
+      if (t < best_[s] && t <= reach_now) {
+        best_[s] = t;
+        best_obstacle_[s] = oi;
+      }
+    }
   }
 }
 
