@@ -104,6 +104,78 @@ TEST(MeshScene, HierarchyQueriesEqualBruteForce) {
   EXPECT_GT(hits, n / 20);  // the rays must hit often enough for the comparison to mean something
 }
 
+// The 4-wide hierarchy's float slab tests (widened above rounding) and the ray hint against brute
+// force, bit for bit, on the rays that stress them: along the grid's faces and edges, parallel to an
+// axis (an inverse of +-inf), from vertices and grid lines, far from the frame's origin.
+TEST(MeshScene, RayCastsEqualBruteForceOnAxisParallelAndGridRays) {
+  std::mt19937_64 rng(teleomap::test::testSeed(2324));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vector3d size(0.6, 0.9, 0.04);
+  const double step = 0.05;
+  for (const Vector3d& shift : {Vector3d(0, 0, 0), Vector3d(1000.0, -500.0, 3.0)}) {
+    // The box surface with its vertices moved by `shift` (the hierarchy is relative to its centre).
+    const auto box = tessellatedBox(size, step);
+    std::vector<Vector3d> v = box->vertices();
+    for (auto& p : v) p += shift;
+    const tsim::TriangleMesh mesh(v, box->triangles(), "shifted box");
+    const int n = teleomap::test::testCount(20000);
+    int hits = 0;
+    for (int i = 0; i < n; ++i) {
+      // Origins on the grid (a face's plane, a grid line, a vertex) or anywhere near the box.
+      Vector3d o;
+      for (int k = 0; k < 3; ++k) {
+        const double h = 0.5 * size[k];
+        switch (i % 4) {
+          case 0: o[k] = std::round(u(rng) * 1.5 * h / step) * step; break;
+          case 1: o[k] = (u(rng) < 0 ? -h : h); break;
+          default: o[k] = 1.5 * h * u(rng);
+        }
+      }
+      Vector3d d;
+      switch ((i / 4) % 3) {
+        case 0: d = Vector3d::Unit(static_cast<int>(i / 12) % 3) * (u(rng) < 0 ? -1.0 : 1.0); break;
+        case 1: d = Vector3d(u(rng), u(rng), 0.0); d[static_cast<int>(i / 12) % 3] = 0.0; break;
+        default: d = Vector3d(u(rng), u(rng), u(rng));
+      }
+      if (d.squaredNorm() == 0.0) d = Vector3d::UnitX();
+      d.normalize();
+      o += shift;
+      const double range = i % 7 == 0 ? tsim::kNoHit : 0.05 + std::abs(u(rng));
+      const double b = mesh.rayCastBruteForce(o, d, range);
+      ASSERT_EQ(mesh.rayCast(o, d, range), b) << i << " shift " << shift.x();
+      int hint = static_cast<int>((u(rng) + 1.0) * 0.5 * mesh.numTriangles());  // any hint: the same
+      ASSERT_EQ(mesh.rayCast(o, d, range, hint), b) << i;
+      ASSERT_EQ(mesh.rayCast(o, d, range, hint), b) << i;  // the hint it left: the same again
+      hits += std::isfinite(b);
+    }
+    EXPECT_GT(hits, n / 4);
+  }
+}
+
+// nearSphere (the 4-wide float hierarchy) is conservative: every sphere that holds a point of the
+// surface is near; and it does prune.
+TEST(MeshScene, NearSphereNeverMissesATriangleWithinTheRadius) {
+  std::mt19937_64 rng(teleomap::test::testSeed(2325));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto mesh = soup(rng, 500);
+  const int n = teleomap::test::testCount(3000);
+  int near = 0, pruned = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vector3d c(0.8 * u(rng), 0.8 * u(rng), 0.8 * u(rng));
+    const double exact = mesh->segmentDistanceBruteForce(c, c);
+    // A radius at the distance (rounded either way), or above or below it.
+    const double r = i % 3 == 0 ? exact : exact * (1.0 + 0.3 * u(rng));
+    if (exact <= r) {
+      ASSERT_TRUE(mesh->nearSphere(c, r)) << i << " distance " << exact << " radius " << r;
+      ++near;
+    } else if (!mesh->nearSphere(c, r)) {
+      ++pruned;
+    }
+  }
+  EXPECT_GT(near, n / 4);
+  EXPECT_GT(pruned, n / 20);
+}
+
 TEST(MeshScene, DistanceAgreesWithFclAndTheBoxItTessellates) {
   const tk::Model m = tk::loadUrdfModel(teleomap::test::dataPath("robots/lingxi5.urdf"));
   tk::Data d(m);
