@@ -146,8 +146,14 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
       for (const auto& w : kinematics::fittedCollisionWarnings(slave)) fmt::print(stderr, "teleomap: warning: {}\n", w);
       const safety::SensorRig rig = safety::makeSensorRig(slave, rig_config);
       std::optional<sim::Scene> scene;
-      if (!o->scene.empty()) scene = sim::loadScene(o->scene);
+      std::optional<sim::SceneIndex> scene_index;  // once per scene: the cycle costs what is near
+      if (!o->scene.empty()) {
+        scene = sim::loadScene(o->scene);
+        scene_index.emplace(*scene);
+      }
       sim::ProximitySimulator proximity(slave, rig);
+      if (scene_index) proximity.setSceneIndex(&*scene_index);
+      std::vector<int> clearance_candidates;
       kinematics::Data data(slave);
       std::vector<safety::Reading> readings(static_cast<std::size_t>(rig.numSensors()));
       if (readings.size() > tr::kMaxSensors) throw InputError("robot-sim: the rig has more than 512 sensors");
@@ -268,7 +274,8 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
         kinematics::forwardKinematics(slave, data, arm.q());
         if (scene) {
           proximity.read(arm.q(), *scene, t, readings);
-          min_clearance = std::min(min_clearance, sim::minimumClearance(slave, data, *scene, t));
+          min_clearance = std::min(min_clearance, sim::minimumClearance(slave, data, *scene, t, nullptr, nullptr, sim::kNoHit,
+                                                                           &*scene_index, &clearance_candidates));
         }
         // The state datagram.
         m.seq = session.nextSeq();

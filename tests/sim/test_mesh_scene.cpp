@@ -13,6 +13,7 @@
 #include "support/alloc_counter.hpp"
 #include "support/fcl_oracle.hpp"
 #include "support/kdl_oracle.hpp"
+#include "support/scratch.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
@@ -22,6 +23,9 @@
 #include "teleomap/sim/proximity.hpp"
 #include "teleomap/sim/scene.hpp"
 #include "teleomap/sim/scene_index.hpp"
+#include "teleomap/sim/sim_runner.hpp"
+#include "teleomap/runtime/teleop_pipeline.hpp"
+#include "teleomap/sim/scenario.hpp"
 
 namespace tk = teleomap::kinematics;
 namespace ts = teleomap::safety;
@@ -359,4 +363,103 @@ TEST(SceneIndex, ReadingsWithTheIndexEqualTheLoopOverEveryObstacle) {
   teleomap::test::AllocationCounter counter;
   for (int k = 0; k < 50; ++k) indexed.read(q, scene, 0.01 * k, rb, hb);
   EXPECT_EQ(counter.count(), 0u);
+}
+
+// minimumClearance (the oracle and the geometric guard) through the index: the loop's clearance and
+// pair, bit for bit, on random scenes of boxes, spheres, capsules, meshes, planes and a moving
+// obstacle, near and far (the search radius grows from 0.5 m), with and without a cut-off.
+TEST(SceneIndex, ClearanceWithTheIndexEqualsTheLoopOverEveryObstacle) {
+  const tk::Model m = tk::loadUrdfModel(teleomap::test::dataPath("robots/lingxi5.urdf"));
+  tk::Data d(m);
+  std::mt19937_64 rng(teleomap::test::testSeed(2326));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto mesh = tessellatedBox(Vector3d(0.2, 0.3, 0.1), 0.05);
+  const int n = teleomap::test::testCount(300);
+  int compared = 0, far = 0;
+  std::vector<int> buffer;
+  for (int i = 0; i < n; ++i) {
+    tsim::Scene scene;
+    const double spread = i % 4 == 0 ? 6.0 : 1.5;  // a quarter: everything may be metres away
+    const int count = 1 + static_cast<int>((u(rng) + 1.0) * 40.0);
+    for (int k = 0; k < count; ++k) {
+      const Vector3d c(spread * u(rng), spread * u(rng), spread * u(rng));
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(3.0 * u(rng), Vector3d(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+      switch (k % 5) {
+        case 0: scene.obstacles.push_back(tsim::Obstacle::box("b", c, Vector3d(0.1, 0.2, 0.05) * (1.5 + u(rng)), R)); break;
+        case 1: scene.obstacles.push_back(tsim::Obstacle::sphere("s", c, 0.02 + 0.05 * std::abs(u(rng)))); break;
+        case 2: scene.obstacles.push_back(tsim::Obstacle::capsule("c", c, c + 0.2 * Vector3d(u(rng), u(rng), u(rng)), 0.03)); break;
+        case 3: scene.obstacles.push_back(tsim::Obstacle::triangleMesh("m", mesh, c, R)); break;
+        default:
+          if (k == 4 && i % 3 == 0) {
+            scene.obstacles.push_back(tsim::Obstacle::plane("p", Vector3d(0, 0, -0.5 - std::abs(u(rng))), Vector3d(0, 0, 1)));
+          } else {
+            scene.obstacles.push_back(tsim::Obstacle::sphere("v", c, 0.05));
+            if (k == 9) scene.obstacles.back().velocity = Vector3d(u(rng), u(rng), u(rng));
+          }
+      }
+    }
+    const tsim::SceneIndex index(scene);
+    Eigen::VectorXd q(m.nq());
+    for (int j = 0; j < m.nq(); ++j) q[j] = std::clamp(1.5 * u(rng), m.lowerLimits()[j], m.upperLimits()[j]);
+    tk::forwardKinematics(m, d, q);
+    const double t = 0.3 * std::abs(u(rng));
+    for (const double cut : {tsim::kNoHit, 1.0, 0.1}) {
+      int la = -2, oa = -2, lb = -2, ob = -2;
+      const double a = tsim::minimumClearance(m, d, scene, t, &la, &oa, cut);
+      const double b = tsim::minimumClearance(m, d, scene, t, &lb, &ob, cut, &index, &buffer);
+      ASSERT_EQ(a, b) << i << " cut " << cut;
+      ASSERT_EQ(la, lb) << i;
+      ASSERT_EQ(oa, ob) << i;
+      ++compared;
+      far += cut == tsim::kNoHit && a > 0.5;
+    }
+  }
+  EXPECT_EQ(compared, 3 * n);
+  EXPECT_GT(far, n / 20);  // the radius had to grow in some scenes
+}
+
+// sim (the pipeline) builds the index once per scene and hands it to its sensors and guard: a
+// thousand boxes 2-4 m away change nothing of a run (commands, clearances, alarms, bit for bit),
+// and the sensors visit a few of them, not all.
+TEST(SceneIndex, SimWithAThousandFarBoxesRunsAsWithoutThem) {
+  const teleomap::test::Scratch dir("scene_index_sim");
+  tsim::Scenario plain = tsim::loadScenario("kite_wall_table");
+  plain.duration = 4.0;
+  plain.teleop.safety.geometric_guard = true;
+  std::string yaml = "obstacles:\n  - {name: wall, type: box, center: [0.65, 0.56, 1.03], size: [0.4, 0.4, 0.4]}\n";
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 1000; ++i) {
+    const Vector3d c = (2.0 + 2.0 * std::abs(u(rng))) * Vector3d(u(rng), u(rng), 0.3 * u(rng)).normalized();
+    yaml += "  - {type: box, center: [" + std::to_string(c.x()) + ", " + std::to_string(c.y()) + ", " +
+            std::to_string(c.z()) + "], size: [0.2, 0.3, 0.4]}\n";
+  }
+  tsim::Scenario crowded = plain;
+  crowded.teleop.scene = dir.write("crowded.yaml", yaml);
+  const tsim::SimResult a = tsim::runScenario(plain), b = tsim::runScenario(crowded);
+  ASSERT_EQ(a.command.size(), b.command.size());
+  ASSERT_GT(a.command.size(), 100u);
+  for (size_t f = 0; f < a.command.size(); ++f) {
+    ASSERT_EQ(a.command[f], b.command[f]) << f;
+    ASSERT_EQ(a.clearance[f], b.clearance[f]) << f;
+    ASSERT_EQ(a.status[f].safety, b.status[f].safety) << f;
+    ASSERT_EQ(a.status[f].min_distance, b.status[f].min_distance) << f;
+  }
+  EXPECT_LT(*std::min_element(a.clearance.begin(), a.clearance.end()), 0.2);  // the wall was near
+  // The pipeline's sensors use its index; with it, a read visits a few dozen of the 1,001 obstacles.
+  const teleomap::runtime::TeleopPipeline pipeline(crowded.teleop);
+  ASSERT_NE(pipeline.sceneIndex(), nullptr);
+  EXPECT_EQ(pipeline.sceneIndex()->size(), 1001);
+  ASSERT_NE(pipeline.proximity(), nullptr);
+  EXPECT_EQ(pipeline.proximity()->sceneIndex(), pipeline.sceneIndex());
+  const ts::SensorRig rig = ts::makeSensorRig(pipeline.slave(), crowded.teleop.safety.rig);
+  tsim::ProximitySimulator with(pipeline.slave(), rig), without(pipeline.slave(), rig);
+  with.setSceneIndex(pipeline.sceneIndex());
+  std::vector<ts::Reading> ra(static_cast<size_t>(rig.numSensors())), rb(ra.size());
+  const Eigen::VectorXd q = b.command[b.command.size() / 2];
+  with.read(q, *pipeline.scene(), 0.0, ra);
+  without.read(q, *pipeline.scene(), 0.0, rb);
+  for (size_t s = 0; s < ra.size(); ++s) ASSERT_EQ(ra[s].distance, rb[s].distance) << s;
+  EXPECT_EQ(without.pairsVisited(), 1001L * 5);  // every obstacle, for each of the 5 links with sensors
+  EXPECT_LT(with.pairsVisited(), 1001L * 5 / 50);
 }

@@ -109,6 +109,11 @@ class TeleopPipeline : public CyclePipeline {
   const safety::SafetyResult* safetyResult() const { return safety_result_; }
   // (see safetyResult())
   const sim::Scene* scene() const { return scene_ ? &*scene_ : nullptr; }
+  /// The hierarchy over the scene's obstacles, built with it (nullptr without a scene); the
+  /// simulated sensors and the geometric guard use it.
+  const sim::SceneIndex* sceneIndex() const { return scene_index_ ? &*scene_index_ : nullptr; }
+  /// The simulated sensors (nullptr unless safety and a scene).
+  const sim::ProximitySimulator* proximity() const { return proximity_ ? &*proximity_ : nullptr; }
   // (see safetyResult())
   const safety::SensorRig* rig() const { return filter_ ? &filter_->rig() : nullptr; }
   // (see safetyResult())
@@ -141,6 +146,7 @@ class TeleopPipeline : public CyclePipeline {
   mapping::RobotProfile profile_;
   Eigen::VectorXd mapped_;
   std::optional<sim::Scene> scene_;
+  std::optional<sim::SceneIndex> scene_index_;  // built from scene_, never changed after
   std::optional<safety::SafetyFilter> filter_;
   std::optional<sim::ProximitySimulator> proximity_;
   std::optional<sim::GeometricGuard> geometric_guard_;  // safety.geometric_guard with a scene

@@ -6,10 +6,12 @@
 // proximity sensors and Eq. 2 remain the first layer; this one exists for what a rig cannot see
 // (a real slave does not know its scene, so it is off by default). Allocation-free, throw-free.
 #include <Eigen/Core>
+#include <vector>
 
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/model.hpp"
 #include "teleomap/sim/scene.hpp"
+#include "teleomap/sim/scene_index.hpp"
 
 namespace teleomap::sim {
 
@@ -24,6 +26,14 @@ class GeometricGuard {
   double limit(const Eigen::Ref<const Eigen::VectorXd>& previous, Eigen::Ref<Eigen::VectorXd> command,
                const Scene& scene, double time) noexcept;
 
+  /// A hierarchy over the scene's obstacles (built from the scene passed to limit, outliving its
+  /// use): the clearances then visit only the obstacles near the arm (the same results). Sizes its
+  /// buffer here, so limit() allocates nothing. nullptr: every obstacle.
+  void setSceneIndex(const SceneIndex* index) {
+    index_ = index;
+    candidates_.assign(index ? static_cast<size_t>(index->size()) : 0u, 0);
+  }
+
   /// Clearance [m] at the last pose checked (the command returned), up to the broad-phase cut-off.
   double lastClearance() const { return last_clearance_; }
   // Commands shortened so far.
@@ -37,6 +47,8 @@ class GeometricGuard {
   Eigen::VectorXd step_, trial_;
   double last_clearance_ = 0.0;
   int interventions_ = 0;
+  const SceneIndex* index_ = nullptr;
+  std::vector<int> candidates_;
 };
 
 }  // namespace teleomap::sim

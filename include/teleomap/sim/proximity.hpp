@@ -56,6 +56,12 @@ class ProximitySimulator {
   /// reach, not every obstacle. Ignored for a scene of another size; nullptr: every obstacle.
   /// The readings are the same either way (tested). The first read with an index sizes a buffer.
   void setSceneIndex(const SceneIndex* index) { index_ = index; }
+  // The index set (nullptr: none).
+  const SceneIndex* sceneIndex() const { return index_; }
+
+  /// Pairs of a sensor-carrying link and an obstacle the last read tested (every pair without an
+  /// index; with one, those near): what the index saves, observable (tests, benchmarks).
+  long pairsVisited() const { return visited_; }
 
   /// Restart the noise and drop-out sequence (comparisons give each run the same realisation).
   void reseed(std::uint64_t seed) { rng_.seed(seed); noise_.reset(); }
@@ -82,6 +88,7 @@ class ProximitySimulator {
   }
 
   const SceneIndex* index_ = nullptr;
+  long visited_ = 0;                       // pairs tested by the last read
   std::vector<int> candidates_;            // obstacles near a link (from the index)
   const kinematics::Model& model_;
   const safety::SensorRig& rig_;
@@ -115,9 +122,13 @@ bool linkCapsule(const kinematics::Model& model, const kinematics::Data& data, i
 /// Smallest clearance [m] between the moving links' capsules and the scene (negative = inside);
 /// `link`/`obstacle` receive the pair (-1 if none). Links no joint moves are skipped. Pairs
 /// provably farther than `ignore_beyond` [m] are not computed exactly: the result is then
-/// `ignore_beyond` (a lower bound), which makes contact checks cheap.
+/// `ignore_beyond` (a lower bound), which makes contact checks cheap. With `index` (built from
+/// `scene`) and a `buffer` for its candidates (sized on first use), only the obstacles near the
+/// capsules are visited: the same result and pair (tested against the loop), at the cost of what
+/// is near. Allocates nothing once the buffer has the scene's size.
 double minimumClearance(const kinematics::Model& model, const kinematics::Data& data,
                         const Scene& scene, double time, int* link = nullptr, int* obstacle = nullptr,
-                        double ignore_beyond = kNoHit);
+                        double ignore_beyond = kNoHit, const SceneIndex* index = nullptr,
+                        std::vector<int>* buffer = nullptr);
 
 }  // namespace teleomap::sim

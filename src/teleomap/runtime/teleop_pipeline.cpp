@@ -56,7 +56,10 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
     bo.slave_tip = profile_.tip_link;  // the same end effector as the table's metrics
     baseline_.emplace(master_, slave_, bo);
   }
-  if (!config.scene.empty()) scene_ = sim::loadScene(config.scene);
+  if (!config.scene.empty()) {
+    scene_ = sim::loadScene(config.scene);
+    scene_index_.emplace(*scene_);  // once per scene: a cycle then costs what is near (issue 23)
+  }
   ramp_cap_ = Eigen::VectorXd::Ones(slave_.nq());
   if (config.safety.enabled) {
     filter_.emplace(slave_, safety::makeSensorRig(slave_, config.safety.rig), config.safety.filter);
@@ -67,9 +70,13 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config)
                                safety::toString(sensor.place.position) + ", " + safety::toString(sensor.place.side));
     }
     notices_.resize(static_cast<size_t>(2 * rig.numSensors() + 8));
-    if (scene_) proximity_.emplace(slave_, rig, config.safety.proximity);
+    if (scene_) {
+      proximity_.emplace(slave_, rig, config.safety.proximity);
+      proximity_->setSceneIndex(&*scene_index_);
+    }
     if (scene_ && config.safety.geometric_guard) {
       geometric_guard_.emplace(slave_, config.safety.guard_margin);
+      geometric_guard_->setSceneIndex(&*scene_index_);
       guard_previous_.resize(slave_.nq());
     }
   }

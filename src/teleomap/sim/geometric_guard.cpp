@@ -17,7 +17,7 @@ double GeometricGuard::clearance(const Eigen::Ref<const Eigen::VectorXd>& q, con
                                  double time) noexcept {
   kinematics::forwardKinematics(model_, data_, q);
   // Pairs beyond a metre cannot matter to a step of one cycle: the broad phase skips them.
-  return minimumClearance(model_, data_, scene, time, nullptr, nullptr, 1.0);
+  return minimumClearance(model_, data_, scene, time, nullptr, nullptr, 1.0, index_, &candidates_);
 }
 
 double GeometricGuard::limit(const Eigen::Ref<const Eigen::VectorXd>& previous, Eigen::Ref<Eigen::VectorXd> command,

@@ -146,6 +146,7 @@ void ProximitySimulator::readFromPoses(const kinematics::Data& data, const Scene
   const size_t ns = rig_.sensors.size();
   std::fill(best_.begin(), best_.end(), kNoHit);
   std::fill(best_obstacle_.begin(), best_obstacle_.end(), -1);
+  visited_ = 0;
   for (size_t li = 0; li < nl; ++li) {
     const kinematics::Pose& T = data.link_pose[static_cast<size_t>(links_[li])];
     // Broad phase: which obstacles can this link's sensors reach at all (capsule around the link).
@@ -160,6 +161,7 @@ void ProximitySimulator::readFromPoses(const kinematics::Data& data, const Scene
       if (candidates_.size() < no) candidates_.resize(no);  // once per scene size
       n_candidates = static_cast<size_t>(index_->query(a, b, link_reach_[li], candidates_));
     }
+    visited_ += static_cast<long>(n_candidates);
     for (size_t k = 0; k < n_candidates; ++k) {
       const size_t o = indexed ? static_cast<size_t>(candidates_[k]) : k;
       const Obstacle& ob = scene.obstacles[o];
@@ -363,42 +365,59 @@ bool linkCapsule(const kinematics::Model& model, const kinematics::Data& data, i
 
 double minimumClearance(const kinematics::Model& model, const kinematics::Data& data,
                         const Scene& scene, double time, int* link, int* obstacle,
-                        double ignore_beyond) {
-  double best = ignore_beyond;
-  if (link) *link = -1;
-  if (obstacle) *obstacle = -1;
-  for (int l = 0; l < model.numLinks(); ++l) {
-    if (model.coordinatesMovingLink(l) == 0) continue;
-    Vector3d a, b;
-    double r = 0.0;
-    if (!linkCapsule(model, data, l, a, b, r)) continue;
-    const Vector3d mid = 0.5 * (a + b);
-    const double half = 0.5 * (b - a).norm() + r;
-    for (size_t o = 0; o < scene.obstacles.size(); ++o) {
-      const Obstacle& ob = scene.obstacles[o];
-      if (ob.type != ShapeType::Plane) {
-        // Cheap lower bound first: the exact box distance is an iterative search.
-        Vector3d oc;
-        double orad = 0.0;
-        boundingSphere(ob, time, oc, orad);
-        if ((oc - mid).norm() - orad - half >= best) continue;
-      }
-      double d = 0.0;
-      if (ob.type == ShapeType::Mesh) {  // through the hierarchy, cut off at the best so far
-        const Eigen::Matrix3d Rt = ob.rotation.transpose();
-        const Vector3d shift = ob.position + time * ob.velocity;
-        d = ob.mesh->segmentDistance(Rt * (a - shift), Rt * (b - shift), std::max(0.0, best + r)) - r;
-      } else {
-        d = segmentSignedDistance(ob, a, b, time) - r;
-      }
-      if (d < best) {
-        best = d;
-        if (link) *link = l;
-        if (obstacle) *obstacle = static_cast<int>(o);
+                        double ignore_beyond, const SceneIndex* index, std::vector<int>* buffer) {
+  const bool indexed = index != nullptr && buffer != nullptr && index->size() == static_cast<int>(scene.obstacles.size());
+  if (indexed && buffer->size() < scene.obstacles.size()) buffer->resize(scene.obstacles.size());  // once per scene size
+  // With an index: only the obstacles whose boxes come within rho of a capsule, rho growing from
+  // 0.5 m (x4) until the best clearance found is within rho (an obstacle not visited is farther
+  // than rho) or rho passes ignore_beyond. Per link the candidates come in scene order, so the
+  // minimum and its pair are the loop's (tested against it).
+  double rho = indexed ? std::min(ignore_beyond, 0.5) : kNoHit;
+  for (;;) {
+    double best = ignore_beyond;
+    int best_link = -1, best_obstacle = -1;
+    bool every_obstacle = true;  // every link's candidates were the whole scene: the loop itself
+    for (int l = 0; l < model.numLinks(); ++l) {
+      if (model.coordinatesMovingLink(l) == 0) continue;
+      Vector3d a, b;
+      double r = 0.0;
+      if (!linkCapsule(model, data, l, a, b, r)) continue;
+      const Vector3d mid = 0.5 * (a + b);
+      const double half = 0.5 * (b - a).norm() + r;
+      const size_t n = indexed ? static_cast<size_t>(index->query(a, b, rho + r, *buffer)) : scene.obstacles.size();
+      every_obstacle = every_obstacle && n == scene.obstacles.size();
+      for (size_t k = 0; k < n; ++k) {
+        const size_t o = indexed ? static_cast<size_t>((*buffer)[k]) : k;
+        const Obstacle& ob = scene.obstacles[o];
+        if (ob.type != ShapeType::Plane) {
+          // Cheap lower bound first: the exact box distance is an iterative search.
+          Vector3d oc;
+          double orad = 0.0;
+          boundingSphere(ob, time, oc, orad);
+          if ((oc - mid).norm() - orad - half >= best) continue;
+        }
+        double d = 0.0;
+        if (ob.type == ShapeType::Mesh) {  // through the hierarchy, cut off at the best so far
+          const Eigen::Matrix3d Rt = ob.rotation.transpose();
+          const Vector3d shift = ob.position + time * ob.velocity;
+          d = ob.mesh->segmentDistance(Rt * (a - shift), Rt * (b - shift), std::max(0.0, best + r)) - r;
+        } else {
+          d = segmentSignedDistance(ob, a, b, time) - r;
+        }
+        if (d < best) {
+          best = d;
+          best_link = l;
+          best_obstacle = static_cast<int>(o);
+        }
       }
     }
+    if (!indexed || every_obstacle || best <= rho || rho >= ignore_beyond) {
+      if (link) *link = best_link;
+      if (obstacle) *obstacle = best_obstacle;
+      return best;
+    }
+    rho = std::min(ignore_beyond, 4.0 * rho);
   }
-  return best;
 }
 
 }  // namespace teleomap::sim

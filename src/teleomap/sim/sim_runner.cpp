@@ -110,6 +110,7 @@ SimResult runScenario(const Scenario& scenario) {
                                  kMaxScenarioDuration));
   }
   runtime::TeleopPipeline pipeline(scenario.teleop);
+  std::vector<int> clearance_candidates;  // the scene index's buffer for the clearances (sized once)
   r.method = scenario.teleop.mapping == runtime::MappingKind::Table
                  ? std::filesystem::path(pipeline.tableSource()).stem().string()
                  : "baseline";
@@ -212,7 +213,9 @@ SimResult runScenario(const Scenario& scenario) {
       r.fired_positions.push_back(std::move(fired_pos));
     }
     if (const sim::Scene* scene = pipeline.scene()) {
-      const double c = minimumClearance(slave, pipeline.slaveData(), *scene, t);
+      // Through the pipeline's scene index: the obstacles near the arm, the loop's result.
+      const double c = minimumClearance(slave, pipeline.slaveData(), *scene, t, nullptr, nullptr, kNoHit,
+                                        pipeline.sceneIndex(), &clearance_candidates);
       r.clearance.push_back(c);
       // Signed: a negative clearance is a contact and must show as one (issue 22 item 2), never
       // as "no obstacle".
