@@ -157,11 +157,31 @@ void cycle(benchmark::State& state, int which) {
     }
   }
   state.counters["rays"] = f.rig.numRays();
+  state.counters["pairs"] = static_cast<double>(prox.pairsVisited());  // link-obstacle pairs, last read
   state.counters["not_free_share"] = static_cast<double>(near) / static_cast<double>(std::max(1L, cycles));
+}
+
+// minimumClearance (the oracle, the geometric guard) on the table and 1,000 boxes out of reach, over
+// the sweep: through the index (teleomap) and the loop over every obstacle.
+void clearance(benchmark::State& state, bool indexed) {
+  const Fixture& f = fixture();
+  tk::Data d(f.slave);
+  std::vector<int> buffer;
+  size_t i = 0;
+  for (auto _ : state) {
+    tk::forwardKinematics(f.slave, d, f.near[i]);
+    const double c = indexed ? tsim::minimumClearance(f.slave, d, f.crowded, 0.0, nullptr, nullptr, tsim::kNoHit,
+                                                      f.crowded_index.get(), &buffer)
+                             : tsim::minimumClearance(f.slave, d, f.crowded, 0.0);
+    benchmark::DoNotOptimize(c);
+    if (++i == f.near.size()) i = 0;
+  }
 }
 
 }  // namespace
 
+BENCHMARK_CAPTURE(clearance, "index", true)->Name("scene/clearance_1000_boxes/teleomap");
+BENCHMARK_CAPTURE(clearance, "loop", false)->Name("scene/clearance_1000_boxes/loop");
 BENCHMARK_CAPTURE(rayCast, "bvh", false)->Name("mesh/raycast/teleomap");
 BENCHMARK_CAPTURE(rayCast, "brute", true)->Name("mesh/raycast/brute_force");
 BENCHMARK_CAPTURE(distance, "bvh", false)->Name("mesh/distance/teleomap");
