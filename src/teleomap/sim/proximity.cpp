@@ -58,6 +58,7 @@ ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const saf
     if (std::find(links_.begin(), links_.end(), s.link) == links_.end()) links_.push_back(s.link);
   }
   ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
+  ray_hint_.assign(ray_dirs_.size(), {-1, -1});
   // The sensors of each link, in rig order (the per-link loop visits obstacles in scene order for
   // every sensor, as a per-sensor loop would: ties resolve the same way).
   for (int l : links_) {
@@ -138,6 +139,7 @@ void ProximitySimulator::readFromPoses(const kinematics::Data& data, const Scene
   const size_t ns = rig_.sensors.size();
   std::fill(best_.begin(), best_.end(), kNoHit);
   std::fill(best_obstacle_.begin(), best_obstacle_.end(), -1);
+  visited_ = 0;
   for (size_t li = 0; li < nl; ++li) {
     const kinematics::Pose& T = data.link_pose[static_cast<size_t>(links_[li])];
     // Broad phase: which obstacles can this link's sensors reach at all (capsule around the link).
@@ -152,6 +154,7 @@ void ProximitySimulator::readFromPoses(const kinematics::Data& data, const Scene
       if (candidates_.size() < no) candidates_.resize(no);  // once per scene size
       n_candidates = static_cast<size_t>(index_->query(a, b, link_reach_[li], candidates_));
     }
+    visited_ += static_cast<long>(n_candidates);
     for (size_t k = 0; k < n_candidates; ++k) {
       const size_t o = indexed ? static_cast<size_t>(candidates_[k]) : k;
       const Obstacle& ob = scene.obstacles[o];
@@ -267,20 +270,38 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
     const size_t s = static_cast<size_t>(link_sensors_[static_cast<size_t>(si)]);
     const double reach = std::min(best_[s], sensor_range_[s]);
     if (!(reach > 0.0)) continue;
-    // What the sensor can see lies in its sensed volume's sphere: no triangle there, no ray.
-    if (!mesh.nearSphere(Ut * (cone_centre_[s] - local.position), cone_radius_[s])) continue;
-    // The mesh's bounding box as castBox treats a box: a cone that moves away from a face the
-    // sensor is outside of sees nothing of what is behind it.
+    // Cheapest first. The mesh's bounding box as castBox treats a box: farther from the origin
+    // than the reach, or a cone that moves away from a face the sensor is outside of, sees nothing.
     const Vector3d ol = Ut * (sensor_pos_[s] - local.position);
+    const Vector3d& lo = mesh.boxMin();
+    const Vector3d& hi = mesh.boxMax();
+    if ((lo - ol).cwiseMax(ol - hi).cwiseMax(0.0).squaredNorm() > reach * reach) continue;
     const Vector3d al = Ut * sensor_axis_[s];
-    const Vector3d lo = mesh.boxMin(), hi = mesh.boxMax();
     bool cone_misses = false;
     for (int i = 0; i < 3 && !cone_misses; ++i) {
       if (ol[i] > hi[i]) cone_misses = -al[i] <= -cone_sin_[s];
       else if (ol[i] < lo[i]) cone_misses = al[i] <= -cone_sin_[s];
     }
     if (cone_misses) continue;
-    castRays(s, oi, [&](const Vector3d& d, double reach_now) { return mesh.rayCast(ol, Ut * d, reach_now); });
+    // What the sensor can see lies in its sensed volume's sphere: no triangle there, no ray.
+    const Vector3d cc = Ut * (cone_centre_[s] - local.position);
+    const double cr = cone_radius_[s];
+    if ((lo - cc).cwiseMax(cc - hi).cwiseMax(0.0).squaredNorm() > cr * cr) continue;
+    if (!mesh.nearSphere(cc, cr)) continue;
+    // As castRays, each ray starting from the triangle it hit last (ray_hint_: per ray, the
+    // obstacle and triangle; the same readings, a shorter traversal from cycle to cycle).
+    const int end = ray_begin_[s + 1];
+    for (int k = ray_begin_[s]; k < end; ++k) {
+      const double reach_now = std::min(best_[s], sensor_range_[s]);
+      auto& [hint_obstacle, hint] = ray_hint_[static_cast<size_t>(k)];
+      if (hint_obstacle != oi) hint = -1;
+      const double t = mesh.rayCast(ol, Ut * ray_dirs_[static_cast<size_t>(k)], reach_now, hint);
+      hint_obstacle = oi;
+      if (t < best_[s] && t <= reach_now) {
+        best_[s] = t;
+        best_obstacle_[s] = oi;
+      }
+    }
   }
 }
 
@@ -337,42 +358,59 @@ bool linkCapsule(const kinematics::Model& model, const kinematics::Data& data, i
 
 double minimumClearance(const kinematics::Model& model, const kinematics::Data& data,
                         const Scene& scene, double time, int* link, int* obstacle,
-                        double ignore_beyond) {
-  double best = ignore_beyond;
-  if (link) *link = -1;
-  if (obstacle) *obstacle = -1;
-  for (int l = 0; l < model.numLinks(); ++l) {
-    if (model.coordinatesMovingLink(l) == 0) continue;
-    Vector3d a, b;
-    double r = 0.0;
-    if (!linkCapsule(model, data, l, a, b, r)) continue;
-    const Vector3d mid = 0.5 * (a + b);
-    const double half = 0.5 * (b - a).norm() + r;
-    for (size_t o = 0; o < scene.obstacles.size(); ++o) {
-      const Obstacle& ob = scene.obstacles[o];
-      if (ob.type != ShapeType::Plane) {
-        // Cheap lower bound first: the exact box distance is an iterative search.
-        Vector3d oc;
-        double orad = 0.0;
-        boundingSphere(ob, time, oc, orad);
-        if ((oc - mid).norm() - orad - half >= best) continue;
-      }
-      double d = 0.0;
-      if (ob.type == ShapeType::Mesh) {  // through the hierarchy, cut off at the best so far
-        const Eigen::Matrix3d Rt = ob.rotation.transpose();
-        const Vector3d shift = ob.position + time * ob.velocity;
-        d = ob.mesh->segmentDistance(Rt * (a - shift), Rt * (b - shift), std::max(0.0, best + r)) - r;
-      } else {
-        d = segmentSignedDistance(ob, a, b, time) - r;
-      }
-      if (d < best) {
-        best = d;
-        if (link) *link = l;
-        if (obstacle) *obstacle = static_cast<int>(o);
+                        double ignore_beyond, const SceneIndex* index, std::vector<int>* buffer) {
+  const bool indexed = index != nullptr && buffer != nullptr && index->size() == static_cast<int>(scene.obstacles.size());
+  if (indexed && buffer->size() < scene.obstacles.size()) buffer->resize(scene.obstacles.size());  // once per scene size
+  // With an index: only the obstacles whose boxes come within rho of a capsule, rho growing from
+  // 0.5 m (x4) until the best clearance found is within rho (an obstacle not visited is farther
+  // than rho) or rho passes ignore_beyond. Per link the candidates come in scene order, so the
+  // minimum and its pair are the loop's (tested against it).
+  double rho = indexed ? std::min(ignore_beyond, 0.5) : kNoHit;
+  for (;;) {
+    double best = ignore_beyond;
+    int best_link = -1, best_obstacle = -1;
+    bool every_obstacle = true;  // every link's candidates were the whole scene: the loop itself
+    for (int l = 0; l < model.numLinks(); ++l) {
+      if (model.coordinatesMovingLink(l) == 0) continue;
+      Vector3d a, b;
+      double r = 0.0;
+      if (!linkCapsule(model, data, l, a, b, r)) continue;
+      const Vector3d mid = 0.5 * (a + b);
+      const double half = 0.5 * (b - a).norm() + r;
+      const size_t n = indexed ? static_cast<size_t>(index->query(a, b, rho + r, *buffer)) : scene.obstacles.size();
+      every_obstacle = every_obstacle && n == scene.obstacles.size();
+      for (size_t k = 0; k < n; ++k) {
+        const size_t o = indexed ? static_cast<size_t>((*buffer)[k]) : k;
+        const Obstacle& ob = scene.obstacles[o];
+        if (ob.type != ShapeType::Plane) {
+          // Cheap lower bound first: the exact box distance is an iterative search.
+          Vector3d oc;
+          double orad = 0.0;
+          boundingSphere(ob, time, oc, orad);
+          if ((oc - mid).norm() - orad - half >= best) continue;
+        }
+        double d = 0.0;
+        if (ob.type == ShapeType::Mesh) {  // through the hierarchy, cut off at the best so far
+          const Eigen::Matrix3d Rt = ob.rotation.transpose();
+          const Vector3d shift = ob.position + time * ob.velocity;
+          d = ob.mesh->segmentDistance(Rt * (a - shift), Rt * (b - shift), std::max(0.0, best + r)) - r;
+        } else {
+          d = segmentSignedDistance(ob, a, b, time) - r;
+        }
+        if (d < best) {
+          best = d;
+          best_link = l;
+          best_obstacle = static_cast<int>(o);
+        }
       }
     }
+    if (!indexed || every_obstacle || best <= rho || rho >= ignore_beyond) {
+      if (link) *link = best_link;
+      if (obstacle) *obstacle = best_obstacle;
+      return best;
+    }
+    rho = std::min(ignore_beyond, 4.0 * rho);
   }
-  return best;
 }
 
 }  // namespace teleomap::sim

@@ -7,30 +7,13 @@ namespace teleomap::sim {
 
 namespace {
 
-// The rig's readings by ray casting against the scene: at `q`, or at the poses given.
-class SceneReadings final : public cycle::ReadingSource {
- public:
-  SceneReadings(const kinematics::Model& slave, const safety::SensorRig& rig, const safety::ProximityConfig& config,
-                const Scene& scene)
-      : proximity_(slave, rig, config), scene_(scene) {}
-  void read(const Eigen::Ref<const Eigen::VectorXd>& q, const kinematics::Data* poses, double t,
-            std::span<safety::Reading> out) noexcept override {
-    if (poses) {
-      proximity_.readFromPoses(*poses, scene_, t, out);
-    } else {
-      proximity_.read(q, scene_, t, out);
-    }
-  }
-
- private:
-  ProximitySimulator proximity_;
-  const Scene& scene_;
-};
-
 // The geometric guard against the scene.
 class SceneGuard final : public cycle::CommandGuard {
  public:
-  SceneGuard(const kinematics::Model& slave, double margin, const Scene& scene) : guard_(slave, margin), scene_(scene) {}
+  SceneGuard(const kinematics::Model& slave, double margin, const Scene& scene, const SceneIndex& index)
+      : guard_(slave, margin), scene_(scene) {
+    guard_.setSceneIndex(&index);
+  }
   void limit(const Eigen::Ref<const Eigen::VectorXd>& previous, Eigen::Ref<Eigen::VectorXd> command,
              double t) noexcept override {
     guard_.limit(previous, command, scene_, t);
@@ -43,14 +26,29 @@ class SceneGuard final : public cycle::CommandGuard {
 
 }  // namespace
 
+SceneReadings::SceneReadings(const kinematics::Model& slave, const safety::SensorRig& rig,
+                             const safety::ProximityConfig& config, const Scene& scene, const SceneIndex& index)
+    : proximity_(slave, rig, config), scene_(scene) {
+  proximity_.setSceneIndex(&index);
+}
+
+void SceneReadings::read(const Eigen::Ref<const Eigen::VectorXd>& q, const kinematics::Data* poses, double t,
+                         std::span<safety::Reading> out) noexcept {
+  if (poses) {
+    proximity_.readFromPoses(*poses, scene_, t, out);
+  } else {
+    proximity_.read(q, scene_, t, out);
+  }
+}
+
 std::unique_ptr<cycle::ReadingSource> SceneSimulation::makeReadings(const kinematics::Model& slave,
                                                                     const safety::SensorRig& rig,
                                                                     const safety::ProximityConfig& config) const {
-  return std::make_unique<SceneReadings>(slave, rig, config, scene_);
+  return std::make_unique<SceneReadings>(slave, rig, config, scene_, index_);
 }
 
 std::unique_ptr<cycle::CommandGuard> SceneSimulation::makeGuard(const kinematics::Model& slave, double margin) const {
-  return std::make_unique<SceneGuard>(slave, margin, scene_);
+  return std::make_unique<SceneGuard>(slave, margin, scene_, index_);
 }
 
 std::unique_ptr<SceneSimulation> sceneSimulation(const std::string& scene) {

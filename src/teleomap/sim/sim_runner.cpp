@@ -113,6 +113,8 @@ SimResult runScenario(const Scenario& scenario) {
   // The scene plugs into the cycle as its simulated world; the runner keeps it for the clearance.
   std::unique_ptr<SceneSimulation> world = sceneSimulation(scenario.scene);
   const Scene* scene = world ? &world->scene() : nullptr;
+  const SceneIndex* scene_index = world ? &world->index() : nullptr;
+  std::vector<int> clearance_candidates;  // the scene index's buffer for the clearances (sized once)
   cycle::TeleopPipeline pipeline(scenario.teleop, std::move(world));
   r.method = scenario.teleop.mapping == cycle::MappingKind::Table
                  ? std::filesystem::path(pipeline.tableSource()).stem().string()
@@ -216,7 +218,9 @@ SimResult runScenario(const Scenario& scenario) {
       r.fired_positions.push_back(std::move(fired_pos));
     }
     if (scene) {
-      const double c = minimumClearance(slave, pipeline.slaveData(), *scene, t);
+      // Through the scene's index: the obstacles near the arm, the loop's result.
+      const double c = minimumClearance(slave, pipeline.slaveData(), *scene, t, nullptr, nullptr, kNoHit,
+                                        scene_index, &clearance_candidates);
       r.clearance.push_back(c);
       // Signed: a negative clearance is a contact and must show as one (issue 22 item 2), never
       // as "no obstacle".
