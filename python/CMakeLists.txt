@@ -11,7 +11,10 @@ find_package(pybind11 2.6 REQUIRED CONFIG)
 set(TELEOMAP_PYTHON "${Python_EXECUTABLE}" CACHE INTERNAL "the interpreter of the Python module")
 
 # NO_EXTRAS: no link-time optimisation (it would triple the link time on 2 cores).
-pybind11_add_module(teleomap_python MODULE NO_EXTRAS teleomap_module.cpp)
+# One source per stage (module_<stage>.cpp, shared helpers in module_common.hpp); teleomap_module.cpp
+# defines the module and binds them in order.
+pybind11_add_module(teleomap_python MODULE NO_EXTRAS teleomap_module.cpp module_kinematics.cpp module_io.cpp
+  module_mapping.cpp module_safety.cpp module_sim.cpp module_runtime.cpp)
 set_target_properties(teleomap_python PROPERTIES OUTPUT_NAME teleomap
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 teleomap_target_defaults(teleomap_python)

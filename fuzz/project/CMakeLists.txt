@@ -32,7 +32,8 @@ add_library(teleomap_fuzzlib_config STATIC "${ROOT}/src/teleomap/mapping/mapping
   "${ROOT}/src/teleomap/mapping/gripper.cpp"
   "${ROOT}/src/teleomap/sim/scene_yaml.cpp" "${ROOT}/src/teleomap/sim/scene.cpp" "${ROOT}/src/teleomap/sim/mesh.cpp"
   "${ROOT}/src/teleomap/runtime/protocol.cpp" "${ROOT}/src/teleomap/runtime/robot_protocol.cpp"
-  "${ROOT}/src/teleomap/runtime/suit_streams.cpp" "${ROOT}/src/teleomap/runtime/rtde.cpp"
+  "${ROOT}/src/teleomap/runtime/suit_streams.cpp"
+  "${ROOT}/src/teleomap/runtime/suit_xsens.cpp" "${ROOT}/src/teleomap/runtime/suit_noitom.cpp" "${ROOT}/src/teleomap/runtime/rtde.cpp"
   "${ROOT}/src/teleomap/runtime/suit_tcp.cpp" "${ROOT}/src/teleomap/runtime/udp.cpp")
 target_compile_options(teleomap_fuzzlib_config PRIVATE ${SAN} -fsanitize=fuzzer-no-link)
 target_link_libraries(teleomap_fuzzlib_config PUBLIC teleomap_fuzzlib yaml-cpp)

@@ -484,7 +484,8 @@ TEST(Outputs, SourcesWriteOnlyThroughTheWriters) {
       if (name != "json_text.hpp") {
         EXPECT_EQ(text.find(".dump("), std::string::npos) << e.path();
       }
-      if (name != "control_loop.cpp") {
+      // The serve log (control_loop_io.cpp) and its start-up probe (control_loop.cpp).
+      if (name != "control_loop.cpp" && name != "control_loop_io.cpp") {
         EXPECT_EQ(text.find("std::ofstream"), std::string::npos) << e.path();
       }
     }
