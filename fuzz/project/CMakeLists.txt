@@ -41,7 +41,7 @@ target_link_libraries(teleomap_fuzzlib_config PUBLIC teleomap_fuzzlib yaml-cpp)
 # settings parser and the scenario reader, which check what they load against it.
 file(GLOB SAFETY_SOURCES CONFIGURE_DEPENDS "${ROOT}/src/teleomap/safety/*.cpp")
 add_library(teleomap_fuzzlib_safety STATIC ${SAFETY_SOURCES} "${ROOT}/src/teleomap/cycle/safety_settings.cpp"
-  "${ROOT}/src/teleomap/sim/scenario.cpp")
+  "${ROOT}/src/teleomap/sim/proximity.cpp" "${ROOT}/src/teleomap/sim/scene_index.cpp" "${ROOT}/src/teleomap/sim/scenario.cpp")
 target_compile_options(teleomap_fuzzlib_safety PRIVATE ${SAN} -fsanitize=fuzzer-no-link)
 target_link_libraries(teleomap_fuzzlib_safety PUBLIC teleomap_fuzzlib_config)
 foreach(name fuzz_motion_csv fuzz_bvh fuzz_urdf fuzz_table fuzz_yaml fuzz_datagram fuzz_robot_datagram

@@ -22,11 +22,12 @@ if(TELEOMAP_BUILD_PYTHON)
   add_test(NAME python_pip_examples COMMAND ${pip_test} examples ${pip_venv} --source ${PROJECT_SOURCE_DIR}
     --cli $<TARGET_FILE:teleomap_cli> --build-python ${CMAKE_BINARY_DIR}/python)
   add_test(NAME python_pip_uninstall COMMAND ${pip_test} uninstall ${pip_venv})
-  set_tests_properties(python_pip_install PROPERTIES TIMEOUT 1500 LABELS "package;python"
+  set_tests_properties(python_pip_install PROPERTIES TIMEOUT 1500 LABELS "package;python;slow"
     FIXTURES_SETUP pip_venv)
-  # RUN_SERIAL: it drives `teleomap serve` in real time, like python_pytest.
-  set_tests_properties(python_pip_examples PROPERTIES TIMEOUT 120 LABELS "package;python"
+  # The slow tier (tests/tiers): a second library build in build-pip, 2-4 min after any source
+  # change on 2 cores. RUN_SERIAL: the examples drive `teleomap serve` in real time, like python_pytest.
+  set_tests_properties(python_pip_examples PROPERTIES TIMEOUT 120 LABELS "package;python;slow"
     FIXTURES_REQUIRED pip_venv RUN_SERIAL TRUE)
-  set_tests_properties(python_pip_uninstall PROPERTIES TIMEOUT 120 LABELS "package;python"
+  set_tests_properties(python_pip_uninstall PROPERTIES TIMEOUT 120 LABELS "package;python;slow"
     FIXTURES_CLEANUP pip_venv)
 endif()

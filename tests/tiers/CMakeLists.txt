@@ -11,6 +11,13 @@ set(TELEOMAP_SLOW_TESTS
   Synthesis.ArmsOfOtherDofCountsFromTheirUrdfAlone
   SafetyProperties.RandomScenesNoEntryIntoSeenObstaclesAndEq2KeepsMoreThanUniform
   DesignedRig.NoContactInRandomScenesAndMotionKeptWithinTenPercentOfThePaperLayout
+  RigDesign.OnArmsNotInTheRepoTheCheckedProposalTouchesNothingInOtherScenesWithFclOnTheUrdfShapes
+  RigDesign.CliDesignsWithinAMinuteWritesAFileThatReadsBackAndExitsTwoNamingTheSmallestCoverableSize
+  AnyArm.ContinuousJointsThroughTheVerbs
+  AnyArm.SevenJointSynthesisUnderAMinute
+  python_pip_install
+  python_pip_examples
+  python_pip_uninstall
   fuzz_motion_short
 )
 set(tiers_script "${CMAKE_CURRENT_BINARY_DIR}/tiers.cmake")
