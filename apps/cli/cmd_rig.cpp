@@ -70,7 +70,7 @@ void registerRigCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--obstacle-size", o->size, "Smallest obstacle the rig must see in time [m]")
       ->capture_default_str()
       ->check(finiteIn(0.001, 10, "m"));
-  sub->add_option("--rig", o->rig, "The rig to analyse: a rig file or built-in (paper, designed)")->capture_default_str();
+  sub->add_option("--rig", o->rig, "The rig to analyse: a rig file or built-in (paper, designed, or a rig shipped in data/rigs such as ur5)")->capture_default_str();
   sub->add_option("--rings", o->rings, "Analyse this many rings per link instead of the rig's")->check(finiteIn(1, 64));
   sub->add_option("--per-ring", o->per_ring, "Analyse this many sensors per ring instead of the rig's")
       ->check(finiteIn(1, 64));

@@ -71,7 +71,7 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--listen", o->listen, "Where the commands arrive (serve's --send), HOST:PORT")->capture_default_str();
   sub->add_option("--robot", o->robot, "Slave URDF or built-in name (the same as serve's)")->capture_default_str();
   sub->add_option("--scene", o->scene, "Scene the sensors see (file or built-in); default: free space");
-  sub->add_option("--rig", o->rig, "Sensor rig file or built-in rig (the same as serve's --rig; default: designed)");
+  sub->add_option("--rig", o->rig, "Sensor rig file or built-in rig (the same as serve's --rig; default: the robot profile's rig:, else designed)");
   sub->add_option("--rate", o->rate, "Simulation and state rate [Hz]")->capture_default_str()->check(finiteIn(1, 2000, "Hz"));
   sub->add_option("--tracking", o->tracking, "first-order or trapezoid")->capture_default_str();
   sub->add_option("--time-constant", o->time_constant, "First-order tracking time constant [s]")
@@ -133,7 +133,8 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
         }
       }
       sim::ArmTracker arm(slave, tc, q0);
-      // The rig serve builds (its --rig, else its default): with the same rig the sensor ids agree.
+      // The rig serve builds (its --rig, else the robot's own, else the built-in designed one):
+      // with the same rig the sensor ids agree.
       safety::RigConfig rig_config = cycle::SafetySettings{}.rig;
       if (!o->rig.empty()) {
         try {
@@ -141,6 +142,8 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
         } catch (const InputError& e) {
           throw InputError(std::string("--rig: ") + e.what());
         }
+      } else if (const std::string own = cycle::defaultRig(o->robot); !own.empty()) {
+        rig_config = safety::loadRig(own).config;
       }
       printModelNotes(slave);
       for (const auto& w : kinematics::fittedCollisionWarnings(slave)) fmt::print(stderr, "teleomap: warning: {}\n", w);

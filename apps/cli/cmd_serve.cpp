@@ -178,7 +178,7 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
                                                  "(default: all zero); the engage ramp starts there (with "
                                                  "--robot-listen: from the pose the robot reports)");
   sub->add_option("--scene", o->scene, "Simulate the proximity sensors against this scene (file or built-in)");
-  sub->add_option("--rig", o->rig, "Sensor rig file or built-in rig (designed = the default, paper = the paper's three rings)");
+  sub->add_option("--rig", o->rig, "Sensor rig file or built-in rig (designed, paper = the paper's three rings, or a rig shipped in data/rigs such as ur5; default: the robot profile's rig:, else designed)");
   sub->add_flag("--no-safety", o->no_safety, "Run without the safety layer (mapping only)");
   sub->add_option("--robot-listen", o->robot_listen, "Where the robot's state and proximity readings arrive, HOST:PORT "
                                                      "(docs/runtime.md, 'Robot stream'); default: none");
@@ -247,6 +247,10 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
         } catch (const InputError& e) {
           throw InputError(std::string("--rig: ") + e.what());
         }
+      } else if (const std::string own = cycle::defaultRig(tc.robot); !own.empty()) {
+        // No --rig: the robot's own rig (its profile's rig:), else the built-in designed one.
+        const safety::RigFile rig = safety::loadRig(own);
+        tc.safety = cycle::parseSafetySettings("", own, &rig);
       }
       tc.safety.enabled = !o->no_safety;
       cycle::TeleopPipeline pipeline(tc, sim::sceneSimulation(o->scene));

@@ -31,7 +31,7 @@ void registerSimCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--out", opt->out, "Output folder (default: sim-<scenario name>); an existing one is replaced only "
                                      "when teleomap wrote it (see --force)");
   addForceFlag(sub, opt->force);
-  sub->add_option("--rig", opt->rig, "Sensor rig file or built-in rig (designed, paper); replaces the scenario's `rig:` "
+  sub->add_option("--rig", opt->rig, "Sensor rig file or built-in rig (designed, paper, or a rig shipped in data/rigs such as ur5); replaces the scenario's `rig:` "
                                      "(its `safety:` rig keys still apply on top)");
   sub->callback([opt, &runner] {
     runner = [opt] {

@@ -3,6 +3,7 @@ robot: ur5
 tip: tool0
 table: ur5_synth
 habitual: ur5_habitual
+rig: ur5                # the sensor rig sim and serve use without --rig (data/rigs/ur5.yaml: the designed rig plus end rings, docs/safety.md)
 upper_arm: [upper_arm_link, forearm_link]   # shoulder lift axis -> elbow axis
 forearm: [forearm_link, wrist_1_link]       # elbow axis -> wrist 1 axis
 # The gripper (docs/mapping.md, "Gripper"): assumed a two-finger parallel gripper at tool0 (85 mm

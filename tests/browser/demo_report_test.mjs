@@ -87,7 +87,11 @@ try {
         }
       }
     }
-    if (s.name === 'kite_ur5') check(s.coverage && !s.coverage.seesAll && s.coverage.spots > 0, `${s.name}: the designed rig (fitted to the Lingxi) is blind on the UR5`);
+    if (s.name === 'kite_ur5') {
+      // UR5's own rig (its profile's rig:), not the Lingxi's; the static analysis still finds spots it cannot see in time.
+      check(s.coverage && s.coverage.rig === 'ur5_designed', `${s.name}: the coverage is UR5's own rig (${s.coverage && s.coverage.rig})`);
+      check(s.coverage && !s.coverage.seesAll && s.coverage.spots > 0, `${s.name}: the coverage card shows the blind spots of UR5's rig`);
+    }
     if (s.name === 'kite_wall_table') {
       check(s.firedFrame >= 0, `${s.name}: sensors fired near the wall`);
       if (s.firedFrame >= 0) {

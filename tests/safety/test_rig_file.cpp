@@ -3,11 +3,13 @@
 // `teleomap rig --out` writes a rig that `sim --rig` runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "support/cli_runner.hpp"
 #include "support/kdl_oracle.hpp"
+#include "support/scratch.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/cycle/safety_settings.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
@@ -175,4 +177,42 @@ TEST(RigCli, RigWritesAFileThatSimRuns) {
   const auto bad2 = teleomap::test::runCli("rig lingxi5 --obstacle-size -1");
   EXPECT_EQ(bad2.code, 2) << bad2.output;
   fs::remove_all(dir);
+}
+
+// Issue 23: a robot's own rig. UR5's profile names data/rigs/ur5.yaml (the designed rig plus end
+// rings: 0 contacts in 10,000 recorded scenes, the built-in one 2); sim, serve and robot-sim use
+// it when no rig is given, and the name works wherever a rig file does. A profile naming a rig
+// that does not load is an error naming the profile.
+TEST(RigFile, ARobotUsesTheRigItsProfileNames) {
+  EXPECT_EQ(teleomap::cycle::defaultRig("ur5"), "ur5");
+  EXPECT_EQ(teleomap::cycle::defaultRig("lingxi5"), "");
+  const ts::RigFile own = ts::loadRig("ur5");
+  EXPECT_EQ(own.name, "ur5_designed");
+  EXPECT_EQ(own.robot, "ur5");
+  const auto names = ts::builtinRigNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), "ur5"), names.end());
+  try {
+    ts::loadRig("no_such_rig");
+    ADD_FAILURE() << "an unknown rig name loaded";
+  } catch (const teleomap::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("paper, designed, ur5"), std::string::npos) << e.what();
+  }
+  // A scenario without `rig:` on UR5 gets UR5's rig: more sensors than the built-in on that arm.
+  const tsim::Scenario kite = tsim::loadScenario("kite_ur5");
+  EXPECT_EQ(kite.rig, "ur5");
+  const tk::Model ur5 = tk::loadUrdfModel(tk::resolveRobot("ur5"));
+  const int own_sensors = ts::makeSensorRig(ur5, own.config).numSensors();
+  EXPECT_EQ(ts::makeSensorRig(ur5, kite.teleop.safety.rig).numSensors(), own_sensors);
+  EXPECT_GT(own_sensors, ts::makeSensorRig(ur5, ts::loadRig("designed").config).numSensors());
+  EXPECT_EQ(tsim::loadScenario("kite_wall_table").rig, "");  // lingxi5: the built-in designed rig
+  // A profile whose rig does not load names the profile and the key.
+  const teleomap::test::Scratch dir("profile_rig");
+  std::filesystem::copy_file(tk::resolveRobot("ur5"), dir.path("myarm.urdf"));
+  dir.write("myarm.profile.yaml", "robot: myarm\ntip: tool0\nrig: nowhere.yaml\n");
+  try {
+    teleomap::cycle::defaultRig(dir.path("myarm.urdf"));
+    ADD_FAILURE() << "a profile naming a missing rig was accepted";
+  } catch (const teleomap::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("myarm.profile.yaml: rig: rig 'nowhere.yaml'"), std::string::npos) << e.what();
+  }
 }

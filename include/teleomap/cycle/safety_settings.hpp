@@ -47,4 +47,9 @@ const std::vector<ParameterInfo>& safetyParameters();
 SafetySettings parseSafetySettings(const std::string& yaml, const std::string& source,
                                    const safety::RigFile* base_rig = nullptr);
 
+/// The sensor rig `robot` (a built-in name or a URDF) uses when none is given: the one its robot
+/// profile names (`rig:`, e.g. UR5's data/rigs/ur5.yaml), else "" for the built-in designed rig.
+/// Throws InputError naming the profile when that rig does not load.
+std::string defaultRig(const std::string& robot);
+
 }  // namespace teleomap::cycle

@@ -27,6 +27,7 @@ struct RobotProfile {
   std::string tip_link;  // end effector compared with the operator's palm
   std::string table;     // default table; "" when the robot has none (synthesize one)
   std::string habitual;  // default habitual workspace; "" = the operator's ranges only
+  std::string rig;       // default sensor rig (file or name, data/rigs/); "" = the built-in designed one
   std::string upper_arm_from, upper_arm_to;  // link origins spanning the upper-arm counterpart
   std::string forearm_from, forearm_to;      // ... and the forearm counterpart
   bool derived_counterparts = false;         // true when guessed from the URDF (no profile)

@@ -38,7 +38,7 @@ inline RigConfig designedRigConfig() {
   return c;
 }
 
-/// `paper`, `designed`.
+/// `designed`, `paper`, then the rigs shipped in data/rigs/ (by file stem, e.g. `ur5`).
 std::vector<std::string> builtinRigNames();
 
 /// A built-in name or a YAML file. Unknown keys, wrong types, values out of bounds, malformed

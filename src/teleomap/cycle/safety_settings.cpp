@@ -8,6 +8,8 @@
 #include <limits>
 
 #include "teleomap/core/error.hpp"
+#include "teleomap/kinematics/urdf_loader.hpp"
+#include "teleomap/mapping/robot_profile.hpp"
 #include "../core/yaml_text.hpp"
 #include "safety_settings_yaml.hpp"
 
@@ -225,6 +227,18 @@ SafetySettings parseSafetySettings(const std::string& yaml, const std::string& s
                                    const safety::RigFile* base_rig) {
   if (yaml.empty()) return parseSafetySettingsNode(YAML::Node(), source, base_rig);
   return parseSafetySettingsNode(parseYamlText(yaml, source), source, base_rig);
+}
+
+std::string defaultRig(const std::string& robot) {
+  const kinematics::Model slave = kinematics::loadUrdfModel(kinematics::resolveRobot(robot));
+  const mapping::RobotProfile profile = mapping::loadRobotProfile(robot, slave);
+  if (profile.rig.empty()) return "";
+  try {
+    (void)safety::loadRig(profile.rig);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: rig: {}", profile.source, e.what()));
+  }
+  return profile.rig;
 }
 
 }  // namespace teleomap::cycle

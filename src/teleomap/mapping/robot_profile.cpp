@@ -212,9 +212,9 @@ RobotProfile loadRobotProfileFromString(const std::string& yaml, const std::stri
     if (key == "robot" || key == "description") continue;
     if (key == "tip") {
       p.tip_link = link(v, key);
-    } else if (key == "table" || key == "habitual") {
-      if (!v.IsScalar()) throw InputError(fmt::format("{}: {} must be a built-in name or a file", at(v), key));
-      (key == "table" ? p.table : p.habitual) = v.Scalar();
+    } else if (key == "table" || key == "habitual" || key == "rig") {
+      if (!v.IsScalar() || v.Scalar().empty()) throw InputError(fmt::format("{}: {} must be a built-in name or a file", at(v), key));
+      (key == "table" ? p.table : key == "habitual" ? p.habitual : p.rig) = v.Scalar();
     } else if (key == "upper_arm") {
       pair(v, key, p.upper_arm_from, p.upper_arm_to);
       have_upper = true;
@@ -255,7 +255,7 @@ RobotProfile loadRobotProfileFromString(const std::string& yaml, const std::stri
         *field = x;
       }
     } else {
-      throw InputError(fmt::format("{}: unknown key '{}' (known: robot, description, tip, table, habitual, upper_arm, "
+      throw InputError(fmt::format("{}: unknown key '{}' (known: robot, description, tip, table, habitual, rig, upper_arm, "
                                    "forearm, gripper, synthesis)", at(kv.first), key));
     }
   }

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "../core/yaml_text.hpp"
+#include "teleomap/core/data_paths.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
 
@@ -18,7 +19,11 @@ namespace teleomap::safety {
 RigConfig paperRigConfig() { return RigConfig{}; }
 
 
-std::vector<std::string> builtinRigNames() { return {"designed", "paper"}; }
+std::vector<std::string> builtinRigNames() {
+  std::vector<std::string> names = {"designed", "paper"};
+  for (const auto& n : builtinNames("rigs", {".yaml"})) names.push_back(n);
+  return names;
+}
 
 namespace {
 
@@ -123,9 +128,17 @@ RigFile loadRig(const std::string& name_or_path) {
     }
     return rig;
   }
-  const std::filesystem::path file(name_or_path);
-  if (!std::filesystem::exists(file))
-    throw InputError("rig '" + name_or_path + "': no such file, and not a built-in rig (paper, designed)");
+  std::filesystem::path file(name_or_path);
+  if (!std::filesystem::exists(file)) {
+    // A rig shipped in data/rigs/ by its name, as robots, tables and scenes are.
+    const std::vector<std::string> shipped = builtinNames("rigs", {".yaml"});
+    if (std::find(shipped.begin(), shipped.end(), name_or_path) == shipped.end()) {
+      std::string names = "paper, designed";
+      for (const auto& n : shipped) names += ", " + n;
+      throw InputError("rig '" + name_or_path + "': no such file, and not a built-in rig (" + names + ")");
+    }
+    file = resolveDataFile(name_or_path, "rigs", {".yaml"});
+  }
   return loadRigFromString(readTextFile(file, "rig"), file.string());
 }
 

@@ -199,6 +199,8 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
     const std::string rig = getText(root, "rig", "", ctx);
     const auto names = safety::builtinRigNames();
     s.rig = rig.empty() || std::find(names.begin(), names.end(), rig) != names.end() ? rig : resolveRelative(rig, ctx);
+    // No rig named: the robot's own (its profile's `rig:`), else the built-in designed one.
+    if (s.rig.empty()) s.rig = cycle::defaultRig(s.teleop.robot);
   }
   // The block as a node of this file, so that its errors name the scenario's lines.
   if (s.rig.empty()) {
