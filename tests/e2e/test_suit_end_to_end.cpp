@@ -107,8 +107,9 @@ void runAndCompare(const SuitRun& run, const std::string& clip_path, const teleo
   const std::size_t nq = static_cast<std::size_t>(sim.command.front().size());
   ASSERT_EQ(rows[0][9 + nq + 2], "engaging");
   ASSERT_EQ(rows[0][9 + nq + 4], "limited");
-  ASSERT_EQ(rows[0].size(), 9 + nq + 8 + nq);
+  ASSERT_EQ(rows[0].size(), 9 + nq + 8 + nq + 1);
   ASSERT_EQ(rows[0][9 + nq + 8], "map1");
+  ASSERT_EQ(rows[0].back(), "slowed");
   std::size_t active = 0, matched = 0;
   double worst_angle = 0;
   std::vector<double> deviations;
