@@ -15,6 +15,14 @@ set(TELEOMAP_SLOW_TESTS
   RigDesign.CliDesignsWithinAMinuteWritesAFileThatReadsBackAndExitsTwoNamingTheSmallestCoverableSize
   AnyArm.ContinuousJointsThroughTheVerbs
   AnyArm.SevenJointSynthesisUnderAMinute
+  RobotSim.ThreeProcessesKeepOffTheWallAndFollowSim
+  RobotSim.DuplicatedAndGarbageRobotDatagramsAreCountedAndHarmless
+  RobotSim.RobotLossStopWhileHeldAtTheWallDeceleratesWithinTheLimit
+  RobotSim.DelayedRobotStreamIsStaleAndStops
+  RobotSim.ARigFileGivenToServeAndRobotSimIsTheOneBothUse
+  RobotSim.ABlindRigStopsTheMovingArmAndFollowsAgainWhenItSees
+  RobotSim.LostRobotStreamHoldsTheSlave
+  SuitEndToEnd.XsensFingerTrackingGivesTheFileImportsGraspAperture
   python_pip_install
   python_pip_examples
   python_pip_uninstall
