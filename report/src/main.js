@@ -9,8 +9,14 @@ const DEG = 180 / Math.PI;
 // Colour-blind-friendly palette (Okabe-Ito, plus two) for per-joint series.
 const PALETTE = ['#0072B2', '#D55E00', '#009E73', '#CC79A7', '#E69F00', '#56B4E9', '#7f3fbf', '#8c564b'];
 const hex = (c) => `#${c.toString(16).padStart(6, '0')}`;
-const STATUS_LEVEL = { free: 0, caution: 1, stop: 2 };
-const STATUS_COLOR = { caution: 'rgba(240, 180, 0, 0.22)', stop: 'rgba(220, 40, 40, 0.22)' };
+// The safety levels the simulator and serve write (docs/report-format.md); a blind rig is a
+// level of its own, above stop, never a gap in the plot.
+const STATUS_LEVEL = { free: 0, caution: 1, stop: 2, partly_blind: 3, blind: 4 };
+const STATUS_LABEL = { caution: 'caution', stop: 'stop', partly_blind: 'partly blind', blind: 'blind' };
+const STATUS_COLOR = {
+  caution: 'rgba(240, 180, 0, 0.22)', stop: 'rgba(220, 40, 40, 0.22)',
+  partly_blind: 'rgba(130, 60, 210, 0.22)', blind: 'rgba(80, 20, 140, 0.35)',
+};
 
 function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);
@@ -409,7 +415,10 @@ class ScenarioView {
     tsec.append(tgrid);
     root.append(tsec);
     const bands = safety && isArr(safety.status) ? intervals(t, safety.status) : [];
-    const bandLegend = bands.length ? [{ label: 'caution', color: STATUS_COLOR.caution }, { label: 'stop', color: STATUS_COLOR.stop }] : [];
+    const bandLevels = new Set(bands.map((b) => b.level));
+    const bandLegend = bands.length
+      ? Object.keys(STATUS_LABEL).filter((l) => l === 'caution' || l === 'stop' || bandLevels.has(l)).map((l) => ({ label: STATUS_LABEL[l], color: STATUS_COLOR[l] }))
+      : [];
     const j = s.joints || {};
     if (isArr(j.human)) {
       const names = j.human_names || j.human[0].map((_, k) => `q${k + 1}`);
@@ -474,14 +483,16 @@ class ScenarioView {
       }
       if (isArr(safety.status) || isArr(s.alarms)) {
         const level = isArr(safety.status) ? safety.status.map((v) => STATUS_LEVEL[v] ?? null) : [];
+        const blindSeen = level.some((v) => v !== null && v >= 3) || (s.alarms || []).some((a) => String(a.level).endsWith('blind'));
         const events = (s.alarms || []).filter((a) => Number.isFinite(a.t)).map((a) => ({
-          x: a.t, y: a.event === 'clear' ? 0 : STATUS_LEVEL[a.level] ?? 1, color: a.event === 'clear' ? '#2a9d3a' : a.level === 'stop' ? '#cc2222' : '#c99400',
+          x: a.t, y: a.event === 'clear' ? 0 : STATUS_LEVEL[a.level] ?? 1, color: a.event === 'clear' ? '#2a9d3a' : a.level === 'stop' ? '#cc2222' : String(a.level).endsWith('blind') ? '#6a2aa8' : '#c99400',
         }));
         const series = level.length ? [{ label: 'safety status', color: '#1f4e9a', x: t, y: level, step: true, width: 2 }] : [];
         this.plots.push(createPlot(tgrid, {
           title: 'Safety status and alarm events (▲ raise or clear)', xLabel: 'time [s]', yLabel: 'status', cursor: 'vline', onPick: seek,
-          xRange: [t[0], t[this.n - 1]], yRange: [-0.3, 2.4],
-          yTicks: [{ v: 0, label: 'free' }, { v: 1, label: 'caution' }, { v: 2, label: 'stop' }],
+          xRange: [t[0], t[this.n - 1]], yRange: [-0.3, blindSeen ? 4.4 : 2.4],
+          yTicks: [{ v: 0, label: 'free' }, { v: 1, label: 'caution' }, { v: 2, label: 'stop' },
+            ...(blindSeen ? [{ v: 3, label: 'partly blind' }, { v: 4, label: 'blind' }] : [])],
           series, events, bands, bandLegend,
         }));
       }

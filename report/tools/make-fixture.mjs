@@ -270,6 +270,16 @@ if (!minimal) {
   sparse.safety = { min_distance: sparse.safety.min_distance, status: sparse.safety.status, scale: [] };
   sparse.scene = [];
   scenarios.push(sparse);
+  // A rig that goes partly blind, then blind (the sensors' readings stop): levels of their own
+  // in the status plot, never a gap.
+  const blind = JSON.parse(JSON.stringify(scenarios.find((x) => x.name === 'kite_wall_table')));
+  blind.name = 'kite_wall_blind';
+  blind.description = 'The wall scenario with the rig partly blind, then blind, for a while. (fixture data)';
+  const n = blind.safety.status.length;
+  for (let k = Math.floor(0.3 * n); k < Math.floor(0.45 * n); k++) blind.safety.status[k] = 'partly_blind';
+  for (let k = Math.floor(0.45 * n); k < Math.floor(0.6 * n); k++) blind.safety.status[k] = 'blind';
+  blind.alarms = [...(blind.alarms || []), { t: blind.time[Math.floor(0.45 * n)], level: 'blind', event: 'raise', sensor: 0, link: 'forearm_link', distance: null, human_place: 'forearm' }];
+  scenarios.push(blind);
 }
 const data = {
   title: incomplete ? 'teleomap demo (fixture, interrupted run)' : 'teleomap demo (fixture)',

@@ -119,6 +119,14 @@ async function openPage(url, allowed = []) {
     check(plots.length >= expected, `${s.name}: ${plots.length} plots (expected at least ${expected})`);
     const blank = plots.filter((p) => p.ink < 40);
     check(blank.length === 0, `${s.name}: every plot drew its data${blank.length ? `; blank: ${blank.map((p) => p.name).join(', ')}` : ''}`);
+    if (s.name === 'kite_wall_blind') {
+      // Partly blind and blind are levels of the status plot with bands of their own (purple), not gaps.
+      const purple = await page.evaluate(() => {
+        const c = [...document.querySelectorAll('canvas.plot-canvas')].find((x) => x.dataset.plot.startsWith('Safety status'));
+        return c ? window.__px(c, 0, 1, (r, g, b) => b - g > 25 && r - g > 8 && b > r) : -1;
+      });
+      check(purple > 500, `${s.name}: the status plot shades the blind stretches (${purple} purple px)`);
+    }
     if (s.name === 'kite_wall_sparse') {
       const note = await page.locator('.dropped').textContent().catch(() => '');
       check(/safety\.scale/.test(note), `${s.name}: the page names the part it left out (${note})`);
