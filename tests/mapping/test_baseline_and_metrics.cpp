@@ -9,6 +9,9 @@
 #include <random>
 
 #include "support/kdl_oracle.hpp"
+#include "support/scratch.hpp"
+#include "teleomap/core/data_paths.hpp"
+#include "teleomap/core/file_io.hpp"
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
@@ -191,6 +194,39 @@ TEST(BaselineProperty, NoLimitViolationsOnRandomFrames) {
     if (!std::isfinite(q[0])) q[0] = 0;
   }
   EXPECT_EQ(violations, 0);
+}
+
+// Issue 21 (at most 10 % of frames at a position limit): a run that parks a slave joint at its
+// limit says so, naming the joint, its share and limits; a run that does not, does not.
+TEST(ClipRunner, AJointParkedAtItsLimitIsNamed) {
+  const auto clip = teleomap::human::makeSyntheticMotion("wrist_wrestling");
+  tmap::ClipRunOptions o;
+  o.timing_repeat = 1;
+  o.table = "lingxi5_table1";
+  const auto parkedWarning = [](const tmap::ClipRun& run) {
+    for (const auto& w : run.warnings) {
+      if (w.find("at a position limit") != std::string::npos) return w;
+    }
+    return std::string();
+  };
+  EXPECT_EQ(parkedWarning(tmap::runClip(clip, human(), slave(), o)), "");
+  // The same table with the base turned 10 rad past its limit, clamped (the paper's reading; the
+  // default compression holds it 0.02 rad short, outside the 0.01 rad that counts as parked):
+  // parked on every frame.
+  o.mapper.beyond_habitual = tmap::BeyondHabitual::Clamp;
+  std::string yaml = teleomap::readTextFile(teleomap::resolveDataFile("lingxi5_table1", "tables", {".yaml"}), "table");
+  const std::string offset = "slave_offset:\n  elbow_pitch: -pi/2\n";
+  ASSERT_NE(yaml.find(offset), std::string::npos);
+  yaml.replace(yaml.find(offset), offset.size(), offset + "  base_yaw: 10\n");
+  const teleomap::test::Scratch dir("parked_table");
+  o.table = dir.write("parked.yaml", yaml);
+  const tmap::ClipRun parked = tmap::runClip(clip, human(), slave(), o);
+  EXPECT_GT(parked.counts.at_position_limit, static_cast<long>(clip.size()) * 9 / 10);
+  ASSERT_EQ(parked.counts.slave_at_limit.size(), 5u);
+  EXPECT_GT(parked.counts.slave_at_limit[0], static_cast<long>(clip.size()) * 9 / 10);
+  const std::string w = parkedWarning(parked);
+  EXPECT_NE(w.find("base_yaw 100 % (limits"), std::string::npos) << w;
+  EXPECT_NE(w.find("--auto-scale"), std::string::npos) << w;
 }
 
 // The finding of docs/mapping.md, pinned: Table 1 with the Lingxi elbow zero reproduces the

@@ -48,6 +48,7 @@ struct ClipRunCounts {
   long input_rejected = 0;  // non-finite input or dt: target held
   long engaging = 0;  // during the engage ramp
   std::vector<long> master_clamped;  // per master joint: frames it was clamped (habitual workspace)
+  std::vector<long> slave_at_limit;  // per slave joint: frames the mapped pose was at its position limit
 };
 
 // A clip run through the mapper or the baseline: per-frame paths and flags, and the metrics on

@@ -93,6 +93,7 @@ ClipRun runClip(const human::MotionClip& clip, const kinematics::Model& master,
     };
     JointGroupMapper m = make();
     c.master_clamped.assign(static_cast<size_t>(master.nq()), 0);
+    c.slave_at_limit.assign(static_cast<size_t>(slave.nq()), 0);
     for (size_t i = 0; i < n; ++i) {
       const double dt = i == 0 ? dt0 : clip.time[i] - clip.time[i - 1];
       const double t0 = nowSeconds();
@@ -108,6 +109,24 @@ ClipRun runClip(const human::MotionClip& clip, const kinematics::Model& master,
       c.engaging += r.status.has(kEngaging);
       if (!r.status.has(kEngaging) && !run.engage_time) run.engage_time = clip.time[i] - clip.time[0];
       for (int j = 0; j < master.nq(); ++j) c.master_clamped[static_cast<size_t>(j)] += (r.status.master_clamped & jointBit(j)) != 0;
+      for (int j = 0; j < slave.nq(); ++j) c.slave_at_limit[static_cast<size_t>(j)] += (r.status.position_limited & jointBit(j)) != 0;
+    }
+    // A slave joint parked at a limit does not move with the operator (issue 21: at most 10 % of
+    // frames); the run says which joint, how often, and what has helped on arms synthesized from
+    // their URDF alone (docs/mapping.md, "Held-out evaluation").
+    if (static_cast<double>(c.at_position_limit) > 0.1 * static_cast<double>(n)) {
+      std::string joints;
+      for (int j = 0; j < slave.nq(); ++j) {
+        const long k = c.slave_at_limit[static_cast<size_t>(j)];
+        if (static_cast<double>(k) <= 0.1 * static_cast<double>(n)) continue;
+        joints += fmt::format("{}{} {:.0f} % (limits {:.3g}..{:.3g})", joints.empty() ? "" : ", ", slave.coordinateName(j),
+                              100.0 * static_cast<double>(k) / static_cast<double>(n), slave.lowerLimits()[j], slave.upperLimits()[j]);
+      }
+      run.warnings.push_back(fmt::format(
+          "the mapped pose is at a position limit on {:.0f} % of frames{}{}: the table asks for more than the joint's range "
+          "there, so that joint does not move with the operator; for a table synthesized from the URDF alone, a smaller "
+          "scale (teleomap synthesize ROBOT --auto-scale 0.65) parked less on the arms tried (docs/mapping.md)",
+          100.0 * static_cast<double>(c.at_position_limit) / static_cast<double>(n), joints.empty() ? "" : ": ", joints));
     }
     // Past its habitual workspace the operator gets a compressed slave motion; a run spending
     // much of its time there is told so, naming the joints and their habitual ranges.
