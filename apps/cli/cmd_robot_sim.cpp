@@ -142,8 +142,8 @@ void registerRobotSimCommand(CLI::App& app, Runner& runner) {
         } catch (const InputError& e) {
           throw InputError(std::string("--rig: ") + e.what());
         }
-      } else if (const std::string own = cycle::defaultRig(o->robot); !own.empty()) {
-        rig_config = safety::loadRig(own).config;
+      } else if (const auto own = cycle::defaultRig(o->robot)) {
+        rig_config = own->rig.config;
       }
       printModelNotes(slave);
       for (const auto& w : kinematics::fittedCollisionWarnings(slave)) fmt::print(stderr, "teleomap: warning: {}\n", w);

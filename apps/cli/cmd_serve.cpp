@@ -247,10 +247,9 @@ void registerServeCommand(CLI::App& app, Runner& runner) {
         } catch (const InputError& e) {
           throw InputError(std::string("--rig: ") + e.what());
         }
-      } else if (const std::string own = cycle::defaultRig(tc.robot); !own.empty()) {
+      } else if (const auto own = cycle::defaultRig(tc.robot)) {
         // No --rig: the robot's own rig (its profile's rig:), else the built-in designed one.
-        const safety::RigFile rig = safety::loadRig(own);
-        tc.safety = cycle::parseSafetySettings("", own, &rig);
+        tc.safety = cycle::parseSafetySettings("", own->name, &own->rig);
       }
       tc.safety.enabled = !o->no_safety;
       cycle::TeleopPipeline pipeline(tc, sim::sceneSimulation(o->scene));

@@ -184,10 +184,14 @@ TEST(RigCli, RigWritesAFileThatSimRuns) {
 // it when no rig is given, and the name works wherever a rig file does. A profile naming a rig
 // that does not load is an error naming the profile.
 TEST(RigFile, ARobotUsesTheRigItsProfileNames) {
-  EXPECT_EQ(teleomap::cycle::defaultRig("ur5"), "ur5");
-  EXPECT_EQ(teleomap::cycle::defaultRig("lingxi5"), "");
+  const auto named = teleomap::cycle::defaultRig("ur5");
+  ASSERT_TRUE(named.has_value());
+  EXPECT_EQ(named->name, "ur5");
+  EXPECT_FALSE(teleomap::cycle::defaultRig("lingxi5").has_value());
   const ts::RigFile own = ts::loadRig("ur5");
   EXPECT_EQ(own.name, "ur5_designed");
+  EXPECT_EQ(named->rig.name, own.name);
+  EXPECT_EQ(named->rig.source, own.source);
   EXPECT_EQ(own.robot, "ur5");
   const auto names = ts::builtinRigNames();
   EXPECT_NE(std::find(names.begin(), names.end(), "ur5"), names.end());

@@ -3,6 +3,7 @@
 // table of every parameter with its type, default, unit, bounds and meaning; a block is validated
 // as a whole against it (unknown keys, wrong types, values out of bounds, all reported with the
 // file and key) and then by the safety layer's own validate() functions.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,9 +48,15 @@ const std::vector<ParameterInfo>& safetyParameters();
 SafetySettings parseSafetySettings(const std::string& yaml, const std::string& source,
                                    const safety::RigFile* base_rig = nullptr);
 
+/// A rig as a robot profile names it, and the rig loaded.
+struct NamedRig {
+  std::string name;    // as the profile gives it (`rig: ur5`)
+  safety::RigFile rig;  // that rig, loaded
+};
+
 /// The sensor rig `robot` (a built-in name or a URDF) uses when none is given: the one its robot
-/// profile names (`rig:`, e.g. UR5's data/rigs/ur5.yaml), else "" for the built-in designed rig.
-/// Throws InputError naming the profile when that rig does not load.
-std::string defaultRig(const std::string& robot);
+/// profile names (`rig:`, e.g. UR5's data/rigs/ur5.yaml), loaded; nullopt for the built-in
+/// designed rig. Throws InputError naming the profile when that rig does not load.
+std::optional<NamedRig> defaultRig(const std::string& robot);
 
 }  // namespace teleomap::cycle

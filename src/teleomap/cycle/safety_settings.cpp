@@ -229,16 +229,15 @@ SafetySettings parseSafetySettings(const std::string& yaml, const std::string& s
   return parseSafetySettingsNode(parseYamlText(yaml, source), source, base_rig);
 }
 
-std::string defaultRig(const std::string& robot) {
+std::optional<NamedRig> defaultRig(const std::string& robot) {
   const kinematics::Model slave = kinematics::loadUrdfModel(kinematics::resolveRobot(robot));
   const mapping::RobotProfile profile = mapping::loadRobotProfile(robot, slave);
-  if (profile.rig.empty()) return "";
+  if (profile.rig.empty()) return std::nullopt;
   try {
-    (void)safety::loadRig(profile.rig);
+    return NamedRig{profile.rig, safety::loadRig(profile.rig)};
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: rig: {}", profile.source, e.what()));
   }
-  return profile.rig;
 }
 
 }  // namespace teleomap::cycle

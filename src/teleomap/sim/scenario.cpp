@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -199,18 +200,23 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::string& sour
     const std::string rig = getText(root, "rig", "", ctx);
     const auto names = safety::builtinRigNames();
     s.rig = rig.empty() || std::find(names.begin(), names.end(), rig) != names.end() ? rig : resolveRelative(rig, ctx);
-    // No rig named: the robot's own (its profile's `rig:`), else the built-in designed one.
-    if (s.rig.empty()) s.rig = cycle::defaultRig(s.teleop.robot);
   }
+  // No rig named: the robot's own (its profile's `rig:`, loaded here), else the built-in designed one.
+  std::optional<cycle::NamedRig> own;
+  if (s.rig.empty() && (own = cycle::defaultRig(s.teleop.robot))) s.rig = own->name;
   // The block as a node of this file, so that its errors name the scenario's lines.
   if (s.rig.empty()) {
     s.teleop.safety = cycle::parseSafetySettingsNode(root["safety"], source);
   } else {
     safety::RigFile rig;
-    try {
-      rig = safety::loadRig(s.rig);
-    } catch (const InputError& e) {
-      ctx.failAt(root["rig"], "rig", e.what());
+    if (own) {
+      rig = own->rig;
+    } else {
+      try {
+        rig = safety::loadRig(s.rig);
+      } catch (const InputError& e) {
+        ctx.failAt(root["rig"], "rig", e.what());
+      }
     }
     s.teleop.safety = cycle::parseSafetySettingsNode(root["safety"], source, &rig);
   }
