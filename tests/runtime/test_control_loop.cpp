@@ -16,7 +16,7 @@
 #include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/protocol.hpp"
 #include "teleomap/runtime/session.hpp"
-#include "support/alloc_counter.hpp"
+#include "support/loop_fixtures.hpp"
 #include <filesystem>
 
 namespace tr = teleomap::runtime;
@@ -524,14 +524,7 @@ TEST(ControlLoop, CyclesAllocateNothing) {
     std::this_thread::sleep_for(200ms);  // and a watchdog stop
     stop = true;
   });
-  loop.start();
-  std::size_t allocations = 0;
-  {
-    teleomap::test::AllocationCounter counter;
-    loop.cycles(stop);
-    allocations = counter.count();
-  }
-  loop.finish();
+  const std::size_t allocations = teleomap::test::allocationsOfCycles(loop, stop);
   sender.join();
   EXPECT_EQ(allocations, 0u);
   EXPECT_TRUE(handshaken.load());

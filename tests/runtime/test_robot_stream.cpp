@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/alloc_counter.hpp"
+#include "support/loop_fixtures.hpp"
 #include "support/processes.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/cycle/teleop_pipeline.hpp"
@@ -554,14 +555,7 @@ TEST(RobotStream, RealReadingsRaiseAlarmsAndTheCycleAllocatesNothing) {
     }
     stop = true;
   });
-  loop.start();
-  std::size_t allocations = 0;
-  {
-    teleomap::test::AllocationCounter counter;
-    loop.cycles(stop);
-    allocations = counter.count();
-  }
-  loop.finish();
+  const std::size_t allocations = teleomap::test::allocationsOfCycles(loop, stop);
   peers.join();
   EXPECT_EQ(allocations, 0u);
   const auto& s = loop.summary();

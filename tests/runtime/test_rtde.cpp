@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "support/alloc_counter.hpp"
+#include "support/loop_fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/ur_emulator.hpp"
 #include "teleomap/core/error.hpp"
@@ -479,14 +480,7 @@ TEST(UrRtdeLink, AControlLoopOnTheLinkTakesStatesCommandsAndAllocatesNothing) {
   c.input_limits.upper.assign(hi.data(), hi.data() + hi.size());
   tr::ControlLoop loop(c, pipeline);
   std::atomic<bool> stop{false};
-  loop.start();
-  std::size_t allocations = 0;
-  {
-    teleomap::test::AllocationCounter counter;
-    loop.cycles(stop);
-    allocations = counter.count();
-  }
-  loop.finish();
+  const std::size_t allocations = teleomap::test::allocationsOfCycles(loop, stop);
   EXPECT_EQ(allocations, 0u);
   const tr::ServeSummary& s = loop.summary();
   EXPECT_GT(s.robot.accepted(), 300u);  // 500 Hz for most of 1.5 s

@@ -16,6 +16,7 @@
 
 #include "io/synthetic_rig.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/loop_fixtures.hpp"
 #include "support/paths.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
@@ -861,14 +862,7 @@ TEST(SuitStreams, ControlLoopCountsDamagedSuitDatagramsAndAllocatesNothing) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     stop = true;
   });
-  loop.start();
-  std::size_t allocations = 0;
-  {
-    teleomap::test::AllocationCounter counter;
-    loop.cycles(stop);
-    allocations = counter.count();
-  }
-  loop.finish();
+  const std::size_t allocations = teleomap::test::allocationsOfCycles(loop, stop);
   sender.join();
   EXPECT_EQ(allocations, 0u);
   const auto& in = loop.summary().input;

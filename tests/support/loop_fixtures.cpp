@@ -1,5 +1,7 @@
 #include "support/loop_fixtures.hpp"
 
+#include "support/alloc_counter.hpp"
+
 #include <chrono>
 #include <cstdint>
 #include <thread>
@@ -36,6 +38,18 @@ void streamSessionedRamp(const sockaddr_in& server, const std::optional<runtime:
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
   }
   stop = true;
+}
+
+std::size_t allocationsOfCycles(runtime::ControlLoop& loop, std::atomic<bool>& stop) {
+  loop.start();
+  std::size_t allocations = 0;
+  {
+    AllocationCounter counter;
+    loop.cycles(stop);
+    allocations = counter.count();
+  }
+  loop.finish();
+  return allocations;
 }
 
 }  // namespace teleomap::test

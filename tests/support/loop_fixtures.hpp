@@ -9,6 +9,7 @@
 
 #include "teleomap/cycle/pipeline.hpp"
 #include "teleomap/runtime/auth.hpp"
+#include "teleomap/runtime/control_loop.hpp"
 #include "teleomap/runtime/udp.hpp"
 
 namespace teleomap::test {
@@ -31,5 +32,9 @@ class FirstAnglePipeline : public cycle::CyclePipeline {
 /// first angle 0.01 * i, 3 ms apart; sets `stop` when done (or when the handshake fails).
 void streamSessionedRamp(const sockaddr_in& server, const std::optional<runtime::AuthKey>& key, int frames,
                          std::atomic<bool>& stop);
+
+/// Runs `loop` (start, its cycles until `stop`, finish) and returns the heap allocations of the
+/// cycles alone: start-up and shutdown may allocate, the real-time cycles may not.
+std::size_t allocationsOfCycles(runtime::ControlLoop& loop, std::atomic<bool>& stop);
 
 }  // namespace teleomap::test
