@@ -18,6 +18,7 @@
 #include "support/cli_runner.hpp"
 #include "support/models.hpp"
 #include "support/paths.hpp"
+#include "support/synthesis_fixtures.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/io/motion_source.hpp"
@@ -36,19 +37,10 @@ namespace {
 
 std::string fixture(const std::string& name) { return teleomap::test::testArmPath(name); }
 
-tmap::SynthesisOptions quick() {
-  tmap::SynthesisOptions o;
-  o.samples = 400;
-  o.test_samples = 100;
-  return o;
-}
+using teleomap::test::operatorHabitual;
+using teleomap::test::quickSynthesis;
 
-const tmap::HabitualWorkspace& operatorHabitual() {
-  static const tmap::HabitualWorkspace h = tmap::loadHabitualWorkspace("operator_habitual", &teleomap::test::builtinHuman());
-  return h;
-}
-
-tmap::SynthesisResult synthesize(const tk::Model& slave, tmap::SynthesisOptions o = quick()) {
+tmap::SynthesisResult synthesize(const tk::Model& slave, tmap::SynthesisOptions o = quickSynthesis()) {
   return tmap::synthesizeTable(teleomap::test::builtinHuman(), slave, tmap::deriveRobotProfile(slave), operatorHabitual(), o);
 }
 
@@ -106,7 +98,7 @@ TEST(AnyArm, ContinuousJointsGetTheDefaultRangeWithANote) {
 // Synthesis used to refuse such an arm unless a habitual file gave every continuous joint a range.
 TEST(AnyArm, ContinuousJointsSynthesizeInsideTheirDefaultRange) {
   const tk::Model m = tk::loadUrdfModel(fixture("j2n6_continuous.urdf"));
-  tmap::SynthesisOptions o = quick();
+  tmap::SynthesisOptions o = quickSynthesis();
   o.keep_samples = true;
   const tmap::SynthesisResult r = synthesize(m, o);
   ASSERT_FALSE(r.sample_slave.empty());
@@ -167,7 +159,7 @@ TEST(AnyArm, ContinuousJointsThroughTheVerbs) {
 TEST(AnyArm, PrismaticJointsKeepTheirMarginInMetres) {
   const tk::Model m = tk::loadUrdfModel(fixture("lift5_prismatic.urdf"));
   ASSERT_EQ(m.joint(m.jointOfCoordinate(0)).type, tk::JointType::Prismatic);
-  tmap::SynthesisOptions o = quick();
+  tmap::SynthesisOptions o = quickSynthesis();
   o.keep_samples = true;
   o.prismatic_margin = 0.02;
   const tmap::SynthesisResult r = synthesize(m, o);
@@ -182,11 +174,11 @@ TEST(AnyArm, PrismaticJointsKeepTheirMarginInMetres) {
   EXPECT_TRUE(contains(r.yaml, "limit_margin: 0.05, prismatic_margin: 0.02, ")) << r.yaml.substr(0, 900);
   tmap::loadMappingTableFromString(r.yaml, "lift5.yaml", m, &teleomap::test::builtinHuman());
   // A margin of 0.23 rad leaves the 0.45 m stroke alone (it used to empty it) ...
-  tmap::SynthesisOptions wide = quick();
+  tmap::SynthesisOptions wide = quickSynthesis();
   wide.limit_margin = 0.23;
   EXPECT_NO_THROW(synthesize(m, wide));
   // ... and 0.23 m of the stroke's 0.45 m is too much, said in metres.
-  tmap::SynthesisOptions full = quick();
+  tmap::SynthesisOptions full = quickSynthesis();
   full.prismatic_margin = 0.23;
   try {
     synthesize(m, full);
@@ -310,7 +302,7 @@ TEST(AnyArm, FastSynthesisGivesTheReferenceTable) {
   // (arm, larger drop thresholds: more rounds of drops)
   for (const auto& [urdf, drop] : {std::pair{"iiwa7.urdf", false}, {"arm5.urdf", true}, {"lift5_prismatic.urdf", false}}) {
     const tk::Model m = tk::loadUrdfModel(fixture(urdf));
-    tmap::SynthesisOptions ref = quick();
+    tmap::SynthesisOptions ref = quickSynthesis();
     ref.samples = 600;
     if (drop) ref.min_contribution = ref.pair_min_contribution = 0.1;
     ref.predict_terms = false;

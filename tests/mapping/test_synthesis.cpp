@@ -10,6 +10,7 @@
 #include "support/cli_runner.hpp"
 #include "support/models.hpp"
 #include "support/paths.hpp"
+#include "support/synthesis_fixtures.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/file_io.hpp"
 #include "teleomap/io/motion_source.hpp"
@@ -62,17 +63,8 @@ tk::Model arm7() {
   return tk::loadUrdfModelFromString(xml, "arm7.urdf");
 }
 
-tmap::SynthesisOptions quick() {
-  tmap::SynthesisOptions o;
-  o.samples = 400;
-  o.test_samples = 100;
-  return o;
-}
-
-const tmap::HabitualWorkspace& operatorHabitual() {
-  static const tmap::HabitualWorkspace h = tmap::loadHabitualWorkspace("operator_habitual", &teleomap::test::builtinHuman());
-  return h;
-}
+using teleomap::test::operatorHabitual;
+using teleomap::test::quickSynthesis;
 
 double mappedCosine(const tk::Model& slave, const std::string& table_yaml, const std::string& motion,
                     const tmap::RobotProfile& p) {
@@ -95,10 +87,10 @@ TEST(Synthesis, DeterministicForASeedAndLoadsBackContinuous) {
   const tk::Model& slave = teleomap::test::builtinSlave();
   const tmap::RobotProfile p = tmap::loadRobotProfile("lingxi5", slave);
   const tmap::HabitualWorkspace h = tmap::loadHabitualWorkspace("lingxi5_habitual", &teleomap::test::builtinHuman(), &slave);
-  const tmap::SynthesisResult a = tmap::synthesizeTable(teleomap::test::builtinHuman(), slave, p, h, quick());
-  const tmap::SynthesisResult b = tmap::synthesizeTable(teleomap::test::builtinHuman(), slave, p, h, quick());
+  const tmap::SynthesisResult a = tmap::synthesizeTable(teleomap::test::builtinHuman(), slave, p, h, quickSynthesis());
+  const tmap::SynthesisResult b = tmap::synthesizeTable(teleomap::test::builtinHuman(), slave, p, h, quickSynthesis());
   EXPECT_EQ(a.yaml, b.yaml);
-  tmap::SynthesisOptions other = quick();
+  tmap::SynthesisOptions other = quickSynthesis();
   other.seed = 2;
   EXPECT_NE(tmap::synthesizeTable(teleomap::test::builtinHuman(), slave, p, h, other).yaml, a.yaml);
   const tmap::MappingTable t = tmap::loadMappingTableFromString(a.yaml, "synth.yaml", slave, &teleomap::test::builtinHuman());
@@ -161,16 +153,16 @@ TEST(Synthesis, ArmsThatCannotTakeATableAreRefusedClearly) {
   joints[0].limits.has_position_limits = false;
   const tk::Model mc(parsed.name(), parsed.links(), joints);
   try {
-    tmap::synthesizeTable(teleomap::test::builtinHuman(), mc, tmap::deriveRobotProfile(mc), operatorHabitual(), quick());
+    tmap::synthesizeTable(teleomap::test::builtinHuman(), mc, tmap::deriveRobotProfile(mc), operatorHabitual(), quickSynthesis());
     FAIL() << "no error";
   } catch (const teleomap::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("'j1' has no position limits"), std::string::npos) << e.what();
   }
-  tmap::SynthesisOptions bad = quick();
+  tmap::SynthesisOptions bad = quickSynthesis();
   bad.segments = 0;
   EXPECT_THROW(tmap::synthesizeTable(teleomap::test::builtinHuman(), arm4(), tmap::deriveRobotProfile(arm4()), operatorHabitual(), bad),
                teleomap::InputError);
-  bad = quick();
+  bad = quickSynthesis();
   bad.limit_margin = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(tmap::synthesizeTable(teleomap::test::builtinHuman(), arm4(), tmap::deriveRobotProfile(arm4()), operatorHabitual(), bad),
                teleomap::InputError);
