@@ -26,6 +26,7 @@
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/runtime/udp.hpp"
 #include "teleomap/sim/scenario.hpp"
+#include "teleomap/sim/serve_log.hpp"
 #include "teleomap/sim/sim_runner.hpp"
 
 
@@ -270,19 +271,11 @@ TEST(RobotSim, RobotLossStopWhileHeldAtTheWallDeceleratesWithinTheLimit) {
   const auto v = [&](std::size_t r, std::size_t j) {
     return (std::stod(run.log[r][9 + j]) - std::stod(run.log[r - 1][9 + j])) / dt(r);
   };
-  const auto& header = run.log[0];
-  const auto slowed_at = std::find(header.begin(), header.end(), "slowed");
-  ASSERT_NE(slowed_at, header.end()) << "the serve log has no slowed column";
-  const std::size_t slowed_column = static_cast<std::size_t>(slowed_at - header.begin());
-  const auto slowed = [&](std::size_t r, std::size_t j) {
-    const std::string& cell = run.log[r][slowed_column];
-    for (std::size_t i = 0; i < cell.size();) {
-      const std::size_t end = std::min(cell.find('+', i), cell.size());
-      if (std::stoul(cell.substr(i, end - i)) == j + 1) return true;
-      i = end + 1;
-    }
-    return false;
-  };
+  // The joints the sensors slowed, as teleomap report reads the log's slowed column (row r of the
+  // cells is cycle r - 1: the header comes first).
+  const teleomap::sim::SimResult read = teleomap::sim::readServeLog(run.dir / "serve.csv", "lingxi5");
+  ASSERT_EQ(read.status.size() + 1, run.log.size());
+  const auto slowed = [&](std::size_t r, std::size_t j) { return (read.status[r - 1].slowed_joints >> j & 1u) != 0; };
   double worst_deceleration = 0.0, worst_speedup = 0.0, from = 0.0;
   std::size_t sensor_slowed = 0, ramp_only = 0;
   for (std::size_t j = 0; j < nq; ++j) from = std::max(from, std::abs(v(first - 1, j)));
