@@ -308,7 +308,7 @@ void bindMapping(py::module_& m) {
                        double velocity_fraction, double engage_fraction, double max_dt,
                        double position_margin, double catchup_time, double engage_time,
                        const std::string& limiter, bool clamp_to_habitual, const std::string& beyond_habitual,
-                       double catchup_lag) {
+                       double catchup_lag, const std::string& tool_link) {
              tmap::MapperOptions o;
              o.catchup_lag = catchup_lag;
              o.velocity_fraction = velocity_fraction;
@@ -319,11 +319,15 @@ void bindMapping(py::module_& m) {
              o.engage_time = engage_time;
              if (limiter == "follow") {
                o.limiter = tmap::Limiter::Follow;
+             } else if (limiter == "follow-joint") {
+               o.limiter = tmap::Limiter::FollowJoint;
              } else if (limiter == "per-joint") {
                o.limiter = tmap::Limiter::PerJoint;
              } else {
-               throw teleomap::InputError("Mapper: limiter must be 'follow' or 'per-joint', got '" + limiter + "'");
+               throw teleomap::InputError("Mapper: limiter must be 'follow', 'follow-joint' or 'per-joint', got '" +
+                                          limiter + "'");
              }
+             o.tool_link = tool_link;
              o.clamp_to_habitual = clamp_to_habitual;
              if (beyond_habitual == "compress") {
                o.beyond_habitual = tmap::BeyondHabitual::Compress;
@@ -339,13 +343,16 @@ void bindMapping(py::module_& m) {
            py::arg("max_dt") = 0.05, py::arg("position_margin") = 0.0,
            py::arg("catchup_time") = 5.0, py::arg("engage_time") = 2.0, py::arg("limiter") = "follow",
            py::arg("clamp_to_habitual").noconvert() = true, py::arg("beyond_habitual") = "compress",
-           py::arg("catchup_lag") = tmap::MapperOptions{}.catchup_lag,
+           py::arg("catchup_lag") = tmap::MapperOptions{}.catchup_lag, py::arg("tool_link") = "",
            "velocity_fraction [-]: share of the slave's velocity limits the command may use; engage_fraction [-]: "
            "share the engage ramp's own peak speed may use; max_dt [s]: a longer gap counts as this; "
            "position_margin [rad] kept clear of the limits; catchup_time [s]: the follow limiter's time constant "
            "for the lag; catchup_lag [rad]: a lag beyond it (a jump of the target) is pulled in whole within the "
            "remaining budget (inf: never); engage_time [s]: the engage ramp's duration (longer only when a joint needs it); "
-           "limiter: 'follow' (direction-keeping, default) or 'per-joint' (each joint clipped, for comparison); "
+           "limiter: 'follow' (the operator's step, corrected so the tool keeps the target's direction while the "
+           "command lags, scaled into the budget; default), 'follow-joint' (without the correction) or 'per-joint' "
+           "(each joint clipped), the last two for comparison; tool_link: the link whose origin keeps its direction "
+           "('' = the slave's last link); "
            "beyond_habitual: 'compress' (past the habitual workspace the map goes on, compressed; default) or 'clamp'.")
       .def("engage", &PyMapper::engage, py::arg("q_slave"),
            "Start from the slave's current angles [rad]: ramp to the mapped pose, then track.")

@@ -123,7 +123,9 @@ int runEvaluate(const EvaluateOptions& o) {
   eo.run.table = (o.mapping == "table" || eo.run.baseline) ? o.table : o.mapping;
   eo.run.habitual = o.habitual;
   eo.run.tip_link = o.tip;
-  eo.run.mapper.limiter = o.limiter == "per-joint" ? mapping::Limiter::PerJoint : mapping::Limiter::Follow;
+  eo.run.mapper.limiter = o.limiter == "per-joint"      ? mapping::Limiter::PerJoint
+                          : o.limiter == "follow-joint" ? mapping::Limiter::FollowJoint
+                                                        : mapping::Limiter::Follow;
   eo.run.mapper.catchup_time = o.catchup_time;
   eo.run.mapper.catchup_lag = o.catchup_lag;
   eo.run.mapper.limit_band = o.limit_band;
@@ -243,10 +245,12 @@ void registerEvaluateCommand(CLI::App& app, Runner& runner) {
       ->capture_default_str()
       ->check(finiteIn(0, 10000, "Hz"));
   sub->add_option("--limiter", o->limiter,
-                  "How the command keeps within the speed limits: follow (the operator's step scaled as a whole, "
-                  "plus a bounded catch-up) or per-joint (each joint clipped on its own, for comparison)")
+                  "How the command keeps within the speed limits: follow (the operator's step, corrected at the "
+                  "command's pose so that the tool keeps the target's direction, scaled as a whole, plus a bounded "
+                  "catch-up), follow-joint (the same without the correction) or per-joint (each joint clipped on "
+                  "its own); the last two for comparison")
       ->capture_default_str()
-      ->check(CLI::IsMember({"follow", "per-joint"}));
+      ->check(CLI::IsMember({"follow", "follow-joint", "per-joint"}));
   sub->add_option("--beyond-habitual", o->beyond,
                   "Past the habitual workspace: compress (the map goes on, compressed into the rest of each range) "
                   "or clamp (it stops at the bound: the paper's reading, for comparison)")

@@ -130,6 +130,10 @@ std::vector<LogRow> readLog(const fs::path& path, int nq) {
 TEST(StopRamp, WatchdogStopWhileTheFilterHoldsTheArmAtTheWallDeceleratesWithinTheLimit) {
   cy::TeleopConfig tc;
   tc.table = "lingxi5_table1";
+  // The scene below (held at the stop margin from 3.79 s to the cut) was laid out on the command
+  // of the joint-step limiter; the tool-direction limiter's command reaches the wall on another
+  // path. What is tested is the stop ramp, not the limiter.
+  tc.mapper.limiter = teleomap::mapping::Limiter::FollowJoint;
   cy::TeleopPipeline pipeline(tc, teleomap::sim::sceneSimulation("fig8b_wall"));
   teleomap::human::MotionClip clip = teleomap::io::loadMotion("kite", {});
   std::size_t keep = 0;

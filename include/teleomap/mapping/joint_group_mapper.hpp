@@ -14,6 +14,8 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "teleomap/kinematics/data.hpp"
@@ -21,13 +23,16 @@
 #include "teleomap/mapping/habitual_workspace.hpp"
 #include "teleomap/mapping/limits.hpp"
 #include "teleomap/mapping/mapping_table.hpp"
+#include "teleomap/mapping/tool_direction.hpp"
 
 namespace teleomap::mapping {
 
 /// How the command follows the mapped target within the slave's velocity limits.
 enum class Limiter {
-  Follow,    // the operator's step scaled uniformly into the budget, plus a bounded catch-up (followLimit)
-  PerJoint,  // each joint's step clipped on its own (rateLimit): bends the direction; for comparison
+  Follow,       // the operator's step, corrected at the command's pose so that the tool keeps the target's
+                // direction (toolDirectionStep), scaled uniformly into the budget, plus a bounded catch-up
+  FollowJoint,  // the same without the correction: the joint step as it is (the earlier Follow; for comparison)
+  PerJoint,     // each joint's step clipped on its own (rateLimit): bends the direction; for comparison
 };
 
 /// What the map does past the habitual workspace.
@@ -56,6 +61,8 @@ struct MapperOptions {
   double limit_band = 0.2;          // [rad] Compress: the slave's output is compressed over at least this much
                                     //     before each position limit (its habitual range can start it earlier)
   double parked_tolerance = 0.01;   // [rad] a slave joint this close to a position limit counts as at the limit
+  std::string tool_link;            // Follow: the slave link whose origin keeps its direction ("": the model's last link)
+  double tool_damping = 0.1;        // [m] Follow: damping of the correction near singular poses (> 0)
 };
 
 // Bits of MapStatus::flags.
@@ -212,6 +219,9 @@ class JointGroupMapper {
   Eigen::VectorXd goal_;        // what the limiter follows: the mapped pose, or the engage blend
   Eigen::VectorXd prev_goal_;   // ... last cycle's
   Eigen::VectorXd scratch_;
+  kinematics::Model slave_;     // Follow: the slave, for the tool's Jacobians
+  int tool_link_ = -1;          // ... the link whose origin keeps its direction
+  std::optional<ToolStepWorkspace> tool_ws_;
   Eigen::VectorXd engage_from_; // the pose the engage ramp started from
   double engage_min_time_ = 0.0;   // [s] engage_time for engage(), 0 after a release
   double engage_duration_ = -1.0;  // [s] < 0: set on the ramp's first update

@@ -50,7 +50,9 @@ TeleopPipeline::TeleopPipeline(const TeleopConfig& config, std::unique_ptr<Simul
     std::optional<mapping::HabitualWorkspace> habitual;
     const std::string hab = config.habitual.empty() ? profile_.habitual : config.habitual;
     if (!hab.empty() && hab != "none") habitual = mapping::loadHabitualWorkspace(hab, &master_, &slave_);
-    mapper_.emplace(std::move(t), master_, slave_, habitual ? &*habitual : nullptr, config.mapper);
+    mapping::MapperOptions mo = config.mapper;
+    if (mo.tool_link.empty()) mo.tool_link = profile_.tip_link;  // the tool whose direction the command keeps
+    mapper_.emplace(std::move(t), master_, slave_, habitual ? &*habitual : nullptr, mo);
   } else {
     mapping::BaselineOptions bo = config.baseline;
     bo.slave_tip = profile_.tip_link;  // the same end effector as the table's metrics

@@ -49,6 +49,7 @@ ClipRun runClip(const human::MotionClip& clip, const kinematics::Model& master,
   if (n < 2 || clip.time.size() != n) {
     throw InputError(fmt::format("{}: {} frame(s); need at least 2", clip.source, n));
   }
+  if (o.mapper.tool_link.empty()) o.mapper.tool_link = o.tip_link;  // the tool whose direction the command keeps
   const int tip = slave.linkIndex(o.tip_link);
   if (tip < 0) throw InputError(fmt::format("{}: no link '{}'", slave.name(), o.tip_link));
   const int hand = master.linkIndex(o.hand_link);

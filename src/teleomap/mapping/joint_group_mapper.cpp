@@ -27,7 +27,7 @@ inline double soften(double u) noexcept { return u / std::sqrt(1.0 + u * u); }
 JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
                                    const kinematics::Model& slave, const HabitualWorkspace* habitual,
                                    MapperOptions options)
-    : table_(std::move(table)), master_(std::move(master)), options_(options) {
+    : table_(std::move(table)), master_(std::move(master)), options_(options), slave_(slave) {
   if (table_.masterNq() != master_.nq()) {
     throw InputError(fmt::format("{}: the table has {} master joints, the master model {} has {}",
                                  table_.source, table_.masterNq(), master_.name(), master_.nq()));
@@ -54,6 +54,12 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   check("engage_time", options_.engage_time, options_.engage_time >= 0, ">= 0 [s]");
   check("limit_band", options_.limit_band, options_.limit_band >= 0, ">= 0 [rad]");
   check("parked_tolerance", options_.parked_tolerance, options_.parked_tolerance >= 0, ">= 0 [rad]");
+  check("tool_damping", options_.tool_damping, options_.tool_damping > 0, "> 0 [m]");
+  tool_link_ = options_.tool_link.empty() ? slave.numLinks() - 1 : slave.linkIndex(options_.tool_link);
+  if (tool_link_ < 0) {
+    throw InputError(fmt::format("mapper options: tool_link '{}' is not a link of {}", options_.tool_link, slave.name()));
+  }
+  if (options_.limiter == Limiter::Follow) tool_ws_.emplace(slave_);
   const int nm = master_.nq();
   const int ns = slave.nq();
   limits_.lower = slave.lowerLimits().array() + options_.position_margin;
@@ -507,9 +513,14 @@ MapResult JointGroupMapper::update(const Eigen::Ref<const Eigen::VectorXd>& q_hu
       }
       if (options_.limiter == Limiter::PerJoint) {
         st.velocity_limited = rateLimit(target_, goal_, limits_, options_.velocity_fraction, h, target_);
-      } else {
+      } else if (options_.limiter == Limiter::FollowJoint || !tool_ws_) {
         st.velocity_limited = followLimit(target_, prev_goal_, goal_, limits_, options_.velocity_fraction, h,
                                           options_.catchup_time, options_.catchup_lag, scratch_);
+        target_ = scratch_;
+      } else {
+        st.velocity_limited = followToolLimit(slave_, tool_link_, target_, prev_goal_, goal_, limits_,
+                                              options_.velocity_fraction, h, options_.catchup_time,
+                                              options_.catchup_lag, options_.tool_damping, *tool_ws_, scratch_);
         target_ = scratch_;
       }
       prev_goal_ = goal_;

@@ -1,5 +1,7 @@
 #include "teleomap/mapping/limits.hpp"
 
+#include "follow_limit_impl.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -35,59 +37,22 @@ std::uint64_t rateLimit(const Eigen::Ref<const Eigen::VectorXd>& previous,
   return mask;
 }
 
-namespace {
-// The share of a lag e pulled in this cycle: g of it up to `lag`, all of what lies beyond (a
-// jump of the target, e.g. the arm decomposition changing branch, is closed at the speed the
-// budget leaves instead of over many time constants).
-double catchup(double e, double g, double lag) {
-  const double small = std::clamp(e, -lag, lag);
-  return g * small + (e - small);
-}
-}  // namespace
-
 std::uint64_t followLimit(const Eigen::Ref<const Eigen::VectorXd>& previous_command,
                           const Eigen::Ref<const Eigen::VectorXd>& previous_mapped,
                           const Eigen::Ref<const Eigen::VectorXd>& mapped, const SlaveLimits& limits,
                           double fraction, double dt, double catchup_time, double catchup_lag,
                           Eigen::Ref<Eigen::VectorXd> out) {
-  const Eigen::Index n = previous_command.size();
-  const double h = dt > 0.0 ? dt : 0.0;
-  // 1. The operator's step, scaled uniformly into the budget.
-  double alpha = 1.0;
-  int alpha_joint = -1;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const double b = fraction * limits.velocity[k] * h;
-    const double s = std::abs(mapped[k] - previous_mapped[k]);
-    if (s > b && b < alpha * s) {
-      alpha = b / s;
-      alpha_joint = static_cast<int>(k);
-    }
-  }
-  // 2. The error left, a share of it, scaled uniformly into each joint's remaining interval
-  // [-b - p, b - p] (p the joint's part of the step).
-  const double g = catchup_time > h ? h / catchup_time : 1.0;
-  double beta = 1.0;
-  int beta_joint = -1;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const double b = fraction * limits.velocity[k] * h;
-    const double p = alpha * (mapped[k] - previous_mapped[k]);
-    const double r = catchup(mapped[k] - previous_command[k] - p, g, catchup_lag);
-    const double room = r > 0.0 ? b - p : b + p;
-    const double need = std::abs(r);
-    if (need > room && std::max(room, 0.0) < beta * need) {
-      beta = std::max(room, 0.0) / need;
-      beta_joint = static_cast<int>(k);
-    }
-  }
-  std::uint64_t mask = 0;
-  if (alpha_joint >= 0) mask |= jointBit(alpha_joint);
-  if (beta_joint >= 0) mask |= jointBit(beta_joint);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const double p = alpha * (mapped[k] - previous_mapped[k]);
-    const double r = catchup(mapped[k] - previous_command[k] - p, g, catchup_lag);
-    out[k] = std::clamp(previous_command[k] + p + beta * r, limits.lower[k], limits.upper[k]);
-  }
-  return mask;
+  return detail::follow(previous_command, [&](Eigen::Index k) { return mapped[k] - previous_mapped[k]; }, mapped,
+                        limits, fraction, dt, catchup_time, catchup_lag, out, [](auto&&, double) {});
+}
+
+std::uint64_t followStepLimit(const Eigen::Ref<const Eigen::VectorXd>& previous_command,
+                              const Eigen::Ref<const Eigen::VectorXd>& step,
+                              const Eigen::Ref<const Eigen::VectorXd>& mapped, const SlaveLimits& limits,
+                              double fraction, double dt, double catchup_time, double catchup_lag,
+                              Eigen::Ref<Eigen::VectorXd> out) {
+  return detail::follow(previous_command, [&](Eigen::Index k) { return step[k]; }, mapped, limits, fraction, dt,
+                        catchup_time, catchup_lag, out, [](auto&&, double) {});
 }
 
 }  // namespace teleomap::mapping
