@@ -9,6 +9,7 @@
 
 #include "teleomap/human/human_arm.hpp"
 #include "teleomap/human/synthetic_motion.hpp"
+#include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/cartesian_baseline.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
@@ -45,6 +46,30 @@ void mapperCycle(benchmark::State& state, const std::string& motion, bool synthe
   }
 }
 
+// A real recording (CMU 13_26, the fastest waving of the repository: the Lingxi's command lags the
+// target on most frames, so the tool-direction correction runs) through the shipped default (the
+// synthesized table, the tool-direction limiter) against Table 1 with the joint-step limiter, the
+// paper's cycle (issue 21: within 5x). Counter: the share of frames whose command lagged.
+void recordingCycle(benchmark::State& state, bool shipped) {
+  const Fixture& f = fixture();
+  static const auto clip = teleomap::io::loadMotion(std::string(TELEOMAP_BENCH_DATA_DIR) + "/mocap/cmu_13_26_direct_traffic_wave.bvh");
+  tmap::MapperOptions o;
+  if (!shipped) o.limiter = tmap::Limiter::FollowJoint;
+  tmap::JointGroupMapper m(shipped ? f.synth : f.table, f.master, f.slave, &f.habitual, o);
+  const Eigen::VectorXd start = m.update(clip.q[0], 0.01).mapped;
+  m.engage(start);
+  size_t i = 0;
+  long lagging = 0, frames = 0;
+  for (auto _ : state) {
+    const tmap::MapResult r = m.update(clip.q[i], 1.0 / clip.rate);
+    lagging += r.status.has(tmap::kVelocityLimited);
+    ++frames;
+    benchmark::DoNotOptimize(r.target.data());
+    if (++i == clip.size()) i = 0;
+  }
+  state.counters["velocity_limited_share"] = static_cast<double>(lagging) / static_cast<double>(std::max(1L, frames));
+}
+
 void baselineCycle(benchmark::State& state, const std::string& motion, tmap::IkSolver solver) {
   const Fixture& f = fixture();
   const auto& c = clip(motion);
@@ -73,5 +98,7 @@ BENCHMARK_CAPTURE(mapperCycle, "ww_synth", std::string("wrist_wrestling"), true)
 BENCHMARK_CAPTURE(mapperCycle, "ww_table1", std::string("wrist_wrestling"), false)->Name("synth_vs_table1/wrist_wrestling/table1");
 BENCHMARK_CAPTURE(mapperCycle, "kite_synth", std::string("kite"), true)->Name("synth_vs_table1/kite/teleomap");
 BENCHMARK_CAPTURE(mapperCycle, "kite_table1", std::string("kite"), false)->Name("synth_vs_table1/kite/table1");
+BENCHMARK_CAPTURE(recordingCycle, "shipped", true)->Name("recording_vs_table1/cmu_13_26/teleomap");
+BENCHMARK_CAPTURE(recordingCycle, "table1", false)->Name("recording_vs_table1/cmu_13_26/table1_joint_step");
 BENCHMARK_CAPTURE(baselineCycle, "kite_nrjl", std::string("kite"), tmap::IkSolver::NrJl)->Name("cycle/kite/kdl_nrjl");
 BENCHMARK_CAPTURE(baselineCycle, "kite_lma", std::string("kite"), tmap::IkSolver::Lma)->Name("cycle/kite/kdl_lma");

@@ -44,6 +44,7 @@ struct EvaluateOptions {
   std::string beyond = "compress";
   double catchup_time = mapping::MapperOptions{}.catchup_time;
   double catchup_lag = mapping::MapperOptions{}.catchup_lag;
+  double tool_damping = mapping::MapperOptions{}.tool_damping;
   double limit_band = mapping::MapperOptions{}.limit_band;
   double engage_time = mapping::MapperOptions{}.engage_time;
   bool left_arm = false;
@@ -128,6 +129,7 @@ int runEvaluate(const EvaluateOptions& o) {
                                                         : mapping::Limiter::Follow;
   eo.run.mapper.catchup_time = o.catchup_time;
   eo.run.mapper.catchup_lag = o.catchup_lag;
+  eo.run.mapper.tool_damping = o.tool_damping;
   eo.run.mapper.limit_band = o.limit_band;
   eo.run.mapper.beyond_habitual = o.beyond == "clamp" ? mapping::BeyondHabitual::Clamp : mapping::BeyondHabitual::Compress;
   eo.run.mapper.engage_time = o.engage_time;
@@ -259,6 +261,10 @@ void registerEvaluateCommand(CLI::App& app, Runner& runner) {
   sub->add_option("--catchup-time", o->catchup_time, "follow: time constant pulling in the lag the limits left [s]")
       ->capture_default_str()
       ->check(finiteIn(0, 60, "s"));
+  sub->add_option("--tool-damping", o->tool_damping,
+                  "follow: damping of the tool-direction correction near singular poses [m]")
+      ->capture_default_str()
+      ->check(finiteIn(1e-6, 10, "m"));
   sub->add_option("--catchup-lag", o->catchup_lag,
                   "follow: a lag beyond this is a jump of the target, pulled in whole within the remaining budget [rad]")
       ->capture_default_str()

@@ -64,9 +64,7 @@ TEST(Evaluation, MappedTargetMeetsTheTargetsOnTheRepositoryRecordings) {
 
 // The command (what the slave does under its speed limits): the direction-keeping limiter
 // against per-joint clipping, clip by clip and in the median over the nine runs. Measured at this
-// commit: follow wins on 8 of the 9 runs; UR5 on CMU 13_26 (the fastest waving, the target at up
-// to 3x UR5's speeds for seconds) it loses, 0.65 against 0.72: the uniformly scaled step leaves a
-// lag of ~0.5 rad that the 5 s catch-up pulls in slowly (docs/mapping.md, "Held-out evaluation").
+// commit: follow wins on all 9 runs (on the fast waves by 0.15-0.66 in cosine).
 TEST(Evaluation, TheFollowLimiterBeatsPerJointClippingOnTheCommand) {
   std::vector<teleomap::metrics::Maybe> follow, clip_joint, follow_rev, clip_rev;
   int wins = 0;
@@ -91,6 +89,31 @@ TEST(Evaluation, TheFollowLimiterBeatsPerJointClippingOnTheCommand) {
   EXPECT_GT(mf, mp + 0.1) << "median command cosine: follow " << mf << ", per-joint " << mp;
   // The command goes against the operator less often.
   EXPECT_LT(*tmap::medianOf(follow_rev), *tmap::medianOf(clip_rev));
+}
+
+// The shipped limiter (the step corrected so that the tool keeps the target's direction while the
+// command lags) against the joint-step limiter it replaced: the command meets the command
+// targets (cosine >= 0.75, reversed <= 8 %, within 0.10 of the mapped target's cosine) on all nine
+// runs of the repository's recordings, where the joint-step limiter met them on three (measured:
+// 0.81-0.92 against 0.54-0.92 in cosine, docs/mapping.md "Held-out evaluation").
+TEST(Evaluation, TheCommandKeepsTheToolsDirectionOnTheRepositoryRecordings) {
+  std::vector<teleomap::metrics::Maybe> tool, joint;
+  int joint_meets = 0;
+  for (const char* robot : kRobots) {
+    for (const char* clip : kClips) {
+      const tmap::ClipEvaluation f = evaluate(robot, clip);
+      const tmap::ClipEvaluation j = evaluate(robot, clip, tmap::Limiter::FollowJoint);
+      ASSERT_TRUE(f.command_cosine && j.command_cosine && f.mapped_cosine) << robot << " " << clip;
+      EXPECT_TRUE(f.meets_command) << robot << " " << clip << ": command cos " << *f.command_cosine << ", reversed "
+                                   << *f.command_reversed << ", mapped cos " << *f.mapped_cosine;
+      EXPECT_GE(*f.command_cosine, *j.command_cosine - 0.02) << robot << " " << clip;
+      joint_meets += j.meets_command ? 1 : 0;
+      tool.push_back(f.command_cosine);
+      joint.push_back(j.command_cosine);
+    }
+  }
+  EXPECT_LE(joint_meets, 4) << "the joint-step limiter should miss the command targets on the fast waves";
+  EXPECT_GT(*tmap::medianOf(tool), *tmap::medianOf(joint) + 0.1);
 }
 
 // From the slave's home the ramp ends within its documented time: max(2 s, 1.875 distance /

@@ -192,3 +192,51 @@ TEST(FollowToolLimit, AllocatesNothing) {
   for (int c = 0; c < 100; ++c) tmap::followToolLimit(m, m.numLinks() - 1, command, goal, next, lim, 1.0, 0.01, 5.0, 1.0, 0.1, ws, out);
   EXPECT_EQ(counter.count(), 0u);
 }
+
+// A fast sine of two JACO2 joints (5x their speed limit): the command's tool never moves against
+// the target's tool (finite differences of FK), it moves smaller, not frozen; slowed to within the
+// limits, the command converges to the full motion.
+TEST(FollowToolLimit, InPhaseOnAFastSineAndFullSizeAgainWhenSlow) {
+  const tk::Model m = robot("jaco2");
+  const tmap::SlaveLimits lim = limitsOf(m);
+  tk::Data d(m);
+  tmap::ToolStepWorkspace ws(m);
+  const int nq = m.nq();
+  const Eigen::VectorXd centre = 0.5 * (lim.lower + lim.upper);
+  Eigen::VectorXd dir = Eigen::VectorXd::Zero(nq);
+  dir[1] = 1.0;
+  dir[2] = -0.6;
+  const double dt = 0.01, amp = 0.4;
+  const double v = std::min(lim.velocity[1], lim.velocity[2]);
+  const double f_fast = 5.0 * v / (2 * M_PI * amp);  // peak speed 5x the limit
+  Eigen::VectorXd prev = centre, prev_goal = centre, goal(nq), out(nq);
+  int opposed = 0, counted = 0;
+  double reach = 0.0;
+  for (int i = 1; i <= 400; ++i) {
+    goal = centre + amp * std::sin(2 * M_PI * f_fast * i * dt) * dir;
+    tmap::followToolLimit(m, m.numLinks() - 1, prev, prev_goal, goal, lim, 1.0, dt, 5.0, 1.0, 0.03, ws, out);
+    const Eigen::Vector3d want = toolMotion(m, d, prev_goal, goal - prev_goal);
+    const Eigen::Vector3d got = toolMotion(m, d, prev, out - prev);
+    if (i > 100 && want.norm() > 1e-4) {
+      ++counted;
+      if (got.dot(want) < 0.0) ++opposed;
+    }
+    if (i > 100) reach = std::max(reach, (out - centre).cwiseAbs().maxCoeff());
+    prev = out;
+    prev_goal = goal;
+  }
+  EXPECT_GT(counted, 200);
+  EXPECT_EQ(opposed, 0) << "the tool moved against the target's tool";
+  EXPECT_GT(reach, 0.05);
+  EXPECT_LT(reach, amp);
+  double err_late = 0.0;
+  const double f_slow = 0.5 * v / (2 * M_PI * amp);
+  for (int i = 1; i <= 4000; ++i) {
+    goal = centre + amp * std::sin(2 * M_PI * f_slow * i * dt) * dir;
+    tmap::followToolLimit(m, m.numLinks() - 1, prev, prev_goal, goal, lim, 1.0, dt, 5.0, 1.0, 0.03, ws, out);
+    if (i > 3500) err_late = std::max(err_late, (out - goal).cwiseAbs().maxCoeff());
+    prev = out;
+    prev_goal = goal;
+  }
+  EXPECT_LT(err_late, 0.1 * amp);
+}

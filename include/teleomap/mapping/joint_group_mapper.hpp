@@ -62,7 +62,8 @@ struct MapperOptions {
                                     //     before each position limit (its habitual range can start it earlier)
   double parked_tolerance = 0.01;   // [rad] a slave joint this close to a position limit counts as at the limit
   std::string tool_link;            // Follow: the slave link whose origin keeps its direction ("": the model's last link)
-  double tool_damping = 0.1;        // [m] Follow: damping of the correction near singular poses (> 0)
+  double tool_damping = 0.03;       // [m] Follow: damping of the correction near singular poses (> 0; chosen on
+                                    //     the tuning recordings: 0.001-1 tried)
 };
 
 // Bits of MapStatus::flags.
