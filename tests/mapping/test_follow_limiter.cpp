@@ -281,6 +281,39 @@ TEST(MapperBeyondHabitual, SlaveOutputCompressedIntoItsRemainingRange) {
   EXPECT_TRUE(m.update(q, 0.01).status.has(tmap::kInLimitBand));
 }
 
+// A joint compressed so deep that it follows less than parked_slope (10 %) of the table's motion
+// counts as at its limit although it stays more than parked_tolerance (0.01 rad) short of it (a
+// count by distance alone said 0 % of frames while the joint stood all but still); a shallow
+// compression does not.
+TEST(MapperBeyondHabitual, AJointAllButFrozenInTheBandCountsAsAtItsLimit) {
+  tmap::JointGroupMapper m(rollTable(2.5, 0.0), human(), slave());
+  const double upper = m.limits().upper[0];
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  Eigen::VectorXd raw(slave().nq());
+  bool saw_shallow = false, saw_deep_but_short = false;
+  for (double x = 0.0; x <= 3.0; x += 0.005) {
+    q[2] = x;
+    const tmap::MapResult r = m.update(q, 0.01);
+    m.evaluate(q, m.elbowAbove(), raw);
+    if (!r.status.has(tmap::kInLimitBand) || !(r.status.limit_band & 1u)) continue;
+    // The band's knee and width: the output's compression is y = knee + w s((raw - knee) / w).
+    const double y = r.mapped[0];
+    const double w = std::min(m.options().limit_band, 0.25 * (upper - m.limits().lower[0]));
+    const double knee = upper - w;
+    const double u = (raw[0] - knee) / w;
+    const double slope = std::pow(1.0 + u * u, -1.5);
+    const bool flagged = (r.status.position_limited & 1u) != 0;
+    EXPECT_EQ(flagged, slope < 0.1 || upper - y <= 0.01) << "x " << x << " u " << u;
+    if (slope > 0.5) saw_shallow = true;
+    if (slope < 0.1 && upper - y > 0.01) saw_deep_but_short = true;
+  }
+  EXPECT_TRUE(saw_shallow);
+  EXPECT_TRUE(saw_deep_but_short);
+  tmap::MapperOptions bad;
+  bad.parked_slope = 0.0;
+  EXPECT_THROW(tmap::JointGroupMapper(rollTable(2.5, 0.0), human(), slave(), nullptr, bad), teleomap::InputError);
+}
+
 // The hand-edited layer: sign, gain and offset act about the slave's home (the rows' output at
 // the middle of the habitual workspace), the range narrows the limits; bad values are refused
 // naming the key.

@@ -61,6 +61,8 @@ struct MapperOptions {
   double limit_band = 0.2;          // [rad] Compress: the slave's output is compressed over at least this much
                                     //     before each position limit (its habitual range can start it earlier)
   double parked_tolerance = 0.01;   // [rad] a slave joint this close to a position limit counts as at the limit
+  double parked_slope = 0.1;        // [-] Compress: so does one compressed so deep that it follows less than this
+                                    //     share of the table's motion (in (0, 1])
   std::string tool_link;            // Follow: the slave link whose origin keeps its direction ("": the model's last link)
   double tool_damping = 0.03;       // [m] Follow: damping of the correction near singular poses (> 0; chosen on
                                     //     the tuning recordings: 0.001-1 tried)
@@ -69,7 +71,7 @@ struct MapperOptions {
 // Bits of MapStatus::flags.
 enum MapFlag : std::uint32_t {
   kOutsideHabitual = 1u << 0,  // some master angle was clamped (habitual workspace / table range)
-  kAtPositionLimit = 1u << 1,  // the mapped pose was clamped into the slave's position limits
+  kAtPositionLimit = 1u << 1,  // a slave joint at a position limit: clamped, within parked_tolerance, or compressed below parked_slope
   kVelocityLimited = 1u << 2,  // the target lags the mapped pose: step bounded by velocity limits
   kEngaging = 1u << 3,         // ramping from the slave's pose to the mapped pose (bounded time)
   kInputRejected = 1u << 4,    // non-finite angle, wrong size or bad dt: the last target is held
@@ -84,7 +86,7 @@ enum MapFlag : std::uint32_t {
 struct MapStatus {
   std::uint32_t flags = 0;            // MapFlag bits
   std::uint64_t master_clamped = 0;   // bit j: master joint j clamped
-  std::uint64_t position_limited = 0; // bit i: slave joint i at a position limit (within parked_tolerance)
+  std::uint64_t position_limited = 0; // bit i: slave joint i at a position limit (as kAtPositionLimit)
   std::uint64_t limit_band = 0;       // bit i: slave joint i compressed towards a position limit
   std::uint64_t velocity_limited = 0; // bit i: slave joint i step-limited
   double elbow_height = 0.0;          // [m] elbow above shoulder (negative: below), master FK
@@ -222,6 +224,7 @@ class JointGroupMapper {
   Eigen::VectorXd scratch_;
   kinematics::Model slave_;     // Follow: the slave, for the tool's Jacobians
   int tool_link_ = -1;          // ... the link whose origin keeps its direction
+  double parked_u2_ = 0.0;      // Compress: the squared depth past a knee at which a joint counts as parked
   std::optional<ToolStepWorkspace> tool_ws_;
   Eigen::VectorXd engage_from_; // the pose the engage ramp started from
   double engage_min_time_ = 0.0;   // [s] engage_time for engage(), 0 after a release

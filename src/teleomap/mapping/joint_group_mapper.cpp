@@ -55,6 +55,9 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   check("limit_band", options_.limit_band, options_.limit_band >= 0, ">= 0 [rad]");
   check("parked_tolerance", options_.parked_tolerance, options_.parked_tolerance >= 0, ">= 0 [rad]");
   check("tool_damping", options_.tool_damping, options_.tool_damping > 0, "> 0 [m]");
+  check("parked_slope", options_.parked_slope, options_.parked_slope > 0 && options_.parked_slope <= 1, "in (0, 1]");
+  // soften'(u) = (1 + u^2)^-1.5 < parked_slope  <=>  u^2 > parked_slope^(-2/3) - 1.
+  parked_u2_ = std::pow(options_.parked_slope, -2.0 / 3.0) - 1.0;
   tool_link_ = options_.tool_link.empty() ? slave.numLinks() - 1 : slave.linkIndex(options_.tool_link);
   if (tool_link_ < 0) {
     throw InputError(fmt::format("mapper options: tool_link '{}' is not a link of {}", options_.tool_link, slave.name()));
@@ -469,16 +472,22 @@ MapResult JointGroupMapper::update(const Eigen::Ref<const Eigen::VectorXd>& q_hu
       const double x = mapped_[i];
       const double khi = slave_knee_hi_[i], klo = slave_knee_lo_[i];
       const double whi = limits_.upper[i] - khi, wlo = klo - limits_.lower[i];
+      // Compressed this deep, the joint follows less than parked_slope of the table's motion:
+      // it is held at its limit in all but name, and counts as at it (u^2 >= parked_u2).
       if (x > khi && whi > 0.0) {
-        mapped_[i] = khi + whi * soften((x - khi) / whi);
+        const double u = (x - khi) / whi;
+        mapped_[i] = khi + whi * soften(u);
         st.limit_band |= jointBit(static_cast<int>(i));
+        if (u * u >= parked_u2_) st.position_limited |= jointBit(static_cast<int>(i));
       } else if (x < klo && wlo > 0.0) {
-        mapped_[i] = klo - wlo * soften((klo - x) / wlo);
+        const double u = (klo - x) / wlo;
+        mapped_[i] = klo - wlo * soften(u);
         st.limit_band |= jointBit(static_cast<int>(i));
+        if (u * u >= parked_u2_) st.position_limited |= jointBit(static_cast<int>(i));
       }
     }
     if (st.limit_band != 0) st.flags |= kInLimitBand;
-    st.position_limited = clampToPositionLimits(mapped_, limits_);
+    st.position_limited |= clampToPositionLimits(mapped_, limits_);
     for (Eigen::Index i = 0; i < mapped_.size(); ++i) {
       if (mapped_[i] - limits_.lower[i] <= options_.parked_tolerance ||
           limits_.upper[i] - mapped_[i] <= options_.parked_tolerance) {
