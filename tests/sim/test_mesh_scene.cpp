@@ -244,6 +244,50 @@ TEST(MeshScene, SensorsReadAMeshAsTheBoxItTessellates) {
   EXPECT_GT(seen, 1000);
 }
 
+// The simulator's mesh path (the culls, the hierarchy, and what it carries from one read to the
+// next: per ray the triangle hit last, per sensor the ray cast first and whether the mesh was seen,
+// which skips the sphere cull) gives the readings of brute force (every ray against every
+// triangle), bit for bit, obstacle included: a sweep that comes near two meshes and a box and
+// leaves them, read by one simulator, against a brute-force one at every step.
+TEST(MeshScene, MeshReadingsEqualBruteForceAlongASweep) {
+  const tk::Model m = tk::loadUrdfModel(teleomap::test::dataPath("robots/lingxi5.urdf"));
+  const ts::SensorRig rig = ts::makeSensorRig(m, ts::designedRigConfig());
+  tsim::Scene scene;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.3, Vector3d(0.2, 1, 0.1).normalized()).toRotationMatrix();
+  scene.obstacles.push_back(
+      tsim::Obstacle::triangleMesh("table", tessellatedBox(Vector3d(0.6, 0.9, 0.04), 0.04), Vector3d(0.85, 0.1, -0.1)));
+  scene.obstacles.push_back(tsim::Obstacle::box("post", Vector3d(0.45, -0.35, 0.1), Vector3d(0.08, 0.08, 0.5)));
+  scene.obstacles.push_back(
+      tsim::Obstacle::triangleMesh("crate", tessellatedBox(Vector3d(0.2, 0.25, 0.3), 0.04), Vector3d(0.5, 0.4, 0.15), R));
+  tsim::ProximitySimulator warm(m, rig), brute(m, rig);
+  brute.setBruteForceMeshes(true);
+  std::vector<ts::Reading> rw(static_cast<size_t>(rig.numSensors())), rf(rw.size());
+  std::vector<int> hw(rw.size()), hf(rw.size());
+  const int n = teleomap::test::testCount(400);
+  int seen[3] = {0, 0, 0}, changed = 0;
+  std::vector<int> last(rw.size(), -2);
+  for (int k = 0; k < n; ++k) {
+    const double t = 0.02 * k;
+    Eigen::VectorXd q(m.nq());
+    q << 1.2 * std::sin(0.7 * t), -0.35 + 0.3 * std::sin(0.9 * t), 0.5 + 0.5 * std::sin(0.5 * t), 0.6 * std::sin(1.3 * t), 0.0;
+    warm.read(q, scene, 0.0, rw, hw);
+    if (k % 4 != 0) continue;  // brute force is slow; the simulator carries its state across these
+    brute.read(q, scene, 0.0, rf, hf);
+    for (size_t s = 0; s < rw.size(); ++s) {
+      ASSERT_EQ(rw[s].distance, rf[s].distance) << k << " " << rig.sensors[s].name;
+      ASSERT_EQ(hw[s], hf[s]) << k << " " << rig.sensors[s].name;
+      if (hw[s] >= 0) ++seen[hw[s]];
+      changed += last[s] != -2 && last[s] != hw[s];
+      last[s] = hw[s];
+    }
+  }
+  // The sweep must see every obstacle and move the sensors from one to another or to nothing.
+  EXPECT_GT(seen[0], n);
+  EXPECT_GT(seen[1], n);
+  EXPECT_GT(seen[2], n);
+  EXPECT_GT(changed, n);
+}
+
 TEST(MeshScene, SceneFilesHoldMeshesAndBadOnesNameTheFileAndKey) {
   const fs::path dir = fs::temp_directory_path() / ("teleomap_mesh_scene_" + std::to_string(::getpid()));
   fs::create_directories(dir);

@@ -54,6 +54,11 @@ class ProximitySimulator {
   /// index; with one, those near): what the index saves, observable (tests, benchmarks).
   long pairsVisited() const { return visited_; }
 
+  /// Meshes by brute force: every ray of every sensor near a mesh against every triangle, none of
+  /// the culls, hierarchy or state carried between reads (the tests' reference and the benchmark's
+  /// baseline; the readings must be the same bit for bit).
+  void setBruteForceMeshes(bool on) { brute_force_meshes_ = on; }
+
   /// Restart the noise and drop-out sequence (comparisons give each run the same realisation).
   void reseed(std::uint64_t seed) { rng_.seed(seed); noise_.reset(); }
 
@@ -79,6 +84,7 @@ class ProximitySimulator {
   }
 
   const SceneIndex* index_ = nullptr;
+  bool brute_force_meshes_ = false;
   long visited_ = 0;                       // pairs tested by the last read
   std::vector<int> candidates_;            // obstacles near a link (from the index)
   const kinematics::Model& model_;
@@ -96,6 +102,12 @@ class ProximitySimulator {
   Obstacle local_;                          // the obstacle being cast against, in the link frame
   std::vector<int> ray_begin_;
   std::vector<std::pair<int, int>> ray_hint_;  // per ray: the mesh obstacle and triangle it hit last
+  struct LeadRay {
+    int obstacle = -1;  // the mesh obstacle ...
+    int ray = -1;       // ... and the sensor's ray that gave its nearest hit on it last
+    bool seen = false;  // whether the sensor saw that mesh the last time it was cast against it
+  };
+  std::vector<LeadRay> lead_ray_;  // per sensor (castMesh: cast first, and no sphere cull while seen)
   std::vector<double> cone_cos_, cone_sin_;  // of each sensor's half angle
   std::vector<int> links_;                 // links that carry sensors
   std::vector<Eigen::Vector3d> link_a_, link_b_;  // per link: axis segment (link frame) ...

@@ -327,7 +327,10 @@ double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_ra
   double best = max_range;
   bool hit = false;
   int best_tri = -1;
-  if (hint >= 0 && hint < static_cast<int>(tris_.size())) {  // a hit there only prunes more
+  // The hint triangle is tested first (a hit there only prunes more) and not again in its leaf:
+  // the same test gives the same value, which could change nothing there.
+  const int tested = hint >= 0 && hint < static_cast<int>(tris_.size()) ? hint : -1;
+  if (tested >= 0) {
     const Tri& t = tris_[static_cast<size_t>(hint)];
     const double s = rayTriangle(o, d, t.a, t.e1, t.e2);
     if (s <= best) {
@@ -351,6 +354,7 @@ double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_ra
     if (node < 0) {  // a leaf
       const int first = (~node) >> 3, end = first + ((~node) & 7);
       for (int i = first; i < end; ++i) {
+        if (i == tested) continue;
         const Tri& t = tris_[static_cast<size_t>(i)];
         const double s = rayTriangle(o, d, t.a, t.e1, t.e2);
         if (s < best || (s == best && !hit)) {

@@ -59,6 +59,7 @@ ProximitySimulator::ProximitySimulator(const kinematics::Model& model, const saf
   }
   ray_begin_.push_back(static_cast<int>(ray_dirs_.size()));
   ray_hint_.assign(ray_dirs_.size(), {-1, -1});
+  lead_ray_.assign(rig.sensors.size(), LeadRay{});
   // The sensors of each link, in rig order (the per-link loop visits obstacles in scene order for
   // every sensor, as a per-sensor loop would: ties resolve the same way).
   for (int l : links_) {
@@ -169,7 +170,7 @@ void ProximitySimulator::readFromPoses(const kinematics::Data& data, const Scene
           // Through the hierarchy: no triangle within the link's reach -> nothing to cast.
           const Eigen::Matrix3d Rt = ob.rotation.transpose();
           const Vector3d shift = ob.position + time * ob.velocity;
-          if (!ob.mesh->nearSegment(Rt * (a - shift), Rt * (b - shift), link_reach_[li])) continue;
+          if (!brute_force_meshes_ && !ob.mesh->nearSegment(Rt * (a - shift), Rt * (b - shift), link_reach_[li])) continue;
         }
       } else if (segmentSignedDistance(ob, a, b, time) > link_reach_[li]) {  // exact, closed form
         continue;
@@ -268,6 +269,11 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
   const Eigen::Matrix3d Ut = local.rotation.transpose();  // link frame -> mesh frame
   for (int si = s_begin; si < s_end; ++si) {
     const size_t s = static_cast<size_t>(link_sensors_[static_cast<size_t>(si)]);
+    if (brute_force_meshes_) {  // the reference: every ray, every triangle
+      const Vector3d o = Ut * (sensor_pos_[s] - local.position);
+      castRays(s, oi, [&](const Vector3d& d, double reach_now) { return mesh.rayCastBruteForce(o, Ut * d, reach_now); });
+      continue;
+    }
     const double reach = std::min(best_[s], sensor_range_[s]);
     if (!(reach > 0.0)) continue;
     // Cheapest first. The mesh's bounding box as castBox treats a box: farther from the origin
@@ -283,15 +289,28 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
       else if (ol[i] < lo[i]) cone_misses = al[i] <= -cone_sin_[s];
     }
     if (cone_misses) continue;
-    // What the sensor can see lies in its sensed volume's sphere: no triangle there, no ray.
-    const Vector3d cc = Ut * (cone_centre_[s] - local.position);
-    const double cr = cone_radius_[s];
-    if ((lo - cc).cwiseMax(cc - hi).cwiseMax(0.0).squaredNorm() > cr * cr) continue;
-    if (!mesh.nearSphere(cc, cr)) continue;
+    // What the sensor can see lies in its sensed volume's sphere: no triangle there, no ray. A
+    // sensor that saw this mesh last time almost surely still does: the sphere test (a cull only)
+    // is skipped for it.
+    LeadRay& lead = lead_ray_[s];
+    const bool seen = lead.obstacle == oi && lead.seen;
+    if (!seen) {
+      const Vector3d cc = Ut * (cone_centre_[s] - local.position);
+      const double cr = cone_radius_[s];
+      if ((lo - cc).cwiseMax(cc - hi).cwiseMax(0.0).squaredNorm() > cr * cr) continue;
+      if (!mesh.nearSphere(cc, cr)) continue;
+    }
     // As castRays, each ray starting from the triangle it hit last (ray_hint_: per ray, the
-    // obstacle and triangle; the same readings, a shorter traversal from cycle to cycle).
-    const int end = ray_begin_[s + 1];
-    for (int k = ray_begin_[s]; k < end; ++k) {
+    // obstacle and triangle; the same readings, a shorter traversal from cycle to cycle). The ray
+    // that gave the sensor's nearest hit on this mesh last is cast first: the reading is the
+    // minimum over the rays (ties keep the same obstacle), so the order changes nothing, but the
+    // other rays then run with the shorter reach and most stop at the mesh's box.
+    const int begin = ray_begin_[s], end = ray_begin_[s + 1];
+    const int first = lead.obstacle == oi && lead.ray >= begin && lead.ray < end ? lead.ray : begin;
+    int nearest = -1;
+    for (int j = begin - 1; j < end; ++j) {
+      const int k = j < begin ? first : j;  // the lead ray, then the others in order
+      if (j >= begin && k == first) continue;
       const double reach_now = std::min(best_[s], sensor_range_[s]);
       auto& [hint_obstacle, hint] = ray_hint_[static_cast<size_t>(k)];
       if (hint_obstacle != oi) hint = -1;
@@ -300,7 +319,13 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
       if (t < best_[s] && t <= reach_now) {
         best_[s] = t;
         best_obstacle_[s] = oi;
+        nearest = k;
       }
+    }
+    if (nearest >= 0) {
+      lead = {oi, nearest, true};
+    } else if (lead.obstacle == oi) {
+      lead.seen = false;
     }
   }
 }
