@@ -5,6 +5,7 @@
 // ray hits its first triangle. Brute-force versions of the queries are kept for the benchmark and
 // the tests. Every query is allocation-free and exact (to rounding).
 #include <Eigen/Core>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -32,6 +33,24 @@ class TriangleMesh {
   /// `hint` names is tested first, which shortens the ray before the traversal (any triangle is
   /// a valid hint: the result is the same); on return it names the triangle hit (or is kept).
   double rayCast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range, int& hint) const;
+  /// Whether origin + s * direction, s in [0, max_range], may hit a triangle: false when the
+  /// segment misses the mesh's box (Ericson 5.3.3, separating axes, no division, widened by a
+  /// margin far above rounding). rayCast's first step, inline for callers with many rays.
+  bool mayHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range) const {
+    if (!(max_range < std::numeric_limits<double>::infinity())) return max_range >= 0.0;
+    const Eigen::Vector3d orel = origin - centre_;
+    const double scale = orel.cwiseAbs().maxCoeff() + extent_;
+    const Eigen::Vector3d h = 0.5 * max_range * direction, m = orel + h;
+    const Eigen::Vector3d e = half_ + Eigen::Vector3d::Constant(1e-9 * scale);
+    const Eigen::Vector3d ah = h.cwiseAbs() + Eigen::Vector3d::Constant(1e-9 * scale);
+    if (std::abs(m.x()) > e.x() + ah.x() || std::abs(m.y()) > e.y() + ah.y() || std::abs(m.z()) > e.z() + ah.z())
+      return false;
+    const double slack = 1e-9 * scale * (scale + max_range);
+    return !(std::abs(m.y() * h.z() - m.z() * h.y()) > e.y() * ah.z() + e.z() * ah.y() + slack ||
+             std::abs(m.z() * h.x() - m.x() * h.z()) > e.x() * ah.z() + e.z() * ah.x() + slack ||
+             std::abs(m.x() * h.y() - m.y() * h.x()) > e.x() * ah.y() + e.y() * ah.x() + slack) &&
+           max_range >= 0.0;
+  }
   /// The smallest distance from the segment [a, b] to the surface, or `cutoff` when every
   /// triangle is farther (then the result is a lower bound: a query far from the mesh is cheap).
   double segmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -87,7 +106,8 @@ class TriangleMesh {
   std::vector<Node> nodes_;
   std::vector<Node4> nodes4_;
   Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();  // of the root box
-  double extent_ = 0.0;                               // its largest half extent
+  Eigen::Vector3d half_ = Eigen::Vector3d::Zero();    // its half extents
+  double extent_ = 0.0;                               // the largest of them
 };
 
 /// A mesh file (STL, OBJ, PLY, anything Assimp reads), every mesh inside it, scaled by `scale`.

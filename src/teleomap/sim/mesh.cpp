@@ -191,7 +191,8 @@ TriangleMesh::TriangleMesh(std::vector<Vector3d> vertices, std::vector<Eigen::Ve
   nodes_.reserve(2 * triangles_.size() / kLeaf + 2);
   build(0, static_cast<int>(tris_.size()), centroids);
   centre_ = 0.5 * (nodes_[0].lo + nodes_[0].hi);
-  extent_ = (0.5 * (nodes_[0].hi - nodes_[0].lo)).maxCoeff();
+  half_ = 0.5 * (nodes_[0].hi - nodes_[0].lo);
+  extent_ = half_.maxCoeff();
   if (!std::isfinite(centre_.squaredNorm()) || !(extent_ < 1e30))
     throw InputError(source + ": the mesh's vertices are too far apart");
   nodes4_.reserve(nodes_.size() / 2 + 1);
@@ -285,23 +286,9 @@ int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids) 
 }
 
 double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_range, int& hint) const {
-  if (!(max_range >= 0.0)) return INFINITY;
-  // A segment that misses the mesh's box (Ericson 5.3.3, separating axes, no division; widened by
-  // a margin far above rounding) misses every triangle.
+  if (!mayHit(o, d, max_range)) return INFINITY;
   const Vector3d orel = o - centre_;
   const double scale = orel.cwiseAbs().maxCoeff() + extent_;
-  if (std::isfinite(max_range)) {
-    const Vector3d h = 0.5 * max_range * d, m = orel + h;
-    const Vector3d e = 0.5 * (nodes_[0].hi - nodes_[0].lo) + Vector3d::Constant(1e-9 * scale);
-    const Vector3d ah = h.cwiseAbs() + Vector3d::Constant(1e-9 * scale);
-    if (std::abs(m.x()) > e.x() + ah.x() || std::abs(m.y()) > e.y() + ah.y() || std::abs(m.z()) > e.z() + ah.z())
-      return INFINITY;
-    const double slack = 1e-9 * scale * (scale + max_range);
-    if (std::abs(m.y() * h.z() - m.z() * h.y()) > e.y() * ah.z() + e.z() * ah.y() + slack ||
-        std::abs(m.z() * h.x() - m.x() * h.z()) > e.x() * ah.z() + e.z() * ah.x() + slack ||
-        std::abs(m.x() * h.y() - m.y() * h.x()) > e.x() * ah.y() + e.y() * ah.x() + slack)
-      return INFINITY;
-  }
   // The slab test in float, 4 boxes at a time, relative to the root's centre. Each box is widened
   // by delta on every side, through the origin: near planes are reached from o + delta, far ones
   // from o - delta (along the ray's sign per axis). Float rounding of the origin, the boxes'

@@ -314,8 +314,10 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
       const double reach_now = std::min(best_[s], sensor_range_[s]);
       auto& [hint_obstacle, hint] = ray_hint_[static_cast<size_t>(k)];
       if (hint_obstacle != oi) hint = -1;
-      const double t = mesh.rayCast(ol, Ut * ray_dirs_[static_cast<size_t>(k)], reach_now, hint);
       hint_obstacle = oi;
+      const Vector3d dm = Ut * ray_dirs_[static_cast<size_t>(k)];
+      if (!mesh.mayHit(ol, dm, reach_now)) continue;  // rayCast's first step, inline: most rays stop there
+      const double t = mesh.rayCast(ol, dm, reach_now, hint);
       if (t < best_[s] && t <= reach_now) {
         best_[s] = t;
         best_obstacle_[s] = oi;
