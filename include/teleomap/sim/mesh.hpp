@@ -6,6 +6,7 @@
 // the tests. Every query is allocation-free and exact (to rounding).
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -51,6 +52,10 @@ class TriangleMesh {
              std::abs(m.x() * h.y() - m.y() * h.x()) > e.x() * ah.y() + e.y() * ah.x() + slack) &&
            max_range >= 0.0;
   }
+  /// mayHit for up to 32 rays from one origin at once (their directions in three arrays of n):
+  /// bit k set when ray k may hit (the same test, the rays side by side: vectorised).
+  std::uint32_t mayHitMask(const Eigen::Vector3d& origin, const double* dx, const double* dy, const double* dz, int n,
+                           double max_range) const;
   /// The smallest distance from the segment [a, b] to the surface, or `cutoff` when every
   /// triangle is farther (then the result is a lower bound: a query far from the mesh is cheap).
   double segmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

@@ -384,6 +384,32 @@ double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_ra
   return best;
 }
 
+std::uint32_t TriangleMesh::mayHitMask(const Vector3d& o, const double* dx, const double* dy, const double* dz, int n,
+                                       double max_range) const {
+  n = std::clamp(n, 0, 32);
+  const std::uint32_t all = n == 32 ? ~0u : (1u << n) - 1u;
+  if (!(max_range < INFINITY)) return max_range >= 0.0 ? all : 0u;
+  if (!(max_range >= 0.0)) return 0u;
+  // mayHit's separating axes and margins, per ray.
+  const Vector3d orel = o - centre_;
+  const double scale = orel.cwiseAbs().maxCoeff() + extent_;
+  const double margin = 1e-9 * scale, slack = 1e-9 * scale * (scale + max_range), half = 0.5 * max_range;
+  const double ex = half_.x() + margin, ey = half_.y() + margin, ez = half_.z() + margin;
+  const double ox = orel.x(), oy = orel.y(), oz = orel.z();
+  std::uint32_t mask = 0;
+  for (int k = 0; k < n; ++k) {
+    const double hx = half * dx[k], hy = half * dy[k], hz = half * dz[k];
+    const double mx = ox + hx, my = oy + hy, mz = oz + hz;
+    const double ax = std::abs(hx) + margin, ay = std::abs(hy) + margin, az = std::abs(hz) + margin;
+    const bool miss = std::abs(mx) > ex + ax || std::abs(my) > ey + ay || std::abs(mz) > ez + az ||
+                      std::abs(my * hz - mz * hy) > ey * az + ez * ay + slack ||
+                      std::abs(mz * hx - mx * hz) > ex * az + ez * ax + slack ||
+                      std::abs(mx * hy - my * hx) > ex * ay + ey * ax + slack;
+    mask |= (miss ? 0u : 1u) << k;
+  }
+  return mask;
+}
+
 double TriangleMesh::segmentDistance(const Vector3d& a, const Vector3d& b, double cutoff) const {
   const Vector3d smin = a.cwiseMin(b), smax = a.cwiseMax(b), ab = b - a;
   const double inv_len2 = ab.squaredNorm() > 0.0 ? 1.0 / ab.squaredNorm() : 0.0;

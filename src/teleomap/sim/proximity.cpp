@@ -305,25 +305,34 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
     // that gave the sensor's nearest hit on this mesh last is cast first: the reading is the
     // minimum over the rays (ties keep the same obstacle), so the order changes nothing, but the
     // other rays then run with the shorter reach and most stop at the mesh's box.
-    const int begin = ray_begin_[s], end = ray_begin_[s + 1];
-    const int first = lead.obstacle == oi && lead.ray >= begin && lead.ray < end ? lead.ray : begin;
+    const int begin = ray_begin_[s], n = ray_begin_[s + 1] - begin;
+    // The rays in the mesh frame, side by side (mayHitMask tests them together).
+    double dx[kMaxRays], dy[kMaxRays], dz[kMaxRays];
+    for (int k = 0; k < n; ++k) {
+      const Vector3d dm = Ut * ray_dirs_[static_cast<size_t>(begin + k)];
+      dx[k] = dm.x();
+      dy[k] = dm.y();
+      dz[k] = dm.z();
+    }
+    const int first = lead.obstacle == oi && lead.ray >= begin && lead.ray < begin + n ? lead.ray - begin : 0;
     int nearest = -1;
-    for (int j = begin - 1; j < end; ++j) {
-      const int k = j < begin ? first : j;  // the lead ray, then the others in order
-      if (j >= begin && k == first) continue;
+    auto cast = [&](int k) {
       const double reach_now = std::min(best_[s], sensor_range_[s]);
-      auto& [hint_obstacle, hint] = ray_hint_[static_cast<size_t>(k)];
+      auto& [hint_obstacle, hint] = ray_hint_[static_cast<size_t>(begin + k)];
       if (hint_obstacle != oi) hint = -1;
       hint_obstacle = oi;
-      const Vector3d dm = Ut * ray_dirs_[static_cast<size_t>(k)];
-      if (!mesh.mayHit(ol, dm, reach_now)) continue;  // rayCast's first step, inline: most rays stop there
-      const double t = mesh.rayCast(ol, dm, reach_now, hint);
+      const double t = mesh.rayCast(ol, Vector3d(dx[k], dy[k], dz[k]), reach_now, hint);
       if (t < best_[s] && t <= reach_now) {
         best_[s] = t;
         best_obstacle_[s] = oi;
-        nearest = k;
+        nearest = begin + k;
       }
-    }
+    };
+    cast(first);
+    // The others with the reach the first left: most cannot reach the mesh's box (rayCast's first
+    // step, for all of them at once); the rest in order.
+    std::uint32_t may = mesh.mayHitMask(ol, dx, dy, dz, n, std::min(best_[s], sensor_range_[s])) & ~(1u << first);
+    for (; may != 0; may &= may - 1) cast(__builtin_ctz(may));
     if (nearest >= 0) {
       lead = {oi, nearest, true};
     } else if (lead.obstacle == oi) {
