@@ -289,24 +289,15 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
       else if (ol[i] < lo[i]) cone_misses = al[i] <= -cone_sin_[s];
     }
     if (cone_misses) continue;
-    // What the sensor can see lies in its sensed volume's sphere: no triangle there, no ray. A
-    // sensor that saw this mesh last time almost surely still does: the sphere test (a cull only)
-    // is skipped for it.
+    // What the sensor can see lies in its sensed volume's sphere: outside the mesh's box, nothing.
     LeadRay& lead = lead_ray_[s];
     const bool seen = lead.obstacle == oi && lead.seen;
-    if (!seen) {
-      const Vector3d cc = Ut * (cone_centre_[s] - local.position);
-      const double cr = cone_radius_[s];
-      if ((lo - cc).cwiseMax(cc - hi).cwiseMax(0.0).squaredNorm() > cr * cr) continue;
-      if (!mesh.nearSphere(cc, cr)) continue;
-    }
-    // As castRays, each ray starting from the triangle it hit last (ray_hint_: per ray, the
-    // obstacle and triangle; the same readings, a shorter traversal from cycle to cycle). The ray
-    // that gave the sensor's nearest hit on this mesh last is cast first: the reading is the
-    // minimum over the rays (ties keep the same obstacle), so the order changes nothing, but the
-    // other rays then run with the shorter reach and most stop at the mesh's box.
+    const Vector3d cc = Ut * (cone_centre_[s] - local.position);
+    const double cr = cone_radius_[s];
+    if (!seen && (lo - cc).cwiseMax(cc - hi).cwiseMax(0.0).squaredNorm() > cr * cr) continue;
+    // The rays in the mesh frame, side by side, and which of them can reach the mesh's box
+    // (rayCast's first step, for all of them at once): none, nothing to cast.
     const int begin = ray_begin_[s], n = ray_begin_[s + 1] - begin;
-    // The rays in the mesh frame, side by side (mayHitMask tests them together).
     double dx[kMaxRays], dy[kMaxRays], dz[kMaxRays];
     for (int k = 0; k < n; ++k) {
       const Vector3d dm = Ut * ray_dirs_[static_cast<size_t>(begin + k)];
@@ -314,7 +305,21 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
       dy[k] = dm.y();
       dz[k] = dm.z();
     }
-    const int first = lead.obstacle == oi && lead.ray >= begin && lead.ray < begin + n ? lead.ray - begin : 0;
+    std::uint32_t may = mesh.mayHitMask(ol, dx, dy, dz, n, reach);
+    if (may == 0) {
+      if (lead.obstacle == oi) lead.seen = false;
+      continue;
+    }
+    // Then the hierarchy: no triangle in the sphere, no ray. A sensor that saw this mesh last
+    // time almost surely still does: this test (a cull only) is skipped for it.
+    if (!seen && !mesh.nearSphere(cc, cr)) continue;
+    // As castRays, each ray starting from the triangle it hit last (ray_hint_: per ray, the
+    // obstacle and triangle; the same readings, a shorter traversal from cycle to cycle). The ray
+    // that gave the sensor's nearest hit on this mesh last is cast first: the reading is the
+    // minimum over the rays (ties keep the same obstacle), so the order changes nothing, but the
+    // other rays then run with the shorter reach and most of them can no longer reach the box.
+    const int led = lead.obstacle == oi && lead.ray >= begin && lead.ray < begin + n ? lead.ray - begin : -1;
+    const int first = led >= 0 && (may >> led & 1u) ? led : __builtin_ctz(may);
     int nearest = -1;
     auto cast = [&](int k) {
       const double reach_now = std::min(best_[s], sensor_range_[s]);
@@ -329,9 +334,8 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
       }
     };
     cast(first);
-    // The others with the reach the first left: most cannot reach the mesh's box (rayCast's first
-    // step, for all of them at once); the rest in order.
-    std::uint32_t may = mesh.mayHitMask(ol, dx, dy, dz, n, std::min(best_[s], sensor_range_[s])) & ~(1u << first);
+    may &= ~(1u << first);
+    if (may != 0 && nearest >= 0) may &= mesh.mayHitMask(ol, dx, dy, dz, n, std::min(best_[s], sensor_range_[s]));
     for (; may != 0; may &= may - 1) cast(__builtin_ctz(may));
     if (nearest >= 0) {
       lead = {oi, nearest, true};
