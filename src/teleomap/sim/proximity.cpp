@@ -289,14 +289,14 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
       else if (ol[i] < lo[i]) cone_misses = al[i] <= -cone_sin_[s];
     }
     if (cone_misses) continue;
-    // What the sensor can see lies in its sensed volume's sphere: outside the mesh's box, nothing.
+    // What the sensor can see lies in its sensed volume's sphere: outside the mesh's box, nothing
+    // (a sensor that saw this mesh last time almost surely still does: its culls are skipped).
     LeadRay& lead = lead_ray_[s];
     const bool seen = lead.obstacle == oi && lead.seen;
     const Vector3d cc = Ut * (cone_centre_[s] - local.position);
     const double cr = cone_radius_[s];
     if (!seen && (lo - cc).cwiseMax(cc - hi).cwiseMax(0.0).squaredNorm() > cr * cr) continue;
-    // The rays in the mesh frame, side by side, and which of them can reach the mesh's box
-    // (rayCast's first step, for all of them at once): none, nothing to cast.
+    // The rays in the mesh frame, side by side (mayHitMask tests them together).
     const int begin = ray_begin_[s], n = ray_begin_[s + 1] - begin;
     double dx[kMaxRays], dy[kMaxRays], dz[kMaxRays];
     for (int k = 0; k < n; ++k) {
@@ -305,21 +305,8 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
       dy[k] = dm.y();
       dz[k] = dm.z();
     }
-    std::uint32_t may = mesh.mayHitMask(ol, dx, dy, dz, n, reach);
-    if (may == 0) {
-      if (lead.obstacle == oi) lead.seen = false;
-      continue;
-    }
-    // Then the hierarchy: no triangle in the sphere, no ray. A sensor that saw this mesh last
-    // time almost surely still does: this test (a cull only) is skipped for it.
-    if (!seen && !mesh.nearSphere(cc, cr)) continue;
     // As castRays, each ray starting from the triangle it hit last (ray_hint_: per ray, the
-    // obstacle and triangle; the same readings, a shorter traversal from cycle to cycle). The ray
-    // that gave the sensor's nearest hit on this mesh last is cast first: the reading is the
-    // minimum over the rays (ties keep the same obstacle), so the order changes nothing, but the
-    // other rays then run with the shorter reach and most of them can no longer reach the box.
-    const int led = lead.obstacle == oi && lead.ray >= begin && lead.ray < begin + n ? lead.ray - begin : -1;
-    const int first = led >= 0 && (may >> led & 1u) ? led : __builtin_ctz(may);
+    // obstacle and triangle; the same readings, a shorter traversal from cycle to cycle).
     int nearest = -1;
     auto cast = [&](int k) {
       const double reach_now = std::min(best_[s], sensor_range_[s]);
@@ -333,9 +320,30 @@ void ProximitySimulator::castMesh(int s_begin, int s_end, const Obstacle& local,
         nearest = begin + k;
       }
     };
-    cast(first);
-    may &= ~(1u << first);
-    if (may != 0 && nearest >= 0) may &= mesh.mayHitMask(ol, dx, dy, dz, n, std::min(best_[s], sensor_range_[s]));
+    // The ray that gave the sensor's nearest hit on this mesh last is cast first: the reading is
+    // the minimum over the rays (ties keep the same obstacle), so the order changes nothing, but
+    // the others then run with the shorter reach, and most of them can no longer reach the mesh's
+    // box (rayCast's first step, for all of them at once).
+    const int led = seen && lead.ray >= begin && lead.ray < begin + n ? lead.ray - begin : -1;
+    std::uint32_t may = 0;
+    if (led >= 0) {
+      cast(led);
+      may = mesh.mayHitMask(ol, dx, dy, dz, n, std::min(best_[s], sensor_range_[s])) & ~(1u << led);
+    } else {
+      // The sensor did not see the mesh last time: which rays can reach the box at all (none,
+      // nothing to cast), then the hierarchy (no triangle in the sphere, no ray), then the first
+      // ray that can, and the others with what it left.
+      may = mesh.mayHitMask(ol, dx, dy, dz, n, reach);
+      if (may == 0) {
+        if (lead.obstacle == oi) lead.seen = false;
+        continue;
+      }
+      if (!seen && !mesh.nearSphere(cc, cr)) continue;
+      const int first = __builtin_ctz(may);
+      cast(first);
+      may &= ~(1u << first);
+      if (may != 0 && nearest >= 0) may &= mesh.mayHitMask(ol, dx, dy, dz, n, std::min(best_[s], sensor_range_[s]));
+    }
     for (; may != 0; may &= may - 1) cast(__builtin_ctz(may));
     if (nearest >= 0) {
       lead = {oi, nearest, true};
