@@ -157,6 +157,67 @@ TEST(MeshScene, RayCastsEqualBruteForceOnAxisParallelAndGridRays) {
   }
 }
 
+// The box tests before a cast (mayHit, and mayHitMask for up to 32 rays from one origin) never
+// turn away a ray that brute force sees hit within the reach: rays through the vertices, along the
+// faces and grid lines, grazing the faces, parallel to an axis, ending on the surface, near and
+// far from the frame's origin; and they do turn most of the others away.
+TEST(MeshScene, BoxTestsBeforeACastNeverRejectARayThatHits) {
+  std::mt19937_64 rng(teleomap::test::testSeed(2326));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vector3d size(0.6, 0.9, 0.04);
+  for (const Vector3d& shift : {Vector3d(0, 0, 0), Vector3d(-800.0, 300.0, 1000.0)}) {
+    const auto box = tessellatedBox(size, 0.05);
+    std::vector<Vector3d> v = box->vertices();
+    for (auto& p : v) p += shift;
+    const tsim::TriangleMesh mesh(v, box->triangles(), "shifted box");
+    const int n = teleomap::test::testCount(1500);
+    int hits = 0, rejected = 0;
+    for (int i = 0; i < n; ++i) {
+      Vector3d o;
+      for (int k = 0; k < 3; ++k) {
+        const double h = 0.5 * size[k];
+        o[k] = i % 3 == 0 ? (u(rng) < 0 ? -h : h) : 1.6 * h * u(rng);  // on a face's plane, or near the box
+      }
+      o += shift;
+      double dx[32], dy[32], dz[32], range[2];
+      for (int k = 0; k < 32; ++k) {
+        Vector3d d;
+        const Vector3d& p = v[static_cast<size_t>((u(rng) + 1.0) * 0.5 * static_cast<double>(v.size() - 1))];
+        switch (k % 4) {
+          case 0: d = p - o; break;  // through a vertex
+          case 1: d = Vector3d::Unit(k / 4 % 3) * (u(rng) < 0 ? -1.0 : 1.0); break;
+          case 2: d = p - o; d[k / 4 % 3] *= 1e-9 * u(rng); break;  // grazing, or in a face's plane
+          default: d = Vector3d(u(rng), u(rng), u(rng));
+        }
+        if (d.squaredNorm() == 0.0) d = Vector3d::UnitZ();
+        d.normalize();
+        dx[k] = d.x(), dy[k] = d.y(), dz[k] = d.z();
+      }
+      // A reach that ends on the surface (the first ray's hit, when it has one), or any.
+      const double hit0 = mesh.rayCastBruteForce(o, Vector3d(dx[0], dy[0], dz[0]), tsim::kNoHit);
+      range[0] = std::isfinite(hit0) ? hit0 : 0.3;
+      range[1] = 0.02 + 0.5 * std::abs(u(rng));
+      for (const double r : range) {
+        const std::uint32_t mask = mesh.mayHitMask(o, dx, dy, dz, 32, r);
+        for (int k = 0; k < 32; ++k) {
+          const Vector3d d(dx[k], dy[k], dz[k]);
+          const bool hit = std::isfinite(mesh.rayCastBruteForce(o, d, r));
+          hits += hit;
+          if (hit) {
+            ASSERT_TRUE(mask >> k & 1u) << i << " ray " << k << " reach " << r << " shift " << shift.z();
+            ASSERT_TRUE(mesh.mayHit(o, d, r)) << i << " ray " << k;
+          } else {
+            rejected += (mask >> k & 1u) == 0;
+          }
+        }
+        ASSERT_EQ(mesh.mayHitMask(o, dx, dy, dz, 5, r), mask & 31u) << i;  // fewer rays: the first of them
+      }
+    }
+    EXPECT_GT(hits, n * 4);
+    EXPECT_GT(rejected, n * 16);
+  }
+}
+
 // nearSphere (the 4-wide float hierarchy) is conservative: every sphere that holds a point of the
 // surface is near; and it does prune.
 TEST(MeshScene, NearSphereNeverMissesATriangleWithinTheRadius) {
