@@ -18,8 +18,8 @@ namespace teleomap::sim {
 // A triangle mesh with its bounding-volume hierarchy (the header above); immutable once built.
 class TriangleMesh {
  public:
-  /// Builds the hierarchy (median split along the longest axis, up to 4 triangles a leaf; for ray
-  /// casts, collapsed to 4 children a node).
+  /// Builds the hierarchy (split by surface area near the root, then at the median along the
+  /// longest axis, up to 4 triangles a leaf; for ray casts, collapsed to 4 children a node).
   /// Throws InputError naming `source` on no triangle, a non-finite vertex or an index out of range.
   TriangleMesh(std::vector<Eigen::Vector3d> vertices, std::vector<Eigen::Vector3i> triangles,
                const std::string& source = "mesh");
@@ -103,7 +103,7 @@ class TriangleMesh {
     float b[2][3][4];  // [lower, upper][axis][child]
     int child[4];      // >= 0: inner node; kEmpty: no child; else ~(first * 8 + count) of a leaf
   };
-  int build(int first, int count, std::vector<Eigen::Vector3d>& centroids);
+  int build(int first, int count, std::vector<Eigen::Vector3d>& centroids, int depth);
   int build4(int binary_node);
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<Eigen::Vector3i> triangles_;

@@ -20,7 +20,10 @@ namespace {
 
 using Eigen::Vector3d;
 constexpr int kLeaf = 4;
-constexpr int kStack = 128;  // depth of a median-split tree of 2^64 triangles; ample
+// Split by surface area (SAH) for the top kSahDepth levels, then at the median: the tree is at most
+// kSahDepth + 31 levels deep, and a 4-wide walk holds at most 3 entries a level on its stack.
+constexpr int kSahDepth = 24;
+constexpr int kStack = 3 * (kSahDepth + 32) + 4;
 constexpr int kEmpty = INT_MIN;  // Node4::child: no child in this slot
 
 // Four children's box planes at once (GCC/Clang vector extension: SSE on x86-64, NEON on ARM,
@@ -189,7 +192,7 @@ TriangleMesh::TriangleMesh(std::vector<Vector3d> vertices, std::vector<Eigen::Ve
     centroids[i] = a + (tris_[i].e1 + tris_[i].e2) / 3.0;
   }
   nodes_.reserve(2 * triangles_.size() / kLeaf + 2);
-  build(0, static_cast<int>(tris_.size()), centroids);
+  build(0, static_cast<int>(tris_.size()), centroids, 0);
   centre_ = 0.5 * (nodes_[0].lo + nodes_[0].hi);
   half_ = 0.5 * (nodes_[0].hi - nodes_[0].lo);
   extent_ = half_.maxCoeff();
@@ -241,7 +244,7 @@ int TriangleMesh::build4(int binary_node) {
   return index;
 }
 
-int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids) {
+int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids, int depth) {
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   Vector3d lo = Vector3d::Constant(INFINITY), hi = Vector3d::Constant(-INFINITY);
@@ -262,15 +265,72 @@ int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids) 
     nodes_[static_cast<size_t>(index)].count = count;
     return index;
   }
-  int axis = 0;
-  (chi - clo).maxCoeff(&axis);
-  const int half = count / 2;
-  // Median split by centroid along the longest axis (triangles and centroids permuted together).
   std::vector<int> idx(static_cast<size_t>(count));
   std::iota(idx.begin(), idx.end(), first);
-  std::nth_element(idx.begin(), idx.begin() + half, idx.end(), [&](int x, int y) {
-    return centroids[static_cast<size_t>(x)][axis] < centroids[static_cast<size_t>(y)][axis];
-  });
+  int half = 0;
+  if (depth < kSahDepth) {
+    // Binned surface-area heuristic: the split between centroid bins that minimises the sum over
+    // both sides of triangles x box surface (a grid's cells stay whole: boxes that overlap less).
+    constexpr int kBins = 16;
+    auto area = [](const Vector3d& l, const Vector3d& h) {
+      const Vector3d e = (h - l).cwiseMax(0.0);
+      return e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
+    };
+    double best_cost = INFINITY;
+    int best_axis = -1, best_bin = -1;
+    for (int a = 0; a < 3; ++a) {
+      const double extent = chi[a] - clo[a];
+      if (!(extent > 0.0) || !std::isfinite(extent)) continue;  // (a bin from inf or NaN: undefined)
+      auto bin = [&](int i) {
+        return std::clamp(static_cast<int>((centroids[static_cast<size_t>(i)][a] - clo[a]) / extent * kBins), 0, kBins - 1);
+      };
+      int n[kBins] = {};
+      Vector3d bl[kBins], bh[kBins];
+      for (int b = 0; b < kBins; ++b) bl[b] = Vector3d::Constant(INFINITY), bh[b] = Vector3d::Constant(-INFINITY);
+      for (int i = first; i < first + count; ++i) {
+        const int b = bin(i);
+        const Tri& t = tris_[static_cast<size_t>(i)];
+        ++n[b];
+        for (const Vector3d& p : {t.a, Vector3d(t.a + t.e1), Vector3d(t.a + t.e2)}) {
+          bl[b] = bl[b].cwiseMin(p);
+          bh[b] = bh[b].cwiseMax(p);
+        }
+      }
+      double right_cost[kBins] = {};  // of bins [b, kBins)
+      Vector3d rl = Vector3d::Constant(INFINITY), rh = Vector3d::Constant(-INFINITY);
+      int rn = 0;
+      for (int b = kBins - 1; b > 0; --b) {
+        rl = rl.cwiseMin(bl[b]), rh = rh.cwiseMax(bh[b]), rn += n[b];
+        right_cost[b] = rn * area(rl, rh);
+      }
+      Vector3d ll = Vector3d::Constant(INFINITY), lh = Vector3d::Constant(-INFINITY);
+      int ln = 0;
+      for (int b = 0; b + 1 < kBins; ++b) {  // left: bins [0, b]
+        ll = ll.cwiseMin(bl[b]), lh = lh.cwiseMax(bh[b]), ln += n[b];
+        if (ln == 0 || ln == count) continue;
+        const double cost = ln * area(ll, lh) + right_cost[b + 1];
+        if (cost < best_cost) best_cost = cost, best_axis = a, best_bin = b;
+      }
+    }
+    if (best_axis >= 0) {
+      const int a = best_axis;
+      const double extent = chi[a] - clo[a];
+      const auto mid = std::partition(idx.begin(), idx.end(), [&](int i) {
+        return std::clamp(static_cast<int>((centroids[static_cast<size_t>(i)][a] - clo[a]) / extent * kBins), 0, kBins - 1) <= best_bin;
+      });
+      half = static_cast<int>(mid - idx.begin());
+    }
+  }
+  if (half <= 0 || half >= count) {
+    // Median split by centroid along the longest axis.
+    int axis = 0;
+    (chi - clo).maxCoeff(&axis);
+    half = count / 2;
+    std::nth_element(idx.begin(), idx.begin() + half, idx.end(), [&](int x, int y) {
+      return centroids[static_cast<size_t>(x)][axis] < centroids[static_cast<size_t>(y)][axis];
+    });
+  }
+  // Triangles and centroids permuted together.
   std::vector<Tri> t2(static_cast<size_t>(count));
   std::vector<Vector3d> c2(static_cast<size_t>(count));
   for (int k = 0; k < count; ++k) {
@@ -279,8 +339,8 @@ int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids) 
   }
   std::copy(t2.begin(), t2.end(), tris_.begin() + first);
   std::copy(c2.begin(), c2.end(), centroids.begin() + first);
-  build(first, half, centroids);
-  const int right = build(first + half, count - half, centroids);
+  build(first, half, centroids, depth + 1);
+  const int right = build(first + half, count - half, centroids, depth + 1);
   nodes_[static_cast<size_t>(index)].right = right;
   return index;
 }
