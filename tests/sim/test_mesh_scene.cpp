@@ -157,6 +157,67 @@ TEST(MeshScene, RayCastsEqualBruteForceOnAxisParallelAndGridRays) {
   }
 }
 
+// The box tests before a cast (mayHit, and mayHitMask for up to 32 rays from one origin) never
+// turn away a ray that brute force sees hit within the reach: rays through the vertices, along the
+// faces and grid lines, grazing the faces, parallel to an axis, ending on the surface, near and
+// far from the frame's origin; and they do turn most of the others away.
+TEST(MeshScene, BoxTestsBeforeACastNeverRejectARayThatHits) {
+  std::mt19937_64 rng(teleomap::test::testSeed(2326));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vector3d size(0.6, 0.9, 0.04);
+  for (const Vector3d& shift : {Vector3d(0, 0, 0), Vector3d(-800.0, 300.0, 1000.0)}) {
+    const auto box = tessellatedBox(size, 0.05);
+    std::vector<Vector3d> v = box->vertices();
+    for (auto& p : v) p += shift;
+    const tsim::TriangleMesh mesh(v, box->triangles(), "shifted box");
+    const int n = teleomap::test::testCount(1500);
+    int hits = 0, rejected = 0;
+    for (int i = 0; i < n; ++i) {
+      Vector3d o;
+      for (int k = 0; k < 3; ++k) {
+        const double h = 0.5 * size[k];
+        o[k] = i % 3 == 0 ? (u(rng) < 0 ? -h : h) : 1.6 * h * u(rng);  // on a face's plane, or near the box
+      }
+      o += shift;
+      double dx[32], dy[32], dz[32], range[2];
+      for (int k = 0; k < 32; ++k) {
+        Vector3d d;
+        const Vector3d& p = v[static_cast<size_t>((u(rng) + 1.0) * 0.5 * static_cast<double>(v.size() - 1))];
+        switch (k % 4) {
+          case 0: d = p - o; break;  // through a vertex
+          case 1: d = Vector3d::Unit(k / 4 % 3) * (u(rng) < 0 ? -1.0 : 1.0); break;
+          case 2: d = p - o; d[k / 4 % 3] *= 1e-9 * u(rng); break;  // grazing, or in a face's plane
+          default: d = Vector3d(u(rng), u(rng), u(rng));
+        }
+        if (d.squaredNorm() == 0.0) d = Vector3d::UnitZ();
+        d.normalize();
+        dx[k] = d.x(), dy[k] = d.y(), dz[k] = d.z();
+      }
+      // A reach that ends on the surface (the first ray's hit, when it has one), or any.
+      const double hit0 = mesh.rayCastBruteForce(o, Vector3d(dx[0], dy[0], dz[0]), tsim::kNoHit);
+      range[0] = std::isfinite(hit0) ? hit0 : 0.3;
+      range[1] = 0.02 + 0.5 * std::abs(u(rng));
+      for (const double r : range) {
+        const std::uint32_t mask = mesh.mayHitMask(o, dx, dy, dz, 32, r);
+        for (int k = 0; k < 32; ++k) {
+          const Vector3d d(dx[k], dy[k], dz[k]);
+          const bool hit = std::isfinite(mesh.rayCastBruteForce(o, d, r));
+          hits += hit;
+          if (hit) {
+            ASSERT_TRUE(mask >> k & 1u) << i << " ray " << k << " reach " << r << " shift " << shift.z();
+            ASSERT_TRUE(mesh.mayHit(o, d, r)) << i << " ray " << k;
+          } else {
+            rejected += (mask >> k & 1u) == 0;
+          }
+        }
+        ASSERT_EQ(mesh.mayHitMask(o, dx, dy, dz, 5, r), mask & 31u) << i;  // fewer rays: the first of them
+      }
+    }
+    EXPECT_GT(hits, n * 4);
+    EXPECT_GT(rejected, n * 16);
+  }
+}
+
 // nearSphere (the 4-wide float hierarchy) is conservative: every sphere that holds a point of the
 // surface is near; and it does prune.
 TEST(MeshScene, NearSphereNeverMissesATriangleWithinTheRadius) {
@@ -242,6 +303,50 @@ TEST(MeshScene, SensorsReadAMeshAsTheBoxItTessellates) {
     }
   }
   EXPECT_GT(seen, 1000);
+}
+
+// The simulator's mesh path (the culls, the hierarchy, and what it carries from one read to the
+// next: per ray the triangle hit last, per sensor the ray cast first and whether the mesh was seen,
+// which skips the sphere cull) gives the readings of brute force (every ray against every
+// triangle), bit for bit, obstacle included: a sweep that comes near two meshes and a box and
+// leaves them, read by one simulator, against a brute-force one at every step.
+TEST(MeshScene, MeshReadingsEqualBruteForceAlongASweep) {
+  const tk::Model m = tk::loadUrdfModel(teleomap::test::dataPath("robots/lingxi5.urdf"));
+  const ts::SensorRig rig = ts::makeSensorRig(m, ts::designedRigConfig());
+  tsim::Scene scene;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.3, Vector3d(0.2, 1, 0.1).normalized()).toRotationMatrix();
+  scene.obstacles.push_back(
+      tsim::Obstacle::triangleMesh("table", tessellatedBox(Vector3d(0.6, 0.9, 0.04), 0.04), Vector3d(0.85, 0.1, -0.1)));
+  scene.obstacles.push_back(tsim::Obstacle::box("post", Vector3d(0.45, -0.35, 0.1), Vector3d(0.08, 0.08, 0.5)));
+  scene.obstacles.push_back(
+      tsim::Obstacle::triangleMesh("crate", tessellatedBox(Vector3d(0.2, 0.25, 0.3), 0.04), Vector3d(0.5, 0.4, 0.15), R));
+  tsim::ProximitySimulator warm(m, rig), brute(m, rig);
+  brute.setBruteForceMeshes(true);
+  std::vector<ts::Reading> rw(static_cast<size_t>(rig.numSensors())), rf(rw.size());
+  std::vector<int> hw(rw.size()), hf(rw.size());
+  const int n = teleomap::test::testCount(400);
+  int seen[3] = {0, 0, 0}, changed = 0;
+  std::vector<int> last(rw.size(), -2);
+  for (int k = 0; k < n; ++k) {
+    const double t = 0.02 * k;
+    Eigen::VectorXd q(m.nq());
+    q << 1.2 * std::sin(0.7 * t), -0.35 + 0.3 * std::sin(0.9 * t), 0.5 + 0.5 * std::sin(0.5 * t), 0.6 * std::sin(1.3 * t), 0.0;
+    warm.read(q, scene, 0.0, rw, hw);
+    if (k % 4 != 0) continue;  // brute force is slow; the simulator carries its state across these
+    brute.read(q, scene, 0.0, rf, hf);
+    for (size_t s = 0; s < rw.size(); ++s) {
+      ASSERT_EQ(rw[s].distance, rf[s].distance) << k << " " << rig.sensors[s].name;
+      ASSERT_EQ(hw[s], hf[s]) << k << " " << rig.sensors[s].name;
+      if (hw[s] >= 0) ++seen[hw[s]];
+      changed += last[s] != -2 && last[s] != hw[s];
+      last[s] = hw[s];
+    }
+  }
+  // The sweep must see every obstacle and move the sensors from one to another or to nothing.
+  EXPECT_GT(seen[0], n);
+  EXPECT_GT(seen[1], n);
+  EXPECT_GT(seen[2], n);
+  EXPECT_GT(changed, n);
 }
 
 TEST(MeshScene, SceneFilesHoldMeshesAndBadOnesNameTheFileAndKey) {

@@ -5,6 +5,8 @@
 // ray hits its first triangle. Brute-force versions of the queries are kept for the benchmark and
 // the tests. Every query is allocation-free and exact (to rounding).
 #include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -16,8 +18,8 @@ namespace teleomap::sim {
 // A triangle mesh with its bounding-volume hierarchy (the header above); immutable once built.
 class TriangleMesh {
  public:
-  /// Builds the hierarchy (median split along the longest axis, up to 4 triangles a leaf; for ray
-  /// casts, collapsed to 4 children a node).
+  /// Builds the hierarchy (split by surface area near the root, then at the median along the
+  /// longest axis, up to 4 triangles a leaf; for ray casts, collapsed to 4 children a node).
   /// Throws InputError naming `source` on no triangle, a non-finite vertex or an index out of range.
   TriangleMesh(std::vector<Eigen::Vector3d> vertices, std::vector<Eigen::Vector3i> triangles,
                const std::string& source = "mesh");
@@ -32,6 +34,28 @@ class TriangleMesh {
   /// `hint` names is tested first, which shortens the ray before the traversal (any triangle is
   /// a valid hint: the result is the same); on return it names the triangle hit (or is kept).
   double rayCast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range, int& hint) const;
+  /// Whether origin + s * direction, s in [0, max_range], may hit a triangle: false when the
+  /// segment misses the mesh's box (Ericson 5.3.3, separating axes, no division, widened by a
+  /// margin far above rounding). rayCast's first step, inline for callers with many rays.
+  bool mayHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range) const {
+    if (!(max_range < std::numeric_limits<double>::infinity())) return max_range >= 0.0;
+    const Eigen::Vector3d orel = origin - centre_;
+    const double scale = orel.cwiseAbs().maxCoeff() + extent_;
+    const Eigen::Vector3d h = 0.5 * max_range * direction, m = orel + h;
+    const Eigen::Vector3d e = half_ + Eigen::Vector3d::Constant(1e-9 * scale);
+    const Eigen::Vector3d ah = h.cwiseAbs() + Eigen::Vector3d::Constant(1e-9 * scale);
+    if (std::abs(m.x()) > e.x() + ah.x() || std::abs(m.y()) > e.y() + ah.y() || std::abs(m.z()) > e.z() + ah.z())
+      return false;
+    const double slack = 1e-9 * scale * (scale + max_range);
+    return !(std::abs(m.y() * h.z() - m.z() * h.y()) > e.y() * ah.z() + e.z() * ah.y() + slack ||
+             std::abs(m.z() * h.x() - m.x() * h.z()) > e.x() * ah.z() + e.z() * ah.x() + slack ||
+             std::abs(m.x() * h.y() - m.y() * h.x()) > e.x() * ah.y() + e.y() * ah.x() + slack) &&
+           max_range >= 0.0;
+  }
+  /// mayHit for up to 32 rays from one origin at once (their directions in three arrays of n):
+  /// bit k set when ray k may hit (the same test, the rays side by side: vectorised).
+  std::uint32_t mayHitMask(const Eigen::Vector3d& origin, const double* dx, const double* dy, const double* dz, int n,
+                           double max_range) const;
   /// The smallest distance from the segment [a, b] to the surface, or `cutoff` when every
   /// triangle is farther (then the result is a lower bound: a query far from the mesh is cheap).
   double segmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -79,7 +103,7 @@ class TriangleMesh {
     float b[2][3][4];  // [lower, upper][axis][child]
     int child[4];      // >= 0: inner node; kEmpty: no child; else ~(first * 8 + count) of a leaf
   };
-  int build(int first, int count, std::vector<Eigen::Vector3d>& centroids);
+  int build(int first, int count, std::vector<Eigen::Vector3d>& centroids, int depth);
   int build4(int binary_node);
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<Eigen::Vector3i> triangles_;
@@ -87,7 +111,8 @@ class TriangleMesh {
   std::vector<Node> nodes_;
   std::vector<Node4> nodes4_;
   Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();  // of the root box
-  double extent_ = 0.0;                               // its largest half extent
+  Eigen::Vector3d half_ = Eigen::Vector3d::Zero();    // its half extents
+  double extent_ = 0.0;                               // the largest of them
 };
 
 /// A mesh file (STL, OBJ, PLY, anything Assimp reads), every mesh inside it, scaled by `scale`.

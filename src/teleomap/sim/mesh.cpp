@@ -20,7 +20,10 @@ namespace {
 
 using Eigen::Vector3d;
 constexpr int kLeaf = 4;
-constexpr int kStack = 128;  // depth of a median-split tree of 2^64 triangles; ample
+// Split by surface area (SAH) for the top kSahDepth levels, then at the median: the tree is at most
+// kSahDepth + 31 levels deep, and a 4-wide walk holds at most 3 entries a level on its stack.
+constexpr int kSahDepth = 24;
+constexpr int kStack = 3 * (kSahDepth + 32) + 4;
 constexpr int kEmpty = INT_MIN;  // Node4::child: no child in this slot
 
 // Four children's box planes at once (GCC/Clang vector extension: SSE on x86-64, NEON on ARM,
@@ -189,9 +192,10 @@ TriangleMesh::TriangleMesh(std::vector<Vector3d> vertices, std::vector<Eigen::Ve
     centroids[i] = a + (tris_[i].e1 + tris_[i].e2) / 3.0;
   }
   nodes_.reserve(2 * triangles_.size() / kLeaf + 2);
-  build(0, static_cast<int>(tris_.size()), centroids);
+  build(0, static_cast<int>(tris_.size()), centroids, 0);
   centre_ = 0.5 * (nodes_[0].lo + nodes_[0].hi);
-  extent_ = (0.5 * (nodes_[0].hi - nodes_[0].lo)).maxCoeff();
+  half_ = 0.5 * (nodes_[0].hi - nodes_[0].lo);
+  extent_ = half_.maxCoeff();
   if (!std::isfinite(centre_.squaredNorm()) || !(extent_ < 1e30))
     throw InputError(source + ": the mesh's vertices are too far apart");
   nodes4_.reserve(nodes_.size() / 2 + 1);
@@ -240,7 +244,7 @@ int TriangleMesh::build4(int binary_node) {
   return index;
 }
 
-int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids) {
+int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids, int depth) {
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   Vector3d lo = Vector3d::Constant(INFINITY), hi = Vector3d::Constant(-INFINITY);
@@ -261,15 +265,72 @@ int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids) 
     nodes_[static_cast<size_t>(index)].count = count;
     return index;
   }
-  int axis = 0;
-  (chi - clo).maxCoeff(&axis);
-  const int half = count / 2;
-  // Median split by centroid along the longest axis (triangles and centroids permuted together).
   std::vector<int> idx(static_cast<size_t>(count));
   std::iota(idx.begin(), idx.end(), first);
-  std::nth_element(idx.begin(), idx.begin() + half, idx.end(), [&](int x, int y) {
-    return centroids[static_cast<size_t>(x)][axis] < centroids[static_cast<size_t>(y)][axis];
-  });
+  int half = 0;
+  if (depth < kSahDepth) {
+    // Binned surface-area heuristic: the split between centroid bins that minimises the sum over
+    // both sides of triangles x box surface (a grid's cells stay whole: boxes that overlap less).
+    constexpr int kBins = 16;
+    auto area = [](const Vector3d& l, const Vector3d& h) {
+      const Vector3d e = (h - l).cwiseMax(0.0);
+      return e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
+    };
+    double best_cost = INFINITY;
+    int best_axis = -1, best_bin = -1;
+    for (int a = 0; a < 3; ++a) {
+      const double extent = chi[a] - clo[a];
+      if (!(extent > 0.0) || !std::isfinite(extent)) continue;  // (a bin from inf or NaN: undefined)
+      auto bin = [&](int i) {
+        return std::clamp(static_cast<int>((centroids[static_cast<size_t>(i)][a] - clo[a]) / extent * kBins), 0, kBins - 1);
+      };
+      int n[kBins] = {};
+      Vector3d bl[kBins], bh[kBins];
+      for (int b = 0; b < kBins; ++b) bl[b] = Vector3d::Constant(INFINITY), bh[b] = Vector3d::Constant(-INFINITY);
+      for (int i = first; i < first + count; ++i) {
+        const int b = bin(i);
+        const Tri& t = tris_[static_cast<size_t>(i)];
+        ++n[b];
+        for (const Vector3d& p : {t.a, Vector3d(t.a + t.e1), Vector3d(t.a + t.e2)}) {
+          bl[b] = bl[b].cwiseMin(p);
+          bh[b] = bh[b].cwiseMax(p);
+        }
+      }
+      double right_cost[kBins] = {};  // of bins [b, kBins)
+      Vector3d rl = Vector3d::Constant(INFINITY), rh = Vector3d::Constant(-INFINITY);
+      int rn = 0;
+      for (int b = kBins - 1; b > 0; --b) {
+        rl = rl.cwiseMin(bl[b]), rh = rh.cwiseMax(bh[b]), rn += n[b];
+        right_cost[b] = rn * area(rl, rh);
+      }
+      Vector3d ll = Vector3d::Constant(INFINITY), lh = Vector3d::Constant(-INFINITY);
+      int ln = 0;
+      for (int b = 0; b + 1 < kBins; ++b) {  // left: bins [0, b]
+        ll = ll.cwiseMin(bl[b]), lh = lh.cwiseMax(bh[b]), ln += n[b];
+        if (ln == 0 || ln == count) continue;
+        const double cost = ln * area(ll, lh) + right_cost[b + 1];
+        if (cost < best_cost) best_cost = cost, best_axis = a, best_bin = b;
+      }
+    }
+    if (best_axis >= 0) {
+      const int a = best_axis;
+      const double extent = chi[a] - clo[a];
+      const auto mid = std::partition(idx.begin(), idx.end(), [&](int i) {
+        return std::clamp(static_cast<int>((centroids[static_cast<size_t>(i)][a] - clo[a]) / extent * kBins), 0, kBins - 1) <= best_bin;
+      });
+      half = static_cast<int>(mid - idx.begin());
+    }
+  }
+  if (half <= 0 || half >= count) {
+    // Median split by centroid along the longest axis.
+    int axis = 0;
+    (chi - clo).maxCoeff(&axis);
+    half = count / 2;
+    std::nth_element(idx.begin(), idx.begin() + half, idx.end(), [&](int x, int y) {
+      return centroids[static_cast<size_t>(x)][axis] < centroids[static_cast<size_t>(y)][axis];
+    });
+  }
+  // Triangles and centroids permuted together.
   std::vector<Tri> t2(static_cast<size_t>(count));
   std::vector<Vector3d> c2(static_cast<size_t>(count));
   for (int k = 0; k < count; ++k) {
@@ -278,30 +339,16 @@ int TriangleMesh::build(int first, int count, std::vector<Vector3d>& centroids) 
   }
   std::copy(t2.begin(), t2.end(), tris_.begin() + first);
   std::copy(c2.begin(), c2.end(), centroids.begin() + first);
-  build(first, half, centroids);
-  const int right = build(first + half, count - half, centroids);
+  build(first, half, centroids, depth + 1);
+  const int right = build(first + half, count - half, centroids, depth + 1);
   nodes_[static_cast<size_t>(index)].right = right;
   return index;
 }
 
 double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_range, int& hint) const {
-  if (!(max_range >= 0.0)) return INFINITY;
-  // A segment that misses the mesh's box (Ericson 5.3.3, separating axes, no division; widened by
-  // a margin far above rounding) misses every triangle.
+  if (!mayHit(o, d, max_range)) return INFINITY;
   const Vector3d orel = o - centre_;
   const double scale = orel.cwiseAbs().maxCoeff() + extent_;
-  if (std::isfinite(max_range)) {
-    const Vector3d h = 0.5 * max_range * d, m = orel + h;
-    const Vector3d e = 0.5 * (nodes_[0].hi - nodes_[0].lo) + Vector3d::Constant(1e-9 * scale);
-    const Vector3d ah = h.cwiseAbs() + Vector3d::Constant(1e-9 * scale);
-    if (std::abs(m.x()) > e.x() + ah.x() || std::abs(m.y()) > e.y() + ah.y() || std::abs(m.z()) > e.z() + ah.z())
-      return INFINITY;
-    const double slack = 1e-9 * scale * (scale + max_range);
-    if (std::abs(m.y() * h.z() - m.z() * h.y()) > e.y() * ah.z() + e.z() * ah.y() + slack ||
-        std::abs(m.z() * h.x() - m.x() * h.z()) > e.x() * ah.z() + e.z() * ah.x() + slack ||
-        std::abs(m.x() * h.y() - m.y() * h.x()) > e.x() * ah.y() + e.y() * ah.x() + slack)
-      return INFINITY;
-  }
   // The slab test in float, 4 boxes at a time, relative to the root's centre. Each box is widened
   // by delta on every side, through the origin: near planes are reached from o + delta, far ones
   // from o - delta (along the ray's sign per axis). Float rounding of the origin, the boxes'
@@ -327,7 +374,10 @@ double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_ra
   double best = max_range;
   bool hit = false;
   int best_tri = -1;
-  if (hint >= 0 && hint < static_cast<int>(tris_.size())) {  // a hit there only prunes more
+  // The hint triangle is tested first (a hit there only prunes more) and not again in its leaf:
+  // the same test gives the same value, which could change nothing there.
+  const int tested = hint >= 0 && hint < static_cast<int>(tris_.size()) ? hint : -1;
+  if (tested >= 0) {
     const Tri& t = tris_[static_cast<size_t>(hint)];
     const double s = rayTriangle(o, d, t.a, t.e1, t.e2);
     if (s <= best) {
@@ -351,6 +401,7 @@ double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_ra
     if (node < 0) {  // a leaf
       const int first = (~node) >> 3, end = first + ((~node) & 7);
       for (int i = first; i < end; ++i) {
+        if (i == tested) continue;
         const Tri& t = tris_[static_cast<size_t>(i)];
         const double s = rayTriangle(o, d, t.a, t.e1, t.e2);
         if (s < best || (s == best && !hit)) {
@@ -391,6 +442,32 @@ double TriangleMesh::rayCast(const Vector3d& o, const Vector3d& d, double max_ra
   if (!hit) return INFINITY;
   hint = best_tri;
   return best;
+}
+
+std::uint32_t TriangleMesh::mayHitMask(const Vector3d& o, const double* dx, const double* dy, const double* dz, int n,
+                                       double max_range) const {
+  n = std::clamp(n, 0, 32);
+  const std::uint32_t all = n == 32 ? ~0u : (1u << n) - 1u;
+  if (!(max_range < INFINITY)) return max_range >= 0.0 ? all : 0u;
+  if (!(max_range >= 0.0)) return 0u;
+  // mayHit's separating axes and margins, per ray.
+  const Vector3d orel = o - centre_;
+  const double scale = orel.cwiseAbs().maxCoeff() + extent_;
+  const double margin = 1e-9 * scale, slack = 1e-9 * scale * (scale + max_range), half = 0.5 * max_range;
+  const double ex = half_.x() + margin, ey = half_.y() + margin, ez = half_.z() + margin;
+  const double ox = orel.x(), oy = orel.y(), oz = orel.z();
+  std::uint32_t mask = 0;
+  for (int k = 0; k < n; ++k) {
+    const double hx = half * dx[k], hy = half * dy[k], hz = half * dz[k];
+    const double mx = ox + hx, my = oy + hy, mz = oz + hz;
+    const double ax = std::abs(hx) + margin, ay = std::abs(hy) + margin, az = std::abs(hz) + margin;
+    const bool miss = std::abs(mx) > ex + ax || std::abs(my) > ey + ay || std::abs(mz) > ez + az ||
+                      std::abs(my * hz - mz * hy) > ey * az + ez * ay + slack ||
+                      std::abs(mz * hx - mx * hz) > ex * az + ez * ax + slack ||
+                      std::abs(mx * hy - my * hx) > ex * ay + ey * ax + slack;
+    mask |= (miss ? 0u : 1u) << k;
+  }
+  return mask;
 }
 
 double TriangleMesh::segmentDistance(const Vector3d& a, const Vector3d& b, double cutoff) const {
