@@ -47,6 +47,15 @@ tmap::SlaveLimits limitsOf(const tk::Model& m) {
 
 double cosine(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.dot(b) / (a.norm() * b.norm()); }
 
+// An arm with its limits and the workspaces the limiter and the finite differences need.
+struct Arm {
+  explicit Arm(const char* name) : m(robot(name)), lim(limitsOf(m)), d(m), ws(m) {}
+  tk::Model m;
+  tmap::SlaveLimits lim;
+  tk::Data d;
+  tmap::ToolStepWorkspace ws;
+};
+
 }  // namespace
 
 // Without lag the step is the operator's, bit for bit (nothing computed); with lag, at the
@@ -150,12 +159,12 @@ TEST(FollowToolLimitProperty, InsideTheLimitsAndTheToolAlongTheTargetsStep) {
 // While the operator moves, the catch-up (tau 0.5 s, a lag of 0.6 rad) moves the tool along the
 // target's tool step or not at all; once the operator holds still it converges to the target.
 TEST(FollowToolLimit, TheCatchUpFollowsTheHandAndConvergesWhenItHolds) {
-  const tk::Model m = robot("jaco2");
-  const tmap::SlaveLimits lim = limitsOf(m);
-  tk::Data d(m);
-  tmap::ToolStepWorkspace ws(m);
+  Arm arm("jaco2");
+  const tk::Model& m = arm.m;
+  const tmap::SlaveLimits& lim = arm.lim;
+  tk::Data& d = arm.d;
+  tmap::ToolStepWorkspace& ws = arm.ws;
   const int nq = m.nq();
-  std::mt19937_64 rng(teleomap::test::testSeed(2133));
   Eigen::VectorXd goal = 0.5 * (lim.lower + lim.upper), command = goal, out(nq);
   for (int k = 0; k < nq; ++k) command[k] += k % 2 == 0 ? 0.6 : -0.6;
   const double dt = 0.01;
@@ -197,10 +206,11 @@ TEST(FollowToolLimit, AllocatesNothing) {
 // the target's tool (finite differences of FK), it moves smaller, not frozen; slowed to within the
 // limits, the command converges to the full motion.
 TEST(FollowToolLimit, InPhaseOnAFastSineAndFullSizeAgainWhenSlow) {
-  const tk::Model m = robot("jaco2");
-  const tmap::SlaveLimits lim = limitsOf(m);
-  tk::Data d(m);
-  tmap::ToolStepWorkspace ws(m);
+  Arm arm("jaco2");
+  const tk::Model& m = arm.m;
+  const tmap::SlaveLimits& lim = arm.lim;
+  tk::Data& d = arm.d;
+  tmap::ToolStepWorkspace& ws = arm.ws;
   const int nq = m.nq();
   const Eigen::VectorXd centre = 0.5 * (lim.lower + lim.upper);
   Eigen::VectorXd dir = Eigen::VectorXd::Zero(nq);
