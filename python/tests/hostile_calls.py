@@ -102,6 +102,8 @@ def cases(tmp):
                      ("engage_time", "-1.0"), ("limiter", "'x'"), ("beyond_habitual", "'x'"), ("habitual", "'x'"),
                      ("clamp_to_habitual", "'x'")]:
         add(f"Mapper.{key}.{bad}", f"tm.Mapper(table, human, slave, {key}={bad})", key, key.replace("_", " "))
+    add("Mapper.tool_link.unknown", "tm.Mapper(table, human, slave, tool_link='nope')", "tool_link", "nope")
+    add("Mapper.tool_link.none", "tm.Mapper(table, human, slave, tool_link=None)", "tool_link")
     add("Mapper.table.none", "tm.Mapper(None, human, slave)", "table")
     add("Mapper.master.slave_swapped", "tm.Mapper(table, slave, human)", "master", "slave", "joint")
     for bad, why in [("None", "none"), ("np.zeros(3)", "short"), ("'abc'", "str"), ("np.full(5, NAN)", "nan"),
