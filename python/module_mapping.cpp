@@ -317,16 +317,12 @@ void bindMapping(py::module_& m) {
              o.position_margin = position_margin;
              o.catchup_time = catchup_time;
              o.engage_time = engage_time;
-             if (limiter == "follow") {
-               o.limiter = tmap::Limiter::Follow;
-             } else if (limiter == "follow-joint") {
-               o.limiter = tmap::Limiter::FollowJoint;
-             } else if (limiter == "per-joint") {
-               o.limiter = tmap::Limiter::PerJoint;
-             } else {
+             const std::optional<tmap::Limiter> l = tmap::limiterFromName(limiter);
+             if (!l) {
                throw teleomap::InputError("Mapper: limiter must be 'follow', 'follow-joint' or 'per-joint', got '" +
                                           limiter + "'");
              }
+             o.limiter = *l;
              o.tool_link = tool_link;
              o.clamp_to_habitual = clamp_to_habitual;
              if (beyond_habitual == "compress") {

@@ -124,9 +124,7 @@ int runEvaluate(const EvaluateOptions& o) {
   eo.run.table = (o.mapping == "table" || eo.run.baseline) ? o.table : o.mapping;
   eo.run.habitual = o.habitual;
   eo.run.tip_link = o.tip;
-  eo.run.mapper.limiter = o.limiter == "per-joint"      ? mapping::Limiter::PerJoint
-                          : o.limiter == "follow-joint" ? mapping::Limiter::FollowJoint
-                                                        : mapping::Limiter::Follow;
+  eo.run.mapper.limiter = mapping::limiterFromName(o.limiter).value_or(mapping::Limiter::Follow);  // checked at parse
   eo.run.mapper.catchup_time = o.catchup_time;
   eo.run.mapper.catchup_lag = o.catchup_lag;
   eo.run.mapper.tool_damping = o.tool_damping;

@@ -160,10 +160,7 @@ TEST(FollowToolLimitProperty, InsideTheLimitsAndTheToolAlongTheTargetsStep) {
 // target's tool step or not at all; once the operator holds still it converges to the target.
 TEST(FollowToolLimit, TheCatchUpFollowsTheHandAndConvergesWhenItHolds) {
   Arm arm("jaco2");
-  const tk::Model& m = arm.m;
-  const tmap::SlaveLimits& lim = arm.lim;
-  tk::Data& d = arm.d;
-  tmap::ToolStepWorkspace& ws = arm.ws;
+  auto& [m, lim, d, ws] = arm;
   const int nq = m.nq();
   Eigen::VectorXd goal = 0.5 * (lim.lower + lim.upper), command = goal, out(nq);
   for (int k = 0; k < nq; ++k) command[k] += k % 2 == 0 ? 0.6 : -0.6;
@@ -207,10 +204,7 @@ TEST(FollowToolLimit, AllocatesNothing) {
 // limits, the command converges to the full motion.
 TEST(FollowToolLimit, InPhaseOnAFastSineAndFullSizeAgainWhenSlow) {
   Arm arm("jaco2");
-  const tk::Model& m = arm.m;
-  const tmap::SlaveLimits& lim = arm.lim;
-  tk::Data& d = arm.d;
-  tmap::ToolStepWorkspace& ws = arm.ws;
+  auto& [m, lim, d, ws] = arm;
   const int nq = m.nq();
   const Eigen::VectorXd centre = 0.5 * (lim.lower + lim.upper);
   Eigen::VectorXd dir = Eigen::VectorXd::Zero(nq);

@@ -16,6 +16,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "teleomap/kinematics/data.hpp"
@@ -34,6 +35,10 @@ enum class Limiter {
   FollowJoint,  // the same without the correction: the joint step as it is (the earlier Follow; for comparison)
   PerJoint,     // each joint's step clipped on its own (rateLimit): bends the direction; for comparison
 };
+
+/// The limiter named as the command line and the Python module name it ("follow", "follow-joint",
+/// "per-joint"); nullopt for any other name.
+std::optional<Limiter> limiterFromName(std::string_view name);
 
 /// What the map does past the habitual workspace.
 enum class BeyondHabitual {

@@ -48,15 +48,6 @@ std::uint64_t followLimit(const Eigen::Ref<const Eigen::VectorXd>& previous_comm
                           double fraction, double dt, double catchup_time, double catchup_lag,
                           Eigen::Ref<Eigen::VectorXd> out);
 
-/// followLimit() with the operator's step given instead of previous_mapped (`step`, e.g. corrected
-/// by toolDirectionStep() so that the tool keeps its direction while the command lags); step 2's
-/// error is still mapped - (previous_command + the scaled step). `out` may alias no input.
-std::uint64_t followStepLimit(const Eigen::Ref<const Eigen::VectorXd>& previous_command,
-                              const Eigen::Ref<const Eigen::VectorXd>& step,
-                              const Eigen::Ref<const Eigen::VectorXd>& mapped, const SlaveLimits& limits,
-                              double fraction, double dt, double catchup_time, double catchup_lag,
-                              Eigen::Ref<Eigen::VectorXd> out);
-
 /// Bit mask helper.
 inline std::uint64_t jointBit(int k) { return std::uint64_t{1} << (k < 63 ? k : 63); }
 

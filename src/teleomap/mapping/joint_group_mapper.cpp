@@ -24,6 +24,13 @@ constexpr double kEngagedTolerance = 1e-6;
 inline double soften(double u) noexcept { return u / std::sqrt(1.0 + u * u); }
 }  // namespace
 
+std::optional<Limiter> limiterFromName(std::string_view name) {
+  if (name == "follow") return Limiter::Follow;
+  if (name == "follow-joint") return Limiter::FollowJoint;
+  if (name == "per-joint") return Limiter::PerJoint;
+  return std::nullopt;
+}
+
 JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
                                    const kinematics::Model& slave, const HabitualWorkspace* habitual,
                                    MapperOptions options)
@@ -522,7 +529,7 @@ MapResult JointGroupMapper::update(const Eigen::Ref<const Eigen::VectorXd>& q_hu
       }
       if (options_.limiter == Limiter::PerJoint) {
         st.velocity_limited = rateLimit(target_, goal_, limits_, options_.velocity_fraction, h, target_);
-      } else if (options_.limiter == Limiter::FollowJoint || !tool_ws_) {
+      } else if (options_.limiter == Limiter::FollowJoint) {
         st.velocity_limited = followLimit(target_, prev_goal_, goal_, limits_, options_.velocity_fraction, h,
                                           options_.catchup_time, options_.catchup_lag, scratch_);
         target_ = scratch_;

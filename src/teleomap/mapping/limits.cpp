@@ -46,13 +46,4 @@ std::uint64_t followLimit(const Eigen::Ref<const Eigen::VectorXd>& previous_comm
                         limits, fraction, dt, catchup_time, catchup_lag, out, [](auto&&, double) {});
 }
 
-std::uint64_t followStepLimit(const Eigen::Ref<const Eigen::VectorXd>& previous_command,
-                              const Eigen::Ref<const Eigen::VectorXd>& step,
-                              const Eigen::Ref<const Eigen::VectorXd>& mapped, const SlaveLimits& limits,
-                              double fraction, double dt, double catchup_time, double catchup_lag,
-                              Eigen::Ref<Eigen::VectorXd> out) {
-  return detail::follow(previous_command, [&](Eigen::Index k) { return step[k]; }, mapped, limits, fraction, dt,
-                        catchup_time, catchup_lag, out, [](auto&&, double) {});
-}
-
 }  // namespace teleomap::mapping

@@ -1,7 +1,6 @@
 // The tool-direction correction of the operator's step (see tool_direction.hpp).
 #include "teleomap/mapping/tool_direction.hpp"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
@@ -14,32 +13,18 @@ ToolStepWorkspace::ToolStepWorkspace(const kinematics::Model& slave)
     : data(slave),
       j_goal(3, slave.nq()),
       j_command(3, slave.nq()),
+      weight(Eigen::VectorXd::Zero(slave.nq())),
       step(Eigen::VectorXd::Zero(slave.nq())),
       budget(Eigen::VectorXd::Zero(slave.nq())) {}
 
 namespace {
-// A joint's weight in the corrections: its budget squared, relative to the largest finite one.
-inline double weight(double budget, double largest) {
-  const double r = largest > 0.0 && std::isfinite(budget) ? budget / largest : 1.0;
-  return r * r;
-}
-double largestFinite(const Eigen::Ref<const Eigen::VectorXd>& budget) {
-  double largest = 0.0;
-  for (Eigen::Index k = 0; k < budget.size(); ++k)
-    if (std::isfinite(budget[k])) largest = std::max(largest, budget[k]);
-  return largest;
-}
-// dq = W Jc^T (Jc W Jc^T + damping^2 I)^-1 v: the weighted, damped joint motion moving the tool by v.
+// dq = W Jc^T (Jc W Jc^T + damping^2 I)^-1 v, from the factors toolDirectionStep() left in ws: the
+// weighted, damped joint motion moving the tool by v.
 template <class Out>
-void jointMotionFor(const ToolStepWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& budget, double largest,
-                    double damping, const Eigen::Vector3d& v, Out&& apply) {
-  const Eigen::Index n = budget.size();
-  Eigen::Matrix3d a = damping * damping * Eigen::Matrix3d::Identity();
-  for (Eigen::Index k = 0; k < n; ++k)
-    a.noalias() += weight(budget[k], largest) * ws.j_command.col(k) * ws.j_command.col(k).transpose();
-  const Eigen::Vector3d y = a.ldlt().solve(v);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const double c = weight(budget[k], largest) * ws.j_command.col(k).dot(y);
+void jointMotionFor(const ToolStepWorkspace& ws, const Eigen::Vector3d& v, Out&& apply) {
+  const Eigen::Vector3d y = ws.inverse.solve(v);
+  for (Eigen::Index k = 0; k < ws.weight.size(); ++k) {
+    const double c = ws.weight[k] * ws.j_command.col(k).dot(y);
     apply(k, std::isfinite(c) ? c : 0.0);
   }
 }
@@ -73,9 +58,19 @@ bool toolDirectionStep(const kinematics::Model& slave, int tool_link,
     miss += (ws.j_goal.col(k) - ws.j_command.col(k)) * step[k];
     ws.tool_step += ws.j_goal.col(k) * step[k];
   }
+  // W: each joint's budget squared, relative to the largest finite one (1 for an infinite one).
+  double largest = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k)
+    if (std::isfinite(budget[k])) largest = std::max(largest, budget[k]);
+  Eigen::Matrix3d a = damping * damping * Eigen::Matrix3d::Identity();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double r = largest > 0.0 && std::isfinite(budget[k]) ? budget[k] / largest : 1.0;
+    ws.weight[k] = r * r;
+    a.noalias() += ws.weight[k] * ws.j_command.col(k) * ws.j_command.col(k).transpose();
+  }
+  ws.inverse.compute(a);
   ws.corrected = true;
-  const double largest = largestFinite(budget);
-  jointMotionFor(ws, budget, largest, damping, miss, [&](Eigen::Index k, double c) { out[k] = step[k] + c; });
+  jointMotionFor(ws, miss, [&](Eigen::Index k, double c) { out[k] = step[k] + c; });
   return true;
 }
 
@@ -92,7 +87,6 @@ std::uint64_t followToolLimit(const kinematics::Model& slave, int tool_link,
     ws.budget[k] = fraction * limits.velocity[k] * h;
   }
   toolDirectionStep(slave, tool_link, previous_command, previous_goal, ws.step, ws.budget, damping, ws, ws.step);
-  const double largest = largestFinite(ws.budget);
   // Without a correction (no lag) the catch-up moves along the step: nothing to take out.
   const auto keep_direction = [&](Eigen::Ref<Eigen::VectorXd> catchup, double) {
     const double u2 = ws.tool_step.squaredNorm();
@@ -101,7 +95,7 @@ std::uint64_t followToolLimit(const kinematics::Model& slave, int tool_link,
     for (Eigen::Index k = 0; k < n; ++k) v += ws.j_command.col(k) * catchup[k];
     const double along = v.dot(ws.tool_step) / u2;
     const Eigen::Vector3d across = along >= 0.0 ? Eigen::Vector3d(v - along * ws.tool_step) : v;
-    jointMotionFor(ws, ws.budget, largest, damping, across, [&](Eigen::Index k, double c) { catchup[k] -= c; });
+    jointMotionFor(ws, across, [&](Eigen::Index k, double c) { catchup[k] -= c; });
   };
   return detail::follow(previous_command, [&](Eigen::Index k) { return ws.step[k]; }, goal, limits, fraction, dt,
                         catchup_time, catchup_lag, out, keep_direction);
