@@ -12,6 +12,7 @@ slave_offset:
   joint_4: 4.83287757
   joint_5: 3.24147526
   joint_6: 4.78234209
+tool_goal: {link: tool_link, scale: 0.762031, offset: [0.137755, -0.043058, 0.319948]}
 rows:
   - {motion: "shoulder_pitch -> joint_1", master: shoulder_pitch, slave: joint_1, k: -0.20758560, d: 0.00000000, q0: -2.00000000, range: [-2.00000000, -0.80973456]}
   - {motion: "shoulder_pitch -> joint_1", master: shoulder_pitch, slave: joint_1, k: -0.03189473, d: -0.24708196, q0: -0.80973456, range: [-0.80973456, 0.38053088]}

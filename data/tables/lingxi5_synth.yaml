@@ -11,6 +11,7 @@ slave_offset:
   elbow_pitch: 3.01054345
   wrist_pitch: 0.69225121
   wrist_roll: -0.74302312
+tool_goal: {link: tool_link, scale: 0.865527, offset: [0.338347, 0.063745, 1.083437]}
 rows:
   - {motion: "shoulder_pitch -> base_yaw", master: shoulder_pitch, slave: base_yaw, k: -0.23574602, d: 0.00000000, q0: -2.00000000, range: [-2.00000000, -0.80973456]}
   - {motion: "shoulder_pitch -> base_yaw", master: shoulder_pitch, slave: base_yaw, k: -0.19040655, d: -0.28060034, q0: -0.80973456, range: [-0.80973456, 0.38053088]}

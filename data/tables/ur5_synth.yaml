@@ -12,6 +12,7 @@ slave_offset:
   wrist_1_joint: 0.23433692
   wrist_2_joint: -3.14795582
   wrist_3_joint: 0.06844380
+tool_goal: {link: tool0, scale: 0.705369, offset: [0.143753, -0.032955, 0.138171]}
 rows:
   - {motion: "shoulder_pitch -> shoulder_pan_joint", master: shoulder_pitch, slave: shoulder_pan_joint, k: 0.46270925, d: 0.00000000, q0: -2.00000000, range: [-2.00000000, -0.80973456]}
   - {motion: "shoulder_pitch -> shoulder_pan_joint", master: shoulder_pitch, slave: shoulder_pan_joint, k: 0.26892463, d: 0.55074682, q0: -0.80973456, range: [-0.80973456, 0.38053088]}

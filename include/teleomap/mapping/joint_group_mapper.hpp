@@ -71,6 +71,10 @@ struct MapperOptions {
   std::string tool_link;            // Follow: the slave link whose origin keeps its direction ("": the model's last link)
   double tool_damping = 0.03;       // [m] Follow: damping of the correction near singular poses (> 0; chosen on
                                     //     the tuning recordings: 0.001-1 tried)
+  int tool_goal_iterations = 2;     // [-] damped least-squares steps of the rows' output towards the table's tool
+                                    //     goal (0: the rows alone; no effect on a table without tool_goal:)
+  double tool_goal_damping = 0.1;   // [m] their damping (> 0): a larger one moves the joints less near singular poses
+                                    //     (both chosen on the tuning recordings, docs/mapping.md "The tool goal")
 };
 
 // Bits of MapStatus::flags.
@@ -85,6 +89,7 @@ enum MapFlag : std::uint32_t {
   kElbowAbove = 1u << 7,       // condition state: elbow above the shoulder (else below; never set
                                // when the table has no elbow condition)
   kInLimitBand = 1u << 8,      // some slave joint's output was compressed towards a position limit
+  kToolGoalFailed = 1u << 9,   // the tool-goal steps gave a non-finite pose: the rows' output is used alone
 };
 
 // What the mapper did in a cycle (flags and per-joint bits).
@@ -153,8 +158,8 @@ class JointGroupMapper {
   // slave target (the steps above). Before engage(): the target holds (kNotEngaged).
   MapResult update(const Eigen::Ref<const Eigen::VectorXd>& q_human, double dt) noexcept;
 
-  /// Eq. 1 alone (plus the table's slave_offset) at a given condition state, no clamping of the master, no slave limits (for
-  /// tests and tools). `out` must have slave nq entries.
+  /// Eq. 1 alone (plus the table's slave_offset) at a given condition state, no clamping of the master, no slave limits,
+  /// no tool goal (for tests and tools). `out` must have slave nq entries.
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& q_human, bool elbow_above,
                 Eigen::Ref<Eigen::VectorXd> out) const noexcept;
   /// Elbow height above the shoulder [m] from the master model's kinematics (the origins of
@@ -185,6 +190,14 @@ class JointGroupMapper {
   double engageDuration() const { return engage_duration_ > 0.0 ? engage_duration_ : 0.0; }
   // The elbow condition's current state (elbow above the shoulder).
   bool elbowAbove() const { return elbow_above_; }
+  /// The table's tool goal is applied (it has one and tool_goal_iterations > 0).
+  bool usesToolGoal() const { return goal_ws_.has_value(); }
+  /// [m] the tool goal of an operator pose q_human (master nq), in the slave's base frame; zero
+  /// without a tool goal. Allocates nothing.
+  Eigen::Vector3d toolGoal(const Eigen::Ref<const Eigen::VectorXd>& q_human) noexcept;
+  /// Moves `q` (slave nq) towards the tool goal `goal` [m]: tool_goal_iterations damped
+  /// least-squares steps. False (q untouched) without a tool goal or when a step is not finite.
+  bool stepTowardsToolGoal(const Eigen::Vector3d& goal, Eigen::Ref<Eigen::VectorXd> q) noexcept;
 
  private:
   enum class State { NotEngaged, Engaging, Tracking, Clutched };
@@ -231,6 +244,15 @@ class JointGroupMapper {
   int tool_link_ = -1;          // ... the link whose origin keeps its direction
   double parked_u2_ = 0.0;      // Compress: the squared depth past a knee at which a joint counts as parked
   std::optional<ToolStepWorkspace> tool_ws_;
+  // The tool goal's preallocated workspace (only with one).
+  struct ToolGoalWorkspace {
+    ToolGoalWorkspace(const kinematics::Model& master, const kinematics::Model& slave);
+    kinematics::Data master, slave;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian;  // [m/rad] the tool's, at the current step
+    Eigen::VectorXd q;                                  // [rad] the steps' pose
+  };
+  std::optional<ToolGoalWorkspace> goal_ws_;
+  int goal_tool_link_ = -1, goal_palm_link_ = -1, goal_shoulder_link_ = -1;
   Eigen::VectorXd engage_from_; // the pose the engage ramp started from
   double engage_min_time_ = 0.0;   // [s] engage_time for engage(), 0 after a release
   double engage_duration_ = -1.0;  // [s] < 0: set on the ramp's first update

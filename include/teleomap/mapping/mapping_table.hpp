@@ -8,6 +8,7 @@
 // changes (the effect of upper-arm roll on the hand depends on the shoulder pitch), with no jump. Loaded from YAML and validated as a whole; any
 // number of master and slave joints (nothing assumes 7 or 5).
 #include <filesystem>
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,22 @@ struct SlaveAdjust {
   bool identity() const { return sign == 1.0 && gain == 1.0 && offset == 0.0 && !has_range; }
 };
 
+/// The tool goal of a table (YAML `tool_goal: {link, scale, offset, palm, shoulder}`): where the
+/// slave's tool should be for an operator's palm, goal = offset + scale (palm - shoulder), the palm
+/// and the shoulder from the operator's arm model, the goal in the slave's base frame (the two
+/// frames aligned, REP-103). The mapper moves the rows' output towards it in a few damped
+/// least-squares steps (MapperOptions::tool_goal_iterations): a static correction of the tool's
+/// position that the rows, a sum of one- and two-joint functions, cannot express (docs/mapping.md,
+/// "The tool goal"). Written by synthesis; a table without it (Table 1) is used as its rows say.
+struct ToolGoal {
+  bool enabled = false;            // the table has one
+  std::string link;                // slave link whose origin is the tool
+  double scale = 1.0;              // [-] > 0
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // [m] slave base frame
+  std::string palm = "palm";       // operator's link whose origin is the palm
+  std::string shoulder = "shoulder";  // operator's link the palm is measured from
+};
+
 // A whole mapping table, validated (loadMappingTable()).
 struct MappingTable {
   std::string name;  // the table's name
@@ -88,6 +105,7 @@ struct MappingTable {
   /// Per slave joint, the hand-edited layer (identity unless the file's `adjust:` gives one).
   std::vector<SlaveAdjust> adjust;
   ConditionSettings condition;  // how the elbow condition is judged
+  ToolGoal tool_goal;           // where the tool should be (disabled unless the file gives one)
   std::vector<SegmentDiscontinuity> discontinuities;  // at segment boundaries
   /// [rad] largest jump between the two elbow-condition states where the elbow passes shoulder
   /// height (0 without a condition); above 1e-6 rad it is also a warning.

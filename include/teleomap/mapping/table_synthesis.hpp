@@ -23,6 +23,8 @@
 //    functions for the elbow above / below the shoulder, joined by a continuity term on the
 //    boundary (off by default: it did not improve the metrics).
 // 4. Drop master -> slave pairs whose effect stays below min_contribution and refit: fewer rows.
+// 5. The table's tool goal (tool_goal.hpp): an affine copy of the palm fitted to the rows, which
+//    the mapper's few damped steps pull the tool onto at run time.
 // Deterministic for a seed. Nothing but the URDFs (and the profile, when there is one) is used.
 #include <cstdint>
 #include <functional>
@@ -72,6 +74,8 @@ struct SynthesisOptions {
   // there (without the elbow condition): the same table, about half the time; false: drop pass
   // by pass from every term (the reference the tests compare with).
   bool predict_terms = true;
+  double tool_goal_share = 0.8;    // [-] the table's tool goal (tool_goal.hpp) at this share of the rows' own scale;
+                                   //     0: none (the rows alone)
   int threads = 0;                 // [-] threads for the targets; 0: one per core (the table is the same for any)
   // For studies of the table form (scripts/studies): keep the fit samples and their targets, and
   // compute the targets along given operator paths (continuation from home to the first pose,

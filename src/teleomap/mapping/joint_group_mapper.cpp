@@ -12,6 +12,7 @@
 
 #include "teleomap/core/error.hpp"
 #include "teleomap/core/fast_math.hpp"
+#include "teleomap/kinematics/forward_kinematics.hpp"
 
 namespace teleomap::mapping {
 
@@ -62,6 +63,10 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   check("limit_band", options_.limit_band, options_.limit_band >= 0, ">= 0 [rad]");
   check("parked_tolerance", options_.parked_tolerance, options_.parked_tolerance >= 0, ">= 0 [rad]");
   check("tool_damping", options_.tool_damping, options_.tool_damping > 0, "> 0 [m]");
+  check("tool_goal_damping", options_.tool_goal_damping, options_.tool_goal_damping > 0, "> 0 [m]");
+  if (options_.tool_goal_iterations < 0 || options_.tool_goal_iterations > 20) {
+    throw InputError(fmt::format("mapper options: tool_goal_iterations = {} must be in [0, 20]", options_.tool_goal_iterations));
+  }
   check("parked_slope", options_.parked_slope, options_.parked_slope > 0 && options_.parked_slope <= 1, "in (0, 1]");
   // soften'(u) = (1 + u^2)^-1.5 < parked_slope  <=>  u^2 > parked_slope^(-2/3) - 1.
   parked_u2_ = std::pow(options_.parked_slope, -2.0 / 3.0) - 1.0;
@@ -70,6 +75,18 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
     throw InputError(fmt::format("mapper options: tool_link '{}' is not a link of {}", options_.tool_link, slave.name()));
   }
   if (options_.limiter == Limiter::Follow) tool_ws_.emplace(slave_);
+  if (table_.tool_goal.enabled && options_.tool_goal_iterations > 0) {
+    const ToolGoal& g = table_.tool_goal;
+    goal_tool_link_ = slave.linkIndex(g.link);
+    goal_palm_link_ = master_.linkIndex(g.palm);
+    goal_shoulder_link_ = master_.linkIndex(g.shoulder);
+    if (goal_tool_link_ < 0) throw InputError(fmt::format("{}: tool_goal.link '{}' is not a link of {}", table_.source, g.link, slave.name()));
+    if (goal_palm_link_ < 0 || goal_shoulder_link_ < 0) {
+      throw InputError(fmt::format("{}: tool_goal.palm '{}' / shoulder '{}' are not both links of the master model {}",
+                                   table_.source, g.palm, g.shoulder, master_.name()));
+    }
+    goal_ws_.emplace(master_, slave_);
+  }
   const int nm = master_.nq();
   const int ns = slave.nq();
   limits_.lower = slave.lowerLimits().array() + options_.position_margin;
@@ -240,7 +257,10 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
     if (!std::isfinite(hi)) hi = master_.upperLimits()[j];
     master_centre_[j] = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * (lo + hi) : 0.0;
   }
-  if (has_adjust_) evaluate(master_centre_, !uses_condition_ || elbowHeight(master_centre_) >= 0.0, adjust_centre_);
+  if (has_adjust_) {
+    evaluate(master_centre_, !uses_condition_ || elbowHeight(master_centre_) >= 0.0, adjust_centre_);
+    if (goal_ws_) stepTowardsToolGoal(toolGoal(master_centre_), adjust_centre_);
+  }
   q_eff_ = Eigen::VectorXd::Zero(nm);
   offset_ = Eigen::VectorXd::Zero(nm);
   q_at_clutch_ = Eigen::VectorXd::Zero(nm);
@@ -253,6 +273,40 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   prev_goal_ = target_;
   scratch_ = target_;
   engage_from_ = target_;
+}
+
+JointGroupMapper::ToolGoalWorkspace::ToolGoalWorkspace(const kinematics::Model& m, const kinematics::Model& s)
+    : master(m), slave(s), jacobian(3, s.nq()), q(Eigen::VectorXd::Zero(s.nq())) {}
+
+Eigen::Vector3d JointGroupMapper::toolGoal(const Eigen::Ref<const Eigen::VectorXd>& q_human) noexcept {
+  if (!goal_ws_ || q_human.size() != master_.nq()) return Eigen::Vector3d::Zero();
+  kinematics::Data& d = goal_ws_->master;
+  kinematics::forwardKinematics(master_, d, q_human);
+  const Eigen::Vector3d palm = d.link_pose[static_cast<std::size_t>(goal_palm_link_)].p -
+                               d.link_pose[static_cast<std::size_t>(goal_shoulder_link_)].p;
+  return table_.tool_goal.offset + table_.tool_goal.scale * palm;
+}
+
+bool JointGroupMapper::stepTowardsToolGoal(const Eigen::Vector3d& goal, Eigen::Ref<Eigen::VectorXd> q) noexcept {
+  if (!goal_ws_ || q.size() != slave_.nq()) return false;
+  ToolGoalWorkspace& w = *goal_ws_;
+  const auto tool = static_cast<std::size_t>(goal_tool_link_);
+  const double d2 = options_.tool_goal_damping * options_.tool_goal_damping;
+  w.q = q;
+  for (int it = 0; it < options_.tool_goal_iterations; ++it) {
+    // dq = J^T (J J^T + d^2 I)^-1 (goal - tool): the least joint motion towards the goal, damped
+    // so that near a singular pose (or a goal out of reach) the joints move a bounded amount.
+    kinematics::forwardKinematics(slave_, w.slave, w.q);
+    const Eigen::Vector3d p = w.slave.link_pose[tool].p;
+    kinematics::pointLinearJacobian(slave_, w.slave, goal_tool_link_, p, w.jacobian);
+    Eigen::Matrix3d a = d2 * Eigen::Matrix3d::Identity();
+    for (Eigen::Index k = 0; k < w.q.size(); ++k) a.noalias() += w.jacobian.col(k) * w.jacobian.col(k).transpose();
+    const Eigen::Vector3d y = a.ldlt().solve(goal - p);
+    for (Eigen::Index k = 0; k < w.q.size(); ++k) w.q[k] += w.jacobian.col(k).dot(y);
+  }
+  if (!w.q.allFinite()) return false;
+  q = w.q;
+  return true;
 }
 
 void JointGroupMapper::engage(const Eigen::Ref<const Eigen::VectorXd>& q_slave_current) noexcept {
@@ -466,6 +520,9 @@ MapResult JointGroupMapper::update(const Eigen::Ref<const Eigen::VectorXd>& q_hu
       }
     }
     evaluate(q_eff_, elbow_above_, mapped_);
+    // The tool goal before the hand-edited layer, so that an engineer's sign, gain or offset
+    // still changes what the slave does.
+    if (goal_ws_ && !stepTowardsToolGoal(toolGoal(q_eff_), mapped_)) st.flags |= kToolGoalFailed;
     if (has_adjust_) {
       for (Eigen::Index i = 0; i < mapped_.size(); ++i) {
         const SlaveAdjust& a = table_.adjust[static_cast<size_t>(i)];

@@ -366,11 +366,11 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
   // Unknown keys are errors: a typo such as `slave_ofset:` must not silently drop an offset.
   for (const auto& kv : root) {
     static const char* known[] = {"name", "description", "master_model", "slave_model", "condition",
-                                  "slave_offset", "adjust", "rows", "synthesis"};
+                                  "slave_offset", "adjust", "rows", "synthesis", "tool_goal"};
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(not a name)");
     if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; })) {
       throw InputError(fmt::format("{}: unknown key '{}' (known: name, description, master_model, slave_model, "
-                                   "condition, slave_offset, adjust, rows, synthesis)", ctx.where(kv.first), key));
+                                   "condition, slave_offset, adjust, rows, synthesis, tool_goal)", ctx.where(kv.first), key));
     }
   }
   // yamlScalar names the line and the key of a list or a mapping where a name belongs.
@@ -458,6 +458,47 @@ MappingTable loadMappingTableFromString(const std::string& yaml, const std::stri
         } else {
           throw InputError(fmt::format("{}: unknown key '{}.{}' (known: sign, gain, offset, range)", ctx.where(e.first), what, key));
         }
+      }
+    }
+  }
+
+  if (const YAML::Node g = root["tool_goal"]) {
+    yamlRequireMap(g, source_name, "tool_goal", "link, scale, offset, palm, shoulder");
+    ToolGoal& tg = t.tool_goal;
+    tg.enabled = true;
+    for (const auto& kv : g) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(not a name)");
+      if (key == "link") {
+        tg.link = text(kv.second, "tool_goal.link");
+      } else if (key == "palm") {
+        tg.palm = text(kv.second, "tool_goal.palm");
+      } else if (key == "shoulder") {
+        tg.shoulder = text(kv.second, "tool_goal.shoulder");
+      } else if (key == "scale") {
+        tg.scale = angleOf(ctx, kv.second, "tool_goal.scale");
+        if (!(tg.scale > 0.0) || tg.scale > 100.0) {
+          throw InputError(fmt::format("{}: tool_goal.scale must be in (0, 100], got {}", ctx.where(kv.second), tg.scale));
+        }
+      } else if (key == "offset") {
+        if (!kv.second.IsSequence() || kv.second.size() != 3) {
+          throw InputError(fmt::format("{}: tool_goal.offset must be [x, y, z] [m]", ctx.where(kv.second)));
+        }
+        for (int k = 0; k < 3; ++k) {
+          tg.offset[k] = angleOf(ctx, kv.second[static_cast<size_t>(k)], fmt::format("tool_goal.offset[{}]", k));
+        }
+      } else {
+        throw InputError(fmt::format("{}: unknown key 'tool_goal.{}' (known: link, scale, offset, palm, shoulder)",
+                                     ctx.where(kv.first), key));
+      }
+    }
+    if (tg.link.empty()) throw InputError(fmt::format("{}: tool_goal needs a link (the slave's tool)", ctx.where(g)));
+    if (slave.linkIndex(tg.link) < 0) {
+      throw InputError(fmt::format("{}: tool_goal.link '{}' is not a link of {}", ctx.where(g["link"]), tg.link, slave.name()));
+    }
+    for (const auto& [key, name] : {std::pair{"palm", tg.palm}, {"shoulder", tg.shoulder}}) {
+      if (master->linkIndex(name) < 0) {
+        throw InputError(fmt::format("{}: tool_goal.{} '{}' is not a link of the master model {}", ctx.where(g), key, name,
+                                     master->name()));
       }
     }
   }

@@ -15,6 +15,7 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/kinematics/data.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
+#include "teleomap/mapping/tool_goal.hpp"
 
 namespace teleomap::mapping {
 
@@ -548,6 +549,9 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
   if (!o.orientation_weight) o.orientation_weight = prof.orientation_weight;
   if (!o.joint_weight) o.joint_weight = prof.joint_weight;
   if (!o.derivative_weight) o.derivative_weight = prof.derivative_weight;
+  if (!(o.tool_goal_share >= 0 && o.tool_goal_share <= 2)) {
+    throw InputError(fmt::format("tool goal share: {} is outside [0, 2]", o.tool_goal_share));
+  }
   if (o.samples < 50 || o.samples > 200000) throw InputError(fmt::format("samples: {} is outside [50, 200000]", o.samples));
   if (o.test_samples < 1 || o.test_samples > 200000) throw InputError(fmt::format("test samples: {} is outside [1, 200000]", o.test_samples));
   if (!(o.natural_share >= 0 && o.natural_share <= 1)) throw InputError(fmt::format("natural share: {} is outside [0, 1]", o.natural_share));
@@ -1064,6 +1068,14 @@ SynthesisResult synthesizeTable(const kinematics::Model& master, const kinematic
     }
   }
   if (res.rows == 0) throw InputError(fmt::format("{}: the fit left no rows (min contribution {} rad too large?)", slave.name(), o.min_contribution));
+  if (o.tool_goal_share > 0.0) {
+    const MappingTable rows = loadMappingTableFromString(y, slave.name() + "_synth", slave, &master);
+    ToolGoalFitOptions go;
+    go.share = o.tool_goal_share;
+    go.seed = o.seed;
+    const std::string goal = toolGoalYaml(fitToolGoal(rows, master, slave, &habitual, prof.tip_link, go));
+    y.insert(y.find("\nrows:\n") + 1, goal);
+  }
   res.yaml = y;
   return res;
 }
