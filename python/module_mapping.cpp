@@ -308,8 +308,9 @@ void bindMapping(py::module_& m) {
                        double velocity_fraction, double engage_fraction, double max_dt,
                        double position_margin, double catchup_time, double engage_time,
                        const std::string& limiter, bool clamp_to_habitual, const std::string& beyond_habitual,
-                       double catchup_lag, const std::string& tool_link) {
+                       double catchup_lag, const std::string& tool_link, int tool_goal_iterations) {
              tmap::MapperOptions o;
+             o.tool_goal_iterations = tool_goal_iterations;
              o.catchup_lag = catchup_lag;
              o.velocity_fraction = velocity_fraction;
              o.engage_fraction = engage_fraction;
@@ -340,6 +341,7 @@ void bindMapping(py::module_& m) {
            py::arg("catchup_time") = 5.0, py::arg("engage_time") = 2.0, py::arg("limiter") = "follow",
            py::arg("clamp_to_habitual").noconvert() = true, py::arg("beyond_habitual") = "compress",
            py::arg("catchup_lag") = tmap::MapperOptions{}.catchup_lag, py::arg("tool_link") = "",
+           py::arg("tool_goal_iterations") = tmap::MapperOptions{}.tool_goal_iterations,
            "velocity_fraction [-]: share of the slave's velocity limits the command may use; engage_fraction [-]: "
            "share the engage ramp's own peak speed may use; max_dt [s]: a longer gap counts as this; "
            "position_margin [rad] kept clear of the limits; catchup_time [s]: the follow limiter's time constant "
@@ -348,7 +350,8 @@ void bindMapping(py::module_& m) {
            "limiter: 'follow' (the operator's step, corrected so the tool keeps the target's direction while the "
            "command lags, scaled into the budget; default), 'follow-joint' (without the correction) or 'per-joint' "
            "(each joint clipped), the last two for comparison; tool_link: the link whose origin keeps its direction "
-           "('' = the slave's last link); "
+           "('' = the slave's last link); tool_goal_iterations: damped steps of the table's output towards its tool "
+           "goal (0: the rows alone; tables without tool_goal: are unchanged); "
            "beyond_habitual: 'compress' (past the habitual workspace the map goes on, compressed; default) or 'clamp'.")
       .def("engage", &PyMapper::engage, py::arg("q_slave"),
            "Start from the slave's current angles [rad]: ramp to the mapped pose, then track.")

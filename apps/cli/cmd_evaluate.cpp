@@ -46,6 +46,8 @@ struct EvaluateOptions {
   double catchup_lag = mapping::MapperOptions{}.catchup_lag;
   double tool_damping = mapping::MapperOptions{}.tool_damping;
   double limit_band = mapping::MapperOptions{}.limit_band;
+  int tool_goal_iterations = mapping::MapperOptions{}.tool_goal_iterations;
+  double tool_goal_damping = mapping::MapperOptions{}.tool_goal_damping;
   double engage_time = mapping::MapperOptions{}.engage_time;
   bool left_arm = false;
   bool deg = false;
@@ -129,6 +131,8 @@ int runEvaluate(const EvaluateOptions& o) {
   eo.run.mapper.catchup_lag = o.catchup_lag;
   eo.run.mapper.tool_damping = o.tool_damping;
   eo.run.mapper.limit_band = o.limit_band;
+  eo.run.mapper.tool_goal_iterations = o.tool_goal_iterations;
+  eo.run.mapper.tool_goal_damping = o.tool_goal_damping;
   eo.run.mapper.beyond_habitual = o.beyond == "clamp" ? mapping::BeyondHabitual::Clamp : mapping::BeyondHabitual::Compress;
   eo.run.mapper.engage_time = o.engage_time;
   if (o.engage_from == "zero") {
@@ -271,6 +275,14 @@ void registerEvaluateCommand(CLI::App& app, Runner& runner) {
                   "compress: the slave's output is compressed over at least this much before each position limit [rad]")
       ->capture_default_str()
       ->check(finiteIn(0, 10, "rad"));
+  sub->add_option("--tool-goal-iterations", o->tool_goal_iterations,
+                  "Damped least-squares steps moving the table's output towards its tool goal (the scaled palm; 0 = the "
+                  "rows alone, for comparison; a table without tool_goal: is not changed)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 20));
+  sub->add_option("--tool-goal-damping", o->tool_goal_damping, "Damping of those steps [m]")
+      ->capture_default_str()
+      ->check(finiteIn(1e-6, 10, "m"));
   sub->add_option("--engage-time", o->engage_time, "Duration of the engage ramp [s] (longer when a joint needs it)")
       ->capture_default_str()
       ->check(finiteIn(0, 60, "s"));

@@ -29,11 +29,13 @@ const char* const kRobots[] = {"lingxi5", "ur5", "jaco2"};
 
 std::string clipPath(const char* clip) { return teleomap::test::testDataDir() + "/mocap/" + clip + ".bvh"; }
 
-tmap::ClipEvaluation evaluate(const char* robot, const char* clip, tmap::Limiter limiter = tmap::Limiter::Follow) {
+tmap::ClipEvaluation evaluate(const char* robot, const char* clip, tmap::Limiter limiter = tmap::Limiter::Follow,
+                              int tool_goal_iterations = tmap::MapperOptions{}.tool_goal_iterations) {
   const tk::Model slave = tk::loadUrdfModel(tk::resolveRobot(robot));
   tmap::EvaluationOptions o;
   o.run.robot = robot;
   o.run.mapper.limiter = limiter;
+  o.run.mapper.tool_goal_iterations = tool_goal_iterations;
   return tmap::evaluateClip(teleomap::io::loadMotion(clipPath(clip)), teleomap::test::builtinHuman(), slave, o);
 }
 
@@ -47,15 +49,8 @@ TEST(Evaluation, MappedTargetMeetsTheTargetsOnTheRepositoryRecordings) {
       // Never parked on a position limit while the operator moves.
       ASSERT_TRUE(e.position_limited_share);
       EXPECT_LE(*e.position_limited_share, 0.10) << robot << " " << clip;
-      // JACO2 on the walk misses the intuitive distance alone (0.363 against 0.35: the operator
-      // targets test says why); every other run meets all three targets.
-      const bool jaco2_walk = std::string(robot) == "jaco2" && std::string(clip) == "cmu_16_11_walk_veer_left";
-      if (jaco2_walk) {
-        EXPECT_GE(*e.mapped_cosine, 0.8);
-        EXPECT_LE(*e.mapped_reversed, 0.05);
-        EXPECT_LE(*e.mapped_intuitive, 0.37);
-        continue;
-      }
+      // Every run meets all three targets (with the rows alone JACO2's walk missed the intuitive
+      // distance, 0.363 against 0.35; the tool goal takes it to 0.01).
       EXPECT_TRUE(e.meets_mapped) << robot << " " << clip << ": cos " << *e.mapped_cosine << ", reversed "
                                   << *e.mapped_reversed << ", intuitive " << *e.mapped_intuitive;
     }
@@ -94,15 +89,16 @@ TEST(Evaluation, TheFollowLimiterBeatsPerJointClippingOnTheCommand) {
 // The shipped limiter (the step corrected so that the tool keeps the target's direction while the
 // command lags) against the joint-step limiter it replaced: the command meets the command
 // targets (cosine >= 0.75, reversed <= 8 %, within 0.10 of the mapped target's cosine) on all nine
-// runs of the repository's recordings, where the joint-step limiter met them on three (measured:
-// 0.81-0.92 against 0.54-0.92 in cosine, docs/mapping.md "Held-out evaluation").
+// runs of the repository's recordings, where the joint-step limiter met them on three. Measured on
+// the rows alone (no tool goal, the mapping it was chosen on: 0.81-0.92 against 0.54-0.92 in
+// cosine, docs/mapping.md "Held-out evaluation"), and with the tool goal below.
 TEST(Evaluation, TheCommandKeepsTheToolsDirectionOnTheRepositoryRecordings) {
   std::vector<teleomap::metrics::Maybe> tool, joint;
   int joint_meets = 0;
   for (const char* robot : kRobots) {
     for (const char* clip : kClips) {
-      const tmap::ClipEvaluation f = evaluate(robot, clip);
-      const tmap::ClipEvaluation j = evaluate(robot, clip, tmap::Limiter::FollowJoint);
+      const tmap::ClipEvaluation f = evaluate(robot, clip, tmap::Limiter::Follow, 0);
+      const tmap::ClipEvaluation j = evaluate(robot, clip, tmap::Limiter::FollowJoint, 0);
       ASSERT_TRUE(f.command_cosine && j.command_cosine && f.mapped_cosine) << robot << " " << clip;
       EXPECT_TRUE(f.meets_command) << robot << " " << clip << ": command cos " << *f.command_cosine << ", reversed "
                                    << *f.command_reversed << ", mapped cos " << *f.mapped_cosine;
@@ -114,6 +110,35 @@ TEST(Evaluation, TheCommandKeepsTheToolsDirectionOnTheRepositoryRecordings) {
   }
   EXPECT_LE(joint_meets, 4) << "the joint-step limiter should miss the command targets on the fast waves";
   EXPECT_GT(*tmap::medianOf(tool), *tmap::medianOf(joint) + 0.1);
+}
+
+// With the tool goal (the default) the mapped target meets its targets on all nine runs (test
+// above) and moves the tool closer to the scaled palm; the tool-direction limiter still keeps the
+// command within the command targets on all nine, and the joint-step limiter still misses them on
+// the fast waves (measured: command cosine 0.91-1.00 against 0.70-0.99; median 0.95 against 0.85).
+TEST(Evaluation, WithTheToolGoalTheCommandStillNeedsTheToolDirectionLimiter) {
+  std::vector<teleomap::metrics::Maybe> tool, joint, with_goal, rows_alone;
+  int joint_meets = 0;
+  for (const char* robot : kRobots) {
+    for (const char* clip : kClips) {
+      const tmap::ClipEvaluation f = evaluate(robot, clip);
+      const tmap::ClipEvaluation j = evaluate(robot, clip, tmap::Limiter::FollowJoint);
+      const tmap::ClipEvaluation r = evaluate(robot, clip, tmap::Limiter::Follow, 0);
+      ASSERT_TRUE(f.command_cosine && j.command_cosine && f.mapped_cosine && r.mapped_cosine) << robot << " " << clip;
+      EXPECT_TRUE(f.meets_command) << robot << " " << clip << ": command cos " << *f.command_cosine;
+      EXPECT_GE(*f.command_cosine, *j.command_cosine - 0.02) << robot << " " << clip;
+      // The tool goal does not make the mapped target turn away from the palm anywhere.
+      EXPECT_GE(*f.mapped_cosine, *r.mapped_cosine - 0.02) << robot << " " << clip;
+      joint_meets += j.meets_command ? 1 : 0;
+      tool.push_back(f.command_cosine);
+      joint.push_back(j.command_cosine);
+      with_goal.push_back(f.mapped_cosine);
+      rows_alone.push_back(r.mapped_cosine);
+    }
+  }
+  EXPECT_LE(joint_meets, 5);
+  EXPECT_GT(*tmap::medianOf(tool), *tmap::medianOf(joint) + 0.05);
+  EXPECT_GT(*tmap::medianOf(with_goal), *tmap::medianOf(rows_alone) + 0.05);
 }
 
 // From the slave's home the ramp ends within its documented time: max(2 s, 1.875 distance /

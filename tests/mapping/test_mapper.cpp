@@ -68,6 +68,10 @@ TEST(Mapper, OptionsOutsideTheirRangesAreRefusedByName) {
   refused("engage_time", [](tmap::MapperOptions& o) { o.engage_time = -1.0; });
   refused("limit_band", [](tmap::MapperOptions& o) { o.limit_band = HUGE_VAL; });
   refused("parked_tolerance", [](tmap::MapperOptions& o) { o.parked_tolerance = -0.1; });
+  refused("tool_goal_damping", [](tmap::MapperOptions& o) { o.tool_goal_damping = 0.0; });
+  refused("tool_goal_damping", [](tmap::MapperOptions& o) { o.tool_goal_damping = std::nan(""); });
+  refused("tool_goal_iterations", [](tmap::MapperOptions& o) { o.tool_goal_iterations = -1; });
+  refused("tool_goal_iterations", [](tmap::MapperOptions& o) { o.tool_goal_iterations = 21; });
   tmap::MapperOptions full;
   full.velocity_fraction = full.engage_fraction = 1.0;
   EXPECT_NO_THROW((void)makeMapper(full));
@@ -309,6 +313,7 @@ TEST(Mapper, UpdateAllocatesNothing) {
 TEST(Mapper, SynthesizedTableUpdateAllocatesNothing) {
   const tmap::JointGroupMapper proto(tmap::loadMappingTable("lingxi5_synth", slave()), human(), slave());
   tmap::JointGroupMapper m = proto;
+  ASSERT_TRUE(m.usesToolGoal());  // its damped steps are in the cycle too
   m.engage(Eigen::VectorXd::Zero(5));
   teleomap::human::ArmAngles q = teleomap::human::ArmAngles::Zero();
   std::size_t count = 0;

@@ -51,16 +51,13 @@ TEST(OperatorTargets, DefaultTablesMoveTheToolTheWayThePalmMoves) {
     const auto& m = r.metrics.mapped;
     ASSERT_TRUE(m.direction.mean_cosine.has_value()) << t.robot << " " << t.motion;
     ASSERT_TRUE(m.similarity.valid);
-    // The issue's targets: cosine >= 0.8, reversed <= 5 %, intuitive <= 0.35 (CMU 13_26: >= 0.6, <= 15 %).
-    const bool cmu1326 = std::string(t.motion).rfind("cmu_13_26", 0) == 0;
-    EXPECT_GE(*m.direction.mean_cosine, cmu1326 ? 0.6 : 0.8) << t.robot << " " << t.motion;
-    EXPECT_LE(*m.direction.reversed_share, cmu1326 ? 0.15 : 0.05) << t.robot << " " << t.motion;
-    // One known miss since the map compresses near the limits (issue 21): JACO2 on the walk holds
-    // joint_2 in its last 0.2 rad, where the output is compressed (slope < 1): 0.363 (0.339 with
-    // the paper's clamp). The band's width was chosen on the tuning recordings (narrower bands park
-    // more frames at the limits); docs/mapping.md, "Held-out evaluation".
-    const bool jaco2_walk = std::string(t.robot) == "jaco2" && std::string(t.motion) == "cmu_16_11_walk_veer_left";
-    EXPECT_LE(m.similarity.intuitive_distance, jaco2_walk ? 0.37 : 0.35) << t.robot << " " << t.motion;
+    // The issue's targets: cosine >= 0.8, reversed <= 5 %, intuitive <= 0.35, on every run (issue 11
+    // allowed CMU 13_26 0.6 and 15 %; since the tool goal it meets the common bars: 0.96-0.97).
+    EXPECT_GE(*m.direction.mean_cosine, 0.8) << t.robot << " " << t.motion;
+    EXPECT_LE(*m.direction.reversed_share, 0.05) << t.robot << " " << t.motion;
+    // Every run, JACO2's walk included (0.363 with the rows alone, where joint_2 is held in its
+    // compressed last 0.2 rad; the table's tool goal takes it to 0.01: docs/mapping.md).
+    EXPECT_LE(m.similarity.intuitive_distance, 0.35) << t.robot << " " << t.motion;
     EXPECT_EQ(r.counts.ik_failures, 0);  // there is no IK in the cycle
     std::printf("%-8s %-32s cos %.3f rev %4.1f%% intuitive %.3f command cos %s\n", t.robot, t.motion,
                 *m.direction.mean_cosine, 100 * *m.direction.reversed_share, m.similarity.intuitive_distance,
