@@ -23,6 +23,43 @@ constexpr double kEngagedTolerance = 1e-6;
 // algebraic (1 - 1 / (2 u^2)), not exponential as tanh's: far past the bound the output still
 // moves with the input, so a slave does not park on its limit while the hand moves on.
 inline double soften(double u) noexcept { return u / std::sqrt(1.0 + u * u); }
+
+// Position of the origin of `link` in the base frame, propagated from the link back to the
+// base: p <- origin.p + origin.R * Rot(axis, q) * p. Only a point is carried, not the frames,
+// which makes this several times cheaper than full forward kinematics for the elbow condition.
+Eigen::Vector3d linkOrigin(const kinematics::Model& model, int link, const Eigen::Ref<const Eigen::VectorXd>& q) noexcept {
+  const auto& steps = model.steps();
+  if (link <= 0) return Eigen::Vector3d::Zero();
+  // The link's own joint does not move its origin: start from that joint's origin.
+  Eigen::Vector3d p = steps[static_cast<size_t>(link - 1)].origin.p;
+  for (int i = link - 2; i >= 0; --i) {
+    const kinematics::Model::Step& st = steps[static_cast<size_t>(i)];
+    if (st.type == kinematics::JointType::Revolute) {
+      const int k = static_cast<int>(st.axis_kind) - 1;
+      const int a = (k + 1) % 3, b = (k + 2) % 3;
+      // A point on a coordinate rotation axis does not move (the upper-arm roll and the elbow
+      // point): skip the sincos.
+      const bool on_axis = st.axis_kind != kinematics::Model::AxisKind::General && p[a] == 0.0 && p[b] == 0.0;
+      double sn = 0.0, cs = 1.0;
+      if (!on_axis) math::sincos(q[st.q_index], sn, cs);
+      if (on_axis) {
+      } else if (st.axis_kind != kinematics::Model::AxisKind::General) {
+        sn *= st.axis_sign;
+        const double pa = p[a], pb = p[b];
+        p[a] = cs * pa - sn * pb;
+        p[b] = sn * pa + cs * pb;
+      } else {
+        const Eigen::Vector3d& u = st.axis;
+        p = cs * p + sn * u.cross(p) + (1.0 - cs) * u.dot(p) * u;
+      }
+    } else if (st.type == kinematics::JointType::Prismatic) {
+      p += q[st.q_index] * st.axis;
+    }
+    p = st.origin_rotation_is_identity ? Eigen::Vector3d(p + st.origin.p) : Eigen::Vector3d(st.origin.R * p + st.origin.p);
+  }
+  return p;
+}
+
 }  // namespace
 
 std::optional<Limiter> limiterFromName(std::string_view name) {
@@ -280,10 +317,9 @@ JointGroupMapper::ToolGoalWorkspace::ToolGoalWorkspace(const kinematics::Model& 
 
 Eigen::Vector3d JointGroupMapper::toolGoal(const Eigen::Ref<const Eigen::VectorXd>& q_human) noexcept {
   if (!goal_ws_ || q_human.size() != master_.nq()) return Eigen::Vector3d::Zero();
-  kinematics::Data& d = goal_ws_->master;
-  kinematics::forwardKinematics(master_, d, q_human);
-  const Eigen::Vector3d palm = d.link_pose[static_cast<std::size_t>(goal_palm_link_)].p -
-                               d.link_pose[static_cast<std::size_t>(goal_shoulder_link_)].p;
+  // Two link origins propagated as points (the elbow condition's way): a third of the time of the
+  // operator's whole forward kinematics.
+  const Eigen::Vector3d palm = linkOrigin(master_, goal_palm_link_, q_human) - linkOrigin(master_, goal_shoulder_link_, q_human);
   return table_.tool_goal.offset + table_.tool_goal.scale * palm;
 }
 
@@ -295,7 +331,9 @@ bool JointGroupMapper::stepTowardsToolGoal(const Eigen::Vector3d& goal, Eigen::R
   w.q = q;
   for (int it = 0; it < options_.tool_goal_iterations; ++it) {
     // dq = J^T (J J^T + d^2 I)^-1 (goal - tool): the least joint motion towards the goal, damped
-    // so that near a singular pose (or a goal out of reach) the joints move a bounded amount.
+    // so that near a singular pose (or a goal out of reach) the joints move a bounded amount. The
+    // Jacobian is taken anew at every step (reusing the first, a chord method, saved 90 ns of the
+    // two steps' 460 and lost 2 of 14 tuning runs on lingxi5).
     kinematics::forwardKinematics(slave_, w.slave, w.q);
     const Eigen::Vector3d p = w.slave.link_pose[tool].p;
     kinematics::pointLinearJacobian(slave_, w.slave, goal_tool_link_, p, w.jacobian);
@@ -343,50 +381,10 @@ void JointGroupMapper::release() noexcept {
 
 void JointGroupMapper::resetAnchor() noexcept { offset_.setZero(); }
 
-namespace {
-
-// Position of the origin of `link` in the base frame, propagated from the link back to the
-// base: p <- origin.p + origin.R * Rot(axis, q) * p. Only a point is carried, not the frames,
-// which makes this several times cheaper than full forward kinematics for the elbow condition.
-double linkOriginHeight(const kinematics::Model& model, int link,
-                        const Eigen::Ref<const Eigen::VectorXd>& q) noexcept {
-  const auto& steps = model.steps();
-  if (link <= 0) return 0.0;
-  // The link's own joint does not move its origin: start from that joint's origin.
-  Eigen::Vector3d p = steps[static_cast<size_t>(link - 1)].origin.p;
-  for (int i = link - 2; i >= 0; --i) {
-    const kinematics::Model::Step& st = steps[static_cast<size_t>(i)];
-    if (st.type == kinematics::JointType::Revolute) {
-      const int k = static_cast<int>(st.axis_kind) - 1;
-      const int a = (k + 1) % 3, b = (k + 2) % 3;
-      // A point on a coordinate rotation axis does not move (the upper-arm roll and the elbow
-      // point): skip the sincos.
-      const bool on_axis = st.axis_kind != kinematics::Model::AxisKind::General && p[a] == 0.0 && p[b] == 0.0;
-      double sn = 0.0, cs = 1.0;
-      if (!on_axis) math::sincos(q[st.q_index], sn, cs);
-      if (on_axis) {
-      } else if (st.axis_kind != kinematics::Model::AxisKind::General) {
-        sn *= st.axis_sign;
-        const double pa = p[a], pb = p[b];
-        p[a] = cs * pa - sn * pb;
-        p[b] = sn * pa + cs * pb;
-      } else {
-        const Eigen::Vector3d& u = st.axis;
-        p = cs * p + sn * u.cross(p) + (1.0 - cs) * u.dot(p) * u;
-      }
-    } else if (st.type == kinematics::JointType::Prismatic) {
-      p += q[st.q_index] * st.axis;
-    }
-    p = st.origin_rotation_is_identity ? Eigen::Vector3d(p + st.origin.p) : Eigen::Vector3d(st.origin.R * p + st.origin.p);
-  }
-  return p.z();
-}
-
-}  // namespace
 
 double JointGroupMapper::elbowHeight(const Eigen::Ref<const Eigen::VectorXd>& q) noexcept {
   if (elbow_link_ < 0 || shoulder_link_ < 0) return 0.0;
-  return linkOriginHeight(master_, elbow_link_, q) - linkOriginHeight(master_, shoulder_link_, q);
+  return linkOrigin(master_, elbow_link_, q).z() - linkOrigin(master_, shoulder_link_, q).z();
 }
 
 namespace {
