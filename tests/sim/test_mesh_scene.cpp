@@ -532,7 +532,8 @@ TEST(SceneIndex, SimWithAThousandFarBoxesRunsAsWithoutThem) {
   tsim::Scenario plain = tsim::loadScenario("kite_wall_table");
   plain.duration = 4.0;
   plain.teleop.safety.geometric_guard = true;
-  std::string yaml = "obstacles:\n  - {name: wall, type: box, center: [0.65, 0.56, 1.03], size: [0.4, 0.4, 0.4]}\n";
+  // The scenario's own wall (data/scenes/fig8b_wall_left.yaml), then the far boxes.
+  std::string yaml = "obstacles:\n  - {name: wall, type: box, center: [0.65, 0.372, 1.03], size: [0.4, 0.4, 0.4]}\n";
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < 1000; ++i) {
