@@ -17,6 +17,7 @@
 #include "teleomap/io/motion_source.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/evaluation.hpp"
+#include "teleomap/mapping/joint_group_mapper.hpp"
 
 namespace tmap = teleomap::mapping;
 namespace tk = teleomap::kinematics;
@@ -141,7 +142,7 @@ TEST(Evaluation, WithTheToolGoalTheCommandStillNeedsTheToolDirectionLimiter) {
   EXPECT_GT(*tmap::medianOf(with_goal), *tmap::medianOf(rows_alone) + 0.05);
 }
 
-// From the slave's home the ramp ends within its documented time: max(2 s, 1.875 distance /
+// From the slave's home the ramp ends within its documented time: max(2 s, 4/3 distance /
 // speed), and within 2 s where the distance allows it.
 TEST(Evaluation, EngageEndsInItsDocumentedTime) {
   for (const char* robot : kRobots) {
@@ -160,7 +161,7 @@ TEST(Evaluation, EngageEndsInItsDocumentedTime) {
       const tmap::ClipRun at = tmap::runClip(motion, teleomap::test::builtinHuman(), slave, first);
       double bound = tmap::MapperOptions{}.engage_time;
       for (int k = 0; k < slave.nq(); ++k) {
-        bound = std::max(bound, 1.875 * std::abs(at.goal[0][k] - run.target[0][k]) / slave.velocityLimits()[k] + 0.05);
+        bound = std::max(bound, tmap::kEngagePeakSpeed * std::abs(at.goal[0][k] - run.target[0][k]) / slave.velocityLimits()[k] + 0.05);
       }
       if (bound < motion.duration()) {
         ASSERT_TRUE(run.engage_time) << robot << " " << clip;

@@ -210,7 +210,7 @@ TEST(MapperEngage, ReachesAMovingOperatorInBoundedTime) {
       for (int k = 0; k < 5; ++k) max_step_ratio = std::max(max_step_ratio, std::abs(r.target[k] - prev[k]) / (v[k] * dt));
       prev = r.target;
     }
-    const double bound = std::max(opt.engage_time, 1.05 * 1.875 * start_offset / v[1]);
+    const double bound = std::max(opt.engage_time, 1.05 * tmap::kEngagePeakSpeed * start_offset / v[1]);
     EXPECT_NEAR(engaging * dt, m.engageDuration(), 1.5 * dt);
     EXPECT_LE(m.engageDuration(), bound + 1e-9);
     EXPECT_GE(m.engageDuration(), opt.engage_time - 1e-9);

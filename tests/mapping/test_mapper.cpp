@@ -111,14 +111,46 @@ TEST(Mapper, NotEngagedHoldsAndEngageRampsAtBoundedSpeed) {
     if (!r.status.has(tmap::kEngaging)) break;
     ASSERT_LT(steps, 10000);
   }
-  // A minimum-jerk ramp of max(engage_time, 1.875 |mapped - start| / (0.5 vmax)) seconds (its
-  // peak speed half the limit), ending at the mapped pose.
+  // A ramp of max(engage_time, 4/3 |mapped - start| / (0.5 vmax)) seconds (its peak speed half
+  // the limit), ending at the mapped pose.
   const Eigen::VectorXd mapped = m.update(q, 0.01).mapped;
   double t_needed = opt.engage_time;
-  for (int i = 0; i < 5; ++i) t_needed = std::max(t_needed, 1.875 * std::abs(mapped[i]) / (0.5 * vmax[i]));
+  for (int i = 0; i < 5; ++i) t_needed = std::max(t_needed, tmap::kEngagePeakSpeed * std::abs(mapped[i]) / (0.5 * vmax[i]));
   EXPECT_NEAR(steps * 0.01, t_needed, 0.02);
   EXPECT_NEAR(m.engageDuration(), t_needed, 1e-9);
   EXPECT_LT((prev - mapped).norm(), 1e-9);
+}
+
+// The engage blend (finite differences, not its formula): 0 -> 1, never going back, zero speed and
+// acceleration at both ends, a peak speed of exactly 4/3 the mean (held over the middle half), and
+// no jump of speed or acceleration anywhere.
+TEST(Mapper, EngageBlendRisesSmoothlyWithAPeakSpeedOfFourThirds) {
+  EXPECT_EQ(tmap::engageBlend(0.0), 0.0);
+  EXPECT_EQ(tmap::engageBlend(1.0), 1.0);
+  EXPECT_EQ(tmap::engageBlend(-1.0), 0.0);
+  EXPECT_EQ(tmap::engageBlend(2.0), 1.0);
+  EXPECT_EQ(tmap::engageBlend(std::nan("")), 0.0);
+  EXPECT_NEAR(tmap::engageBlend(0.5), 0.5, 1e-15);
+  constexpr double h = 1e-4;
+  const auto speed = [&](double u) { return (tmap::engageBlend(u + h) - tmap::engageBlend(u - h)) / (2 * h); };
+  const auto accel = [&](double u) {
+    return (tmap::engageBlend(u + h) - 2 * tmap::engageBlend(u) + tmap::engageBlend(u - h)) / (h * h);
+  };
+  double peak = 0.0, prev = 0.0, prev_speed = 0.0, prev_accel = 0.0;
+  for (int i = 1; i < 10000; ++i) {
+    const double u = i / 10000.0, x = tmap::engageBlend(u), v = speed(u), a = accel(u);
+    EXPECT_GE(x, prev) << u;
+    EXPECT_LT(std::abs(v - prev_speed), 1e-3) << u;  // speed continuous
+    EXPECT_LT(std::abs(a - prev_accel), 0.05) << u;  // acceleration continuous
+    peak = std::max(peak, v);
+    prev = x, prev_speed = v, prev_accel = a;
+  }
+  EXPECT_NEAR(peak, tmap::kEngagePeakSpeed, 1e-6);
+  EXPECT_NEAR(tmap::kEngagePeakSpeed, 4.0 / 3.0, 1e-15);
+  EXPECT_NEAR(speed(0.5), 4.0 / 3.0, 1e-6);
+  EXPECT_LT(std::abs(speed(2 * h)), 1e-3);
+  EXPECT_LT(std::abs(accel(2 * h)), 0.05);
+  EXPECT_LT(std::abs(accel(1.0 - 2 * h)), 0.05);
 }
 
 TEST(Mapper, ClutchReanchorsWithoutAJump) {

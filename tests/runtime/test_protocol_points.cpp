@@ -16,6 +16,7 @@
 #include "teleomap/core/error.hpp"
 #include "teleomap/cycle/teleop_pipeline.hpp"
 #include "teleomap/io/motion_source.hpp"
+#include "teleomap/mapping/joint_group_mapper.hpp"
 #include "teleomap/runtime/auth.hpp"
 #include "teleomap/runtime/input_validator.hpp"
 #include "teleomap/runtime/protocol.hpp"
@@ -124,7 +125,8 @@ TEST(ProtocolPoints, AKeyFileIsSixtyFourHexCharactersWhitespaceAnywhereIgnored) 
 }
 
 // The engage ramp as docs/runtime.md states it: within the velocity limits, over
-// max(engage_time, 1.875 x the largest joint distance / its limit), ending at the mapped pose.
+// max(engage_time, kEngagePeakSpeed (4/3) x the largest joint distance / its limit), ending at the
+// mapped pose.
 TEST(ProtocolPoints, TheEngageRampLastsTheDocumentedTimeWithinTheVelocityLimits) {
   cy::TeleopConfig config;
   config.safety.enabled = false;  // the ramp itself, not the safety filter's scaling
@@ -151,7 +153,7 @@ TEST(ProtocolPoints, TheEngageRampLastsTheDocumentedTimeWithinTheVelocityLimits)
     }
   }
   double expected = config.mapper.engage_time;
-  for (Eigen::Index k = 0; k < cmd.size(); ++k) expected = std::max(expected, 1.875 * std::abs(mapped[k]) / vmax[k]);
+  for (Eigen::Index k = 0; k < cmd.size(); ++k) expected = std::max(expected, teleomap::mapping::kEngagePeakSpeed * std::abs(mapped[k]) / vmax[k]);
   EXPECT_NEAR((ramp + 1) * dt, expected, 2 * dt);
   EXPECT_GT(fastest_share, 0.5);  // a far pose: the blend's peak speed near the limit
   EXPECT_LT((cmd - p.mapped()).cwiseAbs().maxCoeff(), 1e-6);

@@ -36,6 +36,15 @@ enum class Limiter {
   PerJoint,     // each joint's step clipped on its own (rateLimit): bends the direction; for comparison
 };
 
+/// [-] the engage blend's share of its duration spent speeding up (and as much slowing down).
+inline constexpr double kEngageRampShare = 0.25;
+/// [-] the engage blend's peak speed over its mean speed: 1 / (1 - kEngageRampShare) = 4/3.
+inline constexpr double kEngagePeakSpeed = 1.0 / (1.0 - kEngageRampShare);
+/// The engage blend at u = elapsed / duration in [0, 1]: 0 -> 1 with zero speed and acceleration
+/// at both ends; speed rising as (1 - cos) over the first kEngageRampShare of the ramp, constant,
+/// then falling symmetrically (peak kEngagePeakSpeed). Clamped outside [0, 1].
+double engageBlend(double u) noexcept;
+
 /// The limiter named as the command line and the Python module name it ("follow", "follow-joint",
 /// "per-joint"); nullopt for any other name.
 std::optional<Limiter> limiterFromName(std::string_view name);
@@ -58,7 +67,7 @@ struct MapperOptions {
                                     //     within the remaining budget (chosen on the tuning recordings)
   double engage_time = 2.0;         // [s] the engage ramp's duration (longer only when a joint needs it, below)
   double engage_fraction = 1.0;     // [-] share of the velocity limits the ramp's own peak speed may reach:
-                                    //     the ramp lasts max(engage_time, 1.875 distance / (fraction v))
+                                    //     the ramp lasts max(engage_time, kEngagePeakSpeed distance / (fraction v))
   double max_dt = 0.05;             // [s] a longer gap between frames is credited as this much
   double position_margin = 0.0;     // [rad] kept clear of every position limit
   bool clamp_to_habitual = true;    // bound master angles by the habitual ranges (when given)
@@ -143,7 +152,7 @@ class JointGroupMapper {
 
   /// Start teleoperation from the slave's current pose: over engage_time (longer only when a
   /// joint's distance needs it at engage_fraction of its speed limit) the goal blends from that
-  /// pose into the moving mapped pose (minimum-jerk), the command following it within the
+  /// pose into the moving mapped pose (engageBlend), the command following it within the
   /// velocity limits; then it tracks. kEngaging is set until the blend is complete.
   void engage(const Eigen::Ref<const Eigen::VectorXd>& q_slave_current) noexcept;
   /// Stop following the master (the target holds) until release().

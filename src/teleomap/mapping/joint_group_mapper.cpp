@@ -62,6 +62,19 @@ Eigen::Vector3d linkOrigin(const kinematics::Model& model, int link, const Eigen
 
 }  // namespace
 
+double engageBlend(double u) noexcept {
+  // Speed rises as (1 - cos) over the first quarter, holds, and falls the same way over the last:
+  // zero speed and acceleration at both ends like a minimum-jerk blend, but a peak speed of 4/3
+  // the mean instead of 1.875, so a ramp bound by a joint's speed limit ends 1.4x sooner.
+  constexpr double r = kEngageRampShare, v = 1.0 / (1.0 - kEngageRampShare);
+  const auto rise = [&](double x) { return v * (0.5 * x - r / (2.0 * M_PI) * std::sin(M_PI * x / r)); };
+  if (!(u > 0.0)) return 0.0;
+  if (u >= 1.0) return 1.0;
+  if (u < r) return rise(u);
+  if (u > 1.0 - r) return 1.0 - rise(1.0 - u);
+  return v * (u - 0.5 * r);
+}
+
 std::optional<Limiter> limiterFromName(std::string_view name) {
   if (name == "follow") return Limiter::Follow;
   if (name == "follow-joint") return Limiter::FollowJoint;
@@ -561,8 +574,8 @@ MapResult JointGroupMapper::update(const Eigen::Ref<const Eigen::VectorXd>& q_hu
       const double h = std::min(dt, options_.max_dt);
       if (state_ == State::Engaging) {
         if (engage_duration_ < 0.0) {
-          // The ramp's duration, once, from the distance to cover: the minimum-jerk blend's peak
-          // speed is 1.875 distance / duration.
+          // The ramp's duration, once, from the distance to cover: the blend's peak speed is
+          // kEngagePeakSpeed distance / duration.
           // Already at the mapped pose (engaged where the operator is): no ramp at all.
           double t = 0.0;
           double distance = 0.0;
@@ -570,13 +583,13 @@ MapResult JointGroupMapper::update(const Eigen::Ref<const Eigen::VectorXd>& q_hu
             const double d = std::abs(mapped_[k] - engage_from_[k]);
             distance = std::max(distance, d);
             const double v = options_.engage_fraction * limits_.velocity[k];
-            if (v > 0.0 && std::isfinite(v)) t = std::max(t, 1.875 * d / v);
+            if (v > 0.0 && std::isfinite(v)) t = std::max(t, kEngagePeakSpeed * d / v);
           }
           engage_duration_ = distance > kEngagedTolerance ? std::max(t, engage_min_time_) : 0.0;
         }
         engage_elapsed_ += h;
         const double u = engage_duration_ > 0.0 ? std::min(1.0, engage_elapsed_ / engage_duration_) : 1.0;
-        const double sigma = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+        const double sigma = engageBlend(u);
         goal_ = engage_from_ + sigma * (mapped_ - engage_from_);
         if (u >= 1.0) state_ = State::Tracking;
       } else {
