@@ -187,6 +187,10 @@ void registerSynthesizeCommand(CLI::App& app, Runner& runner) {
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   sub->add_option("--auto-scale", o->synth.auto_scale, "Share of the slave's tool spread the automatic scale uses")
       ->capture_default_str();
+  sub->add_option("--tool-goal-share", o->synth.tool_goal_share,
+                  "The table's tool goal (the scaled palm the mapper pulls the tool onto) at this share of the rows' "
+                  "own palm -> tool scale; 0 = no tool goal, the rows alone (docs/mapping.md, \"The tool goal\")")
+      ->capture_default_str()->check(finiteIn(0.0, 2.0));
   sub->add_option("--posture-weight", o->synth.posture_weight,
                   "Weight of upper-arm and forearm alignment with the operator's in the targets (default: the "
                   "robot profile's synthesis: value, else 0.05)");
