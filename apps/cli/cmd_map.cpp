@@ -111,7 +111,8 @@ int runMap(const MapOptions& o) {
     config = {{"ik", o.ik}, {"scale", run.baseline_scale}, {"start", o.start}};
   } else {
     config = {{"table", run.table_source}, {"habitual", run.habitual_source.empty() ? std::string("none") : run.habitual_source},
-              {"start", o.start}, {"discontinuity_max_rad", run.max_discontinuity}};
+              {"start", o.start}, {"discontinuity_max_rad", run.max_discontinuity},
+              {"tool_goal_steps", run.tool_goal ? ro.mapper.tool_goal_iterations : 0}};
   }
 
   {
@@ -181,7 +182,9 @@ int runMap(const MapOptions& o) {
   const std::filesystem::path shown(out_path);
   if (!o.quiet) {
     for (const auto& w : run.warnings) fmt::print(stderr, "teleomap: warning: {}\n", w);
-    fmt::print("{} -> {} via {}\n", clip.name, slave.name(), run.method);
+    fmt::print("{} -> {} via {}{}\n", clip.name, slave.name(), run.method,
+               run.tool_goal ? fmt::format(" {} with its tool goal ({} steps)", run.table_source, ro.mapper.tool_goal_iterations)
+                             : (run.table_source.empty() ? std::string() : " " + run.table_source));
     fmt::print("  frames {} over {:.2f} s ({:.0f} Hz)\n", n, clip.duration(), clip.rate);
     const auto& mm = run.metrics;
     const auto intuitive = [](const metrics::PathFeel& f) {

@@ -17,11 +17,15 @@
 #include "support/alloc_counter.hpp"
 #include "support/kdl_oracle.hpp"
 #include "support/models.hpp"
+#include "support/paths.hpp"
+#include "support/synthesis_fixtures.hpp"
 #include "support/urdf_kdl.hpp"
 #include "teleomap/core/error.hpp"
 #include "teleomap/kinematics/forward_kinematics.hpp"
 #include "teleomap/kinematics/urdf_loader.hpp"
 #include "teleomap/mapping/joint_group_mapper.hpp"
+#include "teleomap/mapping/robot_profile.hpp"
+#include "teleomap/mapping/table_synthesis.hpp"
 #include "teleomap/mapping/tool_goal.hpp"
 
 namespace tmap = teleomap::mapping;
@@ -265,4 +269,29 @@ TEST(ToolGoal, BadBlocksAreRefusedByFileLineAndKey) {
       EXPECT_NE(what.find(b.says), std::string::npos) << what;
     }
   }
+}
+
+// Synthesis writes the goal for any arm (here a 4-joint arm not in the repository, from its URDF
+// alone), fitted to its own rows at the default share; tool_goal_share 0 writes none, and the
+// same rows.
+TEST(ToolGoal, SynthesisWritesOneForAnyArmAndNoneWhenAskedNot) {
+  const tk::Model slave = tk::loadUrdfModel(teleomap::test::testArmPath("arm4.urdf"));
+  const tmap::RobotProfile profile = tmap::deriveRobotProfile(slave);
+  tmap::SynthesisOptions o = teleomap::test::quickSynthesis();
+  const tmap::SynthesisResult with = tmap::synthesizeTable(human(), slave, profile, teleomap::test::operatorHabitual(), o);
+  o.tool_goal_share = 0.0;
+  const tmap::SynthesisResult without = tmap::synthesizeTable(human(), slave, profile, teleomap::test::operatorHabitual(), o);
+  const tmap::MappingTable a = tmap::loadMappingTableFromString(with.yaml, "with.yaml", slave, &human());
+  const tmap::MappingTable b = tmap::loadMappingTableFromString(without.yaml, "without.yaml", slave, &human());
+  ASSERT_TRUE(a.tool_goal.enabled);
+  EXPECT_FALSE(b.tool_goal.enabled);
+  EXPECT_EQ(a.tool_goal.link, profile.tip_link);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (std::size_t i = 0; i < a.rows.size(); ++i) EXPECT_EQ(a.rows[i].k, b.rows[i].k) << i;
+  const tmap::ToolGoal refit =
+      tmap::fitToolGoal(b, human(), slave, &teleomap::test::operatorHabitual(), profile.tip_link);
+  EXPECT_NEAR(refit.scale, a.tool_goal.scale, 1e-5);
+  EXPECT_LT((refit.offset - a.tool_goal.offset).cwiseAbs().maxCoeff(), 1e-5);
+  o.tool_goal_share = std::nan("");
+  EXPECT_THROW(tmap::synthesizeTable(human(), slave, profile, teleomap::test::operatorHabitual(), o), teleomap::InputError);
 }

@@ -77,6 +77,7 @@ struct ClipRun {
   // the table and habitual workspace used (files or built-in names)
   std::string table_source, habitual_source;
   double max_discontinuity = 0.0;            // [rad] of the table
+  bool tool_goal = false;                    // the table's tool goal was applied (mapping/tool_goal.hpp)
   double baseline_scale = 0.0;               // [-] of the baseline
   /// [s] time of the first frame after the engage ramp (0 when started at the mapped pose);
   /// nullopt when the ramp never reached the operator.

@@ -93,6 +93,7 @@ ClipRun runClip(const human::MotionClip& clip, const kinematics::Model& master,
       return m;
     };
     JointGroupMapper m = make();
+    run.tool_goal = m.usesToolGoal();
     c.master_clamped.assign(static_cast<size_t>(master.nq()), 0);
     c.slave_at_limit.assign(static_cast<size_t>(slave.nq()), 0);
     for (size_t i = 0; i < n; ++i) {
