@@ -10,7 +10,6 @@
 // joints' weights (their speed budgets squared, relative to the largest: a fast joint takes more
 // of the correction, so the step needs less scaling). Without lag Jc = Jg and s' = s exactly: the
 // correction is skipped. The mapped target itself (the static map) is untouched.
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cstdint>
 
@@ -28,7 +27,8 @@ struct ToolStepWorkspace {
   Eigen::Matrix<double, 3, Eigen::Dynamic> j_goal, j_command;  // [m/rad] the tool point's linear Jacobians
   Eigen::Vector3d tool_step = Eigen::Vector3d::Zero();     // [m] Jg s: the target's tool step
   Eigen::VectorXd weight;                                  // the joints' weights W (diagonal)
-  Eigen::LDLT<Eigen::Matrix3d> inverse;                    // of Jc W Jc^T + damping^2 I
+  Eigen::Matrix3d inverse = Eigen::Matrix3d::Identity();   // (Jc W Jc^T + damping^2 I)^-1 (cofactors: symmetric
+                                                           // positive definite, at least damping^2)
   bool corrected = false;                                  // the last call computed the above
   Eigen::VectorXd step, budget;                            // followToolLimit's (slave nq)
 };

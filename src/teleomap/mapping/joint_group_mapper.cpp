@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -352,7 +353,9 @@ bool JointGroupMapper::stepTowardsToolGoal(const Eigen::Vector3d& goal, Eigen::R
     kinematics::pointLinearJacobian(slave_, w.slave, goal_tool_link_, p, w.jacobian);
     Eigen::Matrix3d a = d2 * Eigen::Matrix3d::Identity();
     for (Eigen::Index k = 0; k < w.q.size(); ++k) a.noalias() += w.jacobian.col(k) * w.jacobian.col(k).transpose();
-    const Eigen::Vector3d y = a.ldlt().solve(goal - p);
+    // A 3 x 3 symmetric positive definite matrix (at least d^2 I): its inverse by cofactors
+    // costs a third of an LDLT factorisation and solve (perf, 2026-12-22).
+    const Eigen::Vector3d y = a.inverse() * (goal - p);
     for (Eigen::Index k = 0; k < w.q.size(); ++k) w.q[k] += w.jacobian.col(k).dot(y);
   }
   if (!w.q.allFinite()) return false;

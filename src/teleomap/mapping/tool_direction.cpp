@@ -1,6 +1,8 @@
 // The tool-direction correction of the operator's step (see tool_direction.hpp).
 #include "teleomap/mapping/tool_direction.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 
@@ -22,7 +24,7 @@ namespace {
 // weighted, damped joint motion moving the tool by v.
 template <class Out>
 void jointMotionFor(const ToolStepWorkspace& ws, const Eigen::Vector3d& v, Out&& apply) {
-  const Eigen::Vector3d y = ws.inverse.solve(v);
+  const Eigen::Vector3d y = ws.inverse * v;
   for (Eigen::Index k = 0; k < ws.weight.size(); ++k) {
     const double c = ws.weight[k] * ws.j_command.col(k).dot(y);
     apply(k, std::isfinite(c) ? c : 0.0);
@@ -68,7 +70,7 @@ bool toolDirectionStep(const kinematics::Model& slave, int tool_link,
     ws.weight[k] = r * r;
     a.noalias() += ws.weight[k] * ws.j_command.col(k) * ws.j_command.col(k).transpose();
   }
-  ws.inverse.compute(a);
+  ws.inverse = a.inverse();
   ws.corrected = true;
   jointMotionFor(ws, miss, [&](Eigen::Index k, double c) { out[k] = step[k] + c; });
   return true;
