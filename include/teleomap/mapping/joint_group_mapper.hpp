@@ -255,8 +255,8 @@ class JointGroupMapper {
   std::optional<ToolStepWorkspace> tool_ws_;
   // The tool goal's preallocated workspace (only with one).
   struct ToolGoalWorkspace {
-    ToolGoalWorkspace(const kinematics::Model& master, const kinematics::Model& slave);
-    kinematics::Data master, slave;
+    explicit ToolGoalWorkspace(const kinematics::Model& slave);
+    kinematics::Data slave;
     Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian;  // [m/rad] the tool's, at the current step
     Eigen::VectorXd q;                                  // [rad] the steps' pose
   };

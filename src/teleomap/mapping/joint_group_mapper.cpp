@@ -27,7 +27,8 @@ inline double soften(double u) noexcept { return u / std::sqrt(1.0 + u * u); }
 
 // Position of the origin of `link` in the base frame, propagated from the link back to the
 // base: p <- origin.p + origin.R * Rot(axis, q) * p. Only a point is carried, not the frames,
-// which makes this several times cheaper than full forward kinematics for the elbow condition.
+// which makes this several times cheaper than full forward kinematics (the elbow condition, the
+// tool goal's palm).
 Eigen::Vector3d linkOrigin(const kinematics::Model& model, int link, const Eigen::Ref<const Eigen::VectorXd>& q) noexcept {
   const auto& steps = model.steps();
   if (link <= 0) return Eigen::Vector3d::Zero();
@@ -136,7 +137,7 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
       throw InputError(fmt::format("{}: tool_goal.palm '{}' / shoulder '{}' are not both links of the master model {}",
                                    table_.source, g.palm, g.shoulder, master_.name()));
     }
-    goal_ws_.emplace(master_, slave_);
+    goal_ws_.emplace(slave_);
   }
   const int nm = master_.nq();
   const int ns = slave.nq();
@@ -326,8 +327,8 @@ JointGroupMapper::JointGroupMapper(MappingTable table, kinematics::Model master,
   engage_from_ = target_;
 }
 
-JointGroupMapper::ToolGoalWorkspace::ToolGoalWorkspace(const kinematics::Model& m, const kinematics::Model& s)
-    : master(m), slave(s), jacobian(3, s.nq()), q(Eigen::VectorXd::Zero(s.nq())) {}
+JointGroupMapper::ToolGoalWorkspace::ToolGoalWorkspace(const kinematics::Model& s)
+    : slave(s), jacobian(3, s.nq()), q(Eigen::VectorXd::Zero(s.nq())) {}
 
 Eigen::Vector3d JointGroupMapper::toolGoal(const Eigen::Ref<const Eigen::VectorXd>& q_human) noexcept {
   if (!goal_ws_ || q_human.size() != master_.nq()) return Eigen::Vector3d::Zero();
